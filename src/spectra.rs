@@ -6,9 +6,7 @@
 //! surfaces it has not seen. Each set keeps the spacing it was published at;
 //! [`Reflectance::at`] interpolates.
 
-use crate::data::reflectances::{
-    BABELCOLOR_AVERAGE, CES_CIE224, COLORCHECKER_N_OHTA, PMC_LUO2024, TCS_CIE1995,
-};
+use crate::data::reflectances::{CES_CIE224, COLORCHECKER_N_OHTA, PMC_LUO2024, TCS_CIE1995};
 
 /// A published set of reflectance spectra sharing one evenly spaced wavelength grid.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -123,12 +121,11 @@ pub fn training_sets() -> &'static [SpectrumSet] {
     &SETS
 }
 
-/// Spectra held out for judging, never for fitting: two measurements of the
-/// ColorChecker Classic (BabelColor's average of 30 charts, and Ohta's, which
-/// ISO 17321-1 tabulates) and Luo's preferred-memory-colour chart. No sample in
-/// them is in [`training_sets`].
+/// Spectra held out for judging, never for fitting: the ColorChecker Classic as
+/// Ohta measured it (the spectra ISO 17321-1 tabulates) and Luo's
+/// preferred-memory-colour chart. No sample in them is in [`training_sets`].
 pub fn judging_sets() -> &'static [SpectrumSet] {
-    static SETS: [SpectrumSet; 3] = [BABELCOLOR_AVERAGE, COLORCHECKER_N_OHTA, PMC_LUO2024];
+    static SETS: [SpectrumSet; 2] = [COLORCHECKER_N_OHTA, PMC_LUO2024];
     &SETS
 }
 
@@ -156,7 +153,6 @@ mod tests {
         };
         assert_eq!(shape("CIE 224:2017 CES"), (99, (380.0, 780.0), 5.0));
         assert_eq!(shape("CIE 13.3-1995 TCS"), (14, (360.0, 830.0), 5.0));
-        assert_eq!(shape("BabelColor Average"), (24, (380.0, 730.0), 10.0));
         assert_eq!(shape("ColorChecker N Ohta"), (24, (380.0, 780.0), 5.0));
         assert_eq!(shape("PMC"), (30, (400.0, 700.0), 10.0));
         assert!(set("nope").is_none());
@@ -196,8 +192,6 @@ mod tests {
         assert_eq!((tcs01.at(360.0), tcs01.at(380.0)), (0.116, 0.219));
         let ohta = set("ColorChecker N Ohta").unwrap();
         assert_eq!(ohta.get("dark skin").unwrap().at(380.0), 0.048);
-        let babel = set("BabelColor Average").unwrap();
-        assert_eq!(babel.get("dark skin").unwrap().at(390.0), 0.058);
         let pmc = set("PMC").unwrap();
         // Luo (2024) tabulates percent: Caucasian 18.74 % at 420 nm.
         assert_eq!(pmc.get("Caucasian").unwrap().at(420.0), 0.1874);
@@ -238,14 +232,15 @@ mod tests {
 
     #[test]
     fn resampled_to_1nm_keeps_the_measured_values() {
-        let babel = set("BabelColor Average").unwrap();
-        for r in babel.iter() {
-            let fine = r.resample(380.0, 780.0, 1.0);
-            assert_eq!(fine.len(), 401);
+        let pmc = set("PMC").unwrap();
+        for r in pmc.iter() {
+            // PMC is tabulated from 400 to 700 nm; 780 nm holds the last row.
+            let fine = r.resample(400.0, 780.0, 1.0);
+            assert_eq!(fine.len(), 381);
             for (i, &v) in r.values.iter().enumerate() {
-                assert_eq!(fine[10 * i], v, "{} at {} nm", r.name, 380 + 10 * i);
+                assert_eq!(fine[10 * i], v, "{} at {} nm", r.name, 400 + 10 * i);
             }
-            assert_eq!(fine[400], r.values[r.values.len() - 1]);
+            assert_eq!(fine[380], r.values[r.values.len() - 1]);
         }
     }
 }

@@ -216,7 +216,6 @@ def reflectances():
     ces = [(f"CES{i + 1:02}", [row[i + 1] for row in table]) for i in range(len(table[0]) - 1)]
 
     tcs_grid, tcs = sds_samples(SDS_TCS["CIE 1995"])
-    babel_grid, babel = sds_samples(SDS_COLOURCHECKERS["BabelColor Average"])
     ohta_grid, ohta = sds_samples(SDS_COLOURCHECKERS["ColorChecker N Ohta"])
     pmc_grid, pmc = sds_samples(SDS_COLOURCHECKERS["PMC"])
 
@@ -232,9 +231,6 @@ def reflectances():
         "//! - CIE 13.3-1995 *Method of Measuring and Specifying Colour Rendering Properties of",
         "//!   Light Sources*, test colour samples 1–14, via Ohno & Davis, NIST CQS simulation",
         "//!   7.4 (2008); colour-science's `SDS_TCS['CIE 1995']`.",
-        "//! - BabelColor, \"ColorChecker RGB and spectra\" (2012), the average of 30 ColorChecker",
-        "//!   Classic charts. BabelColor ColorChecker data: Copyright (C) 2004-2012 Danny Pascale",
-        "//!   (www.babelcolor.com), used by permission (colour-science's `SDS_COLOURCHECKERS`).",
         "//! - N. Ohta, *The Basis of Color Reproduction Engineering* (1997), the ColorChecker",
         "//!   spectra that ISO 17321-1:2012 also tabulates; colour-science's",
         "//!   `SDS_COLOURCHECKERS['ColorChecker N Ohta']`.",
@@ -267,16 +263,6 @@ def reflectances():
         tcs,
     )
     held_out = "Reserved for judging: held out from any fitting or training."
-    lines.append("")
-    lines += spectrum_set(
-        "BABELCOLOR_AVERAGE",
-        ["The ColorChecker Classic's 24 patches, BabelColor's average of 30 charts, 10 nm.", held_out],
-        "BabelColor Average",
-        "BabelColor, ColorChecker RGB and spectra (2012), average of 30 charts; "
-        "Copyright (C) 2004-2012 Danny Pascale (www.babelcolor.com), used by permission",
-        babel_grid,
-        babel,
-    )
     lines.append("")
     lines += spectrum_set(
         "COLORCHECKER_N_OHTA",
