@@ -2,14 +2,15 @@
 //! `cargo bench --bench preview`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use specgen::eval::{Observer, TRUTH_STEPS, medium_offsets};
-use specgen::preview::{self, Picture};
+use specgen::colour::grid::VisibleGrid;
+use specgen::judge::eval::{Observer, medium_offsets};
+use specgen::judge::preview::{self, Picture};
 use std::hint::black_box;
 use std::time::Duration;
 
 fn truth(c: &mut Criterion) {
     let observer = Observer::default();
-    let medium = specgen::materials::lookup("N-BK7").expect("N-BK7 is catalogued");
+    let medium = specgen::optics::materials::lookup("N-BK7").expect("N-BK7 is catalogued");
     let u = medium_offsets(medium, &specgen::ReferenceLine::SodiumD.lines());
     let mut group = c.benchmark_group("truth");
     group
@@ -18,7 +19,7 @@ fn truth(c: &mut Criterion) {
     let (w, h) = preview::DEFAULT_SIZE;
     for spread in [8.0, preview::DEFAULT_SPREAD_PX] {
         let picture = Picture::glass(w, h, spread);
-        group.throughput(Throughput::Elements((w * h * TRUTH_STEPS) as u64));
+        group.throughput(Throughput::Elements((w * h * VisibleGrid::LEN) as u64));
         group.bench_function(format!("glass {w}x{h}, spread 0-{spread} px"), |b| {
             b.iter(|| preview::truth(black_box(&picture), &observer, &u, &|_| {}))
         });

@@ -24,9 +24,10 @@
 //! refits one size and keeps the others; `--exponents-only` refits only the
 //! exponents.
 
-use specgen::eval::{self, Observer, SceneSet, Truth};
+use specgen::judge::eval::{self, Observer, SceneSet, Truth};
 use specgen::methods::spectral::{FITTED, FITTED_MAX_SAMPLES, Response};
-use specgen::{Config, Method, Table, materials};
+use specgen::optics::materials;
+use specgen::{Config, Method, Table};
 use std::fmt::Write as _;
 
 const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];

@@ -1,11 +1,11 @@
 //! Everything that determines a table, validated in one place.
 
-use crate::basis::Basis;
-use crate::dispersion::{DispersionModel, LINES_HELIUM_D, LINES_SODIUM_D, ReferenceLines};
+use crate::colour::basis::Basis;
+use crate::colour::observer::Cmf;
 use crate::error::{Error, Setting};
-use crate::materials::{self, Material};
 use crate::methods::Method;
-use crate::observer::Cmf;
+use crate::optics::dispersion::{DispersionModel, LINES_HELIUM_D, LINES_SODIUM_D, ReferenceLines};
+use crate::optics::materials::{self, Material};
 use crate::sampling::Mode;
 use serde::Serialize;
 
@@ -102,7 +102,7 @@ impl Config {
         Config {
             samples,
             method: Method::Spectral,
-            cmf: Cmf::default_for(Method::Spectral),
+            cmf: Method::Spectral.default_cmf(),
             ..Config::default()
         }
     }
@@ -131,7 +131,7 @@ impl Config {
         if self.method == Method::Spectral {
             // The spectral method places its own bins over 380-780 nm: the mode and
             // the range do not apply, but the observer must cover those bins.
-            let (lo, hi) = crate::methods::spectral::RANGE_NM;
+            let (lo, hi) = crate::colour::grid::VisibleGrid::RANGE_NM;
             return match self.cmf.table_range() {
                 Some((t_lo, t_hi)) if t_lo > lo || t_hi < hi => Err(Error::ObserverTooNarrow {
                     cmf: self.cmf.name(),

@@ -77,7 +77,7 @@ pub enum Error {
     },
     /// Normalisation would divide by zero: no sample sees this matching function.
     #[error(
-        "the samples ({min:.1}-{max:.1} nm) see none of {component}, so Σ K_n = I cannot be reached; widen the range, choose another observer or pass --no-correct"
+        "the samples ({min:.1}-{max:.1} nm) see none of {component}, so Σ K_n = I cannot be reached; widen the range, choose another observer or leave the weights uncorrected"
     )]
     NoResponse {
         /// Which matching function.
@@ -88,7 +88,7 @@ pub enum Error {
         max: f64,
     },
     /// No catalogued material has this name.
-    #[error("unknown material '{name}' (see --list-materials)")]
+    #[error("unknown material '{name}'")]
     UnknownMaterial {
         /// The name given.
         name: String,
@@ -104,7 +104,7 @@ pub enum Error {
     /// Temporal sequences are built from moving bins, which only the spectral
     /// method has.
     #[error(
-        "{frames} frames need --method spectral: the diagonal method's error is a bias that per-frame jitter does not average away"
+        "{frames} frames need the spectral method: the diagonal method's error is a bias that per-frame jitter does not average away"
     )]
     FramesNeedSpectral {
         /// The requested count.

@@ -31,45 +31,47 @@
 //! # Ok::<(), specgen::Error>(())
 //! ```
 //!
-//! Where each formula lives:
-//! - [`observer`]: colour matching functions (Wyman fit, CIE tables),
-//! - [`sampling`] and [`quadrature`]: sample wavelengths and weights,
-//! - [`dispersion`]: IOR offset models and reference lines,
-//! - [`materials`]: catalogued glasses, crystals, water and polymers with their
-//!   measured dispersion,
-//! - [`illuminant`], [`basis`] and [`spectra`]: D65, the Mallett–Yuksel
-//!   spectral-upsampling basis and measured reflectance sets,
-//! - [`colour_space`]: sRGB ⇄ XYZ and the matrix type,
+//! Where each formula lives, stage by stage:
+//! - [`colour`]: the visible grid, colour matching functions, D65, colorimetry,
+//!   sRGB ⇄ XYZ, the Mallett–Yuksel spectral-upsampling basis and measured
+//!   reflectance sets (published tables in `colour/data/`),
+//! - [`optics`]: IOR offset models, reference lines, catalogued materials,
+//! - [`sampling`]: sample wavelengths and quadrature weights (Gauss–Legendre),
 //! - [`methods`]: the ways of building K_n (diagonal, spectral),
-//! - [`eval`] and [`colour_difference`]: scoring a table against a spectral render,
-//! - [`emit`]: output formats.
+//! - [`table`]: the result, one set of samples per frame,
+//! - [`emit`]: output formats and shader languages,
+//! - `judge` (feature `judge`): colour difference, `eval`, `preview`, `plot`.
+//!
+//! # Features
+//! - `judge`: scoring and pictures ([`judge`]); pulls in palette, plotters, png
+//!   and the DejaVu font.
+//! - `parallel`: renders previews on every core with rayon.
+//! - `cli` (default): the `specgen` binary; implies `judge` and `parallel` and pulls
+//!   in clap, indicatif and tempfile.
+//!
+//! `default-features = false` leaves generation and emitting, which need only
+//! serde, serde_json and thiserror.
 
-pub mod basis;
-pub mod colour_difference;
-pub mod colour_space;
+pub mod colour;
 pub mod config;
-mod data;
-pub mod dispersion;
 pub mod emit;
 pub mod error;
-pub mod eval;
-pub mod illuminant;
-pub mod materials;
+pub mod flags;
+#[cfg(feature = "judge")]
+pub mod judge;
 pub mod methods;
-pub mod observer;
-pub mod plot;
-pub mod preview;
-pub mod quadrature;
+pub mod optics;
 pub mod sampling;
-pub mod spectra;
 pub mod table;
 
-pub use colour_space::Mat3;
+pub use colour::basis::Basis;
+pub use colour::matrix::Mat3;
+pub use colour::observer::Cmf;
 pub use config::{Config, MAX_FRAMES, MAX_SAMPLES, MIN_SAMPLES, ReferenceLine};
-pub use dispersion::DispersionModel;
 pub use error::{Error, Setting};
 pub use methods::Method;
-pub use observer::Cmf;
+pub use optics::dispersion::DispersionModel;
+pub use optics::materials::Material;
 pub use sampling::Mode;
 pub use table::{Sample, Table};
 

@@ -1,6 +1,6 @@
 //! The result: per-sample wavelengths, weights, offsets and matrices.
 
-use crate::colour_space::Mat3;
+use crate::colour::matrix::Mat3;
 use crate::config::Config;
 use serde::Serialize;
 

@@ -6,13 +6,17 @@ mod common;
 
 use common::{refused, specgen};
 use serde_json::Value;
-use specgen::eval::{self, EvalOptions, Observer, SceneSet, Truth, medium_offsets};
-use specgen::preview::{self, Picture, PreviewOptions, SceneKind};
+use specgen::judge::eval::{self, EvalOptions, Observer, SceneSet, Truth, medium_offsets};
+use specgen::judge::image;
+use specgen::judge::preview::{self, Picture, PreviewOptions, SceneKind};
 use specgen::{Config, Method, Mode, ReferenceLine};
 use std::path::Path;
 
 fn bk7(line: ReferenceLine) -> Vec<f64> {
-    medium_offsets(specgen::materials::lookup("N-BK7").unwrap(), &line.lines())
+    medium_offsets(
+        specgen::optics::materials::lookup("N-BK7").unwrap(),
+        &line.lines(),
+    )
 }
 
 /// Configurations across both methods, N from 3 to 32 and temporal sequences.
@@ -80,7 +84,7 @@ fn without_spread_truth_and_approximation_are_the_input() {
                 assert_eq!(truth.at(x, y), observer.xyz(&patch.reflectance));
             }
         }
-        assert_eq!(preview::xyz_to_srgb8(&truth), preview::to_srgb8(&input));
+        assert_eq!(image::xyz_to_srgb8(&truth), image::to_srgb8(&input));
         for config in configs() {
             let frames = specgen::generate_frames(&config).unwrap();
             let approx = preview::approximation(picture, &observer, &frames, &|_| {});
@@ -91,7 +95,7 @@ fn without_spread_truth_and_approximation_are_the_input() {
                     assert!((a[k] - i[k]).abs() < 1e-6, "{config:?}: {a:?} vs {i:?}");
                 }
             }
-            assert_eq!(preview::to_srgb8(&approx), preview::to_srgb8(&input));
+            assert_eq!(image::to_srgb8(&approx), image::to_srgb8(&input));
             let de = preview::delta_e(&truth, &approx, observer.white, &|_| {});
             assert!(de.iter().all(|&d| d < 1e-3), "{config:?}");
         }
@@ -117,7 +121,7 @@ fn the_eval_scene_scores_as_specgen_eval_does() {
             let reference = Truth::new(&scene, &observer, &u, spread);
             let reference_de = reference.delta_e(&scene, &frames);
             for x in 0..picture.width {
-                let lab = specgen::colour_difference::lab(truth.at(x, 0), observer.white);
+                let lab = specgen::judge::difference::lab(truth.at(x, 0), observer.white);
                 for k in 0..3 {
                     assert!(
                         (lab[k] - reference.lab[x][k]).abs() < 1e-9,

@@ -1,7 +1,8 @@
 //! The spectral method, materials and temporal sequences against their promises.
 
-use specgen::eval::{self, EvalOptions, Observer, SceneSet, Truth};
-use specgen::{Config, Mat3, Method, Mode, ReferenceLine, Table, materials};
+use specgen::judge::eval::{self, EvalOptions, Observer, SceneSet, Truth};
+use specgen::optics::materials;
+use specgen::{Config, Mat3, Method, Mode, ReferenceLine, Table};
 
 fn spectral(n: usize) -> Config {
     Config {

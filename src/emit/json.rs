@@ -50,7 +50,7 @@ struct ReferenceOut<'a> {
 #[derive(Serialize)]
 struct NumbersOut<'a> {
     samples: &'a [crate::table::Sample],
-    sum: crate::colour_space::Mat3,
+    sum: crate::colour::matrix::Mat3,
     xyz_weight_sum: [f64; 3],
     average_offset_distance: f64,
 }

@@ -198,7 +198,7 @@ fn wavelength_label(lambda_nm: f64) -> String {
 
 /// The matrices listed column by column (GLSL's constructor order), with the
 /// layout shared by the GLSL and C++ emitters.
-fn column_major_body(m: &crate::colour_space::Mat3) -> String {
+fn column_major_body(m: &crate::colour::matrix::Mat3) -> String {
     use number::fixed_signed;
     let cols: Vec<String> = (0..3)
         .map(|c| {

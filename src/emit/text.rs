@@ -3,7 +3,7 @@
 
 use super::number::{fixed, fixed_signed, general};
 use super::{EmitOptions, offsets_list, wavelength_label};
-use crate::colour_space::Mat3;
+use crate::colour::matrix::Mat3;
 use crate::table::Table;
 
 fn matrix_rows(out: &mut String, m: &Mat3) {

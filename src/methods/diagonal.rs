@@ -4,10 +4,11 @@
 //! that component's own matching function: W_n = CMF(λ_n)·w_n, normalised so
 //! that Σ W_n = (1, 1, 1) and therefore Σ K_n = M_XYZ→sRGB · M_sRGB→XYZ ≈ I.
 
-use crate::colour_space::{Mat3, SRGB_TO_XYZ, XYZ_TO_SRGB};
+use crate::colour::matrix::Mat3;
+use crate::colour::space::{SRGB_TO_XYZ, XYZ_TO_SRGB};
 use crate::config::Config;
-use crate::dispersion::average_offset_distance;
 use crate::error::Error;
+use crate::optics::dispersion::average_offset_distance;
 use crate::sampling;
 use crate::table::{Sample, Table};
 

@@ -2,7 +2,7 @@
 //!
 //! The linear-sRGB input `c` is read as the reflectance spectrum ρ(λ) = b(λ)·c
 //! through a spectral-upsampling basis b (by default Mallett & Yuksel's 2019
-//! basis, [`crate::basis`]), lit by D65. Sample n stands for bin n of a partition of 380–780 nm and gets
+//! basis, [`crate::colour::basis`]), lit by D65. Sample n stands for bin n of a partition of 380–780 nm and gets
 //!
 //! ```text
 //! K_n = M_XYZ→sRGB · ∫_bin n CMF(λ)·D65(λ)·b(λ)ᵀ dλ / ∫ ȳ(λ)·D65(λ) dλ
@@ -22,7 +22,7 @@
 //! sensitivity and u the normalised dispersion (many narrow bins where the eye
 //! is sensitive and where the refraction changes fastest), and each bin's offset
 //! is the w-weighted mean of u over the bin. Both were fitted on the training
-//! scene of [`crate::eval`]: `cargo run --release --example fit_spectral --
+//! scene of [`crate::judge::eval`]: `cargo run --release --example fit_spectral --
 //! --write` regenerates `spectral_fit.rs`. A sample's reported wavelength is
 //! where u takes its offset.
 //!
@@ -31,15 +31,15 @@
 //!
 //! `--mode`, `--min` and `--max` do not apply: the bins always cover 380–780 nm.
 
-use crate::colour_space::{Mat3, XYZ_TO_SRGB};
+use crate::colour::grid::VisibleGrid;
+use crate::colour::illuminant;
+use crate::colour::matrix::Mat3;
+use crate::colour::space::XYZ_TO_SRGB;
 use crate::config::Config;
-use crate::dispersion::average_offset_distance;
 use crate::error::Error;
-use crate::illuminant;
+use crate::optics::dispersion::average_offset_distance;
 use crate::table::{Sample, Table};
 
-/// The range the bins partition, nm.
-pub const RANGE_NM: (f64, f64) = (380.0, 780.0);
 /// Integration step, nm. Fine enough that bin edges move continuously.
 const STEP_NM: f64 = 0.1;
 
@@ -66,9 +66,10 @@ pub struct Response {
 impl Response {
     /// Tabulate the integrand for `config`'s observer and dispersion.
     pub fn new(config: &Config) -> Result<Response, Error> {
-        let cells = ((RANGE_NM.1 - RANGE_NM.0) / STEP_NM).round() as usize;
+        let cells =
+            ((VisibleGrid::RANGE_NM.1 - VisibleGrid::RANGE_NM.0) / STEP_NM).round() as usize;
         let lambda: Vec<f64> = (0..cells)
-            .map(|i| RANGE_NM.0 + (i as f64 + 0.5) * STEP_NM)
+            .map(|i| VisibleGrid::RANGE_NM.0 + (i as f64 + 0.5) * STEP_NM)
             .collect();
         let mut y_norm = 0.0;
         let mut raw = Vec::with_capacity(cells);
@@ -125,7 +126,7 @@ impl Response {
     pub fn bin_edges(&self, bins: usize, alpha: f64, beta: f64) -> Vec<f64> {
         let density = self.placement_density(alpha, beta);
         let total: f64 = density.iter().sum();
-        let mut edges = vec![RANGE_NM.0];
+        let mut edges = vec![VisibleGrid::RANGE_NM.0];
         let mut cumulative = 0.0;
         let mut cell = 0;
         for k in 1..bins {
@@ -140,10 +141,10 @@ impl Response {
             } else {
                 1.0
             };
-            let edge = RANGE_NM.0 + (cell as f64 + frac.clamp(0.0, 1.0)) * STEP_NM;
+            let edge = VisibleGrid::RANGE_NM.0 + (cell as f64 + frac.clamp(0.0, 1.0)) * STEP_NM;
             edges.push(edge.max(*edges.last().expect("edges start non-empty")));
         }
-        edges.push(RANGE_NM.1);
+        edges.push(VisibleGrid::RANGE_NM.1);
         edges
     }
 
@@ -242,7 +243,8 @@ impl Response {
 
     /// u at `l`, interpolated between cell centres.
     fn offset_at_wavelength(&self, l: f64) -> f64 {
-        let x = ((l - RANGE_NM.0) / STEP_NM - 0.5).clamp(0.0, (self.offset.len() - 1) as f64);
+        let x = ((l - VisibleGrid::RANGE_NM.0) / STEP_NM - 0.5)
+            .clamp(0.0, (self.offset.len() - 1) as f64);
         let i = (x.floor() as usize).min(self.offset.len() - 2);
         let t = x - i as f64;
         self.offset[i] * (1.0 - t) + self.offset[i + 1] * t

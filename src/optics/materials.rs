@@ -4,14 +4,14 @@
 //! their source prints them. From a material's n(λ) the shader's two numbers
 //! follow for any [`ReferenceLines`]: the base IOR n_ref and the Abbe number
 //! V = (n_ref − 1)/(n_F − n_C). [`Material::normalised_offset`] is the measured
-//! counterpart of [`crate::dispersion::DispersionModel::offset`]: 0 at the
+//! counterpart of [`crate::optics::dispersion::DispersionModel::offset`]: 0 at the
 //! reference line, and n_F − n_C apart by 1 between the F and C lines.
 //!
 //! Glass makers and Malitson quote indices relative to air; Daimon & Masumura's
 //! water is relative to vacuum (about 3.6e-4 higher). Both differ from each other
 //! far less than a renderer can show.
 
-use crate::dispersion::{LINES_HELIUM_D, ReferenceLines};
+use crate::optics::dispersion::{LINES_HELIUM_D, ReferenceLines};
 use serde::Serialize;
 
 /// A dispersion formula n(λ).
@@ -234,7 +234,7 @@ pub fn lookup(name: &str) -> Option<&'static Material> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dispersion::LINES_SODIUM_D;
+    use crate::optics::dispersion::LINES_SODIUM_D;
 
     fn get(name: &str) -> &'static Material {
         lookup(name).unwrap_or_else(|| panic!("{name} not catalogued"))

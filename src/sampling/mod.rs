@@ -1,7 +1,9 @@
 //! Where the wavelength samples go and what quadrature weight each carries.
 
+pub mod quadrature;
+
 use crate::error::Error;
-use crate::quadrature::gauss_legendre;
+use quadrature::gauss_legendre;
 use serde::Serialize;
 
 /// How the sample wavelengths are placed.

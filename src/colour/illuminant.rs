@@ -1,7 +1,7 @@
 //! Standard illuminant spectra.
 
-use crate::data::d65::D65;
-use crate::observer::interpolate_row;
+use crate::colour::data::d65::D65;
+use crate::colour::interpolate::interpolate_row;
 
 /// The wavelengths D65 is tabulated over, nm (colour-science's copy of the CIE
 /// table stops at 780 nm rather than the CIE's 830 nm).

@@ -1,10 +1,11 @@
 //! Colour matching functions (CMFs): the observer's response x̄, ȳ, z̄ to each wavelength.
 
-use crate::data::cie1931_1nm::CIE1931_2DEG_1NM;
-use crate::data::cie1931_5nm::CIE1931_2DEG_5NM;
-use crate::data::cie1964_1nm::CIE1964_10DEG_1NM;
-use crate::data::cie2015_2deg_1nm::CIE2015_2DEG_1NM;
-use crate::data::cie2015_10deg_1nm::CIE2015_10DEG_1NM;
+use crate::colour::data::cie1931_1nm::CIE1931_2DEG_1NM;
+use crate::colour::data::cie1931_5nm::CIE1931_2DEG_5NM;
+use crate::colour::data::cie1964_1nm::CIE1964_10DEG_1NM;
+use crate::colour::data::cie2015_2deg_1nm::CIE2015_2DEG_1NM;
+use crate::colour::data::cie2015_10deg_1nm::CIE2015_10DEG_1NM;
+use crate::colour::interpolate::interpolate_row;
 use serde::Serialize;
 
 /// Which colour matching functions weight the samples.
@@ -45,18 +46,6 @@ impl Cmf {
         Cmf::Cie2015TwoDegree,
         Cmf::Cie2015TenDegree,
     ];
-
-    /// The observer a method uses unless told otherwise: the reference tool's
-    /// Wyman fit for the diagonal method (so its output is unchanged), and the
-    /// CIE 1931 2° 1 nm table for the spectral method, because sRGB and the
-    /// evaluation's truth are defined on that observer and the bins integrate it
-    /// exactly rather than through a fit.
-    pub fn default_for(method: crate::methods::Method) -> Cmf {
-        match method {
-            crate::methods::Method::Diagonal => Cmf::Wyman,
-            crate::methods::Method::Spectral => Cmf::Cie1931,
-        }
-    }
 
     /// The name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
@@ -123,73 +112,6 @@ fn interpolate(table: &[[f64; 4]], lambda: f64) -> [f64; 3] {
     match interpolate_row(table, lambda) {
         Some(row) => [row[1], row[2], row[3]],
         None => [0.0; 3],
-    }
-}
-
-/// Linear interpolation between the rows of a table whose first column is an
-/// ascending wavelength; `None` outside the table (and for NaN). At a node the
-/// row comes back exactly, so tests can compare with the published digits.
-pub(crate) fn interpolate_row<const W: usize>(table: &[[f64; W]], lambda: f64) -> Option<[f64; W]> {
-    let (first, last) = (table.first()?, table.last()?);
-    if !(first[0]..=last[0]).contains(&lambda) {
-        return None;
-    }
-    // First row whose wavelength is not below lambda.
-    let hi = table.partition_point(|row| row[0] < lambda);
-    if hi == 0 {
-        return Some(*first);
-    }
-    let (p1, p2) = (table[hi - 1], table[hi]);
-    let t = (lambda - p1[0]) / (p2[0] - p1[0]);
-    Some(std::array::from_fn(|k| p1[k] * (1.0 - t) + p2[k] * t))
-}
-
-/// An observer under D65 tabulated at 1 nm over 380–780 nm (the range the
-/// spectral method and the evaluation integrate), normalised so that a perfect
-/// white reflector has Y = 1.
-#[derive(Debug, Clone)]
-pub struct Colorimetry {
-    /// CMF(λ)·D65(λ) / Σ ȳ·D65 at 380, 381, …, 780 nm.
-    pub weights: Vec<[f64; 3]>,
-    /// XYZ of a perfect reflector.
-    pub white: [f64; 3],
-}
-
-impl Colorimetry {
-    /// First wavelength, nm.
-    pub const START_NM: usize = 380;
-    /// Number of 1 nm steps (380..=780 nm).
-    pub const STEPS: usize = 401;
-
-    /// Tabulate `cmf` under D65.
-    pub fn new(cmf: Cmf) -> Colorimetry {
-        let raw: Vec<[f64; 3]> = (0..Self::STEPS)
-            .map(|i| {
-                let l = (Self::START_NM + i) as f64;
-                let e = crate::illuminant::d65(l);
-                cmf.sample(l).map(|v| v * e)
-            })
-            .collect();
-        let y: f64 = raw.iter().map(|w| w[1]).sum();
-        let weights: Vec<[f64; 3]> = raw.iter().map(|w| w.map(|v| v / y)).collect();
-        let mut white = [0.0; 3];
-        for w in &weights {
-            for k in 0..3 {
-                white[k] += w[k];
-            }
-        }
-        Colorimetry { weights, white }
-    }
-
-    /// XYZ of a reflectance tabulated at 1 nm over 380–780 nm.
-    pub fn xyz(&self, reflectance: &[f64]) -> [f64; 3] {
-        let mut out = [0.0; 3];
-        for (w, r) in self.weights.iter().zip(reflectance) {
-            for k in 0..3 {
-                out[k] += w[k] * r;
-            }
-        }
-        out
     }
 }
 

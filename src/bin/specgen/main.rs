@@ -1,15 +1,16 @@
 //! The `specgen` command: parse flags, build the table, write it out.
 
 mod cli;
+mod message;
 mod output;
 mod pictures;
 mod report;
 
-use clap::error::{ContextKind, ContextValue, ErrorKind};
+use clap::error::ErrorKind;
 use clap::{CommandFactory, FromArgMatches};
 use cli::Cli;
+use message::{describe, one_line};
 use specgen::emit::{EmitOptions, emit_frames};
-use specgen::{Error, Setting};
 use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
@@ -79,52 +80,5 @@ fn write_output(path: Option<&Path>, text: &str) -> Result<(), String> {
                 _ => Ok(()),
             }
         }
-    }
-}
-
-/// A clap error as one line: its headline, plus the allowed values or a suggestion.
-fn one_line(e: &clap::Error) -> String {
-    let rendered = e.render().to_string();
-    let headline = rendered.lines().next().unwrap_or("invalid arguments");
-    let mut line = headline
-        .strip_prefix("error: ")
-        .unwrap_or(headline)
-        .trim()
-        .to_string();
-    if let Some(ContextValue::Strings(values)) = e.get(ContextKind::ValidValue)
-        && !values.is_empty()
-    {
-        line.push_str(&format!(" (allowed: {})", values.join(", ")));
-    }
-    match e.get(ContextKind::SuggestedArg) {
-        Some(ContextValue::String(s)) => line.push_str(&format!(" (did you mean '{s}'?)")),
-        Some(ContextValue::Strings(v)) if !v.is_empty() => {
-            line.push_str(&format!(" (did you mean '{}'?)", v[0]))
-        }
-        _ => {}
-    }
-    line
-}
-
-/// A library error as one line naming the flags at fault.
-fn describe(e: &Error) -> String {
-    let flags = match e {
-        Error::EmptyRange { .. } | Error::NoResponse { .. } => "--min/--max".to_string(),
-        Error::RangeOutsideTable { table, .. } => format!("--min/--max for --cmf {table}"),
-        Error::FraunhoferCount { .. } => "--n for --mode fraunhofer".to_string(),
-        _ => flag_of(e.setting()).to_string(),
-    };
-    format!("invalid {flags}: {e}")
-}
-
-fn flag_of(setting: Setting) -> &'static str {
-    match setting {
-        Setting::Samples => "--n",
-        Setting::Mode => "--mode",
-        Setting::Min => "--min",
-        Setting::Max => "--max",
-        Setting::Cmf => "--cmf",
-        Setting::Material => "--material",
-        Setting::Frames => "--frames",
     }
 }

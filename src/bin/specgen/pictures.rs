@@ -4,8 +4,8 @@ use crate::cli::{CompareArgs, PlotArgs, PreviewArgs};
 use clap::{ArgMatches, CommandFactory, FromArgMatches};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use specgen::error::PictureError;
-use specgen::plot::{self, PlotFormat};
-use specgen::preview::{self, PreviewOptions, SceneKind};
+use specgen::judge::plot::{self, PlotFormat};
+use specgen::judge::preview::{self, PreviewOptions, SceneKind};
 use std::io::Write;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -103,7 +103,7 @@ pub fn preview(args: &PreviewArgs, matches: &ArgMatches) -> Result<(), String> {
             a.stats.mean,
             a.stats.p99,
             a.stats.max,
-            preview::describe(&a.config)
+            specgen::judge::caption::describe(&a.config)
         ));
     }
     let mut stdout = std::io::stdout().lock();
@@ -132,9 +132,9 @@ fn compare_config(flags: &str) -> Result<specgen::Config, String> {
         split_words(flags).ok_or_else(|| "invalid --compare: a quote is not closed".to_string())?;
     let matches = CompareArgs::command()
         .try_get_matches_from(words)
-        .map_err(|e| format!("invalid --compare: {}", crate::one_line(&e)))?;
+        .map_err(|e| format!("invalid --compare: {}", crate::message::one_line(&e)))?;
     let args = CompareArgs::from_arg_matches(&matches)
-        .map_err(|e| format!("invalid --compare: {}", crate::one_line(&e)))?;
+        .map_err(|e| format!("invalid --compare: {}", crate::message::one_line(&e)))?;
     Ok(args.generation.config(&matches))
 }
 
@@ -166,7 +166,7 @@ fn split_words(s: &str) -> Option<Vec<String>> {
 /// A picture error as one line naming the flag at fault.
 fn describe(e: &PictureError, prefix: &str) -> String {
     match e {
-        PictureError::Config(e) => format!("{prefix}{}", crate::describe(e)),
+        PictureError::Config(e) => format!("{prefix}{}", crate::message::describe(e)),
         PictureError::Spread { .. } => format!("invalid --spread: {e}"),
         PictureError::Size { .. } => format!("invalid --size: {e}"),
         PictureError::Drawing(_) => format!("cannot draw: {e}"),

@@ -13,23 +13,22 @@
 //!
 //! Both become CIELAB against the scene's white; the score is CIEDE2000.
 
-use crate::colour_difference::{ciede2000, lab};
-use crate::colour_space::{Mat3, XYZ_TO_SRGB, srgb_to_xyz_exact};
+use crate::colour::colorimetry::Colorimetry;
+use crate::colour::grid::VisibleGrid;
+use crate::colour::matrix::Mat3;
+use crate::colour::observer::Cmf;
+use crate::colour::space::{XYZ_TO_SRGB, srgb_to_xyz_exact};
+use crate::colour::spectra;
 use crate::config::Config;
-use crate::dispersion::ReferenceLines;
 use crate::error::Error;
-use crate::materials::{self, Material};
+use crate::judge::difference::{ciede2000, lab};
 use crate::methods::Method;
-use crate::observer::{Cmf, Colorimetry};
+use crate::optics::dispersion::ReferenceLines;
+use crate::optics::materials::{self, Material};
 use crate::sampling::Mode;
-use crate::spectra;
 use crate::table::Table;
 use serde::Serialize;
 
-/// First wavelength of the truth integration, nm.
-pub const TRUTH_START_NM: usize = 380;
-/// Number of 1 nm steps of the truth integration (380..=780 nm).
-pub const TRUTH_STEPS: usize = 401;
 /// The F–C spreads `specgen eval` reports, pixels.
 pub const SPREADS_PX: [f64; 3] = [2.0, 8.0, 32.0];
 /// Default patch width, pixels.
@@ -61,11 +60,11 @@ impl Scene {
     pub fn from_spectra(name: &str, spectra: Vec<Patch>, patch_px: usize) -> Scene {
         let white = Patch {
             name: "white".into(),
-            reflectance: vec![1.0; TRUTH_STEPS],
+            reflectance: vec![1.0; VisibleGrid::LEN],
         };
         let black = Patch {
             name: "black".into(),
-            reflectance: vec![0.0; TRUTH_STEPS],
+            reflectance: vec![0.0; VisibleGrid::LEN],
         };
         let mut patches = Vec::with_capacity(spectra.len() * 5);
         for s in spectra {
@@ -107,8 +106,8 @@ impl Default for Colorimetry {
 
 /// The normalised dispersion u(λ) of the medium at 380, 381, …, 780 nm.
 pub fn medium_offsets(material: &Material, lines: &ReferenceLines) -> Vec<f64> {
-    (0..TRUTH_STEPS)
-        .map(|i| material.normalised_offset((TRUTH_START_NM + i) as f64, lines))
+    (0..VisibleGrid::LEN)
+        .map(|i| material.normalised_offset(VisibleGrid::wavelength(i), lines))
         .collect()
 }
 
@@ -264,8 +263,8 @@ pub fn scene(set: SceneSet, patch_px: usize) -> Scene {
         .map(|(set_name, r)| Patch {
             name: format!("{set_name}: {}", r.name),
             reflectance: r.resample(
-                TRUTH_START_NM as f64,
-                (TRUTH_START_NM + TRUTH_STEPS - 1) as f64,
+                VisibleGrid::FIRST_NM as f64,
+                VisibleGrid::LAST_NM as f64,
                 1.0,
             ),
         })
@@ -343,7 +342,7 @@ pub fn diagonal_candidates(config: &Config) -> Vec<Config> {
         .map(|&mode| Config {
             mode,
             method: Method::Diagonal,
-            cmf: Cmf::default_for(Method::Diagonal),
+            cmf: Method::Diagonal.default_cmf(),
             frames: 1,
             min_nm: defaults.min_nm,
             max_nm: defaults.max_nm,

@@ -2,8 +2,9 @@
 //! material catalogue.
 
 use crate::cli::EvalArgs;
-use specgen::eval::{self, EvalOptions, Report, SceneSet};
-use specgen::{Config, Error, materials};
+use specgen::judge::eval::{self, EvalOptions, Report, SceneSet};
+use specgen::optics::materials;
+use specgen::{Config, Error};
 
 /// Run `specgen eval` for `config` and render the report in the requested format.
 pub fn eval(config: &Config, args: &EvalArgs) -> Result<String, Error> {

@@ -7,10 +7,13 @@
 //! [0, 1], and white (1, 1, 1) becomes the perfect reflector. The basis is fitted
 //! so that ρ, lit by D65 and seen by the CIE 1931 2° observer, reproduces c.
 
-use crate::colour_space::XYZ_TO_SRGB;
-use crate::data::mallett2019::MALLETT2019_SRGB;
-use crate::observer::{Cmf, Colorimetry, interpolate_row};
-use crate::spectra;
+use crate::colour::colorimetry::Colorimetry;
+use crate::colour::data::mallett2019::MALLETT2019_SRGB;
+use crate::colour::grid::VisibleGrid;
+use crate::colour::interpolate::interpolate_row;
+use crate::colour::observer::Cmf;
+use crate::colour::space::XYZ_TO_SRGB;
+use crate::colour::spectra;
 use serde::Serialize;
 use std::sync::OnceLock;
 
@@ -81,7 +84,7 @@ pub fn fitted() -> &'static [[f64; 3]] {
 /// [`fitted`] at `lambda_nm`, linearly interpolated, zero outside 380–780 nm.
 pub fn fitted_at(lambda_nm: f64) -> [f64; 3] {
     let table = fitted();
-    let x = lambda_nm - Colorimetry::START_NM as f64;
+    let x = lambda_nm - VisibleGrid::FIRST_NM as f64;
     if !(0.0..=(table.len() - 1) as f64).contains(&x) {
         return [0.0; 3];
     }
@@ -93,12 +96,12 @@ pub fn fitted_at(lambda_nm: f64) -> [f64; 3] {
 
 fn fit_basis() -> Vec<[f64; 3]> {
     let colorimetry = Colorimetry::new(Cmf::Cie1931);
-    let last = (Colorimetry::START_NM + Colorimetry::STEPS - 1) as f64;
+    let last = VisibleGrid::LAST_NM as f64;
     let samples: Vec<(Vec<f64>, [f64; 3])> = spectra::training_sets()
         .iter()
         .flat_map(|set| set.iter())
         .map(|r| {
-            let values = r.resample(Colorimetry::START_NM as f64, last, 1.0);
+            let values = r.resample(VisibleGrid::FIRST_NM as f64, last, 1.0);
             let rgb = XYZ_TO_SRGB.apply(colorimetry.xyz(&values));
             (values, rgb)
         })
@@ -117,7 +120,7 @@ fn fit_basis() -> Vec<[f64; 3]> {
         .expect("the training colours span RGB");
     let ones = a_inv.apply([1.0; 3]);
     let ones_norm = ones[0] + ones[1] + ones[2];
-    (0..Colorimetry::STEPS)
+    (0..VisibleGrid::LEN)
         .map(|i| {
             let mut g = [0.0; 3];
             for (values, c) in &samples {

@@ -8,6 +8,7 @@
 
 use crate::config::Config;
 use crate::error::PictureError;
+use crate::judge::font::register_font;
 use crate::methods::Method;
 use crate::sampling::Mode;
 use crate::table::Table;
@@ -15,7 +16,6 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;
-use std::sync::Once;
 
 /// Default figure size, pixels.
 pub const DEFAULT_SIZE: (u32, u32) = (1600, 1200);
@@ -50,21 +50,6 @@ impl PlotFormat {
     }
 }
 
-/// Make DejaVu Sans the "sans-serif" every drawing here asks for.
-pub(crate) fn register_font() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        // The bytes are a valid TrueType font compiled in; a refusal would only
-        // leave text undrawn, which the drawing calls then report.
-        let _ = plotters::style::register_font(
-            "sans-serif",
-            FontStyle::Normal,
-            dejavu::sans::regular(),
-        );
-        let _ = plotters::style::register_font("sans-serif", FontStyle::Bold, dejavu::sans::bold());
-    });
-}
-
 /// The figure of `config` (its first frame), as PNG or SVG bytes.
 pub fn plot(
     config: &Config,
@@ -82,7 +67,7 @@ pub fn plot(
                 draw(&root, config, &frames).map_err(|e| failed(e.to_string()))?;
                 root.present().map_err(|e| failed(e.to_string()))?;
             }
-            crate::preview::encode_png(size.0 as usize, size.1 as usize, &buf)
+            crate::judge::image::encode_png(size.0 as usize, size.1 as usize, &buf)
         }
         PlotFormat::Svg => {
             let mut svg = String::new();
@@ -112,7 +97,7 @@ fn draw<DB: DrawingBackend>(
     let table = &frames[0];
     let title = format!(
         "specgen: {}{}",
-        crate::preview::describe(config),
+        crate::judge::caption::describe(config),
         if frames.len() > 1 {
             format!(" (frame 1 of {})", frames.len())
         } else {
@@ -302,7 +287,7 @@ fn bins<DB: DrawingBackend>(
         .draw()?;
     if spectral {
         // The bins tile 380 nm upwards in order, each as wide as its weight.
-        let mut edge = crate::methods::spectral::RANGE_NM.0;
+        let mut edge = crate::colour::grid::VisibleGrid::RANGE_NM.0;
         let shades = [RGBColor(200, 215, 240), RGBColor(235, 200, 190)];
         chart.draw_series(table.samples.iter().enumerate().map(|(n, s)| {
             let r = Rectangle::new(

@@ -2,11 +2,11 @@
 
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{ArgMatches, Args, Parser, Subcommand, parser::ValueSource};
-use specgen::basis::Basis;
+use specgen::colour::basis::Basis;
 use specgen::emit::Format;
 use specgen::{
     Cmf, Config, DispersionModel, MAX_FRAMES, MAX_SAMPLES, MIN_SAMPLES, Method, Mode,
-    ReferenceLine, materials,
+    ReferenceLine, optics::materials,
 };
 use std::path::PathBuf;
 
@@ -193,7 +193,7 @@ impl GenerationArgs {
             .iter()
             .filter_map(|(index, cmf)| index.map(|i| (i, *cmf)))
             .max_by_key(|(i, _)| *i)
-            .map_or(Cmf::default_for(self.method), |(_, cmf)| cmf)
+            .map_or(self.method.default_cmf(), |(_, cmf)| cmf)
     }
 }
 
@@ -291,7 +291,7 @@ pub struct EvalArgs {
     pub scene: String,
 
     /// Width of each patch of the scene in pixels (4 to 4096).
-    #[arg(long, value_name = "PX", default_value_t = specgen::eval::DEFAULT_PATCH_PX,
+    #[arg(long, value_name = "PX", default_value_t = specgen::judge::eval::DEFAULT_PATCH_PX,
           value_parser = clap::value_parser!(u32).range(4..=4096).map(|v| v as usize))]
     pub patch: usize,
 
@@ -338,7 +338,7 @@ pub struct PreviewArgs {
     /// F-C spread in pixels, 0 to 4096: how far apart the F and C lines land. The
     /// glass scene grows it from 0 at the left edge to this at the right; the eval
     /// scene uses it throughout.
-    #[arg(long, value_name = "PX", default_value_t = specgen::preview::DEFAULT_SPREAD_PX,
+    #[arg(long, value_name = "PX", default_value_t = specgen::judge::preview::DEFAULT_SPREAD_PX,
           allow_hyphen_values = true, value_parser = parse_spread)]
     pub spread: f64,
 
@@ -351,8 +351,8 @@ pub struct PreviewArgs {
     /// What the scene shows: glass (measured reflectances, white bars on black
     /// and a checkerboard) or eval (exactly the strip specgen eval scores).
     #[arg(long, value_name = "NAME", default_value = "glass",
-          value_parser = named(&specgen::preview::SceneKind::ALL, specgen::preview::SceneKind::name))]
-    pub scene: specgen::preview::SceneKind,
+          value_parser = named(&specgen::judge::preview::SceneKind::ALL, specgen::judge::preview::SceneKind::name))]
+    pub scene: specgen::judge::preview::SceneKind,
 
     /// The medium the scene is seen through (a catalogued material).
     #[arg(long, value_name = "NAME", default_value = "N-BK7", value_parser = parse_material)]
@@ -379,7 +379,7 @@ pub struct CompareArgs {
 }
 
 fn parse_size(s: &str) -> Result<(usize, usize), String> {
-    use specgen::preview::{MAX_SIDE, MIN_SIDE};
+    use specgen::judge::preview::{MAX_SIDE, MIN_SIDE};
     let side = |v: &str| {
         v.parse::<usize>()
             .ok()
@@ -393,7 +393,7 @@ fn parse_size(s: &str) -> Result<(usize, usize), String> {
 }
 
 fn parse_spread(s: &str) -> Result<f64, String> {
-    use specgen::preview::MAX_SPREAD_PX;
+    use specgen::judge::preview::MAX_SPREAD_PX;
     match s.parse::<f64>() {
         Ok(v) if (0.0..=MAX_SPREAD_PX).contains(&v) => Ok(v),
         _ => Err(format!(

@@ -1,0 +1,84 @@
+//! Linear colours to 8-bit sRGB pixels, the ΔE heat-map palette, and PNG encoding.
+
+use crate::colour::space::XYZ_TO_SRGB;
+use crate::error::PictureError;
+use crate::judge::preview::render::Image;
+
+/// The sRGB transfer function, clamped, to 8 bits.
+pub fn encode_srgb(linear: f64) -> u8 {
+    let v = linear.clamp(0.0, 1.0);
+    let e = if v <= 0.003_130_8 {
+        12.92 * v
+    } else {
+        1.055 * v.powf(1.0 / 2.4) - 0.055
+    };
+    (e * 255.0).round() as u8
+}
+
+/// An image of linear sRGB as 8-bit sRGB.
+pub fn to_srgb8(image: &Image) -> Vec<[u8; 3]> {
+    image.pixels.iter().map(|p| p.map(encode_srgb)).collect()
+}
+
+/// An image of CIE XYZ as 8-bit sRGB (out-of-gamut colours clamped per channel).
+pub fn xyz_to_srgb8(image: &Image) -> Vec<[u8; 3]> {
+    image
+        .pixels
+        .iter()
+        .map(|&p| XYZ_TO_SRGB.apply(p).map(encode_srgb))
+        .collect()
+}
+
+/// Inferno-like stops from 0 to 1: dark for agreement, bright for error, and
+/// readable in grey.
+const HEAT: [[f64; 3]; 8] = [
+    [0.0, 0.0, 4.0],
+    [40.0, 11.0, 84.0],
+    [101.0, 21.0, 110.0],
+    [159.0, 42.0, 99.0],
+    [212.0, 72.0, 66.0],
+    [245.0, 125.0, 21.0],
+    [250.0, 193.0, 39.0],
+    [252.0, 255.0, 164.0],
+];
+
+/// The heat-map colour of `t` in [0, 1] (clamped).
+pub fn heat(t: f64) -> [u8; 3] {
+    let x = if t.is_nan() { 1.0 } else { t.clamp(0.0, 1.0) } * (HEAT.len() - 1) as f64;
+    let i = (x.floor() as usize).min(HEAT.len() - 2);
+    let f = x - i as f64;
+    [0, 1, 2].map(|k| (HEAT[i][k] * (1.0 - f) + HEAT[i + 1][k] * f).round() as u8)
+}
+
+/// The smallest of 1, 2, 5 × 10^k at or above `v` (at least 0.1).
+pub fn nice_ceiling(v: f64) -> f64 {
+    let v = if v.is_finite() { v.max(0.1) } else { 0.1 };
+    let base = 10f64.powf(v.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * base)
+        .find(|&c| c >= v * (1.0 - 1e-12))
+        .unwrap_or(10.0 * base)
+}
+
+/// A per-pixel ΔE as a heat-map from 0 to `scale`.
+pub fn heat_map(delta_e: &[f64], scale: f64) -> Vec<[u8; 3]> {
+    delta_e.iter().map(|&d| heat(d / scale)).collect()
+}
+
+/// 8-bit RGB rows as a PNG file.
+pub fn encode_png(width: usize, height: usize, rgb: &[u8]) -> Result<Vec<u8>, PictureError> {
+    let mut out = Vec::new();
+    let failed = |e: png::EncodingError| PictureError::Drawing(e.to_string());
+    {
+        let mut encoder = png::Encoder::new(&mut out, width as u32, height as u32);
+        encoder.set_color(png::ColorType::Rgb);
+        encoder.set_depth(png::BitDepth::Eight);
+        encoder.set_compression(png::Compression::Fast);
+        encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
+        let mut writer = encoder.write_header().map_err(failed)?;
+        writer.write_image_data(rgb).map_err(failed)?;
+        writer.finish().map_err(failed)?;
+    }
+    Ok(out)
+}

@@ -1,0 +1,12 @@
+//! Judging a table against a spectral render: colour difference, the scenes,
+//! `eval`'s scores, `preview`'s images and `plot`'s figure of the sampling.
+//!
+//! Built with the `judge` feature; generation and emitting do not need it.
+
+pub mod caption;
+pub mod difference;
+pub mod eval;
+pub(crate) mod font;
+pub mod image;
+pub mod plot;
+pub mod preview;
