@@ -110,7 +110,7 @@ fn main() -> Result<(), specgen::Error> {
     let write = std::env::args().any(|a| a == "--write");
     let base = Config {
         method: Method::Spectral,
-        material: Some("N-BK7".into()),
+        material: materials::lookup("N-BK7"),
         ..Config::spectral(4)
     };
     let bench = Bench::new(&base);

@@ -5,7 +5,7 @@ use crate::colour::observer::Cmf;
 use crate::error::{Error, Setting};
 use crate::methods::Method;
 use crate::optics::dispersion::{DispersionModel, LINES_HELIUM_D, LINES_SODIUM_D, ReferenceLines};
-use crate::optics::materials::{self, Material};
+use crate::optics::materials::Material;
 use crate::sampling::Mode;
 use serde::Serialize;
 
@@ -68,8 +68,8 @@ pub struct Config {
     /// How the matrices are built.
     pub method: Method,
     /// A catalogued material whose measured dispersion replaces [`Config::dispersion`]
-    /// for the offsets (looked up with [`materials::lookup`]).
-    pub material: Option<String>,
+    /// for the offsets ([`find`](crate::optics::materials::find) looks one up by name).
+    pub material: Option<&'static Material>,
     /// Number of per-frame sample sets (1 = a single set).
     pub frames: usize,
     /// How the spectral method reads a linear-sRGB colour as a spectrum.
@@ -122,7 +122,6 @@ impl Config {
                 max: MAX_FRAMES,
             });
         }
-        self.resolved_material()?;
         if self.frames > 1 && self.method == Method::Diagonal {
             return Err(Error::FramesNeedSpectral {
                 frames: self.frames,
@@ -170,23 +169,13 @@ impl Config {
         Ok(())
     }
 
-    /// The catalogued material named by [`Config::material`], if any.
-    pub fn resolved_material(&self) -> Result<Option<&'static Material>, Error> {
-        match &self.material {
-            None => Ok(None),
-            Some(name) => materials::lookup(name)
-                .map(Some)
-                .ok_or_else(|| Error::UnknownMaterial { name: name.clone() }),
-        }
-    }
-
     /// The normalised IOR offset at `lambda_nm`: the material's measured dispersion
     /// when one is set, otherwise the analytic model, relative to the reference lines.
-    pub fn offset_at(&self, lambda_nm: f64) -> Result<f64, Error> {
+    pub fn offset_at(&self, lambda_nm: f64) -> f64 {
         let lines = self.reference_line.lines();
-        Ok(match self.resolved_material()? {
+        match self.material {
             Some(material) => material.normalised_offset(lambda_nm, &lines),
             None => self.dispersion.offset(lambda_nm, &lines),
-        })
+        }
     }
 }

@@ -73,7 +73,7 @@ pub use methods::Method;
 pub use optics::dispersion::DispersionModel;
 pub use optics::materials::Material;
 pub use sampling::Mode;
-pub use table::{Sample, Table};
+pub use table::{Frames, Sample, Table};
 
 /// Build the table for `config` (its first frame when it has several),
 /// validating it first.
@@ -91,9 +91,10 @@ pub fn generate_frame(config: &Config, frame: usize) -> Result<Table, Error> {
 }
 
 /// Build every frame of `config`'s temporal sequence ([`Config::frames`] tables).
-pub fn generate_frames(config: &Config) -> Result<Vec<Table>, Error> {
-    config.validate()?;
-    (0..config.frames)
-        .map(|m| generate_frame(config, m))
-        .collect()
+pub fn generate_frames(config: &Config) -> Result<Frames, Error> {
+    let tables = match config.method {
+        Method::Diagonal => vec![methods::diagonal::generate(config)?],
+        Method::Spectral => methods::spectral::generate_frames(config)?,
+    };
+    Ok(Frames::new(tables).expect("a validated configuration has at least one frame of N samples"))
 }

@@ -21,6 +21,67 @@ pub struct Sample {
     pub matrix: Mat3,
 }
 
+/// A temporal sequence of tables, one per frame: never empty, every frame with
+/// the same number of samples, all built from one configuration.
+///
+/// A sequence of one frame is the single table of [`crate::generate`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frames(Vec<Table>);
+
+impl Frames {
+    /// The sequence of `tables`; `None` if it is empty or the frames differ in size.
+    pub fn new(tables: Vec<Table>) -> Option<Frames> {
+        let n = tables.first()?.samples.len();
+        tables
+            .iter()
+            .all(|t| t.samples.len() == n)
+            .then_some(Frames(tables))
+    }
+
+    /// The first frame (the only one when the sequence has one).
+    pub fn first(&self) -> &Table {
+        &self.0[0]
+    }
+
+    /// The configuration the sequence was built from.
+    pub fn config(&self) -> &Config {
+        &self.0[0].config
+    }
+
+    /// Samples per frame, N.
+    pub fn samples_per_frame(&self) -> usize {
+        self.0[0].samples.len()
+    }
+
+    /// The tables, frame 0 first.
+    pub fn into_tables(self) -> Vec<Table> {
+        self.0
+    }
+}
+
+impl std::ops::Deref for Frames {
+    type Target = [Table];
+
+    fn deref(&self) -> &[Table] {
+        &self.0
+    }
+}
+
+impl<'a> IntoIterator for &'a Frames {
+    type Item = &'a Table;
+    type IntoIter = std::slice::Iter<'a, Table>;
+
+    fn into_iter(self) -> Self::IntoIter {
+        self.0.iter()
+    }
+}
+
+impl From<Table> for Frames {
+    fn from(table: Table) -> Frames {
+        Frames(vec![table])
+    }
+}
+
 /// A complete set of constants for one configuration.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Table {

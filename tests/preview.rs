@@ -9,6 +9,7 @@ use serde_json::Value;
 use specgen::judge::eval::{self, EvalOptions, Observer, SceneSet, Truth, medium_offsets};
 use specgen::judge::image;
 use specgen::judge::preview::{self, Picture, PreviewOptions, SceneKind};
+use specgen::optics::materials;
 use specgen::{Config, Method, Mode, ReferenceLine};
 use std::path::Path;
 
@@ -48,7 +49,7 @@ fn configs() -> Vec<Config> {
         Config {
             samples: 12,
             method: Method::Spectral,
-            material: Some("N-BK7".into()),
+            material: materials::lookup("N-BK7"),
             reference_line: ReferenceLine::HeliumD,
             ..d.clone()
         },

@@ -7,7 +7,7 @@
 
 use specgen::emit::{EmitOptions, Format, emit, emit_frames};
 use specgen::table::Table;
-use specgen::{Cmf, Config, DispersionModel, Method, Mode, ReferenceLine};
+use specgen::{Cmf, Config, DispersionModel, Frames, Method, Mode, ReferenceLine};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -1133,7 +1133,7 @@ fn debug_comments_keep_the_modules_valid() {
 // ---------------------------------------------------------------- frames
 
 /// Temporal sequences: M in {2, 5} frames of N in {3, 4, 8} spectral samples.
-fn sequences() -> Vec<Vec<Table>> {
+fn sequences() -> Vec<Frames> {
     let mut out = Vec::new();
     for frames in [2, 5] {
         for samples in [3, 4, 8] {
@@ -1147,7 +1147,7 @@ fn sequences() -> Vec<Vec<Table>> {
     out
 }
 
-fn frames_code(frames: &[Table], format: Format, snippet: bool) -> String {
+fn frames_code(frames: &Frames, format: Format, snippet: bool) -> String {
     emit_frames(
         frames,
         format,
@@ -1196,7 +1196,7 @@ fn assert_frame_probes(language: &str, frames: &[Table], got: &[f64]) {
 /// The numbers are read from the JSON text with `str::parse`, which rounds
 /// correctly (serde_json's own parser, without its `float_roundtrip` feature,
 /// may be an ulp off), so that doubles can be compared exactly.
-fn expected_frame_numbers(frames: &[Table], by_columns: bool) -> Vec<f64> {
+fn expected_frame_numbers(frames: &Frames, by_columns: bool) -> Vec<f64> {
     let json = emit_frames(frames, Format::Json, EmitOptions::default());
     let mut matrices = Vec::new();
     let mut offsets = Vec::new();
@@ -1549,7 +1549,7 @@ fn frames_wgsl_helpers_compiled_to_spirv_match_each_frame() {
 
 /// The emitted GLSL of a sequence inside a minimal fragment shader: the
 /// helpers drawing frame `f`, or (without them) a use of the last entries.
-fn glsl_frames_shader(frames: &[Table], snippet: bool, f: usize) -> String {
+fn glsl_frames_shader(frames: &Frames, snippet: bool, f: usize) -> String {
     let (m, n) = (frames.len(), frames[0].samples.len());
     let body = if snippet {
         let frame = counter(f, m);

@@ -6,7 +6,7 @@ use specgen::{Config, Mat3, Method, Mode, ReferenceLine, Table};
 
 fn spectral(n: usize) -> Config {
     Config {
-        material: Some("N-BK7".into()),
+        material: materials::lookup("N-BK7"),
         ..Config::spectral(n)
     }
 }
@@ -137,7 +137,10 @@ fn frame_average_converges() {
 fn one_frame_is_the_single_set() {
     for config in [spectral(4), spectral(9), Config::default()] {
         let single = specgen::generate(&config).unwrap();
-        assert_eq!(specgen::generate_frames(&config).unwrap(), vec![single]);
+        assert_eq!(
+            specgen::generate_frames(&config).unwrap().into_tables(),
+            vec![single]
+        );
     }
     // Frames differ from one another.
     let tables = specgen::generate_frames(&Config {
@@ -177,7 +180,7 @@ fn helium_d_line_gives_zero_offset_at_587_56() {
         reference_line: ReferenceLine::HeliumD,
         ..spectral(4)
     };
-    assert_eq!(config.offset_at(587.56).unwrap(), 0.0);
+    assert_eq!(config.offset_at(587.56), 0.0);
     let bk7 = materials::lookup("n-bk7").unwrap();
     let lines = ReferenceLine::HeliumD.lines();
     let span = bk7.normalised_offset(lines.f, &lines) - bk7.normalised_offset(lines.c, &lines);
@@ -195,7 +198,7 @@ fn material_offsets_follow_the_measured_dispersion() {
     assert_ne!(with.offsets(), without.offsets());
     // Diagonal too: the material replaces the Cauchy model at the same wavelengths.
     let config = Config {
-        material: Some("diamond".into()),
+        material: materials::lookup("diamond"),
         ..Config::default()
     };
     let table = specgen::generate(&config).unwrap();
@@ -204,12 +207,11 @@ fn material_offsets_follow_the_measured_dispersion() {
         let expected = diamond.normalised_offset(s.wavelength_nm, &ReferenceLine::SodiumD.lines());
         assert_eq!(s.offset, expected);
     }
-    assert!(
-        specgen::generate(&Config {
-            material: Some("unobtainium".into()),
-            ..Config::default()
+    assert_eq!(
+        materials::find("unobtainium"),
+        Err(specgen::Error::UnknownMaterial {
+            name: "unobtainium".into()
         })
-        .is_err()
     );
 }
 

@@ -90,7 +90,7 @@ fn config_out(c: &Config) -> ConfigOut<'_> {
     let spectral = c.method == Method::Spectral;
     let uses_range = c.mode.uses_range() && !spectral;
     let lines = c.reference_line.lines();
-    let material = c.resolved_material().ok().flatten();
+    let material = c.material;
     ConfigOut {
         samples: c.samples,
         method: c.method.name(),

@@ -16,7 +16,7 @@ mod shader;
 mod text;
 mod wgsl;
 
-use crate::table::Table;
+use crate::table::{Frames, Table};
 use serde::Serialize;
 
 /// Output formats.
@@ -81,7 +81,7 @@ pub struct EmitOptions {
 
 /// Write `table` in `format`.
 pub fn emit(table: &Table, format: Format, options: EmitOptions) -> String {
-    emit_frames(std::slice::from_ref(table), format, options)
+    emit_tables(std::slice::from_ref(table), format, options)
 }
 
 /// Write a temporal sequence of tables (one per frame, as
@@ -96,17 +96,12 @@ pub fn emit(table: &Table, format: Format, options: EmitOptions) -> String {
 ///   n at entry m·N + n, with named constants for M and N; a renderer counting
 ///   frames uses set `frame % M`. With [`EmitOptions::snippet`] the helper
 ///   functions take the frame counter before the sample index.
-///
-/// # Panics
-///
-/// If `frames` is empty or its tables do not all have the same number of samples.
-pub fn emit_frames(frames: &[Table], format: Format, options: EmitOptions) -> String {
-    assert!(!frames.is_empty(), "a sequence has at least one frame");
-    let n = frames[0].samples.len();
-    assert!(
-        frames.iter().all(|t| t.samples.len() == n),
-        "every frame of a sequence has the same number of samples"
-    );
+pub fn emit_frames(frames: &Frames, format: Format, options: EmitOptions) -> String {
+    emit_tables(frames, format, options)
+}
+
+/// [`emit_frames`] on tables known to be a non-empty sequence of equal size.
+fn emit_tables(frames: &[Table], format: Format, options: EmitOptions) -> String {
     let note = material_note(&frames[0].config);
     match format {
         // The reference layouts end with the material, so their usual lines keep
@@ -130,7 +125,7 @@ pub fn emit_frames(frames: &[Table], format: Format, options: EmitOptions) -> St
 /// What the shader needs of the material the offsets come from, one line:
 /// its name, n at the reference line, Abbe number and glTF `dispersion`.
 fn material_note(config: &crate::config::Config) -> Option<String> {
-    let material = config.resolved_material().ok().flatten()?;
+    let material = config.material?;
     let lines = config.reference_line.lines();
     let (n, v) = (material.reference_index(&lines), material.abbe(&lines));
     let line = config.reference_line.name();

@@ -205,8 +205,8 @@ pub(super) fn preamble(frames: &[Table], options: EmitOptions, dialect: &Dialect
         Method::Diagonal => format!("{}, diagonal method", c.mode.name()),
         Method::Spectral => "spectral method".to_string(),
     };
-    let offsets = match &c.material {
-        Some(material) => format!("offsets of {material}"),
+    let offsets = match c.material {
+        Some(material) => format!("offsets of {}", material.name),
         None => format!("{} offsets", c.dispersion.name()),
     };
     let weights = if c.correct { "" } else { ", raw weights" };

@@ -29,8 +29,8 @@ pub fn describe(config: &Config) -> String {
         parts.push(format!("{}-frame average", config.frames));
     }
     parts.push(format!("cmf {}", config.cmf.name()));
-    parts.push(match &config.material {
-        Some(m) => format!("offsets of {m}"),
+    parts.push(match config.material {
+        Some(m) => format!("offsets of {}", m.name),
         None => format!("{} offsets", config.dispersion.name()),
     });
     if !config.correct {

@@ -333,7 +333,7 @@ fn offsets<DB: DrawingBackend>(
     font: f64,
 ) -> DrawResult<DB> {
     // `generate` succeeded, so the material (if any) resolves.
-    let line = curve(range, |l| config.offset_at(l).unwrap_or(f64::NAN));
+    let line = curve(range, |l| config.offset_at(l));
     let values = line.iter().map(|p| p.1).chain(
         frames
             .iter()
@@ -343,8 +343,8 @@ fn offsets<DB: DrawingBackend>(
         .filter(|v| v.is_finite())
         .fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
     let pad = 0.08 * (hi - lo).max(1e-9);
-    let source = match &config.material {
-        Some(m) => format!("{m}, measured"),
+    let source = match config.material {
+        Some(m) => format!("{}, measured", m.name),
         None => format!("{} model", config.dispersion.name()),
     };
     let mut chart = ChartBuilder::on(area)

@@ -60,7 +60,7 @@ pub fn generate(config: &Config) -> Result<Table, Error> {
             wavelength_nm: q.wavelength_nm,
             weight: q.weight,
             xyz_weight: *w,
-            offset: config.offset_at(q.wavelength_nm)?,
+            offset: config.offset_at(q.wavelength_nm),
             matrix,
         });
     }

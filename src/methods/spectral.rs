@@ -95,10 +95,7 @@ impl Response {
             white_xyz.push(xyz);
             sensitivity.push(xyz[0] + xyz[1] + xyz[2]);
         }
-        let offset = lambda
-            .iter()
-            .map(|&l| config.offset_at(l))
-            .collect::<Result<_, _>>()?;
+        let offset = lambda.iter().map(|&l| config.offset_at(l)).collect();
         Ok(Response {
             lambda,
             cell,
@@ -325,8 +322,23 @@ pub fn generate_frame(config: &Config, frame: usize) -> Result<Table, Error> {
     config.validate()?;
     let response = Response::new(config)?;
     let placement = Placement::default_for(&response, config.samples);
+    Ok(frame_table(config, &response, &placement, frame))
+}
+
+/// Every frame of `config`'s temporal sequence, the integrand tabulated once.
+pub fn generate_frames(config: &Config) -> Result<Vec<Table>, Error> {
+    config.validate()?;
+    let response = Response::new(config)?;
+    let placement = Placement::default_for(&response, config.samples);
+    Ok((0..config.frames)
+        .map(|frame| frame_table(config, &response, &placement, frame))
+        .collect())
+}
+
+/// Frame `frame` of `config`'s sequence over the bins of `placement`.
+fn frame_table(config: &Config, response: &Response, placement: &Placement, frame: usize) -> Table {
     if config.frames <= 1 {
-        return Ok(response.table_at(config, &placement.edges, placement.wavelengths.as_deref()));
+        return response.table_at(config, &placement.edges, placement.wavelengths.as_deref());
     }
     let q = frame_quantile(frame, config.frames);
     let wavelengths: Vec<f64> = placement
@@ -334,7 +346,7 @@ pub fn generate_frame(config: &Config, frame: usize) -> Result<Table, Error> {
         .windows(2)
         .map(|bin| response.sensitivity_quantile(bin[0], bin[1], q))
         .collect();
-    Ok(response.table_at(config, &placement.edges, Some(&wavelengths)))
+    response.table_at(config, &placement.edges, Some(&wavelengths))
 }
 
 /// The within-bin quantile of frame `m` of `frames`: `frames` evenly spaced

@@ -11,6 +11,7 @@
 //! water is relative to vacuum (about 3.6e-4 higher). Both differ from each other
 //! far less than a renderer can show.
 
+use crate::error::Error;
 use crate::optics::dispersion::{LINES_HELIUM_D, ReferenceLines};
 use serde::Serialize;
 
@@ -229,6 +230,14 @@ pub fn all() -> &'static [Material] {
 /// underscores and spaces (`"n-bk7"`, `"N BK7"`, `"nbk7"` and `"BK7"` all find N-BK7).
 pub fn lookup(name: &str) -> Option<&'static Material> {
     CATALOGUE.iter().find(|m| m.answers_to(name))
+}
+
+/// The catalogued material called `name`, as [`lookup`] finds it, or the error
+/// that names what was asked for.
+pub fn find(name: &str) -> Result<&'static Material, Error> {
+    lookup(name).ok_or_else(|| Error::UnknownMaterial {
+        name: name.to_string(),
+    })
 }
 
 #[cfg(test)]

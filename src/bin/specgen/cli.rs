@@ -159,8 +159,8 @@ pub struct GenerationArgs {
 impl GenerationArgs {
     /// The library configuration these flags describe. `matches` tells which of
     /// the observer flags came last.
-    pub fn config(&self, matches: &ArgMatches) -> Config {
-        Config {
+    pub fn config(&self, matches: &ArgMatches) -> Result<Config, specgen::Error> {
+        Ok(Config {
             samples: self.n,
             mode: self.mode,
             min_nm: self.min,
@@ -170,10 +170,10 @@ impl GenerationArgs {
             correct: !self.no_correct,
             reference_line: self.reference_line,
             method: self.method,
-            material: self.material.clone(),
+            material: self.material.as_deref().map(materials::find).transpose()?,
             frames: self.frames,
             basis: self.basis,
-        }
+        })
     }
 
     fn chosen_cmf(&self, matches: &ArgMatches) -> Cmf {

@@ -42,7 +42,7 @@ fn run() -> Result<(), String> {
         let sub = matches
             .subcommand_matches("eval")
             .expect("the eval subcommand matched");
-        let config = args.generation.config(sub);
+        let config = args.generation.config(sub).map_err(|e| describe(&e))?;
         let text = report::eval(&config, args).map_err(|e| describe(&e))?;
         return write_output(args.output.as_deref(), &text);
     }
@@ -54,7 +54,7 @@ fn run() -> Result<(), String> {
     if cli.list_materials {
         return write_output(None, &report::materials());
     }
-    let config = cli.generation.config(&matches);
+    let config = cli.generation.config(&matches).map_err(|e| describe(&e))?;
     let frames = specgen::generate_frames(&config).map_err(|e| describe(&e))?;
     let options = EmitOptions {
         debug: cli.debug,

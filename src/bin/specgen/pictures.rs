@@ -25,7 +25,10 @@ pub fn plot(args: &PlotArgs, matches: &ArgMatches) -> Result<(), String> {
         )
     })?;
     crate::output::check_writable(output)?;
-    let config = args.generation.config(matches);
+    let config = args
+        .generation
+        .config(matches)
+        .map_err(|e| crate::message::describe(&e))?;
     let size = (args.size.0 as u32, args.size.1 as u32);
     let bytes = plot::plot(&config, format, size).map_err(|e| describe(&e, ""))?;
     crate::output::write_atomically(output, &bytes)
@@ -42,7 +45,11 @@ pub fn preview(args: &PreviewArgs, matches: &ArgMatches) -> Result<(), String> {
         ));
     }
     crate::output::check_writable(output)?;
-    let mut configs = vec![args.generation.config(matches)];
+    let mut configs = vec![
+        args.generation
+            .config(matches)
+            .map_err(|e| crate::message::describe(&e))?,
+    ];
     if let Some(flags) = &args.compare {
         configs.push(compare_config(flags)?);
     }
@@ -135,7 +142,9 @@ fn compare_config(flags: &str) -> Result<specgen::Config, String> {
         .map_err(|e| format!("invalid --compare: {}", crate::message::one_line(&e)))?;
     let args = CompareArgs::from_arg_matches(&matches)
         .map_err(|e| format!("invalid --compare: {}", crate::message::one_line(&e)))?;
-    Ok(args.generation.config(&matches))
+    args.generation
+        .config(&matches)
+        .map_err(|e| crate::message::describe(&e))
 }
 
 /// Words separated by white space, with '…' and "…" quoting (for material

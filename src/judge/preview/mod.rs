@@ -32,7 +32,7 @@ use crate::judge::caption::{describe, trim};
 use crate::judge::eval::{self, Observer, Stats};
 use crate::judge::image::{heat_map, nice_ceiling, to_srgb8, xyz_to_srgb8};
 use crate::optics::materials;
-use crate::table::Table;
+use crate::table::Frames;
 
 /// What a preview shows besides the configurations.
 #[derive(Debug, Clone, PartialEq)]
@@ -101,7 +101,7 @@ pub fn compute(
     let medium = materials::lookup(&options.medium).ok_or_else(|| Error::UnknownMaterial {
         name: options.medium.clone(),
     })?;
-    let frames: Vec<Vec<Table>> = configs
+    let frames: Vec<Frames> = configs
         .iter()
         .map(crate::generate_frames)
         .collect::<Result<_, _>>()?;
