@@ -15,6 +15,14 @@ pub const MIN_SAMPLES: usize = 3;
 pub const MAX_SAMPLES: usize = 1024;
 /// Most frames a temporal sequence can have.
 pub const MAX_FRAMES: usize = 1024;
+/// Shortest wavelength bound accepted, nm (far ultraviolet; below it the
+/// dispersion models leave any physical meaning and their offsets overflow).
+pub const MIN_WAVELENGTH_NM: f64 = 1.0;
+/// Longest wavelength bound accepted, nm (0.1 mm, far infrared).
+pub const MAX_WAVELENGTH_NM: f64 = 100_000.0;
+/// Every catalogued formula is checked smooth and monotonic over this range,
+/// so a material holds over it as well as over its published range.
+pub const MATERIAL_CHECKED_NM: (f64, f64) = (380.0, 780.0);
 
 /// Which spectral lines the base IOR and the Abbe number refer to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -139,7 +147,7 @@ impl Config {
             };
         }
         for (setting, value) in [(Setting::Min, self.min_nm), (Setting::Max, self.max_nm)] {
-            if !value.is_finite() || value <= 0.0 {
+            if !(MIN_WAVELENGTH_NM..=MAX_WAVELENGTH_NM).contains(&value) {
                 return Err(Error::InvalidWavelength { setting, value });
             }
         }
@@ -153,6 +161,19 @@ impl Config {
         }
         if self.mode == Mode::Fraunhofer && !(3..=4).contains(&self.samples) {
             return Err(Error::FraunhoferCount { got: self.samples });
+        }
+        if let (true, Some(material)) = (self.mode.uses_range(), self.material) {
+            let (valid_min, valid_max) = material_range(material);
+            if self.min_nm < valid_min || self.max_nm > valid_max {
+                return Err(Error::MaterialRange {
+                    material: material.name,
+                    published: material.valid_nm,
+                    valid_min,
+                    valid_max,
+                    min: self.min_nm,
+                    max: self.max_nm,
+                });
+            }
         }
         if let (true, Some((table_min, table_max))) =
             (self.mode.uses_range(), self.cmf.table_range())
@@ -178,4 +199,13 @@ impl Config {
             None => self.dispersion.offset(lambda_nm, &lines),
         }
     }
+}
+
+/// The wavelengths over which `material`'s formula is used: its published
+/// range joined with [`MATERIAL_CHECKED_NM`].
+pub fn material_range(material: &Material) -> (f64, f64) {
+    (
+        material.valid_nm.0.min(MATERIAL_CHECKED_NM.0),
+        material.valid_nm.1.max(MATERIAL_CHECKED_NM.1),
+    )
 }

@@ -5,6 +5,38 @@
 
 use thiserror::Error;
 
+/// A number as a message shows it: as written for everyday magnitudes, in
+/// exponent form (`1e308`, `5e-324`) otherwise, so no message echoes hundreds
+/// of digits.
+#[derive(Debug, Clone, Copy)]
+pub struct Num(pub f64);
+
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let v = self.0;
+        if v == 0.0 || !v.is_finite() || (1e-3..1e7).contains(&v.abs()) {
+            write!(f, "{v}")
+        } else {
+            write!(f, "{v:e}")
+        }
+    }
+}
+
+/// A wavelength to one decimal, as [`Num`] beyond everyday magnitudes.
+#[derive(Debug, Clone, Copy)]
+pub struct Num1(pub f64);
+
+impl std::fmt::Display for Num1 {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let v = self.0;
+        if v == 0.0 || !v.is_finite() || (0.1..1e7).contains(&v.abs()) {
+            write!(f, "{v:.1}")
+        } else {
+            write!(f, "{v:e}")
+        }
+    }
+}
+
 /// The setting of a [`Config`](crate::Config) an error refers to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Setting {
@@ -43,8 +75,14 @@ pub enum Error {
         /// The requested count.
         got: usize,
     },
-    /// A wavelength bound is NaN, infinite, zero or negative.
-    #[error("a wavelength must be a positive, finite number of nanometres, got {value}")]
+    /// A wavelength bound is NaN, infinite or outside
+    /// [`MIN_WAVELENGTH_NM`](crate::MIN_WAVELENGTH_NM)..=[`MAX_WAVELENGTH_NM`](crate::MAX_WAVELENGTH_NM).
+    #[error(
+        "a wavelength must be a number of nanometres from {} to {}, got {}",
+        Num(crate::config::MIN_WAVELENGTH_NM),
+        Num(crate::config::MAX_WAVELENGTH_NM),
+        Num(*value)
+    )]
     InvalidWavelength {
         /// Which bound.
         setting: Setting,
@@ -52,7 +90,11 @@ pub enum Error {
         value: f64,
     },
     /// The range is empty or reversed.
-    #[error("the minimum wavelength ({min} nm) must be smaller than the maximum ({max} nm)")]
+    #[error(
+        "the minimum wavelength ({} nm) must be smaller than the maximum ({} nm)",
+        Num(*min),
+        Num(*max)
+    )]
     EmptyRange {
         /// Lower bound given.
         min: f64,
@@ -61,7 +103,11 @@ pub enum Error {
     },
     /// A tabulated observer was asked for wavelengths it does not cover.
     #[error(
-        "the {table} table covers {table_min}-{table_max} nm; the range {min}-{max} nm leaves it"
+        "the {table} table covers {}-{} nm; the range {}-{} nm leaves it",
+        Num(*table_min),
+        Num(*table_max),
+        Num(*min),
+        Num(*max)
     )]
     RangeOutsideTable {
         /// Name of the table.
@@ -75,9 +121,13 @@ pub enum Error {
         /// Upper bound given.
         max: f64,
     },
-    /// Normalisation would divide by zero: no sample sees this matching function.
+    /// Normalisation would divide by (nearly) zero: the samples see less than
+    /// [`MIN_RESPONSE`](crate::methods::diagonal::MIN_RESPONSE) of this matching
+    /// function's integral over 380–780 nm.
     #[error(
-        "the samples ({min:.1}-{max:.1} nm) see none of {component}, so Σ K_n = I cannot be reached; widen the range, choose another observer or leave the weights uncorrected"
+        "the samples ({}-{} nm) see essentially none of {component}, so Σ K_n = I cannot be reached; widen the range, choose another observer or leave the weights uncorrected",
+        Num1(*min),
+        Num1(*max)
     )]
     NoResponse {
         /// Which matching function.
@@ -110,6 +160,44 @@ pub enum Error {
         /// The requested count.
         frames: usize,
     },
+    /// A material's dispersion formula was asked for wavelengths outside the
+    /// range it holds over: its published range joined with 380–780 nm, where
+    /// every catalogued formula is checked smooth and monotonic.
+    #[error(
+        "the {material} formula holds for {}-{} nm (published for {}-{} nm, and checked over 380-780 nm); the range {}-{} nm leaves it",
+        Num(*valid_min),
+        Num(*valid_max),
+        Num(published.0),
+        Num(published.1),
+        Num(*min),
+        Num(*max)
+    )]
+    MaterialRange {
+        /// The material's name.
+        material: &'static str,
+        /// The range it was published for.
+        published: (f64, f64),
+        /// Shortest wavelength allowed.
+        valid_min: f64,
+        /// Longest wavelength allowed.
+        valid_max: f64,
+        /// Lower bound given.
+        min: f64,
+        /// Upper bound given.
+        max: f64,
+    },
+    /// A number of the generated table is not finite, or too large for the
+    /// 32-bit floats the shader formats write. Validation is meant to refuse
+    /// every configuration that leads here; this is the last line of defence.
+    #[error("the {what} at {} nm is not a finite 32-bit number ({}); choose a range nearer the visible", Num1(*wavelength_nm), Num(*value))]
+    NotFinite {
+        /// Which number: "IOR offset", "weight" or "matrix entry".
+        what: &'static str,
+        /// The sample wavelength it belongs to.
+        wavelength_nm: f64,
+        /// The value computed.
+        value: f64,
+    },
     /// The spectral method integrates 380-780 nm; this observer's table is narrower.
     #[error("the {cmf} table does not cover 380-780 nm, which the spectral method integrates")]
     ObserverTooNarrow {
@@ -127,7 +215,16 @@ impl Error {
             Error::UnknownMaterial { .. } => Setting::Material,
             Error::FrameCount { .. } | Error::FramesNeedSpectral { .. } => Setting::Frames,
             Error::ObserverTooNarrow { .. } => Setting::Cmf,
-            Error::EmptyRange { .. } | Error::NoResponse { .. } => Setting::Min,
+            Error::EmptyRange { .. } | Error::NoResponse { .. } | Error::NotFinite { .. } => {
+                Setting::Min
+            }
+            Error::MaterialRange { min, valid_min, .. } => {
+                if min < valid_min {
+                    Setting::Min
+                } else {
+                    Setting::Max
+                }
+            }
             Error::RangeOutsideTable { min, table_min, .. } => {
                 if min < table_min {
                     Setting::Min

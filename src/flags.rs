@@ -24,7 +24,10 @@ pub fn flag(setting: Setting) -> &'static str {
 /// which one.
 pub fn describe(e: &Error) -> String {
     let flags = match e {
-        Error::EmptyRange { .. } | Error::NoResponse { .. } => "--min/--max".to_string(),
+        Error::EmptyRange { .. } | Error::NoResponse { .. } | Error::NotFinite { .. } => {
+            "--min/--max".to_string()
+        }
+        Error::MaterialRange { material, .. } => format!("--min/--max for --material {material}"),
         Error::RangeOutsideTable { table, .. } => format!("--min/--max for --cmf {table}"),
         Error::FraunhoferCount { .. } => "--n for --mode fraunhofer".to_string(),
         _ => flag(e.setting()).to_string(),

@@ -67,7 +67,10 @@ pub mod table;
 pub use colour::basis::Basis;
 pub use colour::matrix::Mat3;
 pub use colour::observer::Cmf;
-pub use config::{Config, MAX_FRAMES, MAX_SAMPLES, MIN_SAMPLES, ReferenceLine};
+pub use config::{
+    Config, MAX_FRAMES, MAX_SAMPLES, MAX_WAVELENGTH_NM, MIN_SAMPLES, MIN_WAVELENGTH_NM,
+    ReferenceLine,
+};
 pub use error::{Error, Setting};
 pub use methods::Method;
 pub use optics::dispersion::DispersionModel;
@@ -83,11 +86,13 @@ pub fn generate(config: &Config) -> Result<Table, Error> {
 
 /// Build frame `frame` (from 0) of `config`'s temporal sequence.
 pub fn generate_frame(config: &Config, frame: usize) -> Result<Table, Error> {
-    match config.method {
+    let table = match config.method {
         // Validation admits a single frame only for the diagonal method.
         Method::Diagonal => methods::diagonal::generate(config),
         Method::Spectral => methods::spectral::generate_frame(config, frame),
-    }
+    }?;
+    table.check_finite()?;
+    Ok(table)
 }
 
 /// Build every frame of `config`'s temporal sequence ([`Config::frames`] tables).
@@ -96,5 +101,8 @@ pub fn generate_frames(config: &Config) -> Result<Frames, Error> {
         Method::Diagonal => vec![methods::diagonal::generate(config)?],
         Method::Spectral => methods::spectral::generate_frames(config)?,
     };
+    for table in &tables {
+        table.check_finite()?;
+    }
     Ok(Frames::new(tables).expect("a validated configuration has at least one frame of N samples"))
 }

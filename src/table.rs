@@ -98,6 +98,56 @@ pub struct Table {
 }
 
 impl Table {
+    /// Refuse a table holding a number that is not finite or would not fit the
+    /// 32-bit floats of the shader formats: every offset, weight and matrix
+    /// entry, the sums and the average offset distance.
+    pub fn check_finite(&self) -> Result<(), crate::Error> {
+        let fits = |v: f64| v.is_finite() && v.abs() <= f32::MAX as f64;
+        let first = self.samples.first().map_or(0.0, |s| s.wavelength_nm);
+        let fail = |what, wavelength_nm, value| {
+            Err(crate::Error::NotFinite {
+                what,
+                wavelength_nm,
+                value,
+            })
+        };
+        for s in &self.samples {
+            if !fits(s.wavelength_nm) {
+                return fail("wavelength", s.wavelength_nm, s.wavelength_nm);
+            }
+            if !fits(s.offset) {
+                return fail("IOR offset", s.wavelength_nm, s.offset);
+            }
+            if let Some(&w) = std::iter::once(&s.weight)
+                .chain(&s.xyz_weight)
+                .find(|w| !fits(**w))
+            {
+                return fail("weight", s.wavelength_nm, w);
+            }
+            if let Some(&v) = s.matrix.0.iter().flatten().find(|v| !fits(**v)) {
+                return fail("matrix entry", s.wavelength_nm, v);
+            }
+        }
+        if let Some(&v) = self
+            .sum
+            .0
+            .iter()
+            .flatten()
+            .chain(&self.xyz_weight_sum)
+            .find(|v| !fits(**v))
+        {
+            return fail("sum", first, v);
+        }
+        if !fits(self.average_offset_distance) {
+            return fail(
+                "average offset distance",
+                first,
+                self.average_offset_distance,
+            );
+        }
+        Ok(())
+    }
+
     /// The offsets in sample order.
     pub fn offsets(&self) -> Vec<f64> {
         self.samples.iter().map(|s| s.offset).collect()

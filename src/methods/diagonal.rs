@@ -12,6 +12,24 @@ use crate::optics::dispersion::average_offset_distance;
 use crate::sampling;
 use crate::table::{Sample, Table};
 
+/// The least share of a matching function's integral over 380–780 nm the
+/// samples must see for its weights to be normalised: below it Σ K_n = I would
+/// come from dividing by next to nothing, amplifying the rounding of the tail.
+pub const MIN_RESPONSE: f64 = 1e-6;
+
+/// ∫ x̄, ȳ, z̄ over the visible grid (1 nm steps), nm.
+fn visible_integral(cmf: crate::colour::observer::Cmf) -> [f64; 3] {
+    use crate::colour::grid::VisibleGrid;
+    let mut total = [0.0; 3];
+    for i in 0..VisibleGrid::LEN {
+        let v = cmf.sample(VisibleGrid::wavelength(i));
+        for k in 0..3 {
+            total[k] += v[k];
+        }
+    }
+    total
+}
+
 /// Build the table of `config` (validated first) with the diagonal method.
 pub fn generate(config: &Config) -> Result<Table, Error> {
     config.validate()?;
@@ -28,7 +46,10 @@ pub fn generate(config: &Config) -> Result<Table, Error> {
         weights.push(w);
     }
     if config.correct {
-        if let Some(k) = (0..3).find(|&k| weight_sum[k] <= 0.0 || !weight_sum[k].is_finite()) {
+        let visible = visible_integral(config.cmf);
+        if let Some(k) = (0..3)
+            .find(|&k| !weight_sum[k].is_finite() || weight_sum[k] <= MIN_RESPONSE * visible[k])
+        {
             return Err(Error::NoResponse {
                 component: ["x̄", "ȳ", "z̄"][k],
                 min: quadrature[0].wavelength_nm,

@@ -242,9 +242,12 @@ fn parse_phase(s: &str) -> Result<f64, String> {
 }
 
 fn parse_wavelength(s: &str) -> Result<f64, String> {
+    use specgen::{MAX_WAVELENGTH_NM, MIN_WAVELENGTH_NM};
     match s.parse::<f64>() {
-        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
-        _ => Err("expected a positive, finite number of nanometres".to_string()),
+        Ok(v) if (MIN_WAVELENGTH_NM..=MAX_WAVELENGTH_NM).contains(&v) => Ok(v),
+        _ => Err(format!(
+            "expected a number of nanometres from {MIN_WAVELENGTH_NM} to {MAX_WAVELENGTH_NM}"
+        )),
     }
 }
 
