@@ -5,13 +5,31 @@
 //! M·N-entry `offsets`, each double with the fewest digits that read back
 //! exactly.
 
-use super::number::fixed;
+use super::EmitOptions;
+use super::reference::{self, Spelling};
 use super::shader::{
-    COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, counts,
-    frame_distances, matrix_entries, offsets_array, preamble,
+    Arrays, COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, write_arrays,
+    write_frame_distances,
 };
-use super::{EmitOptions, column_major_body, debug_comment, offsets_list, wavelength_label};
 use crate::table::Table;
+use std::io::{self, Write};
+
+const REFERENCE: Spelling = Spelling {
+    matrix_open: "const std::array<double, 9> K{i} = {",
+    matrix_close: "}",
+    offsets_open: "const std::array<double, {n}> offsets = {",
+    offsets_close: "}",
+};
+
+const ARRAYS: Arrays = Arrays {
+    dialect: DIALECT,
+    matrix: MATRIX,
+    k_open: "const std::array<std::array<double, 9>, {len}> K = {{",
+    k_close: "}};",
+    offsets_decl: "const std::array<double, {len}> offsets = ",
+    offsets_brackets: ("{", "}", ""),
+    literal,
+};
 
 const DIALECT: Dialect = Dialect {
     offsets: "offsets",
@@ -25,7 +43,7 @@ const DIALECT: Dialect = Dialect {
 /// The shortest decimal that reads back as the same double, always with a `.`
 /// or an exponent so that it is a floating literal, and never `-0`.
 fn literal(value: f64) -> String {
-    assert!(value.is_finite(), "table entries are finite");
+    // Writers check up front that every entry is finite.
     if value == 0.0 {
         return "0.0".to_string();
     }
@@ -48,60 +66,22 @@ const MATRIX: MatrixSpelling = MatrixSpelling {
     close: "}",
     vector: ("", ""),
     by_rows: false,
+    trailing_commas: false,
     number: padded,
 };
 
-pub(super) fn emit(frames: &[Table], options: EmitOptions) -> String {
+pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
+    let framed = frames.len() > 1;
     if let [table] = frames {
-        return reference(table, options);
+        reference::write(out, table, options, &REFERENCE)?;
+    } else {
+        write_arrays(out, frames, options, &ARRAYS)?;
+        write_frame_distances(out, frames)?;
     }
-    let n = frames[0].samples.len();
-    let len = frames.len() * n;
-    let mut out = preamble(frames, options, &DIALECT);
-    out.push_str(&counts(frames, &DIALECT));
-    out.push_str(&format!(
-        "const std::array<std::array<double, 9>, {len}> K = {{{{\n"
-    ));
-    out.push_str(&matrix_entries(frames, &MATRIX));
-    out.push_str("\n}};\n");
-    out.push_str(&format!(
-        "const std::array<double, {len}> offsets = {};\n",
-        offsets_array(frames, literal, "{", "}", "")
-    ));
-    out.push_str(&frame_distances(frames));
     if options.snippet {
-        out.push_str(&snippet(n, true));
+        out.write_all(snippet(frames[0].samples.len(), framed).as_bytes())?;
     }
-    out
-}
-
-/// The reference tool's layout of one table.
-fn reference(table: &Table, options: EmitOptions) -> String {
-    let mut out = String::new();
-    if options.debug {
-        out.push_str(&debug_comment(table));
-    }
-    for s in &table.samples {
-        out.push_str(&format!(
-            "const std::array<double, 9> K{} = {{\n{}\n}}; // {}\n",
-            s.index,
-            column_major_body(&s.matrix),
-            wavelength_label(s.wavelength_nm)
-        ));
-    }
-    out.push_str(&format!(
-        "const std::array<double, {}> offsets = {{{}}};\n",
-        table.samples.len(),
-        offsets_list(table, ", ")
-    ));
-    out.push_str(&format!(
-        "// Average offset distance: {}\n",
-        fixed(table.average_offset_distance)
-    ));
-    if options.snippet {
-        out.push_str(&snippet(table.samples.len(), false));
-    }
-    out
+    Ok(())
 }
 
 /// The `--snippet` helpers, after the constants so that the reference layout

@@ -4,13 +4,31 @@
 //! as `const mat3 K[M*N]` and `const float offsets[M*N]` with f32 literals, in
 //! the style of the other shader languages.
 
-use super::number::fixed;
+use super::EmitOptions;
+use super::reference::{self, Spelling};
 use super::shader::{
-    Dialect, MatrixSpelling, c_like_ior_helpers, combine_entry, counts, f32_literal, f32_padded,
-    frame_distances, matrix_entries, offsets_array, preamble,
+    Arrays, Dialect, MatrixSpelling, c_like_ior_helpers, combine_entry, f32_literal, f32_padded,
+    write_arrays, write_frame_distances,
 };
-use super::{EmitOptions, column_major_body, debug_comment, offsets_list, wavelength_label};
 use crate::table::Table;
+use std::io::{self, Write};
+
+const REFERENCE: Spelling = Spelling {
+    matrix_open: "const mat3 K{i} = mat3(",
+    matrix_close: ")",
+    offsets_open: "const float offsets[{n}] = float[](",
+    offsets_close: ")",
+};
+
+const ARRAYS: Arrays = Arrays {
+    dialect: DIALECT,
+    matrix: MATRIX,
+    k_open: "const mat3 K[{len}] = mat3[](",
+    k_close: ");",
+    offsets_decl: "const float offsets[{len}] = ",
+    offsets_brackets: ("float[](", ")", ""),
+    literal: f32_literal,
+};
 
 const DIALECT: Dialect = Dialect {
     offsets: "offsets",
@@ -26,58 +44,22 @@ const MATRIX: MatrixSpelling = MatrixSpelling {
     close: ")",
     vector: ("", ""),
     by_rows: false,
+    trailing_commas: false,
     number: f32_padded,
 };
 
-pub(super) fn emit(frames: &[Table], options: EmitOptions) -> String {
+pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
+    let framed = frames.len() > 1;
     if let [table] = frames {
-        return reference(table, options);
+        reference::write(out, table, options, &REFERENCE)?;
+    } else {
+        write_arrays(out, frames, options, &ARRAYS)?;
+        write_frame_distances(out, frames)?;
     }
-    let n = frames[0].samples.len();
-    let len = frames.len() * n;
-    let mut out = preamble(frames, options, &DIALECT);
-    out.push_str(&counts(frames, &DIALECT));
-    out.push_str(&format!("const mat3 K[{len}] = mat3[](\n"));
-    out.push_str(&matrix_entries(frames, &MATRIX));
-    out.push_str("\n);\n");
-    out.push_str(&format!(
-        "const float offsets[{len}] = {};\n",
-        offsets_array(frames, f32_literal, "float[](", ")", "")
-    ));
-    out.push_str(&frame_distances(frames));
     if options.snippet {
-        out.push_str(&snippet(n, true));
+        out.write_all(snippet(frames[0].samples.len(), framed).as_bytes())?;
     }
-    out
-}
-
-/// The reference tool's layout of one table.
-fn reference(table: &Table, options: EmitOptions) -> String {
-    let mut out = String::new();
-    if options.debug {
-        out.push_str(&debug_comment(table));
-    }
-    for s in &table.samples {
-        out.push_str(&format!(
-            "const mat3 K{} = mat3(\n{}\n); // {}\n",
-            s.index,
-            column_major_body(&s.matrix),
-            wavelength_label(s.wavelength_nm)
-        ));
-    }
-    out.push_str(&format!(
-        "const float offsets[{}] = float[]({});\n",
-        table.samples.len(),
-        offsets_list(table, ", ")
-    ));
-    out.push_str(&format!(
-        "// Average offset distance: {}\n",
-        fixed(table.average_offset_distance)
-    ));
-    if options.snippet {
-        out.push_str(&snippet(table.samples.len(), false));
-    }
-    out
+    Ok(())
 }
 
 /// The `--snippet` helpers, after the constants so that the reference layout

@@ -5,10 +5,21 @@
 
 use super::EmitOptions;
 use super::shader::{
-    Dialect, MatrixSpelling, c_like_ior_helpers, combine_entry, counts, f32_literal, f32_padded,
-    matrix_entries, offsets_array, preamble,
+    Arrays, Dialect, MatrixSpelling, c_like_ior_helpers, combine_entry, f32_literal, f32_padded,
+    write_arrays,
 };
 use crate::table::Table;
+use std::io::{self, Write};
+
+const ARRAYS: Arrays = Arrays {
+    dialect: DIALECT,
+    matrix: MATRIX,
+    k_open: "static const float3x3 K[{len}] = {",
+    k_close: "};",
+    offsets_decl: "static const float offsets[{len}] = ",
+    offsets_brackets: ("{", "}", " "),
+    literal: f32_literal,
+};
 
 const DIALECT: Dialect = Dialect {
     offsets: "offsets",
@@ -24,25 +35,16 @@ const MATRIX: MatrixSpelling = MatrixSpelling {
     close: ")",
     vector: ("", ""),
     by_rows: true,
+    trailing_commas: false,
     number: f32_padded,
 };
 
-pub(super) fn emit(frames: &[Table], options: EmitOptions) -> String {
-    let n = frames[0].samples.len();
-    let len = frames.len() * n;
-    let mut out = preamble(frames, options, &DIALECT);
-    out.push_str(&counts(frames, &DIALECT));
-    out.push_str(&format!("static const float3x3 K[{len}] = {{\n"));
-    out.push_str(&matrix_entries(frames, &MATRIX));
-    out.push_str("\n};\n");
-    out.push_str(&format!(
-        "static const float offsets[{len}] = {};\n",
-        offsets_array(frames, f32_literal, "{", "}", " ")
-    ));
+pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
+    write_arrays(out, frames, options, &ARRAYS)?;
     if options.snippet {
-        out.push_str(&snippet(n, frames.len() > 1));
+        out.write_all(snippet(frames[0].samples.len(), frames.len() > 1).as_bytes())?;
     }
-    out
+    Ok(())
 }
 
 /// The helpers; with several frames they take the frame counter first and

@@ -5,6 +5,7 @@ use crate::config::Config;
 use crate::methods::Method;
 use crate::table::Table;
 use serde::Serialize;
+use std::io::{self, Write};
 
 /// The configuration as JSON reports it: every effective setting, `null` where
 /// a setting does not apply (the range outside gaussian and linear, the mode
@@ -118,26 +119,30 @@ fn config_out(c: &Config) -> ConfigOut<'_> {
     }
 }
 
-pub(super) fn emit(frames: &[Table]) -> String {
+pub(super) fn write(out: &mut dyn Write, frames: &[Table]) -> io::Result<()> {
     let config = config_out(&frames[0].config);
-    let text = match frames {
-        [table] => serde_json::to_string_pretty(&TableOut {
-            config,
-            numbers: NumbersOut::of(table),
-        }),
-        _ => serde_json::to_string_pretty(&SequenceOut {
-            config,
-            frames: frames
-                .iter()
-                .enumerate()
-                .map(|(frame, table)| FrameOut {
-                    frame,
-                    numbers: NumbersOut::of(table),
-                })
-                .collect(),
-        }),
-    };
-    let mut text = text.expect("a table always serialises");
-    text.push('\n');
-    text
+    match frames {
+        [table] => serde_json::to_writer_pretty(
+            &mut *out,
+            &TableOut {
+                config,
+                numbers: NumbersOut::of(table),
+            },
+        ),
+        _ => serde_json::to_writer_pretty(
+            &mut *out,
+            &SequenceOut {
+                config,
+                frames: frames
+                    .iter()
+                    .enumerate()
+                    .map(|(frame, table)| FrameOut {
+                        frame,
+                        numbers: NumbersOut::of(table),
+                    })
+                    .collect(),
+            },
+        ),
+    }?;
+    out.write_all(b"\n")
 }

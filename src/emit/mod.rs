@@ -11,6 +11,7 @@ mod hlsl;
 mod json;
 mod msl;
 pub mod number;
+mod reference;
 mod rust;
 mod shader;
 mod text;
@@ -18,6 +19,7 @@ mod wgsl;
 
 use crate::table::{Frames, Table};
 use serde::Serialize;
+use std::io::{self, Write};
 
 /// Output formats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -80,8 +82,13 @@ pub struct EmitOptions {
 }
 
 /// Write `table` in `format`.
+///
+/// # Panics
+/// If the table holds a number that is not finite as an f32, which no table
+/// from [`crate::generate`] does (see [`write_frames`], which returns an error
+/// instead).
 pub fn emit(table: &Table, format: Format, options: EmitOptions) -> String {
-    emit_tables(std::slice::from_ref(table), format, options)
+    to_string(std::slice::from_ref(table), format, options)
 }
 
 /// Write a temporal sequence of tables (one per frame, as
@@ -96,29 +103,67 @@ pub fn emit(table: &Table, format: Format, options: EmitOptions) -> String {
 ///   n at entry m·N + n, with named constants for M and N; a renderer counting
 ///   frames uses set `frame % M`. With [`EmitOptions::snippet`] the helper
 ///   functions take the frame counter before the sample index.
+///
+/// # Panics
+/// As [`emit`].
 pub fn emit_frames(frames: &Frames, format: Format, options: EmitOptions) -> String {
-    emit_tables(frames, format, options)
+    to_string(frames, format, options)
 }
 
-/// [`emit_frames`] on tables known to be a non-empty sequence of equal size.
-fn emit_tables(frames: &[Table], format: Format, options: EmitOptions) -> String {
+/// [`emit_frames`] written to `out` as it is produced, so that a large
+/// sequence never has to fit in memory as text. Fails with
+/// [`io::ErrorKind::InvalidData`] (before writing anything) if a table holds a
+/// number that is not finite as an f32, and with `out`'s errors.
+pub fn write_frames(
+    frames: &Frames,
+    format: Format,
+    options: EmitOptions,
+    out: &mut dyn Write,
+) -> io::Result<()> {
+    write_tables(frames, format, options, out)
+}
+
+fn to_string(frames: &[Table], format: Format, options: EmitOptions) -> String {
+    let mut bytes = Vec::new();
+    write_tables(frames, format, options, &mut bytes)
+        .expect("tables are finite and writing to memory does not fail");
+    String::from_utf8(bytes).expect("every emitter writes UTF-8")
+}
+
+/// [`write_frames`] on tables known to be a non-empty sequence of equal size.
+fn write_tables(
+    frames: &[Table],
+    format: Format,
+    options: EmitOptions,
+    out: &mut dyn Write,
+) -> io::Result<()> {
+    for table in frames {
+        table
+            .check_finite()
+            .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
+    }
     let note = material_note(&frames[0].config);
     match format {
         // The reference layouts end with the material, so their usual lines keep
         // their places; JSON has a `material` object; the other formats say it
         // in their opening comment.
-        Format::Text => text::emit(frames, options) + &note.map_or(String::new(), |n| n + "\n"),
+        Format::Text => {
+            text::write(out, frames, options)?;
+            note.map_or(Ok(()), |n| writeln!(out, "{n}"))
+        }
         Format::Glsl => {
-            glsl::emit(frames, options) + &note.map_or(String::new(), |n| format!("// {n}\n"))
+            glsl::write(out, frames, options)?;
+            note.map_or(Ok(()), |n| writeln!(out, "// {n}"))
         }
         Format::Cpp => {
-            cpp::emit(frames, options) + &note.map_or(String::new(), |n| format!("// {n}\n"))
+            cpp::write(out, frames, options)?;
+            note.map_or(Ok(()), |n| writeln!(out, "// {n}"))
         }
-        Format::Json => json::emit(frames),
-        Format::Wgsl => wgsl::emit(frames, options),
-        Format::Hlsl => hlsl::emit(frames, options),
-        Format::Msl => msl::emit(frames, options),
-        Format::Rust => rust::emit(frames, options),
+        Format::Json => json::write(out, frames),
+        Format::Wgsl => wgsl::write(out, frames, options),
+        Format::Hlsl => hlsl::write(out, frames, options),
+        Format::Msl => msl::write(out, frames, options),
+        Format::Rust => rust::write(out, frames, options),
     }
 }
 
@@ -156,21 +201,19 @@ fn debug_comment(table: &Table) -> String {
 }
 
 /// [`debug_comment`] of a single table, or of each frame under a line naming it.
-fn debug_comments(frames: &[Table]) -> String {
-    if frames.len() == 1 {
-        return debug_comment(&frames[0]);
+fn write_debug_comments(out: &mut dyn Write, frames: &[Table]) -> io::Result<()> {
+    if let [table] = frames {
+        return out.write_all(debug_comment(table).as_bytes());
     }
-    frames
-        .iter()
-        .enumerate()
-        .map(|(f, table)| {
-            format!(
-                "// Frame {f} of {}:\n{}",
-                frames.len(),
-                debug_comment(table)
-            )
-        })
-        .collect()
+    for (f, table) in frames.iter().enumerate() {
+        write!(
+            out,
+            "// Frame {f} of {}:\n{}",
+            frames.len(),
+            debug_comment(table)
+        )?;
+    }
+    Ok(())
 }
 
 /// Every sample of a sequence in the order of the flattened arrays, as

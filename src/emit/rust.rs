@@ -2,12 +2,30 @@
 //! arrays of f32, each K_n row-major as `K[n][row][column]`, the orientation of
 //! the JSON `matrix`. Several frames make both arrays M·N long.
 
+use super::EmitOptions;
 use super::shader::{
-    COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, counts, entry_label, f32_literal,
-    f32_padded, offsets_array, preamble,
+    Arrays, COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, f32_literal,
+    f32_padded, write_arrays,
 };
-use super::{EmitOptions, entries};
 use crate::table::Table;
+use std::io::{self, Write};
+
+const ARRAYS: Arrays = Arrays {
+    dialect: DIALECT,
+    matrix: MatrixSpelling {
+        open: "[",
+        close: "]",
+        vector: ("[", "]"),
+        by_rows: true,
+        trailing_commas: true,
+        number: f32_padded,
+    },
+    k_open: "pub const K: [[[f32; 3]; 3]; {len}] = [",
+    k_close: "];",
+    offsets_decl: "pub const OFFSETS: [f32; {len}] = ",
+    offsets_brackets: ("[", "]", ""),
+    literal: f32_literal,
+};
 
 const DIALECT: Dialect = Dialect {
     offsets: "OFFSETS",
@@ -18,33 +36,12 @@ const DIALECT: Dialect = Dialect {
     count: "pub const {name}: usize = {value};",
 };
 
-pub(super) fn emit(frames: &[Table], options: EmitOptions) -> String {
-    let n = frames[0].samples.len();
-    let len = frames.len() * n;
-    let mut out = preamble(frames, options, &DIALECT);
-    out.push_str(&counts(frames, &DIALECT));
-    out.push_str(&format!("pub const K: [[[f32; 3]; 3]; {len}] = [\n"));
-    for (i, f, s) in entries(frames) {
-        out.push_str(&format!("    // {}\n    [\n", entry_label(frames, i, f, s)));
-        for row in &s.matrix.0 {
-            out.push_str(&format!(
-                "        [{}, {}, {}],\n",
-                f32_padded(row[0]),
-                f32_padded(row[1]),
-                f32_padded(row[2])
-            ));
-        }
-        out.push_str("    ],\n");
-    }
-    out.push_str("];\n");
-    out.push_str(&format!(
-        "pub const OFFSETS: [f32; {len}] = {};\n",
-        offsets_array(frames, f32_literal, "[", "]", "")
-    ));
+pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
+    write_arrays(out, frames, options, &ARRAYS)?;
     if options.snippet {
-        out.push_str(&snippet(n, frames.len() > 1));
+        out.write_all(snippet(frames[0].samples.len(), frames.len() > 1).as_bytes())?;
     }
-    out
+    Ok(())
 }
 
 /// The helpers; with several frames they take the frame counter first and

@@ -3,17 +3,18 @@
 //! module, the layout of a sequence's arrays, and the wording of the helper
 //! functions' comments.
 
-use super::{EmitOptions, debug_comments};
+use super::{EmitOptions, write_debug_comments};
 use crate::methods::Method;
 use crate::table::{Sample, Table};
+use std::io::{self, Write};
 
 /// The shortest decimal that reads back as the same f32 (at most 9 significant
 /// digits), always with a `.` or an exponent so every target parses it as a
 /// float, and never `-0` (a zero's sign carries no meaning here and `-0.0` reads
 /// as a negated literal in some languages).
 pub(super) fn f32_literal(value: f64) -> String {
+    // Writers check up front that every entry is finite as an f32.
     let v = value as f32;
-    assert!(v.is_finite(), "table entries are finite");
     if v == 0.0 {
         return "0.0".to_string();
     }
@@ -35,17 +36,15 @@ pub(super) fn f32_padded(value: f64) -> String {
 
 /// The reference layouts' closing comment, once per frame, for the array
 /// layouts of GLSL and C++.
-pub(super) fn frame_distances(frames: &[Table]) -> String {
-    frames
-        .iter()
-        .enumerate()
-        .map(|(f, table)| {
-            format!(
-                "// Average offset distance, frame {f}: {}\n",
-                super::number::fixed(table.average_offset_distance)
-            )
-        })
-        .collect()
+pub(super) fn write_frame_distances(out: &mut dyn Write, frames: &[Table]) -> io::Result<()> {
+    for (f, table) in frames.iter().enumerate() {
+        writeln!(
+            out,
+            "// Average offset distance, frame {f}: {}",
+            super::number::fixed(table.average_offset_distance)
+        )?;
+    }
+    Ok(())
 }
 
 /// How one language spells a 3×3 matrix literal.
@@ -56,44 +55,99 @@ pub(super) struct MatrixSpelling {
     pub close: &'static str,
     /// Around each vector's three numbers, e.g. `vec3<f32>(` and `)`.
     pub vector: (&'static str, &'static str),
-    /// Whether the vectors are rows (HLSL) rather than columns.
+    /// Whether the vectors are rows (HLSL, Rust) rather than columns.
     pub by_rows: bool,
+    /// Whether every vector and matrix is followed by a comma, the last too
+    /// (Rust's style), rather than only those before another.
+    pub trailing_commas: bool,
     /// How a number is written.
     pub number: fn(f64) -> String,
 }
 
 /// Every frame's matrices as array elements, each under a comment naming its
-/// entry, frame, sample and wavelength, separated by `,\n`.
-pub(super) fn matrix_entries(frames: &[Table], spelling: &MatrixSpelling) -> String {
+/// entry, frame, sample and wavelength, one element after another, ending
+/// with a newline.
+pub(super) fn write_matrix_entries(
+    out: &mut dyn Write,
+    frames: &[Table],
+    spelling: &MatrixSpelling,
+) -> io::Result<()> {
     let (before, after) = spelling.vector;
     let number = spelling.number;
-    let matrices: Vec<String> = super::entries(frames)
-        .map(|(i, f, s)| {
-            let vectors: Vec<String> = (0..3)
-                .map(|k| {
-                    let v = if spelling.by_rows {
-                        s.matrix.0[k]
-                    } else {
-                        s.matrix.column(k)
-                    };
-                    format!(
-                        "        {before}{}, {}, {}{after}",
-                        number(v[0]),
-                        number(v[1]),
-                        number(v[2])
-                    )
-                })
-                .collect();
-            format!(
-                "    // {}\n    {}\n{}\n    {}",
-                entry_label(frames, i, f, s),
-                spelling.open,
-                vectors.join(",\n"),
-                spelling.close
-            )
+    let separator = |out: &mut dyn Write, last: bool| {
+        out.write_all(match (spelling.trailing_commas, last) {
+            (true, _) | (false, false) => b",\n",
+            (false, true) => b"\n",
         })
-        .collect();
-    matrices.join(",\n")
+    };
+    let total = frames.len() * frames[0].samples.len();
+    for (i, f, s) in super::entries(frames) {
+        write!(
+            out,
+            "    // {}\n    {}\n",
+            entry_label(frames, i, f, s),
+            spelling.open
+        )?;
+        for k in 0..3 {
+            let v = if spelling.by_rows {
+                s.matrix.0[k]
+            } else {
+                s.matrix.column(k)
+            };
+            write!(
+                out,
+                "        {before}{}, {}, {}{after}",
+                number(v[0]),
+                number(v[1]),
+                number(v[2])
+            )?;
+            separator(out, k == 2)?;
+        }
+        write!(out, "    {}", spelling.close)?;
+        separator(out, i + 1 == total)?;
+    }
+    Ok(())
+}
+
+/// One language's spelling of the arrays every code format shares with
+/// several frames (and the non-reference formats with one): the declarations
+/// of K and of the offsets. `{len}` stands for the number of entries, M·N.
+pub(super) struct Arrays {
+    /// What the opening comment calls things.
+    pub dialect: Dialect,
+    /// How each K_n is written.
+    pub matrix: MatrixSpelling,
+    /// K's declaration up to its opening bracket.
+    pub k_open: &'static str,
+    /// The line that closes K.
+    pub k_close: &'static str,
+    /// The offsets' declaration up to its initialiser.
+    pub offsets_decl: &'static str,
+    /// The initialiser's opening and closing, and the padding inside them on
+    /// one line.
+    pub offsets_brackets: (&'static str, &'static str, &'static str),
+    /// How an offset is written.
+    pub literal: fn(f64) -> String,
+}
+
+/// The opening comment, the counts and both arrays of `frames` in `spelling`.
+pub(super) fn write_arrays(
+    out: &mut dyn Write,
+    frames: &[Table],
+    options: EmitOptions,
+    spelling: &Arrays,
+) -> io::Result<()> {
+    let len = (frames.len() * frames[0].samples.len()).to_string();
+    let fill = |template: &str| template.replace("{len}", &len);
+    write_preamble(out, frames, options, &spelling.dialect)?;
+    out.write_all(counts(frames, &spelling.dialect).as_bytes())?;
+    writeln!(out, "{}", fill(spelling.k_open))?;
+    write_matrix_entries(out, frames, &spelling.matrix)?;
+    writeln!(out, "{}", spelling.k_close)?;
+    let (open, close, pad) = spelling.offsets_brackets;
+    out.write_all(fill(spelling.offsets_decl).as_bytes())?;
+    write_offsets_array(out, frames, spelling.literal, &fill(open), close, pad)?;
+    out.write_all(b";\n")
 }
 
 /// How one language spells what the opening comment refers to.
@@ -144,30 +198,37 @@ pub(super) fn entry_label(frames: &[Table], entry: usize, frame: usize, sample: 
 /// The offsets of every frame in entry order, between an array constructor's
 /// `open` and `close`: on one line (with `pad` inside the brackets) for one
 /// frame, a line per frame otherwise, so that long sequences stay readable.
-pub(super) fn offsets_array(
+pub(super) fn write_offsets_array(
+    out: &mut dyn Write,
     frames: &[Table],
-    literal: impl Fn(f64) -> String,
+    literal: fn(f64) -> String,
     open: &str,
     close: &str,
     pad: &str,
-) -> String {
-    let line = |table: &Table| {
-        table
-            .samples
-            .iter()
-            .map(|s| literal(s.offset))
-            .collect::<Vec<_>>()
-            .join(", ")
+) -> io::Result<()> {
+    let line = |out: &mut dyn Write, table: &Table| -> io::Result<()> {
+        for (i, s) in table.samples.iter().enumerate() {
+            if i > 0 {
+                out.write_all(b", ")?;
+            }
+            out.write_all(literal(s.offset).as_bytes())?;
+        }
+        Ok(())
     };
-    if frames.len() == 1 {
-        return format!("{open}{pad}{}{pad}{close}", line(&frames[0]));
+    if let [table] = frames {
+        write!(out, "{open}{pad}")?;
+        line(out, table)?;
+        return write!(out, "{pad}{close}");
     }
-    let lines: Vec<String> = frames
-        .iter()
-        .enumerate()
-        .map(|(f, table)| format!("    // frame {f}\n    {}", line(table)))
-        .collect();
-    format!("{open}\n{}\n{close}", lines.join(",\n"))
+    write!(out, "{open}\n")?;
+    for (f, table) in frames.iter().enumerate() {
+        if f > 0 {
+            out.write_all(b",\n")?;
+        }
+        write!(out, "    // frame {f}\n    ")?;
+        line(out, table)?;
+    }
+    write!(out, "\n{close}")
 }
 
 /// The entry of K that sample `i`'s term of the combination reads: `i` itself,
@@ -184,10 +245,14 @@ pub(super) fn combine_entry(framed: bool, i: usize, suffix: &str) -> String {
 /// The debug blocks (when asked for) and the comment that opens every module:
 /// where the numbers came from, the sample wavelengths, the layout of K and how
 /// a shader uses the constants.
-pub(super) fn preamble(frames: &[Table], options: EmitOptions, dialect: &Dialect) -> String {
-    let mut out = String::new();
+pub(super) fn write_preamble(
+    out: &mut dyn Write,
+    frames: &[Table],
+    options: EmitOptions,
+    dialect: &Dialect,
+) -> io::Result<()> {
     if options.debug {
-        out.push_str(&debug_comments(frames));
+        write_debug_comments(out, frames)?;
     }
     let table = &frames[0];
     let n = table.samples.len();
@@ -216,12 +281,13 @@ pub(super) fn preamble(frames: &[Table], options: EmitOptions, dialect: &Dialect
     } else {
         format!("{n} samples x {m} frames")
     };
-    out.push_str(&format!(
+    write!(
+        out,
         "// specgen: {size}, {placement}, {offsets}, {} observer, reference line {}{weights}\n",
         c.cmf.name(),
         c.reference_line.name(),
-    ));
-    out.push_str(&note);
+    )?;
+    out.write_all(note.as_bytes())?;
     for (f, table) in frames.iter().enumerate() {
         let wavelengths: Vec<String> = table
             .samples
@@ -233,10 +299,11 @@ pub(super) fn preamble(frames: &[Table], options: EmitOptions, dialect: &Dialect
         } else {
             format!(", frame {f}")
         };
-        out.push_str(&format!(
+        write!(
+            out,
             "// Sample wavelengths (nm){which}: {}\n",
             wavelengths.join(", ")
-        ));
+        )?;
     }
     let term = |n: usize| {
         let entry = if m == 1 {
@@ -250,24 +317,23 @@ pub(super) fn preamble(frames: &[Table], options: EmitOptions, dialect: &Dialect
             .replace("{n}", &n.to_string())
     };
     let index = if m == 1 {
-        out.push_str(&format!("// {}\n", dialect.orientation));
+        writeln!(out, "// {}", dialect.orientation)?;
         "n"
     } else {
-        out.push_str(&format!(
-            "// {}\n",
-            dialect.orientation.replace("K[n]", "K[i]")
-        ));
-        out.push_str(&format!(
+        writeln!(out, "// {}", dialect.orientation.replace("K[n]", "K[i]"))?;
+        write!(
+            out,
             "// Frame f's sample n is entry i = f * {samples} + n of K and {offsets}. Draw the frame\n\
              // numbered `frame` (a counter, one per rendered frame) with f = frame % {frames}: accumulated\n\
              // over time, the {m} sets average to a finer sampling of the spectrum.\n",
             samples = dialect.samples,
             offsets = dialect.offsets,
             frames = dialect.frames,
-        ));
+        )?;
         "i"
     };
-    out.push_str(&format!(
+    write!(
+        out,
         "// Per sample n, with the material's ior and Abbe number V:\n\
          //   ior_n  = ior + ((ior - 1) / V) * {offsets}[{index}]   (glTF: (ior - 1) / V = (ior - 1) * dispersion / 20)\n\
          //   s[n]   = background seen through the ray refracted with ior_n\n\
@@ -275,8 +341,7 @@ pub(super) fn preamble(frames: &[Table], options: EmitOptions, dialect: &Dialect
         offsets = dialect.offsets,
         first = term(0),
         last = term(n - 1),
-    ));
-    out
+    )
 }
 
 /// The two IOR helpers in the C-like shading languages (GLSL, HLSL, MSL), whose

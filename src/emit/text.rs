@@ -5,6 +5,7 @@ use super::number::{fixed, fixed_signed, general};
 use super::{EmitOptions, offsets_list, wavelength_label};
 use crate::colour::matrix::Mat3;
 use crate::table::Table;
+use std::io::{self, Write};
 
 fn matrix_rows(out: &mut String, m: &Mat3) {
     for row in &m.0 {
@@ -17,16 +18,22 @@ fn matrix_rows(out: &mut String, m: &Mat3) {
     }
 }
 
-pub(super) fn emit(frames: &[Table], options: EmitOptions) -> String {
+pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
     if let [table] = frames {
-        return single(table, options);
+        return out.write_all(single(table, options).as_bytes());
     }
-    let blocks: Vec<String> = frames
-        .iter()
-        .enumerate()
-        .map(|(f, table)| format!("Frame {f} of {}:\n{}", frames.len(), single(table, options)))
-        .collect();
-    blocks.join("\n")
+    for (f, table) in frames.iter().enumerate() {
+        if f > 0 {
+            out.write_all(b"\n")?;
+        }
+        write!(
+            out,
+            "Frame {f} of {}:\n{}",
+            frames.len(),
+            single(table, options)
+        )?;
+    }
+    Ok(())
 }
 
 fn single(table: &Table, options: EmitOptions) -> String {

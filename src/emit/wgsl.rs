@@ -5,10 +5,21 @@
 
 use super::EmitOptions;
 use super::shader::{
-    COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, combine_entry, counts,
-    f32_literal, f32_padded, matrix_entries, offsets_array, preamble,
+    Arrays, COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, combine_entry,
+    f32_literal, f32_padded, write_arrays,
 };
 use crate::table::Table;
+use std::io::{self, Write};
+
+const ARRAYS: Arrays = Arrays {
+    dialect: DIALECT,
+    matrix: MATRIX,
+    k_open: "const K: array<mat3x3<f32>, {len}> = array<mat3x3<f32>, {len}>(",
+    k_close: ");",
+    offsets_decl: "const offsets: array<f32, {len}> = ",
+    offsets_brackets: ("array<f32, {len}>(", ")", ""),
+    literal: f32_literal,
+};
 
 const DIALECT: Dialect = Dialect {
     offsets: "offsets",
@@ -24,27 +35,16 @@ const MATRIX: MatrixSpelling = MatrixSpelling {
     close: ")",
     vector: ("vec3<f32>(", ")"),
     by_rows: false,
+    trailing_commas: false,
     number: f32_padded,
 };
 
-pub(super) fn emit(frames: &[Table], options: EmitOptions) -> String {
-    let n = frames[0].samples.len();
-    let len = frames.len() * n;
-    let mut out = preamble(frames, options, &DIALECT);
-    out.push_str(&counts(frames, &DIALECT));
-    out.push_str(&format!(
-        "const K: array<mat3x3<f32>, {len}> = array<mat3x3<f32>, {len}>(\n"
-    ));
-    out.push_str(&matrix_entries(frames, &MATRIX));
-    out.push_str("\n);\n");
-    out.push_str(&format!(
-        "const offsets: array<f32, {len}> = {};\n",
-        offsets_array(frames, f32_literal, &format!("array<f32, {len}>("), ")", "")
-    ));
+pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
+    write_arrays(out, frames, options, &ARRAYS)?;
     if options.snippet {
-        out.push_str(&snippet(n, frames.len() > 1));
+        out.write_all(snippet(frames[0].samples.len(), frames.len() > 1).as_bytes())?;
     }
-    out
+    Ok(())
 }
 
 /// The helpers; with several frames they take the frame counter first and

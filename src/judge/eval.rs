@@ -354,6 +354,23 @@ pub fn diagonal_candidates(config: &Config) -> Vec<Config> {
 
 /// Score `config` on the scene of `options`, beside the diagonal method's best mode.
 pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
+    report_with_progress(config, options, &|_| {})
+}
+
+/// The units of work [`report_with_progress`] reports for `config`: per
+/// spread, one per diagonal candidate and one per frame of `config`.
+pub fn work_units(config: &Config, options: &EvalOptions) -> u64 {
+    let per_spread = diagonal_candidates(config).len() + config.frames;
+    (options.spreads_px.len() * per_spread) as u64
+}
+
+/// [`report`], calling `progress` with each batch of finished work units
+/// (they add up to [`work_units`]), for a front end's progress bar.
+pub fn report_with_progress(
+    config: &Config,
+    options: &EvalOptions,
+    progress: &dyn Fn(u64),
+) -> Result<Report, Error> {
     let frames = crate::generate_frames(config)?;
     let medium = materials::lookup(&options.medium).ok_or_else(|| Error::UnknownMaterial {
         name: options.medium.clone(),
@@ -372,12 +389,18 @@ pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
             let truth = Truth::sampled_at(&scene, &observer, &offsets, spread_px, options.phase);
             let (mode, best) = candidates
                 .iter()
-                .map(|(mode, t)| (*mode, truth.score(&scene, std::slice::from_ref(t))))
+                .map(|(mode, t)| {
+                    let stats = truth.score(&scene, std::slice::from_ref(t));
+                    progress(1);
+                    (*mode, stats)
+                })
                 .min_by(|a, b| a.1.mean.total_cmp(&b.1.mean))
                 .expect("there is always a candidate mode");
+            let scored = truth.score(&scene, &frames);
+            progress(frames.len() as u64);
             Row {
                 spread_px,
-                config: truth.score(&scene, &frames),
+                config: scored,
                 diagonal_best: best,
                 diagonal_best_mode: mode.name(),
             }

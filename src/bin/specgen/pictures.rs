@@ -1,12 +1,12 @@
 //! `specgen plot` and `specgen preview`: check the flags, draw, write the file.
 
 use crate::cli::{CompareArgs, PlotArgs, PreviewArgs};
+use crate::output::Output;
 use clap::{ArgMatches, CommandFactory, FromArgMatches};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use specgen::error::PictureError;
 use specgen::judge::plot::{self, PlotFormat};
 use specgen::judge::preview::{self, PreviewOptions, SceneKind};
-use std::io::Write;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
@@ -24,14 +24,57 @@ pub fn plot(args: &PlotArgs, matches: &ArgMatches) -> Result<(), String> {
             output.display()
         )
     })?;
-    crate::output::check_writable(output)?;
+    let destination = Output::open(Some(output))?;
     let config = args
         .generation
         .config(matches)
         .map_err(|e| crate::message::describe(&e))?;
     let size = (args.size.0 as u32, args.size.1 as u32);
     let bytes = plot::plot(&config, format, size).map_err(|e| describe(&e, ""))?;
-    crate::output::write_atomically(output, &bytes)
+    destination.write_bytes(&bytes)
+}
+
+/// A progress bar on stderr, drawn only where stderr is a terminal and only
+/// once the work has taken [`PROGRESS_AFTER`].
+pub struct Progress {
+    bar: ProgressBar,
+    start: Instant,
+    shown: AtomicBool,
+}
+
+impl Progress {
+    /// A hidden bar for `total` units of work, labelled `label`.
+    pub fn new(label: &str, total: u64) -> Progress {
+        let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::hidden());
+        bar.set_style(
+            ProgressStyle::with_template(&format!(
+                "{label} {{bar:40}} {{percent:>3}}% {{elapsed}}"
+            ))
+            .expect("the template is valid"),
+        );
+        Progress {
+            bar,
+            start: Instant::now(),
+            shown: AtomicBool::new(false),
+        }
+    }
+
+    /// `units` more done.
+    pub fn inc(&self, units: u64) {
+        self.bar.inc(units);
+        if !self.shown.load(Ordering::Relaxed)
+            && self.start.elapsed() > PROGRESS_AFTER
+            && !self.shown.swap(true, Ordering::Relaxed)
+        {
+            // indicatif draws nothing where stderr is not a terminal.
+            self.bar.set_draw_target(ProgressDrawTarget::stderr());
+        }
+    }
+
+    /// Remove the bar.
+    pub fn finish(&self) {
+        self.bar.finish_and_clear();
+    }
 }
 
 /// `specgen preview`; `matches` are the whole command line's.
@@ -44,7 +87,7 @@ pub fn preview(args: &PreviewArgs, matches: &ArgMatches) -> Result<(), String> {
             output.display()
         ));
     }
-    crate::output::check_writable(output)?;
+    let destination = Output::open(Some(output))?;
     let mut configs = vec![
         args.generation
             .config(matches)
@@ -70,31 +113,12 @@ pub fn preview(args: &PreviewArgs, matches: &ArgMatches) -> Result<(), String> {
     }
     let picture = preview::Picture::of_kind(options.scene, options.size, options.spread_px)
         .map_err(|e| describe(&e, ""))?;
-    let bar = ProgressBar::with_draw_target(
-        Some(preview::work_rows(&picture, &configs)),
-        ProgressDrawTarget::hidden(),
-    );
-    bar.set_style(
-        ProgressStyle::with_template("specgen preview {bar:40} {percent:>3}% {elapsed}")
-            .expect("the template is valid"),
-    );
-    let start = Instant::now();
-    let shown = AtomicBool::new(false);
-    let progress = |rows: u64| {
-        bar.inc(rows);
-        if !shown.load(Ordering::Relaxed)
-            && start.elapsed() > PROGRESS_AFTER
-            && !shown.swap(true, Ordering::Relaxed)
-        {
-            // indicatif draws nothing where stderr is not a terminal.
-            bar.set_draw_target(ProgressDrawTarget::stderr());
-        }
-    };
-    let result = preview::compute(&configs, &options, &progress);
-    bar.finish_and_clear();
+    let bar = Progress::new("specgen preview", preview::work_rows(&picture, &configs));
+    let result = preview::compute(&configs, &options, &|rows| bar.inc(rows));
+    bar.finish();
     let result = result.map_err(|e| describe(&e, ""))?;
     let png = result.png().map_err(|e| describe(&e, ""))?;
-    crate::output::write_atomically(output, &png)?;
+    destination.write_bytes(&png)?;
     let mut summary = format!(
         "{}: {} panels of {}x{} px, {} through {}\n",
         output.display(),
@@ -113,12 +137,8 @@ pub fn preview(args: &PreviewArgs, matches: &ArgMatches) -> Result<(), String> {
             specgen::judge::caption::describe(&a.config)
         ));
     }
-    let mut stdout = std::io::stdout().lock();
-    // The picture is written; a closed pipe only loses the summary.
-    let _ = stdout
-        .write_all(summary.as_bytes())
-        .and_then(|()| stdout.flush());
-    Ok(())
+    // The picture is written; the summary must be too (a closed pipe aside).
+    Output::open(None)?.write_bytes(summary.as_bytes())
 }
 
 /// The picture has nowhere else to go: `-o` is required.

@@ -19,7 +19,10 @@ pub fn eval(config: &Config, args: &EvalArgs) -> Result<String, Error> {
         phase: args.phase,
         ..EvalOptions::default()
     };
-    let report = eval::report(config, &options)?;
+    let bar = crate::pictures::Progress::new("specgen eval", eval::work_units(config, &options));
+    let report = eval::report_with_progress(config, &options, &|units| bar.inc(units));
+    bar.finish();
+    let report = report?;
     Ok(if args.format == "json" {
         let value = serde_json::json!({ "config": config, "report": report });
         let mut text = serde_json::to_string_pretty(&value).expect("a report always serialises");
@@ -55,6 +58,32 @@ fn render(config: &Config, report: &Report) -> String {
         ));
     }
     out
+}
+
+/// The catalogue as JSON: an array of every material with what a renderer
+/// needs of it (helium d lines, as glTF defines them) and where the formula
+/// holds.
+pub fn materials_json() -> String {
+    let d = specgen::ReferenceLine::HeliumD.lines();
+    let list: Vec<serde_json::Value> = materials::all()
+        .iter()
+        .map(|m| {
+            let (lo, hi) = specgen::config::material_range(m);
+            serde_json::json!({
+                "name": m.name,
+                "aliases": m.aliases,
+                "n_d": m.reference_index(&d),
+                "v_d": m.abbe(&d),
+                "gltf_dispersion": m.gltf_dispersion(),
+                "valid_nm": [m.valid_nm.0, m.valid_nm.1],
+                "accepted_nm": [lo, hi],
+                "source": m.source,
+            })
+        })
+        .collect();
+    let mut text = serde_json::to_string_pretty(&list).expect("the catalogue serialises");
+    text.push('\n');
+    text
 }
 
 /// The catalogue, one material a line.
