@@ -19,6 +19,11 @@ use std::path::Path;
 
 /// Default figure size, pixels.
 pub const DEFAULT_SIZE: (u32, u32) = (1600, 1200);
+/// Smallest side of a figure, pixels. Below 31 x 21 the drawing library's
+/// polygon fill never returns; from 64 on every panel has room for its axes.
+pub const MIN_SIDE: u32 = 64;
+/// Largest side of a figure, pixels.
+pub const MAX_SIDE: u32 = 8192;
 /// Most K_n heat-maps drawn; beyond it an even selection is shown.
 pub const MAX_MATRICES_SHOWN: usize = 64;
 
@@ -56,6 +61,15 @@ pub fn plot(
     format: PlotFormat,
     size: (u32, u32),
 ) -> Result<Vec<u8>, PictureError> {
+    let ok = |v: u32| (MIN_SIDE..=MAX_SIDE).contains(&v);
+    if !ok(size.0) || !ok(size.1) {
+        return Err(PictureError::Size {
+            width: size.0 as usize,
+            height: size.1 as usize,
+            min: MIN_SIDE as usize,
+            max: MAX_SIDE as usize,
+        });
+    }
     let frames = crate::generate_frames(config)?;
     register_font();
     let failed = |e: String| PictureError::Drawing(e);

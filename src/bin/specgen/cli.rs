@@ -10,7 +10,10 @@ use specgen::{
 };
 use std::path::PathBuf;
 
-const AFTER_LONG_HELP: &str = "\
+/// The section `--mode`'s help points at, in every command's `--help`.
+macro_rules! choosing_a_mode {
+    () => {
+        "\
 Choosing a mode:
   fraunhofer  (default) F, e, D, C lines (n = 4) or F, D, C (n = 3), unit weights.
               A wide, reliable colour spread: the strongest visible 'rainbow' for
@@ -20,18 +23,36 @@ Choosing a mode:
               dispersion is subtle. Any n from 3.
   linear      Evenly spaced samples from --min to --max, both ends included.
 
+Wavelengths (--min, --max) are accepted from 1 to 100000 nm; a material's formula
+only over its published range joined with 380-780 nm (see --list-materials -f json).
+"
+    };
+}
+
+/// After the flags of `specgen eval`, `plot` and `preview`.
+const SUBCOMMAND_LONG_HELP: &str = concat!(
+    choosing_a_mode!(),
+    "
+Errors exit with status 2 and one line on stderr; nothing is written to stdout
+or to --output."
+);
+
+const AFTER_LONG_HELP: &str = concat!(
+    choosing_a_mode!(),
+    "
 The shader consumes the output as:
   ior_n  = ior + ((ior - 1) / V) * offsets[n]      (glTF: (ior - 1) * dispersion / 20)
   colour = max(K0 * s0 + K1 * s1 + ... , 0)         s_n: background through ior_n
 
 Errors exit with status 2 and one line on stderr; nothing is written to stdout
-or to --output.";
+or to --output."
+);
 
 /// Generates the per-wavelength matrices K_n and IOR offsets a real-time shader
 /// needs to render dispersion in an RGB pipeline.
 #[derive(Debug, Parser)]
 #[command(name = "specgen", version, after_long_help = AFTER_LONG_HELP, args_override_self = true,
-          args_conflicts_with_subcommands = true)]
+          args_conflicts_with_subcommands = true, propagate_version = true)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
@@ -78,7 +99,7 @@ pub struct GenerationArgs {
           default_value_t = 4, allow_hyphen_values = true, value_parser = parse_count)]
     pub n: usize,
 
-    /// Sample placement: fraunhofer, gaussian or linear (see "Choosing a mode" below).
+    /// Sample placement: fraunhofer, gaussian or linear (see "Choosing a mode" in --help).
     #[arg(short = 'm', long, value_name = "MODE", default_value = "fraunhofer",
           value_parser = named(&Mode::ALL, Mode::name))]
     pub mode: Mode,
@@ -234,6 +255,13 @@ fn parse_material(s: &str) -> Result<String, String> {
     }
 }
 
+fn parse_patch(s: &str) -> Result<usize, String> {
+    match s.parse::<i64>() {
+        Ok(v) if (4..=4096).contains(&v) => Ok(v as usize),
+        _ => Err("expected an integer from 4 to 4096".to_string()),
+    }
+}
+
 fn parse_phase(s: &str) -> Result<f64, String> {
     match s.parse::<f64>() {
         Ok(v) if (0.0..1.0).contains(&v) => Ok(v),
@@ -272,7 +300,7 @@ pub enum Command {
 
 /// Flags of `specgen eval`.
 #[derive(Debug, Args)]
-#[command(args_override_self = true)]
+#[command(args_override_self = true, after_long_help = SUBCOMMAND_LONG_HELP)]
 pub struct EvalArgs {
     #[command(flatten)]
     pub generation: GenerationArgs,
@@ -295,11 +323,11 @@ pub struct EvalArgs {
 
     /// Width of each patch of the scene in pixels (4 to 4096).
     #[arg(long, value_name = "PX", default_value_t = specgen::judge::eval::DEFAULT_PATCH_PX,
-          value_parser = clap::value_parser!(u32).range(4..=4096).map(|v| v as usize))]
+          allow_hyphen_values = true, value_parser = parse_patch)]
     pub patch: usize,
 
-    /// Where in each pixel the scene is sampled, from 0 to 1 (0.5: the pixel
-    /// centre, as the benchmark defines it); other values show how much a score
+    /// Where in each pixel the scene is sampled, a fraction from 0 up to (not
+    /// including) 1 (0.5: the pixel centre, as the benchmark defines it); other values show how much a score
     /// owes to where edges fall between pixel centres.
     #[arg(long, value_name = "FRACTION", default_value_t = 0.5, allow_hyphen_values = true,
           value_parser = parse_phase)]
@@ -312,7 +340,7 @@ pub struct EvalArgs {
 
 /// Flags of `specgen plot`.
 #[derive(Debug, Args)]
-#[command(args_override_self = true)]
+#[command(args_override_self = true, after_long_help = SUBCOMMAND_LONG_HELP)]
 pub struct PlotArgs {
     #[command(flatten)]
     pub generation: GenerationArgs,
@@ -321,15 +349,15 @@ pub struct PlotArgs {
     #[arg(short = 'o', long, value_name = "FILE")]
     pub output: Option<PathBuf>,
 
-    /// Figure size in pixels, WIDTHxHEIGHT (each 16 to 8192).
+    /// Figure size in pixels, WIDTHxHEIGHT (each 64 to 8192).
     #[arg(long, value_name = "WxH", default_value = "1600x1200", allow_hyphen_values = true,
-          value_parser = parse_size)]
+          value_parser = parse_plot_size)]
     pub size: (usize, usize),
 }
 
 /// Flags of `specgen preview`.
 #[derive(Debug, Args)]
-#[command(args_override_self = true)]
+#[command(args_override_self = true, after_long_help = SUBCOMMAND_LONG_HELP)]
 pub struct PreviewArgs {
     #[command(flatten)]
     pub generation: GenerationArgs,
@@ -383,16 +411,19 @@ pub struct CompareArgs {
 
 fn parse_size(s: &str) -> Result<(usize, usize), String> {
     use specgen::judge::preview::{MAX_SIDE, MIN_SIDE};
-    let side = |v: &str| {
-        v.parse::<usize>()
-            .ok()
-            .filter(|v| (MIN_SIDE..=MAX_SIDE).contains(v))
-    };
+    parse_sides(s, MIN_SIDE, MAX_SIDE)
+}
+
+fn parse_plot_size(s: &str) -> Result<(usize, usize), String> {
+    use specgen::judge::plot::{MAX_SIDE, MIN_SIDE};
+    parse_sides(s, MIN_SIDE as usize, MAX_SIDE as usize)
+}
+
+fn parse_sides(s: &str, min: usize, max: usize) -> Result<(usize, usize), String> {
+    let side = |v: &str| v.parse::<usize>().ok().filter(|v| (min..=max).contains(v));
     s.split_once(['x', 'X'])
         .and_then(|(w, h)| Some((side(w)?, side(h)?)))
-        .ok_or_else(|| {
-            format!("expected WIDTHxHEIGHT, each an integer from {MIN_SIDE} to {MAX_SIDE}")
-        })
+        .ok_or_else(|| format!("expected WIDTHxHEIGHT, each an integer from {min} to {max}"))
 }
 
 fn parse_spread(s: &str) -> Result<f64, String> {

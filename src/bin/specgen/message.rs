@@ -3,15 +3,49 @@
 use clap::error::{ContextKind, ContextValue};
 pub use specgen::flags::describe;
 
+/// Longest part of a value a message quotes, in characters.
+const QUOTED_CHARS: usize = 40;
+
+/// `value` as a message quotes it: control characters escaped, so that the
+/// message stays on one line, and cut short when long.
+pub fn quoted(value: &str) -> String {
+    let escaped: String = value.escape_debug().collect();
+    if escaped.chars().count() <= QUOTED_CHARS {
+        return escaped;
+    }
+    let head: String = escaped.chars().take(QUOTED_CHARS).collect();
+    format!("{head}…")
+}
+
 /// A clap error as one line: its headline, plus the allowed values or a suggestion.
 pub fn one_line(e: &clap::Error) -> String {
-    let rendered = e.render().to_string();
-    let headline = rendered.lines().next().unwrap_or("invalid arguments");
-    let mut line = headline
-        .strip_prefix("error: ")
-        .unwrap_or(headline)
-        .trim()
-        .to_string();
+    use clap::error::ErrorKind;
+    let context = |kind| match e.get(kind) {
+        Some(ContextValue::String(s)) => Some(s.as_str()),
+        _ => None,
+    };
+    let arg = context(ContextKind::InvalidArg);
+    let value = context(ContextKind::InvalidValue);
+    let mut line = match (e.kind(), arg, value) {
+        (ErrorKind::InvalidValue | ErrorKind::ValueValidation, Some(arg), Some(value)) => {
+            let reason = std::error::Error::source(e)
+                .map(|r| format!(": {r}"))
+                .unwrap_or_default();
+            format!("invalid value '{}' for '{arg}'{reason}", quoted(value))
+        }
+        (ErrorKind::UnknownArgument, Some(arg), _) => {
+            format!("unexpected argument '{}' found", quoted(arg))
+        }
+        _ => {
+            let rendered = e.render().to_string();
+            let headline = rendered.lines().next().unwrap_or("invalid arguments");
+            headline
+                .strip_prefix("error: ")
+                .unwrap_or(headline)
+                .trim()
+                .to_string()
+        }
+    };
     if let Some(ContextValue::Strings(values)) = e.get(ContextKind::ValidValue)
         && !values.is_empty()
     {

@@ -54,7 +54,14 @@ fn fail(path: &Path, why: impl std::fmt::Display) -> String {
 /// carry the temporary file's).
 pub fn plain(e: &io::Error) -> String {
     if let Some(code) = e.raw_os_error() {
-        return io::Error::from_raw_os_error(code).to_string();
+        // "Permission denied (os error 13)" as "permission denied".
+        let text = io::Error::from_raw_os_error(code).to_string();
+        let text = text.split(" (os error").next().unwrap_or(&text);
+        let mut chars = text.chars();
+        return match chars.next() {
+            Some(first) => first.to_lowercase().chain(chars).collect(),
+            None => text.to_string(),
+        };
     }
     if let Some(inner) = e.get_ref().and_then(|i| i.downcast_ref::<io::Error>()) {
         return plain(inner);
