@@ -1,0 +1,326 @@
+//! Inputs that once crashed, hung or printed non-finite numbers, and the
+//! command line's messages, help and writes to standard output.
+
+mod common;
+
+use common::{refused, specgen};
+use specgen::emit::{EmitOptions, Format, write_frames};
+use specgen::{Config, Frames, Mode};
+use std::fs::File;
+use std::process::Stdio;
+
+/// Every number a format writes, as text, must read back as a finite number.
+fn assert_finite_everywhere(args: &[&str]) {
+    for format in Format::ALL {
+        let out = specgen()
+            .args(args)
+            .args(["-f", format.name()])
+            .output()
+            .unwrap();
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert_eq!(out.status.code(), Some(0), "{args:?} -f {}", format.name());
+        let words: Vec<&str> = text.split(|c: char| !c.is_ascii_alphanumeric()).collect();
+        for bad in ["inf", "NaN", "nan", "null"] {
+            assert!(
+                !words.contains(&bad),
+                "{args:?} -f {} prints {bad}",
+                format.name()
+            );
+        }
+    }
+}
+
+#[test]
+fn configurations_that_crashed_are_refused_naming_the_range() {
+    // Once: a panic in the f32 writer, or inf/NaN with exit 0.
+    for args in [
+        &["-m", "linear", "--min", "1e-20", "-f", "wgsl"][..],
+        &[
+            "-m", "linear", "-p", "linear", "--max", "1e308", "-f", "wgsl",
+        ],
+        &[
+            "-n",
+            "8",
+            "--analytic",
+            "--mode",
+            "linear",
+            "-f",
+            "wgsl",
+            "-s",
+            "1e-300",
+        ],
+        &["-m", "linear", "-n", "5", "--min", "5e-324"],
+    ] {
+        refused(args, "from 1 to 100000");
+    }
+    refused(
+        &[
+            "--material",
+            "N-BK7",
+            "-m",
+            "linear",
+            "-s",
+            "60",
+            "-e",
+            "700",
+            "-f",
+            "rust",
+        ],
+        "--min/--max for --material N-BK7: the N-BK7 formula holds for 300-2500 nm",
+    );
+    refused(
+        &[
+            "--material",
+            "diamond",
+            "-m",
+            "linear",
+            "-n",
+            "5",
+            "-s",
+            "174.9",
+            "-e",
+            "700",
+        ],
+        "holds for 226-780 nm",
+    );
+    // Samples in the far tail of z̄: normalising would divide by next to nothing.
+    refused(
+        &["-m", "linear", "-s", "700", "-e", "780"],
+        "see essentially none of z̄",
+    );
+}
+
+#[test]
+fn materials_and_extreme_ranges_that_are_accepted_give_finite_numbers() {
+    assert_finite_everywhere(&["--material", "diamond"]);
+    assert_finite_everywhere(&["--material", "PMMA", "--method", "spectral", "-n", "8"]);
+    assert_finite_everywhere(&[
+        "--material",
+        "diamond",
+        "-m",
+        "linear",
+        "-s",
+        "226",
+        "-e",
+        "780",
+    ]);
+    assert_finite_everywhere(&["-m", "linear", "-s", "1", "-e", "100000", "-c", "-n", "64"]);
+    assert_finite_everywhere(&["-m", "gaussian", "-s", "1", "-e", "100000", "-n", "64"]);
+}
+
+#[test]
+fn a_table_with_a_non_finite_number_is_refused_by_the_writers() {
+    let mut table = specgen::generate(&Config::default()).unwrap();
+    table.samples[1].offset = f64::NAN;
+    assert!(matches!(
+        table.check_finite(),
+        Err(specgen::Error::NotFinite {
+            what: "IOR offset",
+            ..
+        })
+    ));
+    let mut huge = specgen::generate(&Config::default()).unwrap();
+    huge.samples[0].matrix.0[1][2] = 1e39; // finite as f64, not as f32
+    assert!(huge.check_finite().is_err());
+    for t in [table, huge] {
+        let frames = Frames::from(t);
+        for format in Format::ALL {
+            let mut out = Vec::new();
+            let e = write_frames(&frames, format, EmitOptions::default(), &mut out).unwrap_err();
+            assert_eq!(e.kind(), std::io::ErrorKind::InvalidData);
+            assert!(out.is_empty(), "{} wrote before refusing", format.name());
+        }
+    }
+}
+
+#[test]
+fn the_streaming_writer_matches_emit() {
+    let config = Config {
+        samples: 6,
+        frames: 3,
+        ..Config::spectral(6)
+    };
+    let frames = specgen::generate_frames(&config).unwrap();
+    let single = specgen::generate(&Config {
+        samples: 5,
+        mode: Mode::Gaussian,
+        ..Config::default()
+    })
+    .unwrap();
+    for format in Format::ALL {
+        for options in [
+            EmitOptions::default(),
+            EmitOptions {
+                debug: true,
+                snippet: true,
+            },
+        ] {
+            let mut out = Vec::new();
+            write_frames(&frames, format, options, &mut out).unwrap();
+            assert_eq!(
+                String::from_utf8(out).unwrap(),
+                specgen::emit::emit_frames(&frames, format, options)
+            );
+            let mut out = Vec::new();
+            write_frames(&Frames::from(single.clone()), format, options, &mut out).unwrap();
+            assert_eq!(
+                String::from_utf8(out).unwrap(),
+                specgen::emit::emit(&single, format, options)
+            );
+        }
+    }
+}
+
+#[test]
+fn plot_refuses_sizes_it_cannot_draw_and_draws_the_smallest_it_accepts() {
+    // 16x16 (any side under 31 x 21) used to spin forever in the polygon fill.
+    refused(
+        &["plot", "--size", "16x16", "-o", "never.png"],
+        "each an integer from 64 to 8192",
+    );
+    let dir = tempfile::tempdir().unwrap();
+    for (size, name) in [
+        ("64x64", "a.png"),
+        ("64x64", "a.svg"),
+        ("64x300", "b.png"),
+        ("300x64", "c.svg"),
+    ] {
+        let path = dir.path().join(name);
+        let out = specgen()
+            .args(["plot", "--size", size, "-o", path.to_str().unwrap()])
+            .timeout(std::time::Duration::from_secs(120))
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(0), "{size} {name}: {out:?}");
+        assert!(std::fs::metadata(&path).unwrap().len() > 100);
+    }
+    let e = specgen::judge::plot::plot(
+        &Config::default(),
+        specgen::judge::plot::PlotFormat::Svg,
+        (30, 200),
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("from 64 to 8192"), "{e}");
+}
+
+#[test]
+fn messages_stay_on_one_line_and_name_the_flag() {
+    refused(&["-n", "4\n5"], "invalid value '4\\n5' for '--n <INT>'");
+    refused(
+        &["eval", "--patch", "-1"],
+        "invalid value '-1' for '--patch <PX>': expected an integer from 4 to 4096",
+    );
+    refused(
+        &["eval", "--patch", "5000"],
+        "--patch <PX>': expected an integer from 4 to 4096",
+    );
+    // Long values are cut short, and no number is echoed in hundreds of digits.
+    let long = "9".repeat(400);
+    refused(&["-n", &long], "…' for '--n <INT>'");
+    let out = specgen().args(["--min", "1e308"]).output().unwrap();
+    assert!(
+        out.stderr.len() < 200,
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    refused(
+        &["-m", "linear", "--min", "700", "--max", "600"],
+        "(700 nm) must be smaller",
+    );
+    refused(
+        &["--list-materials", "-f", "glsl"],
+        "invalid --format for --list-materials",
+    );
+}
+
+#[test]
+fn subcommand_help_has_the_section_it_refers_to() {
+    for sub in ["eval", "plot", "preview"] {
+        let out = specgen().args([sub, "--help"]).output().unwrap();
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(text.contains("see \"Choosing a mode\" in --help"), "{sub}");
+        assert!(
+            text.contains("\nChoosing a mode:\n"),
+            "{sub} --help lacks the section"
+        );
+        let out = specgen().args([sub, "--version"]).output().unwrap();
+        assert_eq!(out.status.code(), Some(0), "{sub} --version");
+        assert!(
+            String::from_utf8(out.stdout)
+                .unwrap()
+                .contains(env!("CARGO_PKG_VERSION"))
+        );
+    }
+    let help =
+        String::from_utf8(specgen().args(["eval", "--help"]).output().unwrap().stdout).unwrap();
+    assert!(
+        help.contains("from 0 up to (not\n") || help.contains("from 0 up to (not including) 1")
+    );
+    refused(&["eval", "--phase", "1"], "--phase");
+}
+
+/// Run with standard output on /dev/full.
+fn to_full(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(assert_cmd::cargo::cargo_bin("specgen"))
+        .args(args)
+        .stdout(Stdio::from(
+            File::options().write(true).open("/dev/full").unwrap(),
+        ))
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn a_failed_write_to_standard_output_is_an_error() {
+    for args in [
+        &["--help"][..],
+        &["--version"],
+        &["eval", "--help"],
+        &[],
+        &["--list-materials"],
+    ] {
+        let out = to_full(args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_ne!(out.status.code(), Some(0), "{args:?}");
+        assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+        assert!(
+            stderr.contains("cannot write to standard output: no space left on device"),
+            "{stderr}"
+        );
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("p.png");
+    let out = to_full(&["preview", "--size", "16x16", "-o", png.to_str().unwrap()]);
+    assert_ne!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("standard output"));
+}
+
+#[test]
+fn list_materials_follows_format_and_output() {
+    let out = specgen()
+        .args(["--list-materials", "-f", "json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let list: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let bk7 = list
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["name"] == "N-BK7")
+        .unwrap();
+    // SCHOTT's data sheet: n_d = 1.51680, V_d = 64.17.
+    assert!((bk7["n_d"].as_f64().unwrap() - 1.5168).abs() < 5e-5);
+    assert!((bk7["v_d"].as_f64().unwrap() - 64.17).abs() < 0.02);
+    assert!((bk7["gltf_dispersion"].as_f64().unwrap() - 20.0 / 64.17).abs() < 1e-3);
+    assert_eq!(bk7["valid_nm"], serde_json::json!([300.0, 2500.0]));
+    assert!(bk7["source"].as_str().unwrap().contains("SCHOTT"));
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("m.txt");
+    let out = specgen()
+        .args(["--list-materials", "-o", path.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(out.stdout.is_empty());
+    assert!(std::fs::read_to_string(&path).unwrap().starts_with("name "));
+}
