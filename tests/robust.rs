@@ -20,7 +20,16 @@ fn assert_finite_everywhere(args: &[&str]) {
         let text = String::from_utf8(out.stdout).unwrap();
         assert_eq!(out.status.code(), Some(0), "{args:?} -f {}", format.name());
         let words: Vec<&str> = text.split(|c: char| !c.is_ascii_alphanumeric()).collect();
+        if format == Format::Json {
+            // `null` stands only for settings that do not apply.
+            let mut value: serde_json::Value = serde_json::from_str(&text).unwrap();
+            value.as_object_mut().unwrap().remove("config");
+            assert!(!value.to_string().contains("null"), "{args:?}: {value}");
+        }
         for bad in ["inf", "NaN", "nan", "null"] {
+            if format == Format::Json && bad == "null" {
+                continue;
+            }
             assert!(
                 !words.contains(&bad),
                 "{args:?} -f {} prints {bad}",
