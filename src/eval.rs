@@ -199,36 +199,116 @@ impl Truth {
         }
     }
 
+    /// Linear sRGB of each pixel of the frame average of `frames`:
+    /// `Σ_f Σ_n K_{f,n} · c(x + s·offset_{f,n}) / M`, no clamping.
+    pub fn render(&self, scene: &Scene, frames: &[Table]) -> Vec<[f64; 3]> {
+        let weight = 1.0 / frames.len() as f64;
+        let pooled = Pooled::new(
+            frames
+                .iter()
+                .flat_map(|t| t.samples.iter().map(|s| (s.offset, s.matrix))),
+            self.spread_px,
+            weight,
+        );
+        (0..scene.width())
+            .map(|px| pooled.apply(self, scene, px as f64 + self.phase))
+            .collect()
+    }
+
+    /// CIELAB of a rendered linear-sRGB colour, against the scene's white.
+    fn lab_of(&self, rgb: [f64; 3]) -> [f64; 3] {
+        // No clamp: the truth itself leaves the sRGB gamut at saturated
+        // fringes, and the score compares colours, not displays.
+        lab(self.to_xyz.apply(rgb), self.white)
+    }
+
     /// Per-pixel CIEDE2000 of the frame average of `frames` against the truth.
     pub fn delta_e(&self, scene: &Scene, frames: &[Table]) -> Vec<f64> {
-        let weight = 1.0 / frames.len() as f64;
-        (0..scene.width())
-            .map(|px| {
-                let x = px as f64 + self.phase;
-                let mut rgb = [0.0; 3];
-                for table in frames {
-                    let mut frame = [0.0; 3];
-                    for s in &table.samples {
-                        let c = self.patch_rgb[scene.patch_at(x + self.spread_px * s.offset)];
-                        let part = s.matrix.apply(c);
-                        for k in 0..3 {
-                            frame[k] += part[k];
-                        }
-                    }
-                    // No clamp: the truth itself leaves the sRGB gamut at saturated
-                    // fringes, and the score compares colours, not displays.
-                    for k in 0..3 {
-                        rgb[k] += weight * frame[k];
-                    }
-                }
-                ciede2000(self.lab[px], lab(self.to_xyz.apply(rgb), self.white))
-            })
+        self.render(scene, frames)
+            .into_iter()
+            .zip(&self.lab)
+            .map(|(rgb, truth)| ciede2000(*truth, self.lab_of(rgb)))
             .collect()
     }
 
     /// Summary statistics of [`Truth::delta_e`].
     pub fn score(&self, scene: &Scene, frames: &[Table]) -> Stats {
         Stats::of(&self.delta_e(scene, frames))
+    }
+
+    /// Frame-to-frame variation of `frames`: at each pixel, the mean over the
+    /// frames of the CIEDE2000 between that frame's image and the frame
+    /// average; summarised over the pixels. Zero for a single frame.
+    pub fn flicker(&self, scene: &Scene, frames: &[Table]) -> Stats {
+        let average: Vec<[f64; 3]> = self
+            .render(scene, frames)
+            .into_iter()
+            .map(|rgb| self.lab_of(rgb))
+            .collect();
+        let mut sum = vec![0.0; scene.width()];
+        for table in frames {
+            let pooled = Pooled::new(
+                table.samples.iter().map(|s| (s.offset, s.matrix)),
+                self.spread_px,
+                1.0,
+            );
+            for (px, total) in sum.iter_mut().enumerate() {
+                let rgb = pooled.apply(self, scene, px as f64 + self.phase);
+                *total += ciede2000(average[px], self.lab_of(rgb));
+            }
+        }
+        let m = frames.len() as f64;
+        Stats::of(&sum.iter().map(|s| s / m).collect::<Vec<_>>())
+    }
+}
+
+/// Samples of one or many frames sorted by where they look (spread × offset),
+/// with running sums of their matrices. A pixel sees each patch through a run
+/// of consecutive samples, so it costs a binary search per patch it crosses,
+/// not a matrix product per sample.
+struct Pooled {
+    /// spread × offset of each sample, ascending.
+    shift: Vec<f64>,
+    /// prefix[i] = Σ_{j < i} weight · K_j.
+    prefix: Vec<Mat3>,
+}
+
+impl Pooled {
+    fn new(samples: impl Iterator<Item = (f64, Mat3)>, spread_px: f64, weight: f64) -> Pooled {
+        let mut samples: Vec<(f64, Mat3)> = samples.map(|(o, m)| (spread_px * o, m)).collect();
+        samples.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut prefix = Vec::with_capacity(samples.len() + 1);
+        let mut running = Mat3::ZERO;
+        prefix.push(running);
+        for (_, m) in &samples {
+            running = running + Mat3(m.0.map(|row| row.map(|v| v * weight)));
+            prefix.push(running);
+        }
+        Pooled {
+            shift: samples.into_iter().map(|s| s.0).collect(),
+            prefix,
+        }
+    }
+
+    /// Σ weight · K_i · c(x + shift_i).
+    fn apply(&self, truth: &Truth, scene: &Scene, x: f64) -> [f64; 3] {
+        let width = scene.patch_px as f64;
+        let count = scene.patches.len() as i64;
+        let mut rgb = [0.0; 3];
+        let mut i = 0;
+        while i < self.shift.len() {
+            let cell = ((x + self.shift[i]) / width).floor();
+            let boundary = (cell + 1.0) * width;
+            let j = i + 1 + self.shift[i + 1..].partition_point(|&s| x + s < boundary);
+            let patch = (cell as i64).rem_euclid(count) as usize;
+            let k = self.prefix[j] + Mat3(self.prefix[i].0.map(|row| row.map(|v| -v)));
+            let part = k.apply(truth.patch_rgb[patch]);
+            for c in 0..3 {
+                rgb[c] += part[c];
+            }
+            i = j;
+        }
+        rgb
     }
 }
 

@@ -90,8 +90,11 @@ pub fn generate_frame(config: &Config, frame: usize) -> Result<Table, Error> {
 
 /// Build every frame of `config`'s temporal sequence ([`Config::frames`] tables).
 pub fn generate_frames(config: &Config) -> Result<Vec<Table>, Error> {
-    config.validate()?;
-    (0..config.frames)
-        .map(|m| generate_frame(config, m))
-        .collect()
+    match config.method {
+        Method::Diagonal => {
+            config.validate()?;
+            Ok(vec![methods::diagonal::generate(config)?])
+        }
+        Method::Spectral => methods::spectral::generate_frames(config),
+    }
 }

@@ -248,6 +248,23 @@ impl Response {
         self.offset[i] * (1.0 - t) + self.offset[i + 1] * t
     }
 
+    /// The wavelength in `[lo, hi]` at which the interpolated u equals `offset`
+    /// (the nearer end when it lies outside u's range there; u is monotone).
+    fn wavelength_at_offset(&self, offset: f64, lo: f64, hi: f64) -> f64 {
+        let (ulo, uhi) = (self.offset_at_wavelength(lo), self.offset_at_wavelength(hi));
+        let falling = ulo >= uhi;
+        let (mut a, mut b) = (lo, hi);
+        for _ in 0..48 {
+            let mid = 0.5 * (a + b);
+            if (self.offset_at_wavelength(mid) > offset) == falling {
+                a = mid;
+            } else {
+                b = mid;
+            }
+        }
+        0.5 * (a + b)
+    }
+
     /// The wavelength in `[lo, hi]` where u is closest to `offset` (u is monotone).
     fn wavelength_of_offset(&self, offset: f64, lo: f64, hi: f64) -> f64 {
         let mut best = (f64::INFINITY, 0.5 * (lo + hi));
@@ -309,54 +326,541 @@ pub fn generate(config: &Config) -> Result<Table, Error> {
     generate_frame(config, 0)
 }
 
-/// Frame `frame` of `config`'s temporal sequence.
+// ------------------------------------------------------------------ frames
+
+/// How the frames of a temporal sequence are built. `--frames` uses
+/// [`FrameScheme::DEFAULT`]; the others are kept so that it can be measured
+/// against them (`cargo run --release --example fit_frames`).
 ///
-/// Every frame keeps the default bins, so each K_n, Σ K_n = I and the flat
-/// regions of an image are the same in every frame and never flicker. What
-/// moves is where each bin's sample sits: in frame m of M it is at quantile
-/// (slot(m) + ½)/M of the bin's observer sensitivity w = (x̄ + ȳ + z̄)·D65, with
-/// the slots visited in radical-inverse order so that every prefix of the
-/// sequence is spread over the bin. Averaged over the frames, each bin's colour
-/// is then seen at offsets distributed as its wavelengths' are, which is what
-/// a spectral render does; one frame is the single-set table exactly.
+/// Every scheme keeps the default bins. Over the M frames each bin is cut into
+/// M strata ([`Strata`]) and frame f samples stratum slot(f, n) of bin n
+/// ([`Order`]), so the M frames together visit every stratum of every bin once.
+/// Sampled at its stratum's sensitivity-weighted mean offset, with the matrix
+/// M·∫_stratum CMF·D65·bᵀ / ∫ȳ·D65 (the stratum's share of the bin, scaled to
+/// stand for the whole bin), a frame's matrices no longer sum to I; the
+/// [`Correction`] restores Σ_n K_{f,n} = I in every frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct FrameScheme {
+    /// How a bin is cut into strata.
+    pub strata: Strata,
+    /// Which stratum each frame samples in each bin.
+    pub order: Order,
+    /// How each frame's matrices are made to sum to I.
+    pub correction: Correction,
+}
+
+/// How a bin is cut into M strata.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Strata {
+    /// Equal shares of the observer sensitivity (x̄ + ȳ + z̄)·D65: every stratum
+    /// matrix has about the bin's weight, only its colour changes.
+    Sensitivity,
+    /// Equal widths in nm.
+    Width,
+}
+
+/// Which stratum frame f samples in bin n: the rank of a low-discrepancy value
+/// x_n(f) among x_n(0), …, x_n(M − 1), so that every bin visits every stratum
+/// once per cycle and any run of consecutive frames is spread over the bin.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Order {
+    /// The van der Corput sequence, the same stratum in every bin.
+    Shared,
+    /// Van der Corput, rotated in bin n by n times the golden ratio.
+    Rotated,
+    /// Kronecker sequences x_n(f) = ½ + f·α_n mod 1, α_n the powers of the
+    /// generalised golden ratio of dimension N (Roberts' R_N sequence).
+    Golden,
+    /// Van der Corput with an independent nested (Owen) scramble per bin.
+    Scrambled,
+}
+
+/// How a frame's matrices are made to sum to I.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Correction {
+    /// The bins' own matrices in every frame (only the sample moves, to the
+    /// stratum's centre quantile): no correction is needed, the frame average
+    /// cannot follow the colour's change across a bin.
+    Fixed,
+    /// K_{f,n} · (Σ_m K_{f,m})⁻¹.
+    Right,
+    /// (Σ_m K_{f,m})⁻¹ · K_{f,n}.
+    Left,
+    /// Each bin takes its sensitivity share s_n of the frame's residual.
+    Shared,
+    /// The residual of bin m (its stratum matrix less its bin matrix) is spread
+    /// over the other bins in proportion to their shares, never over bin m
+    /// itself: bin m's matrix then follows its stratum exactly.
+    Others,
+    /// As [`Correction::Others`], but only over bin m's neighbours.
+    Neighbours,
+}
+
+impl FrameScheme {
+    /// What `--frames M > 1` uses (chosen on the training scene).
+    pub const DEFAULT: FrameScheme = FrameScheme {
+        strata: Strata::Sensitivity,
+        order: Order::Golden,
+        correction: Correction::Others,
+    };
+
+    /// The scheme of earlier versions: fixed matrices, moving samples.
+    pub const FIXED: FrameScheme = FrameScheme {
+        strata: Strata::Sensitivity,
+        order: Order::Shared,
+        correction: Correction::Fixed,
+    };
+}
+
+/// Build the table of `config` (validated first) with the spectral method and
+/// the default placement.
+///
+/// (The first frame of its temporal sequence when [`Config::frames`] > 1.)
 pub fn generate_frame(config: &Config, frame: usize) -> Result<Table, Error> {
+    generate_frame_with(config, frame, FrameScheme::DEFAULT)
+}
+
+/// Frame `frame` of `config`'s temporal sequence built with `scheme`; a single
+/// frame is the single-set table whatever the scheme.
+pub fn generate_frame_with(
+    config: &Config,
+    frame: usize,
+    scheme: FrameScheme,
+) -> Result<Table, Error> {
     config.validate()?;
     let response = Response::new(config)?;
     let placement = Placement::default_for(&response, config.samples);
     if config.frames <= 1 {
         return Ok(response.table_at(config, &placement.edges, placement.wavelengths.as_deref()));
     }
-    let q = frame_quantile(frame, config.frames);
-    let wavelengths: Vec<f64> = placement
-        .edges
-        .windows(2)
-        .map(|bin| response.sensitivity_quantile(bin[0], bin[1], q))
+    let sequence = Sequence::new(&response, &placement.edges, config.frames, scheme);
+    let slots: Vec<usize> = (0..config.samples)
+        .map(|n| sequence.slot(n, frame % config.frames))
         .collect();
-    Ok(response.table_at(config, &placement.edges, Some(&wavelengths)))
+    Ok(sequence.frame(config, &slots))
 }
 
-/// The within-bin quantile of frame `m` of `frames`: `frames` evenly spaced
-/// values in (0, 1), visited in an order that keeps every prefix of the sequence
-/// spread out (bit-reversed for powers of two).
-pub fn frame_quantile(m: usize, frames: usize) -> f64 {
-    let slot = radical_inverse_slot(m % frames.max(1), frames.max(1));
-    (slot as f64 + 0.5) / frames.max(1) as f64
+/// Every frame of `config`'s temporal sequence ([`Config::frames`] tables).
+pub fn generate_frames(config: &Config) -> Result<Vec<Table>, Error> {
+    generate_frames_with(config, FrameScheme::DEFAULT)
 }
 
-/// A permutation of 0..count: slot of index `i` in van der Corput order.
-fn radical_inverse_slot(i: usize, count: usize) -> usize {
-    let mut order: Vec<(f64, usize)> = (0..count)
-        .map(|j| {
-            let (mut x, mut f, mut k) = (0.0, 0.5, j);
-            while k > 0 {
-                x += f * (k & 1) as f64;
-                k >>= 1;
-                f *= 0.5;
-            }
-            (x, j)
+/// Every frame of `config`'s temporal sequence built with `scheme`.
+pub fn generate_frames_with(config: &Config, scheme: FrameScheme) -> Result<Vec<Table>, Error> {
+    config.validate()?;
+    let response = Response::new(config)?;
+    let placement = Placement::default_for(&response, config.samples);
+    if config.frames <= 1 {
+        return Ok(vec![response.table_at(
+            config,
+            &placement.edges,
+            placement.wavelengths.as_deref(),
+        )]);
+    }
+    let sequence = Sequence::new(&response, &placement.edges, config.frames, scheme);
+    let slots = sequence.all_slots();
+    Ok((0..config.frames)
+        .map(|f| {
+            let frame: Vec<usize> = slots.iter().map(|bin| bin[f]).collect();
+            sequence.frame(config, &frame)
         })
-        .collect();
-    order.sort_by(|a, b| a.0.total_cmp(&b.0));
-    // order[slot] = index whose radical inverse ranks `slot`; invert it.
-    order.iter().position(|&(_, j)| j == i).expect("i < count")
+        .collect())
+}
+
+fn scaled(m: Mat3, s: f64) -> Mat3 {
+    Mat3(m.0.map(|row| row.map(|v| v * s)))
+}
+
+fn minus(a: Mat3, b: Mat3) -> Mat3 {
+    a + scaled(b, -1.0)
+}
+
+/// Running sums of the response over the grid cells, read at fractional cell
+/// positions t ∈ [0, cells] (the cell's content spread evenly over its width).
+struct Cumulative {
+    weight: Vec<f64>,
+    weighted_offset: Vec<f64>,
+    matrix: Vec<Mat3>,
+    white: Vec<[f64; 3]>,
+}
+
+impl Cumulative {
+    fn new(response: &Response) -> Cumulative {
+        let n = response.lambda.len();
+        let mut c = Cumulative {
+            weight: Vec::with_capacity(n + 1),
+            weighted_offset: Vec::with_capacity(n + 1),
+            matrix: Vec::with_capacity(n + 1),
+            white: Vec::with_capacity(n + 1),
+        };
+        let (mut w, mut wu, mut m, mut white) = (0.0, 0.0, Mat3::ZERO, [0.0; 3]);
+        for i in 0..=n {
+            c.weight.push(w);
+            c.weighted_offset.push(wu);
+            c.matrix.push(m);
+            c.white.push(white);
+            if i < n {
+                let s = response.sensitivity[i].max(0.0);
+                w += s;
+                wu += s * response.offset[i];
+                m = m + response.cell[i];
+                for k in 0..3 {
+                    white[k] += response.white_xyz[i][k];
+                }
+            }
+        }
+        c
+    }
+
+    fn cells(&self) -> usize {
+        self.weight.len() - 1
+    }
+
+    /// The cell holding position `t` and how far into it `t` lies.
+    fn split(&self, t: f64) -> (usize, f64) {
+        let i = (t.floor().max(0.0) as usize).min(self.cells() - 1);
+        (i, (t - i as f64).clamp(0.0, 1.0))
+    }
+
+    fn weight_at(&self, t: f64) -> f64 {
+        let (i, f) = self.split(t);
+        self.weight[i] + f * (self.weight[i + 1] - self.weight[i])
+    }
+
+    fn weighted_offset_at(&self, t: f64) -> f64 {
+        let (i, f) = self.split(t);
+        self.weighted_offset[i] + f * (self.weighted_offset[i + 1] - self.weighted_offset[i])
+    }
+
+    fn matrix_at(&self, t: f64) -> Mat3 {
+        let (i, f) = self.split(t);
+        self.matrix[i] + scaled(minus(self.matrix[i + 1], self.matrix[i]), f)
+    }
+
+    fn white_at(&self, t: f64) -> [f64; 3] {
+        let (i, f) = self.split(t);
+        std::array::from_fn(|k| self.white[i][k] + f * (self.white[i + 1][k] - self.white[i][k]))
+    }
+
+    /// The position at which the running weight reaches `target`.
+    fn position_of_weight(&self, target: f64) -> f64 {
+        let i = self
+            .weight
+            .partition_point(|&w| w <= target)
+            .clamp(1, self.cells())
+            - 1;
+        let cell = self.weight[i + 1] - self.weight[i];
+        if cell > 0.0 {
+            i as f64 + ((target - self.weight[i]) / cell).clamp(0.0, 1.0)
+        } else {
+            i as f64
+        }
+    }
+}
+
+/// The strata and matrices of one temporal sequence.
+struct Sequence<'a> {
+    response: &'a Response,
+    cumulative: Cumulative,
+    scheme: FrameScheme,
+    frames: usize,
+    /// Bin edges, nm, and as grid positions.
+    edges: Vec<f64>,
+    edge_t: Vec<f64>,
+    /// (Σ over all cells)⁻¹: the single table's residual correction.
+    correction: Mat3,
+    /// Each bin's matrix K_n, corrected.
+    bin_matrix: Vec<Mat3>,
+    /// Each bin's share of the sensitivity.
+    share: Vec<f64>,
+    /// Low-discrepancy generators of [`Order::Golden`], one per bin.
+    alpha: Vec<f64>,
+}
+
+impl<'a> Sequence<'a> {
+    fn new(response: &'a Response, edges: &[f64], frames: usize, scheme: FrameScheme) -> Self {
+        let cumulative = Cumulative::new(response);
+        let edge_t: Vec<f64> = edges
+            .iter()
+            .map(|&e| ((e - RANGE_NM.0) / STEP_NM).clamp(0.0, cumulative.cells() as f64))
+            .collect();
+        let total = cumulative.matrix[cumulative.cells()];
+        let correction = total.inverse().unwrap_or(Mat3::IDENTITY);
+        let bins = edges.len() - 1;
+        let bin_matrix = (0..bins)
+            .map(|n| {
+                minus(
+                    cumulative.matrix_at(edge_t[n + 1]),
+                    cumulative.matrix_at(edge_t[n]),
+                ) * correction
+            })
+            .collect();
+        let total_weight = cumulative.weight[cumulative.cells()];
+        let share = (0..bins)
+            .map(|n| {
+                (cumulative.weight_at(edge_t[n + 1]) - cumulative.weight_at(edge_t[n]))
+                    / total_weight
+            })
+            .collect();
+        Sequence {
+            response,
+            cumulative,
+            scheme,
+            frames,
+            edges: edges.to_vec(),
+            edge_t,
+            correction,
+            bin_matrix,
+            share,
+            alpha: golden_generators(bins),
+        }
+    }
+
+    /// x_n(f) of the scheme's order, in [0, 1).
+    fn order_value(&self, n: usize, f: usize) -> f64 {
+        match self.scheme.order {
+            Order::Shared => van_der_corput(f as u32),
+            Order::Rotated => (van_der_corput(f as u32) + n as f64 * GOLDEN).fract(),
+            Order::Golden => (0.5 + f as f64 * self.alpha[n]).fract(),
+            Order::Scrambled => {
+                let seed = hash(n as u32 ^ 0x9e37_79b9);
+                f64::from(owen_scramble(f as u32, seed).reverse_bits()) / 4_294_967_296.0
+            }
+        }
+    }
+
+    /// The stratum of bin `n` that frame `f` samples.
+    fn slot(&self, n: usize, f: usize) -> usize {
+        let x = self.order_value(n, f);
+        (0..self.frames)
+            .filter(|&j| {
+                let y = self.order_value(n, j);
+                y < x || (y == x && j < f)
+            })
+            .count()
+    }
+
+    /// `slots[n][f]`: every frame's stratum of every bin.
+    fn all_slots(&self) -> Vec<Vec<usize>> {
+        (0..self.edges.len() - 1)
+            .map(|n| {
+                let mut order: Vec<(f64, usize)> = (0..self.frames)
+                    .map(|f| (self.order_value(n, f), f))
+                    .collect();
+                order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                let mut slots = vec![0; self.frames];
+                for (slot, &(_, f)) in order.iter().enumerate() {
+                    slots[f] = slot;
+                }
+                slots
+            })
+            .collect()
+    }
+
+    /// Stratum `slot` of bin `n`, as grid positions.
+    fn stratum(&self, n: usize, slot: usize) -> (f64, f64) {
+        let (a, b) = (self.edge_t[n], self.edge_t[n + 1]);
+        let m = self.frames as f64;
+        let at = |j: usize| -> f64 {
+            if j == 0 {
+                return a;
+            }
+            if j == self.frames {
+                return b;
+            }
+            let q = j as f64 / m;
+            match self.scheme.strata {
+                Strata::Width => a + q * (b - a),
+                Strata::Sensitivity => {
+                    let (wa, wb) = (self.cumulative.weight_at(a), self.cumulative.weight_at(b));
+                    if wb > wa {
+                        self.cumulative
+                            .position_of_weight(wa + q * (wb - wa))
+                            .clamp(a, b)
+                    } else {
+                        a + q * (b - a)
+                    }
+                }
+            }
+        };
+        (at(slot), at(slot + 1))
+    }
+
+    fn nm(t: f64) -> f64 {
+        RANGE_NM.0 + t * STEP_NM
+    }
+
+    /// The frame whose bin n samples stratum `slots[n]`.
+    fn frame(&self, config: &Config, slots: &[usize]) -> Table {
+        let bins = slots.len();
+        let c = &self.cumulative;
+        let strata: Vec<(f64, f64)> = slots
+            .iter()
+            .enumerate()
+            .map(|(n, &j)| self.stratum(n, j))
+            .collect();
+        if self.scheme.correction == Correction::Fixed {
+            // The bins' own matrices; the sample at the stratum's centre quantile.
+            let wavelengths: Vec<f64> = (0..bins)
+                .map(|n| {
+                    let q = (slots[n] as f64 + 0.5) / self.frames as f64;
+                    let (lo, hi) = (self.edges[n], self.edges[n + 1]);
+                    match self.scheme.strata {
+                        Strata::Sensitivity => self.response.sensitivity_quantile(lo, hi, q),
+                        Strata::Width => lo + q * (hi - lo),
+                    }
+                })
+                .collect();
+            return self
+                .response
+                .table_at(config, &self.edges, Some(&wavelengths));
+        }
+        let m = self.frames as f64;
+        let raw: Vec<Mat3> = strata
+            .iter()
+            .map(|&(t0, t1)| scaled(minus(c.matrix_at(t1), c.matrix_at(t0)), m) * self.correction)
+            .collect();
+        let matrices = self.correct(&raw);
+        let mut samples = Vec::with_capacity(bins);
+        let mut sum = Mat3::ZERO;
+        let mut white_sum = [0.0; 3];
+        for n in 0..bins {
+            let (t0, t1) = strata[n];
+            let w = c.weight_at(t1) - c.weight_at(t0);
+            let (lo, hi) = (Self::nm(t0), Self::nm(t1));
+            let offset = if w > 0.0 {
+                (c.weighted_offset_at(t1) - c.weighted_offset_at(t0)) / w
+            } else {
+                self.response.offset_at_wavelength(0.5 * (lo + hi))
+            };
+            let white = {
+                let (a, b) = (c.white_at(self.edge_t[n + 1]), c.white_at(self.edge_t[n]));
+                std::array::from_fn(|k| a[k] - b[k])
+            };
+            for k in 0..3 {
+                white_sum[k] += white[k];
+            }
+            sum = sum + matrices[n];
+            samples.push(Sample {
+                index: n,
+                wavelength_nm: self.response.wavelength_at_offset(offset, lo, hi),
+                weight: self.edges[n + 1] - self.edges[n],
+                xyz_weight: white,
+                offset,
+                matrix: matrices[n],
+            });
+        }
+        let offsets: Vec<f64> = samples.iter().map(|s| s.offset).collect();
+        Table {
+            config: config.clone(),
+            average_offset_distance: average_offset_distance(&offsets).unwrap_or(0.0),
+            samples,
+            sum,
+            xyz_weight_sum: white_sum,
+        }
+    }
+
+    /// The frame's stratum matrices `raw`, made to sum to I.
+    fn correct(&self, raw: &[Mat3]) -> Vec<Mat3> {
+        let bins = raw.len();
+        let total = raw.iter().fold(Mat3::ZERO, |a, m| a + *m);
+        let inverse = || total.inverse().unwrap_or(Mat3::IDENTITY);
+        let residual: Vec<Mat3> = (0..bins)
+            .map(|n| minus(raw[n], self.bin_matrix[n]))
+            .collect();
+        let spread = |n: usize, weight: &dyn Fn(usize, usize) -> f64| -> Mat3 {
+            (0..bins).fold(raw[n], |acc, m| {
+                minus(acc, scaled(residual[m], weight(n, m)))
+            })
+        };
+        match self.scheme.correction {
+            Correction::Fixed => self.bin_matrix.clone(),
+            Correction::Right => {
+                let inv = inverse();
+                raw.iter().map(|k| *k * inv).collect()
+            }
+            Correction::Left => {
+                let inv = inverse();
+                raw.iter().map(|k| inv * *k).collect()
+            }
+            Correction::Shared => (0..bins)
+                .map(|n| spread(n, &|n, _| self.share[n]))
+                .collect(),
+            Correction::Others => (0..bins)
+                .map(|n| {
+                    spread(n, &|n, m| {
+                        if n == m {
+                            0.0
+                        } else {
+                            self.share[n] / (1.0 - self.share[m])
+                        }
+                    })
+                })
+                .collect(),
+            Correction::Neighbours => {
+                let neighbours = |m: usize| -> Vec<usize> {
+                    [m.checked_sub(1), (m + 1 < bins).then_some(m + 1)]
+                        .into_iter()
+                        .flatten()
+                        .collect()
+                };
+                (0..bins)
+                    .map(|n| {
+                        spread(n, &|n, m| {
+                            let around = neighbours(m);
+                            if around.contains(&n) {
+                                let total: f64 = around.iter().map(|&k| self.share[k]).sum();
+                                self.share[n] / total
+                            } else {
+                                0.0
+                            }
+                        })
+                    })
+                    .collect()
+            }
+        }
+    }
+}
+
+/// The golden ratio's fractional part, (√5 − 1)/2.
+const GOLDEN: f64 = 0.618_033_988_749_894_8;
+
+/// Roberts' generators of the R_d sequence, d = `dims`: α_n = φ_d^−(n+1), φ_d the
+/// positive root of x^(d+1) = x + 1.
+fn golden_generators(dims: usize) -> Vec<f64> {
+    let d = dims as i32;
+    let mut phi: f64 = 2.0;
+    for _ in 0..64 {
+        phi -= (phi.powi(d + 1) - phi - 1.0) / ((d + 1) as f64 * phi.powi(d) - 1.0);
+    }
+    (0..dims)
+        .map(|n| phi.powi(-(n as i32 + 1)).fract())
+        .collect()
+}
+
+/// The base-2 radical inverse of `i`, in [0, 1).
+fn van_der_corput(i: u32) -> f64 {
+    f64::from(i.reverse_bits()) / 4_294_967_296.0
+}
+
+/// A 32-bit integer hash (Wellons' lowbias32).
+fn hash(mut x: u32) -> u32 {
+    x ^= x >> 16;
+    x = x.wrapping_mul(0x7feb_352d);
+    x ^= x >> 15;
+    x = x.wrapping_mul(0x846c_a68b);
+    x ^= x >> 16;
+    x
+}
+
+/// Laine and Karras's nested uniform scramble of the bit-reversed `i`
+/// (Burley 2020, "Practical Hash-based Owen Scrambling"): the result, bit
+/// reversed, is an Owen-scrambled van der Corput point.
+fn owen_scramble(mut x: u32, seed: u32) -> u32 {
+    x = x.wrapping_add(seed);
+    x ^= x.wrapping_mul(0x6c50_b47c);
+    x ^= x.wrapping_mul(0xb82f_1e52);
+    x ^= x.wrapping_mul(0xc7af_e638);
+    x ^= x.wrapping_mul(0x8d22_f6e6);
+    x
 }
