@@ -391,6 +391,34 @@ pub struct Row {
     pub diagonal_best: Stats,
     /// Which mode that was.
     pub diagonal_best_mode: &'static str,
+    /// The per-nanometre limit of the configuration's basis and observer: one
+    /// matrix per nanometre, what the spectral method tends to as N or M grows.
+    pub limit: Stats,
+    /// With several frames: the average of M = 1, 2, 4, … frames (each its own
+    /// `--frames M` sequence, the requested M last).
+    pub convergence: Vec<Point>,
+    /// With several frames: how far each frame's image lies from the frame
+    /// average ([`Truth::flicker`]).
+    pub flicker: Option<Stats>,
+}
+
+/// One point of a convergence curve.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Point {
+    /// Number of frames M.
+    pub frames: usize,
+    /// Scores of the M-frame average.
+    pub stats: Stats,
+}
+
+/// The frame counts of a convergence curve up to `frames`: 1, 2, 4, … and
+/// `frames` itself.
+pub fn curve_frames(frames: usize) -> Vec<usize> {
+    let mut out: Vec<usize> = std::iter::successors(Some(1usize), |m| m.checked_mul(2))
+        .take_while(|&m| m < frames)
+        .collect();
+    out.push(frames.max(1));
+    out
 }
 
 /// The result of `specgen eval`.
@@ -433,7 +461,9 @@ pub fn diagonal_candidates(config: &Config) -> Vec<Config> {
         .collect()
 }
 
-/// Score `config` on the scene of `options`, beside the diagonal method's best mode.
+/// Score `config` on the scene of `options`, beside the diagonal method's best
+/// mode and the per-nanometre limit; with several frames also the convergence
+/// curve and the flicker.
 pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
     let frames = crate::generate_frames(config)?;
     let medium = materials::lookup(&options.medium).ok_or_else(|| Error::UnknownMaterial {
@@ -443,6 +473,24 @@ pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
         .into_iter()
         .map(|c| crate::generate(&c).map(|t| (c.mode, t)))
         .collect::<Result<_, _>>()?;
+    let limit = crate::methods::spectral::per_nanometre(&Config {
+        cmf: if config.method == Method::Spectral {
+            config.cmf
+        } else {
+            Cmf::default_for(Method::Spectral)
+        },
+        ..config.clone()
+    })?;
+    // The shorter sequences of the curve; the requested one is `frames`.
+    let shorter: Vec<Vec<Table>> = if config.frames > 1 {
+        curve_frames(config.frames)
+            .into_iter()
+            .filter(|&m| m < config.frames)
+            .map(|m| crate::generate_frames(&Config { frames: m, ..config.clone() }))
+            .collect::<Result<_, _>>()?
+    } else {
+        Vec::new()
+    };
     let scene = scene(options.scene, options.patch_px);
     let observer = Observer::default();
     let offsets = medium_offsets(medium, &config.reference_line.lines());
@@ -456,11 +504,31 @@ pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
                 .map(|(mode, t)| (*mode, truth.score(&scene, std::slice::from_ref(t))))
                 .min_by(|a, b| a.1.mean.total_cmp(&b.1.mean))
                 .expect("there is always a candidate mode");
+            let stats = truth.score(&scene, &frames);
+            let (convergence, flicker) = if config.frames > 1 {
+                let mut curve: Vec<Point> = shorter
+                    .iter()
+                    .map(|f| Point {
+                        frames: f.len(),
+                        stats: truth.score(&scene, f),
+                    })
+                    .collect();
+                curve.push(Point {
+                    frames: frames.len(),
+                    stats,
+                });
+                (curve, Some(truth.flicker(&scene, &frames)))
+            } else {
+                (Vec::new(), None)
+            };
             Row {
                 spread_px,
-                config: truth.score(&scene, &frames),
+                config: stats,
                 diagonal_best: best,
                 diagonal_best_mode: mode.name(),
+                limit: truth.score(&scene, std::slice::from_ref(&limit)),
+                convergence,
+                flicker,
             }
         })
         .collect();

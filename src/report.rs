@@ -53,7 +53,45 @@ fn render(config: &Config, report: &Report) -> String {
             row.spread_px, c.mean, c.p99, c.max, d.mean, d.p99, d.max, row.diagonal_best_mode
         ));
     }
+    out.push_str(&format!(
+        "per-nanometre limit of the {} basis (one matrix per nm: what N or M tends to)\n",
+        config.basis.name()
+    ));
+    stats_block(&mut out, report, |row| Some(row.limit));
+    if let Some(first) = report.rows.first().filter(|r| !r.convergence.is_empty()) {
+        out.push_str("convergence: mean of the M-frame average (each its own --frames M)\n");
+        out.push_str("spread");
+        for point in &first.convergence {
+            out.push_str(&format!(" {:>7}", point.frames));
+        }
+        out.push('\n');
+        for row in &report.rows {
+            out.push_str(&format!("{:>4} px", row.spread_px));
+            for point in &row.convergence {
+                out.push_str(&format!(" {:>7.3}", point.stats.mean));
+            }
+            out.push('\n');
+        }
+        out.push_str(&format!(
+            "flicker: each of the {} frames against their average, mean over the frames\n",
+            config.frames
+        ));
+        stats_block(&mut out, report, |row| row.flicker);
+    }
     out
+}
+
+/// A mean / p99 / max table, one line per spread.
+fn stats_block(out: &mut String, report: &Report, pick: impl Fn(&eval::Row) -> Option<eval::Stats>) {
+    out.push_str("spread    mean     p99     max\n");
+    for row in &report.rows {
+        if let Some(s) = pick(row) {
+            out.push_str(&format!(
+                "{:>4} px {:>7.3} {:>7.3} {:>7.3}\n",
+                row.spread_px, s.mean, s.p99, s.max
+            ));
+        }
+    }
 }
 
 /// The catalogue, one material a line.

@@ -357,6 +357,10 @@ pub enum Strata {
     Sensitivity,
     /// Equal widths in nm.
     Width,
+    /// Equal shares of the placement density w^α·|du/dλ|^β with the exponents
+    /// of N·M bins ([`exponents_for`]): the strata of all frames together are
+    /// laid out as the bins of one N·M table would be.
+    Density,
 }
 
 /// Which stratum frame f samples in bin n: the rank of a low-discrepancy value
@@ -410,6 +414,21 @@ impl FrameScheme {
         order: Order::Shared,
         correction: Correction::Fixed,
     };
+}
+
+/// The per-nanometre limit of `config`'s basis and observer: one bin, with its
+/// own matrix and offset, per nanometre of 380–780 nm (what the method tends to
+/// as N grows).
+pub fn per_nanometre(config: &Config) -> Result<Table, Error> {
+    let config = Config {
+        method: crate::Method::Spectral,
+        samples: 400,
+        frames: 1,
+        ..config.clone()
+    };
+    let response = Response::new(&config)?;
+    let edges: Vec<f64> = (0..=400).map(|i| RANGE_NM.0 + i as f64).collect();
+    Ok(response.table(&config, &edges))
 }
 
 /// Build the table of `config` (validated first) with the spectral method and
@@ -523,8 +542,7 @@ impl Cumulative {
     }
 
     fn weight_at(&self, t: f64) -> f64 {
-        let (i, f) = self.split(t);
-        self.weight[i] + f * (self.weight[i + 1] - self.weight[i])
+        running_at(&self.weight, t)
     }
 
     fn weighted_offset_at(&self, t: f64) -> f64 {
@@ -542,19 +560,26 @@ impl Cumulative {
         std::array::from_fn(|k| self.white[i][k] + f * (self.white[i + 1][k] - self.white[i][k]))
     }
 
-    /// The position at which the running weight reaches `target`.
-    fn position_of_weight(&self, target: f64) -> f64 {
-        let i = self
-            .weight
-            .partition_point(|&w| w <= target)
-            .clamp(1, self.cells())
-            - 1;
-        let cell = self.weight[i + 1] - self.weight[i];
-        if cell > 0.0 {
-            i as f64 + ((target - self.weight[i]) / cell).clamp(0.0, 1.0)
-        } else {
-            i as f64
-        }
+}
+
+/// A running sum over the grid cells (`sum[i]` = Σ of cells before i) at the
+/// fractional position t.
+fn running_at(sum: &[f64], t: f64) -> f64 {
+    let cells = sum.len() - 1;
+    let i = (t.floor().max(0.0) as usize).min(cells - 1);
+    let f = (t - i as f64).clamp(0.0, 1.0);
+    sum[i] + f * (sum[i + 1] - sum[i])
+}
+
+/// The position at which the running sum `sum` reaches `target`.
+fn position_of(sum: &[f64], target: f64) -> f64 {
+    let cells = sum.len() - 1;
+    let i = sum.partition_point(|&w| w <= target).clamp(1, cells) - 1;
+    let cell = sum[i + 1] - sum[i];
+    if cell > 0.0 {
+        i as f64 + ((target - sum[i]) / cell).clamp(0.0, 1.0)
+    } else {
+        i as f64
     }
 }
 
@@ -575,6 +600,8 @@ struct Sequence<'a> {
     share: Vec<f64>,
     /// Low-discrepancy generators of [`Order::Golden`], one per bin.
     alpha: Vec<f64>,
+    /// The running sum that cuts the strata: sensitivity, width or density.
+    cut: Vec<f64>,
 }
 
 impl<'a> Sequence<'a> {
@@ -587,6 +614,18 @@ impl<'a> Sequence<'a> {
         let total = cumulative.matrix[cumulative.cells()];
         let correction = total.inverse().unwrap_or(Mat3::IDENTITY);
         let bins = edges.len() - 1;
+        let cut = match scheme.strata {
+            Strata::Sensitivity => cumulative.weight.clone(),
+            Strata::Width => (0..=cumulative.cells()).map(|i| i as f64).collect(),
+            Strata::Density => {
+                let (alpha, beta) = exponents_for(bins * frames);
+                let mut sum = vec![0.0];
+                for p in response.placement_density(alpha, beta) {
+                    sum.push(sum.last().expect("starts non-empty") + p);
+                }
+                sum
+            }
+        };
         let bin_matrix = (0..bins)
             .map(|n| {
                 minus(
@@ -613,6 +652,7 @@ impl<'a> Sequence<'a> {
             bin_matrix,
             share,
             alpha: golden_generators(bins),
+            cut,
         }
     }
 
@@ -669,18 +709,11 @@ impl<'a> Sequence<'a> {
                 return b;
             }
             let q = j as f64 / m;
-            match self.scheme.strata {
-                Strata::Width => a + q * (b - a),
-                Strata::Sensitivity => {
-                    let (wa, wb) = (self.cumulative.weight_at(a), self.cumulative.weight_at(b));
-                    if wb > wa {
-                        self.cumulative
-                            .position_of_weight(wa + q * (wb - wa))
-                            .clamp(a, b)
-                    } else {
-                        a + q * (b - a)
-                    }
-                }
+            let (ca, cb) = (running_at(&self.cut, a), running_at(&self.cut, b));
+            if cb > ca {
+                position_of(&self.cut, ca + q * (cb - ca)).clamp(a, b)
+            } else {
+                a + q * (b - a)
             }
         };
         (at(slot), at(slot + 1))
@@ -706,8 +739,8 @@ impl<'a> Sequence<'a> {
                     let q = (slots[n] as f64 + 0.5) / self.frames as f64;
                     let (lo, hi) = (self.edges[n], self.edges[n + 1]);
                     match self.scheme.strata {
-                        Strata::Sensitivity => self.response.sensitivity_quantile(lo, hi, q),
                         Strata::Width => lo + q * (hi - lo),
+                        _ => self.response.sensitivity_quantile(lo, hi, q),
                     }
                 })
                 .collect();
