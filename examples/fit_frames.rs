@@ -16,9 +16,7 @@
 //! `FrameScheme::DEFAULT` is the scheme that ranked first.
 
 use specgen::eval::{self, Observer, SceneSet, Truth};
-use specgen::methods::spectral::{
-    Correction, FrameScheme, Order, Strata, generate_frames_with,
-};
+use specgen::methods::spectral::{Correction, FrameScheme, Order, Strata, generate_frames_with};
 use specgen::{Config, materials};
 
 const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
@@ -37,31 +35,62 @@ fn main() {
     let observer = Observer::default();
     let medium = materials::lookup("N-BK7").expect("N-BK7 is catalogued");
     let offsets = eval::medium_offsets(medium, &base.reference_line.lines());
-    let scene = eval::scene(if std::env::var("JUDGE").is_ok() { SceneSet::Judging } else { SceneSet::Training }, eval::DEFAULT_PATCH_PX);
+    let scene = eval::scene(
+        if std::env::var("JUDGE").is_ok() {
+            SceneSet::Judging
+        } else {
+            SceneSet::Training
+        },
+        eval::DEFAULT_PATCH_PX,
+    );
     let truths: Vec<Truth> = SPREADS
         .iter()
         .map(|&s| Truth::new(&scene, &observer, &offsets, s))
         .collect();
     for &n in &sizes {
-        let limit = specgen::methods::spectral::per_nanometre(&Config { samples: n, ..base.clone() })
-            .expect("valid");
+        let limit = specgen::methods::spectral::per_nanometre(&Config {
+            samples: n,
+            ..base.clone()
+        })
+        .expect("valid");
         let one = std::slice::from_ref(&limit);
         println!(
             "per-nanometre limit: {}",
-            truths.iter().map(|t| format!("{:.3}", t.score(&scene, one).mean)).collect::<Vec<_>>().join(" ")
+            truths
+                .iter()
+                .map(|t| format!("{:.3}", t.score(&scene, one).mean))
+                .collect::<Vec<_>>()
+                .join(" ")
         );
     }
     let mut schemes = vec![FrameScheme::FIXED];
     if std::env::var("QUICK").is_ok() {
         schemes.clear();
         for strata in [Strata::Sensitivity, Strata::Density] {
-            for correction in [Correction::Shared, Correction::Others, Correction::Neighbours] {
-                schemes.push(FrameScheme { strata, order: Order::Golden, correction });
+            for correction in [
+                Correction::Shared,
+                Correction::Others,
+                Correction::Neighbours,
+            ] {
+                schemes.push(FrameScheme {
+                    strata,
+                    order: Order::Golden,
+                    correction,
+                });
             }
         }
     }
-    for strata in if std::env::var("QUICK").is_ok() { vec![] } else { vec![Strata::Sensitivity, Strata::Width] } {
-        for order in [Order::Shared, Order::Rotated, Order::Golden, Order::Scrambled] {
+    for strata in if std::env::var("QUICK").is_ok() {
+        vec![]
+    } else {
+        vec![Strata::Sensitivity, Strata::Width]
+    } {
+        for order in [
+            Order::Shared,
+            Order::Rotated,
+            Order::Golden,
+            Order::Scrambled,
+        ] {
             for correction in [
                 Correction::Right,
                 Correction::Left,

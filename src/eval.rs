@@ -486,7 +486,12 @@ pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
         curve_frames(config.frames)
             .into_iter()
             .filter(|&m| m < config.frames)
-            .map(|m| crate::generate_frames(&Config { frames: m, ..config.clone() }))
+            .map(|m| {
+                crate::generate_frames(&Config {
+                    frames: m,
+                    ..config.clone()
+                })
+            })
             .collect::<Result<_, _>>()?
     } else {
         Vec::new()

@@ -82,7 +82,11 @@ fn render(config: &Config, report: &Report) -> String {
 }
 
 /// A mean / p99 / max table, one line per spread.
-fn stats_block(out: &mut String, report: &Report, pick: impl Fn(&eval::Row) -> Option<eval::Stats>) {
+fn stats_block(
+    out: &mut String,
+    report: &Report,
+    pick: impl Fn(&eval::Row) -> Option<eval::Stats>,
+) {
     out.push_str("spread    mean     p99     max\n");
     for row in &report.rows {
         if let Some(s) = pick(row) {

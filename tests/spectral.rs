@@ -1,6 +1,7 @@
 //! The spectral method, materials and temporal sequences against their promises.
 
 use specgen::eval::{self, EvalOptions, Observer, SceneSet, Truth};
+use specgen::methods::spectral;
 use specgen::{Config, Mat3, Method, Mode, ReferenceLine, Table, materials};
 
 fn spectral(n: usize) -> Config {
@@ -117,18 +118,123 @@ fn error_falls_as_n_grows_and_beats_the_diagonal_method() {
     }
 }
 
+/// Mean CIEDE2000 of the frame average of `frames` on the training scene at `spread`.
+fn trained(frames: &[Table], spread: f64) -> f64 {
+    let scene = eval::scene(SceneSet::Training, eval::DEFAULT_PATCH_PX);
+    let medium = materials::lookup("N-BK7").unwrap();
+    let offsets = eval::medium_offsets(medium, &ReferenceLine::SodiumD.lines());
+    Truth::new(&scene, &Observer::default(), &offsets, spread)
+        .score(&scene, frames)
+        .mean
+}
+
 #[test]
-fn frame_average_converges() {
-    let mut previous = f64::INFINITY;
-    for frames in [1, 2, 4, 16] {
-        let tables = specgen::generate_frames(&Config {
-            frames,
-            ..spectral(4)
-        })
-        .unwrap();
-        let mean = judged(&tables, 8.0);
-        assert!(mean < previous, "{frames} frames: {mean} after {previous}");
-        previous = mean;
+fn frame_average_converges_to_the_per_nanometre_limit() {
+    for n in [4, 8] {
+        let limit = trained(&[spectral::per_nanometre(&spectral(n)).unwrap()], 8.0);
+        let mut previous = f64::INFINITY;
+        let mut last = 0.0;
+        for frames in [1, 2, 4, 16, 64] {
+            let tables = specgen::generate_frames(&Config {
+                frames,
+                ..spectral(n)
+            })
+            .unwrap();
+            let mean = trained(&tables, 8.0);
+            assert!(
+                mean < previous,
+                "N = {n}, {frames} frames: {mean} after {previous}"
+            );
+            previous = mean;
+            last = mean;
+        }
+        // Measured: N = 4 reaches 0.880 and N = 8 0.777 against a limit of 0.764.
+        assert!(
+            last < 1.16 * limit,
+            "N = {n}: 64 frames {last}, limit {limit}"
+        );
+    }
+}
+
+#[test]
+fn frame_matrices_average_to_the_bin_matrices() {
+    // Each bin visits each of its M strata once per cycle and the correction
+    // only moves residuals between bins, so the frames' matrices average to the
+    // bin's whole integral (the single table's, which counts whole 0.1 nm cells).
+    for n in [4, 8, 16] {
+        let single = specgen::generate(&spectral(n)).unwrap();
+        for frames in [3, 16] {
+            let tables = specgen::generate_frames(&Config {
+                frames,
+                ..spectral(n)
+            })
+            .unwrap();
+            for (k, bin) in single.samples.iter().enumerate() {
+                let mean = tables.iter().fold(Mat3::ZERO, |a, t| {
+                    a + Mat3(t.samples[k].matrix.0.map(|r| r.map(|v| v / frames as f64)))
+                });
+                assert!(
+                    mean.max_abs_diff(&bin.matrix) < 2e-3,
+                    "N = {n}, M = {frames}, bin {k}: {mean:?} vs {:?}",
+                    bin.matrix
+                );
+            }
+            // Frames differ in their matrices, not only in their offsets.
+            assert!(
+                tables[0].samples[0]
+                    .matrix
+                    .max_abs_diff(&tables[1].samples[0].matrix)
+                    > 1e-3
+            );
+        }
+    }
+}
+
+#[test]
+fn every_scheme_keeps_the_identity_and_the_single_frame() {
+    use spectral::{Correction, FrameScheme, Order, Strata};
+    let single = specgen::generate(&spectral(5)).unwrap();
+    for strata in [Strata::Sensitivity, Strata::Width, Strata::Density] {
+        for order in [
+            Order::Shared,
+            Order::Rotated,
+            Order::Golden,
+            Order::Scrambled,
+        ] {
+            for correction in [
+                Correction::Fixed,
+                Correction::Right,
+                Correction::Left,
+                Correction::Shared,
+                Correction::Others,
+                Correction::Neighbours,
+            ] {
+                let scheme = FrameScheme {
+                    strata,
+                    order,
+                    correction,
+                };
+                let one = spectral::generate_frames_with(&spectral(5), scheme).unwrap();
+                assert_eq!(one, vec![single.clone()], "{scheme:?}");
+                let config = Config {
+                    frames: 6,
+                    ..spectral(5)
+                };
+                let tables = spectral::generate_frames_with(&config, scheme).unwrap();
+                for (f, table) in tables.iter().enumerate() {
+                    let sum = table.samples.iter().fold(Mat3::ZERO, |a, s| a + s.matrix);
+                    assert!(
+                        sum.max_abs_diff(&Mat3::IDENTITY) < 1e-12,
+                        "{scheme:?} frame {f}"
+                    );
+                    // A frame built alone is the same frame.
+                    assert_eq!(
+                        &spectral::generate_frame_with(&config, f, scheme).unwrap(),
+                        table
+                    );
+                }
+            }
+        }
     }
 }
 
@@ -145,6 +251,80 @@ fn one_frame_is_the_single_set() {
     })
     .unwrap();
     assert_ne!(tables[0].offsets(), tables[1].offsets());
+    // generate_frame(config, f) is frame f of generate_frames.
+    let config = Config {
+        frames: 5,
+        ..spectral(7)
+    };
+    let all = specgen::generate_frames(&config).unwrap();
+    for (f, table) in all.iter().enumerate() {
+        assert_eq!(&specgen::generate_frame(&config, f).unwrap(), table);
+    }
+}
+
+#[test]
+fn eval_reports_the_curve_the_flicker_and_the_limit() {
+    let config = Config {
+        frames: 8,
+        ..spectral(4)
+    };
+    let options = EvalOptions {
+        scene: SceneSet::Training,
+        ..EvalOptions::default()
+    };
+    let report = eval::report(&config, &options).unwrap();
+    let single = eval::report(&spectral(4), &options).unwrap();
+    for (row, one) in report.rows.iter().zip(&single.rows) {
+        let frames: Vec<usize> = row.convergence.iter().map(|p| p.frames).collect();
+        assert_eq!(frames, [1, 2, 4, 8]);
+        assert_eq!(row.convergence[0].stats, one.config);
+        assert_eq!(row.convergence[3].stats, row.config);
+        assert_eq!(row.limit, one.limit);
+        assert!(row.limit.mean < row.config.mean && row.config.mean < one.config.mean);
+        let flicker = row.flicker.unwrap();
+        assert!(0.0 < flicker.mean && flicker.mean <= flicker.p99 && flicker.p99 <= flicker.max);
+        assert!(one.convergence.is_empty() && one.flicker.is_none());
+    }
+    assert_eq!(eval::curve_frames(1), [1]);
+    assert_eq!(eval::curve_frames(12), [1, 2, 4, 8, 12]);
+    assert_eq!(eval::curve_frames(16), [1, 2, 4, 8, 16]);
+}
+
+#[test]
+fn flicker_is_zero_for_identical_frames_and_the_fast_render_is_exact() {
+    let scene = eval::scene(SceneSet::Judging, eval::DEFAULT_PATCH_PX);
+    let medium = materials::lookup("N-BK7").unwrap();
+    let offsets = eval::medium_offsets(medium, &ReferenceLine::SodiumD.lines());
+    let truth = Truth::new(&scene, &Observer::default(), &offsets, 8.0);
+    let table = specgen::generate(&spectral(4)).unwrap();
+    let flicker = truth.flicker(&scene, &[table.clone(), table.clone()]);
+    assert!(flicker.max < 1e-9, "{flicker:?}");
+    // The render through running sums against a direct sum over the samples.
+    let frames = specgen::generate_frames(&Config {
+        frames: 3,
+        ..spectral(5)
+    })
+    .unwrap();
+    let fast = truth.render(&scene, &frames);
+    for (px, rgb) in fast.iter().enumerate() {
+        let x = px as f64 + 0.5;
+        let mut direct = [0.0; 3];
+        for t in &frames {
+            for s in &t.samples {
+                let p = (x + 8.0 * s.offset).rem_euclid(scene.width() as f64);
+                let patch = &scene.patches[(p / scene.patch_px as f64) as usize];
+                let c = specgen::colour_space::XYZ_TO_SRGB
+                    .apply(Observer::default().xyz(&patch.reflectance));
+                let part = s.matrix.apply(c);
+                for k in 0..3 {
+                    direct[k] += part[k] / 3.0;
+                }
+            }
+        }
+        for k in 0..3 {
+            assert!((rgb[k] - direct[k]).abs() < 1e-12, "pixel {px}");
+        }
+    }
 }
 
 #[test]

@@ -559,7 +559,6 @@ impl Cumulative {
         let (i, f) = self.split(t);
         std::array::from_fn(|k| self.white[i][k] + f * (self.white[i + 1][k] - self.white[i][k]))
     }
-
 }
 
 /// A running sum over the grid cells (`sum[i]` = Σ of cells before i) at the
