@@ -15,9 +15,10 @@
 //! schemes is the mean over N and spreads of log(mean) at 16 and 256 frames.
 //! `FrameScheme::DEFAULT` is the scheme that ranked first.
 
-use specgen::eval::{self, Observer, SceneSet, Truth};
+use specgen::Config;
+use specgen::judge::eval::{self, Observer, SceneSet, Truth};
 use specgen::methods::spectral::{Correction, FrameScheme, Order, Strata, generate_frames_with};
-use specgen::{Config, materials};
+use specgen::optics::materials;
 
 const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
 const FRAMES: [usize; 5] = [1, 4, 16, 64, 256];
@@ -29,7 +30,7 @@ fn main() {
         None => vec![4, 8, 16],
     };
     let base = Config {
-        material: Some("N-BK7".into()),
+        material: materials::lookup("N-BK7"),
         ..Config::spectral(4)
     };
     let observer = Observer::default();

@@ -1,11 +1,11 @@
 //! Everything that determines a table, validated in one place.
 
-use crate::basis::Basis;
-use crate::dispersion::{DispersionModel, LINES_HELIUM_D, LINES_SODIUM_D, ReferenceLines};
+use crate::colour::basis::Basis;
+use crate::colour::observer::Cmf;
 use crate::error::{Error, Setting};
-use crate::materials::{self, Material};
 use crate::methods::Method;
-use crate::observer::Cmf;
+use crate::optics::dispersion::{DispersionModel, LINES_HELIUM_D, LINES_SODIUM_D, ReferenceLines};
+use crate::optics::materials::Material;
 use crate::sampling::Mode;
 use serde::Serialize;
 
@@ -68,8 +68,8 @@ pub struct Config {
     /// How the matrices are built.
     pub method: Method,
     /// A catalogued material whose measured dispersion replaces [`Config::dispersion`]
-    /// for the offsets (looked up with [`materials::lookup`]).
-    pub material: Option<String>,
+    /// for the offsets ([`find`](crate::optics::materials::find) looks one up by name).
+    pub material: Option<&'static Material>,
     /// Number of per-frame sample sets (1 = a single set).
     pub frames: usize,
     /// How the spectral method reads a linear-sRGB colour as a spectrum.
@@ -102,7 +102,7 @@ impl Config {
         Config {
             samples,
             method: Method::Spectral,
-            cmf: Cmf::default_for(Method::Spectral),
+            cmf: Method::Spectral.default_cmf(),
             ..Config::default()
         }
     }
@@ -122,7 +122,6 @@ impl Config {
                 max: MAX_FRAMES,
             });
         }
-        self.resolved_material()?;
         if self.frames > 1 && self.method == Method::Diagonal {
             return Err(Error::FramesNeedSpectral {
                 frames: self.frames,
@@ -131,7 +130,7 @@ impl Config {
         if self.method == Method::Spectral {
             // The spectral method places its own bins over 380-780 nm: the mode and
             // the range do not apply, but the observer must cover those bins.
-            let (lo, hi) = crate::methods::spectral::RANGE_NM;
+            let (lo, hi) = crate::colour::grid::VisibleGrid::RANGE_NM;
             return match self.cmf.table_range() {
                 Some((t_lo, t_hi)) if t_lo > lo || t_hi < hi => Err(Error::ObserverTooNarrow {
                     cmf: self.cmf.name(),
@@ -170,23 +169,13 @@ impl Config {
         Ok(())
     }
 
-    /// The catalogued material named by [`Config::material`], if any.
-    pub fn resolved_material(&self) -> Result<Option<&'static Material>, Error> {
-        match &self.material {
-            None => Ok(None),
-            Some(name) => materials::lookup(name)
-                .map(Some)
-                .ok_or_else(|| Error::UnknownMaterial { name: name.clone() }),
-        }
-    }
-
     /// The normalised IOR offset at `lambda_nm`: the material's measured dispersion
     /// when one is set, otherwise the analytic model, relative to the reference lines.
-    pub fn offset_at(&self, lambda_nm: f64) -> Result<f64, Error> {
+    pub fn offset_at(&self, lambda_nm: f64) -> f64 {
         let lines = self.reference_line.lines();
-        Ok(match self.resolved_material()? {
+        match self.material {
             Some(material) => material.normalised_offset(lambda_nm, &lines),
             None => self.dispersion.offset(lambda_nm, &lines),
-        })
+        }
     }
 }

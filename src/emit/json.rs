@@ -50,7 +50,7 @@ struct ReferenceOut<'a> {
 #[derive(Serialize)]
 struct NumbersOut<'a> {
     samples: &'a [crate::table::Sample],
-    sum: crate::colour_space::Mat3,
+    sum: crate::colour::matrix::Mat3,
     xyz_weight_sum: [f64; 3],
     average_offset_distance: f64,
 }
@@ -90,7 +90,7 @@ fn config_out(c: &Config) -> ConfigOut<'_> {
     let spectral = c.method == Method::Spectral;
     let uses_range = c.mode.uses_range() && !spectral;
     let lines = c.reference_line.lines();
-    let material = c.resolved_material().ok().flatten();
+    let material = c.material;
     ConfigOut {
         samples: c.samples,
         method: c.method.name(),
