@@ -5,7 +5,8 @@
 //! cargo run --release --example fit_frames -- --n 4   # one size
 //! ```
 //!
-//! For each [`FrameScheme`] (strata × order × correction) and N it prints the
+//! It prints the per-nanometre limit, then for each [`FrameScheme`] (strata ×
+//! order × correction) and N the
 //! mean CIEDE2000 of the M-frame average on `specgen eval`'s scene built from
 //! the training spectra (never the judging ones) through N-BK7, for
 //! M = 1, 4, 16, 64, 256 at 8 px, the 256-frame average at 2 and 32 px, the
@@ -65,22 +66,6 @@ fn main() {
         );
     }
     let mut schemes = vec![FrameScheme::FIXED];
-    if std::env::var("QUICK").is_ok() {
-        schemes.clear();
-        for strata in [Strata::Sensitivity, Strata::Density] {
-            for correction in [
-                Correction::Shared,
-                Correction::Others,
-                Correction::Neighbours,
-            ] {
-                schemes.push(FrameScheme {
-                    strata,
-                    order: Order::Golden,
-                    correction,
-                });
-            }
-        }
-    }
     for strata in if std::env::var("QUICK").is_ok() {
         vec![]
     } else {

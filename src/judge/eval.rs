@@ -12,6 +12,15 @@
 //!   of the patch there, averaged over the frames of a temporal sequence.
 //!
 //! Both become CIELAB against the scene's white; the score is CIEDE2000.
+//! Beside it the report gives the per-nanometre limit of the configuration's
+//! basis (one matrix per nm, what the spectral method tends to) and, for a
+//! temporal sequence, the convergence curve over M = 1, 2, 4, … frames and the
+//! flicker: how far each frame's image lies from the frame average.
+//!
+//! A pixel sees each patch through a run of samples with neighbouring offsets,
+//! so the approximation sums their matrices from running sums ([`Truth::render`]):
+//! its cost grows with the number of patches a pixel's samples cross, not with
+//! N·M.
 
 use crate::colour::colorimetry::Colorimetry;
 use crate::colour::grid::VisibleGrid;
