@@ -47,7 +47,9 @@ impl ReferenceLine {
 }
 
 /// The settings of one table. [`Config::default`] is the reference tool's default.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+///
+/// It serialises (serde) in the shape of the `config` object of the JSON output.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Config {
     /// Number of wavelength samples, N.
     pub samples: usize,

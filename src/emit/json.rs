@@ -33,7 +33,8 @@ struct MaterialOut<'a> {
     reference_index: f64,
     /// Abbe number at the reference lines.
     abbe: f64,
-    /// glTF KHR_materials_dispersion's `dispersion` = 20 / V.
+    /// glTF KHR_materials_dispersion's `dispersion` = 20 / V_d (helium d,
+    /// whatever the reference line).
     gltf_dispersion: f64,
     source: &'a str,
 }
@@ -86,6 +87,14 @@ struct SequenceOut<'a> {
     frames: Vec<FrameOut<'a>>,
 }
 
+/// Every command writes a configuration in this one shape (the main command's
+/// JSON, `eval --format json`); fields are only ever added.
+impl Serialize for Config {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        config_out(self).serialize(serializer)
+    }
+}
+
 fn config_out(c: &Config) -> ConfigOut<'_> {
     let spectral = c.method == Method::Spectral;
     let uses_range = c.mode.uses_range() && !spectral;
@@ -102,7 +111,7 @@ fn config_out(c: &Config) -> ConfigOut<'_> {
             name: m.name,
             reference_index: m.reference_index(&lines),
             abbe: m.abbe(&lines),
-            gltf_dispersion: 20.0 / m.abbe(&lines),
+            gltf_dispersion: m.gltf_dispersion(),
             source: m.source,
         }),
         cmf: c.cmf.name(),

@@ -123,16 +123,17 @@ fn emit_tables(frames: &[Table], format: Format, options: EmitOptions) -> String
 }
 
 /// What the shader needs of the material the offsets come from, one line:
-/// its name, n at the reference line, Abbe number and glTF `dispersion`.
+/// its name, n at the reference line, Abbe number and glTF `dispersion`
+/// (always 20/V_d, helium d, as `KHR_materials_dispersion` defines it).
 fn material_note(config: &crate::config::Config) -> Option<String> {
     let material = config.material?;
     let lines = config.reference_line.lines();
     let (n, v) = (material.reference_index(&lines), material.abbe(&lines));
     let line = config.reference_line.name();
     Some(format!(
-        "Material: {} (n_{line} = {n:.5}, V_{line} = {v:.2}, glTF dispersion = 20/V = {:.4}): ior_n = {n:.5} + {:.6} * offsets[n]",
+        "Material: {} (n_{line} = {n:.5}, V_{line} = {v:.2}, glTF dispersion = 20/V_d = {:.4}): ior_n = {n:.5} + {:.6} * offsets[n]",
         material.name,
-        20.0 / v,
+        material.gltf_dispersion(),
         (n - 1.0) / v
     ))
 }

@@ -242,6 +242,9 @@ pub enum SceneSet {
 }
 
 impl SceneSet {
+    /// Every scene set, in the order `--help` lists them.
+    pub const ALL: [SceneSet; 2] = [SceneSet::Judging, SceneSet::Training];
+
     /// The name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
         match self {
@@ -275,8 +278,8 @@ pub fn scene(set: SceneSet, patch_px: usize) -> Scene {
 /// What `specgen eval` measures besides the configuration itself.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EvalOptions {
-    /// The medium's material name (see [`materials::lookup`]).
-    pub medium: String,
+    /// The medium the scene is seen through.
+    pub medium: &'static Material,
     /// Which spectra the scene shows.
     pub scene: SceneSet,
     /// Width of each patch, pixels.
@@ -290,7 +293,7 @@ pub struct EvalOptions {
 impl Default for EvalOptions {
     fn default() -> Self {
         EvalOptions {
-            medium: "N-BK7".into(),
+            medium: materials::lookup("N-BK7").expect("N-BK7 is catalogued"),
             scene: SceneSet::Judging,
             patch_px: DEFAULT_PATCH_PX,
             spreads_px: SPREADS_PX.to_vec(),
@@ -355,9 +358,7 @@ pub fn diagonal_candidates(config: &Config) -> Vec<Config> {
 /// Score `config` on the scene of `options`, beside the diagonal method's best mode.
 pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
     let frames = crate::generate_frames(config)?;
-    let medium = materials::lookup(&options.medium).ok_or_else(|| Error::UnknownMaterial {
-        name: options.medium.clone(),
-    })?;
+    let medium = options.medium;
     let candidates: Vec<(Mode, Table)> = diagonal_candidates(config)
         .into_iter()
         .map(|c| crate::generate(&c).map(|t| (c.mode, t)))

@@ -4,8 +4,9 @@ use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{ArgMatches, Args, Parser, Subcommand, parser::ValueSource};
 use specgen::colour::basis::Basis;
 use specgen::emit::Format;
+use specgen::judge::eval::SceneSet;
 use specgen::{
-    Cmf, Config, DispersionModel, MAX_FRAMES, MAX_SAMPLES, MIN_SAMPLES, Method, Mode,
+    Cmf, Config, DispersionModel, MAX_FRAMES, MAX_SAMPLES, MIN_SAMPLES, Material, Method, Mode,
     ReferenceLine, optics::materials,
 };
 use std::path::PathBuf;
@@ -129,7 +130,7 @@ pub struct GenerationArgs {
     /// Take the offsets from a catalogued material's measured dispersion instead of
     /// --dispersion (case-insensitive; see --list-materials).
     #[arg(long, value_name = "NAME", value_parser = parse_material)]
-    pub material: Option<String>,
+    pub material: Option<&'static Material>,
 
     /// Spectral-upsampling basis of --method spectral: mallett2019 (Mallett &
     /// Yuksel 2019, smooth and within [0, 1]) or fitted (least squares on the
@@ -156,6 +157,28 @@ pub struct GenerationArgs {
     pub reference_line: ReferenceLine,
 }
 
+/// How `eval` writes its report.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ReportFormat {
+    /// A table for people.
+    Text,
+    /// One JSON object with the configuration and every figure.
+    Json,
+}
+
+impl ReportFormat {
+    /// Every report format, in the order `--help` lists them.
+    pub const ALL: [ReportFormat; 2] = [ReportFormat::Text, ReportFormat::Json];
+
+    /// The name used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            ReportFormat::Text => "text",
+            ReportFormat::Json => "json",
+        }
+    }
+}
+
 impl GenerationArgs {
     /// The library configuration these flags describe. `matches` tells which of
     /// the observer flags came last.
@@ -170,7 +193,7 @@ impl GenerationArgs {
             correct: !self.no_correct,
             reference_line: self.reference_line,
             method: self.method,
-            material: self.material.as_deref().map(materials::find).transpose()?,
+            material: self.material,
             frames: self.frames,
             basis: self.basis,
         })
@@ -224,9 +247,9 @@ fn parse_frames(s: &str) -> Result<usize, String> {
     }
 }
 
-fn parse_material(s: &str) -> Result<String, String> {
+fn parse_material(s: &str) -> Result<&'static Material, String> {
     match materials::lookup(s) {
-        Some(m) => Ok(m.name.to_string()),
+        Some(m) => Ok(m),
         None => {
             let names: Vec<&str> = materials::all().iter().map(|m| m.name).collect();
             Err(format!("unknown material (allowed: {})", names.join(", ")))
@@ -276,19 +299,19 @@ pub struct EvalArgs {
 
     /// Report format: text (a table) or json.
     #[arg(short = 'f', long, value_name = "FORMAT", default_value = "text",
-          value_parser = PossibleValuesParser::new(["text", "json"]))]
-    pub format: String,
+          value_parser = named(&ReportFormat::ALL, ReportFormat::name))]
+    pub format: ReportFormat,
 
     /// The medium the scene is seen through (a catalogued material).
     #[arg(long, value_name = "NAME", default_value = "N-BK7", value_parser = parse_material)]
-    pub medium: String,
+    pub medium: &'static Material,
 
     /// Which spectra the scene shows: judging (two ColorChecker measurements and
     /// Luo's memory colours, held out from fitting) or training (CIE 224 CES and
     /// CIE 13.3 TCS, what the spectral method's placement was fitted on).
     #[arg(long, value_name = "SET", default_value = "judging",
-          value_parser = PossibleValuesParser::new(["judging", "training"]))]
-    pub scene: String,
+          value_parser = named(&SceneSet::ALL, SceneSet::name))]
+    pub scene: SceneSet,
 
     /// Width of each patch of the scene in pixels (4 to 4096).
     #[arg(long, value_name = "PX", default_value_t = specgen::judge::eval::DEFAULT_PATCH_PX,
@@ -356,7 +379,7 @@ pub struct PreviewArgs {
 
     /// The medium the scene is seen through (a catalogued material).
     #[arg(long, value_name = "NAME", default_value = "N-BK7", value_parser = parse_material)]
-    pub medium: String,
+    pub medium: &'static Material,
 
     /// Also render a second configuration, given as generation flags in one
     /// argument (e.g. --compare '-n 8 --method spectral'), with its own ΔE panel.

@@ -61,7 +61,7 @@ pub fn preview(args: &PreviewArgs, matches: &ArgMatches) -> Result<(), String> {
         scene: args.scene,
         size: args.size.unwrap_or(default_size),
         spread_px: args.spread,
-        medium: args.medium.clone(),
+        medium: args.medium,
     };
     // Validate every configuration before the costly part.
     for (i, config) in configs.iter().enumerate() {

@@ -1,26 +1,22 @@
 //! Text the command line prints besides the constants: the eval report and the
 //! material catalogue.
 
-use crate::cli::EvalArgs;
-use specgen::judge::eval::{self, EvalOptions, Report, SceneSet};
+use crate::cli::{EvalArgs, ReportFormat};
+use specgen::judge::eval::{self, EvalOptions, Report};
 use specgen::optics::materials;
 use specgen::{Config, Error};
 
 /// Run `specgen eval` for `config` and render the report in the requested format.
 pub fn eval(config: &Config, args: &EvalArgs) -> Result<String, Error> {
     let options = EvalOptions {
-        medium: args.medium.clone(),
-        scene: if args.scene == "training" {
-            SceneSet::Training
-        } else {
-            SceneSet::Judging
-        },
+        medium: args.medium,
+        scene: args.scene,
         patch_px: args.patch,
         phase: args.phase,
         ..EvalOptions::default()
     };
     let report = eval::report(config, &options)?;
-    Ok(if args.format == "json" {
+    Ok(if args.format == ReportFormat::Json {
         let value = serde_json::json!({ "config": config, "report": report });
         let mut text = serde_json::to_string_pretty(&value).expect("a report always serialises");
         text.push('\n');

@@ -27,11 +27,11 @@ pub use scene::{
 };
 
 use crate::config::Config;
-use crate::error::{Error, PictureError};
+use crate::error::PictureError;
 use crate::judge::caption::{describe, trim};
 use crate::judge::eval::{self, Observer, Stats};
 use crate::judge::image::{heat_map, nice_ceiling, to_srgb8, xyz_to_srgb8};
-use crate::optics::materials;
+use crate::optics::materials::{self, Material};
 use crate::table::Frames;
 
 /// What a preview shows besides the configurations.
@@ -43,8 +43,8 @@ pub struct PreviewOptions {
     pub size: (usize, usize),
     /// F–C spread, pixels (at the right edge, for the glass scene).
     pub spread_px: f64,
-    /// The medium's material name (see [`materials::lookup`]).
-    pub medium: String,
+    /// The medium the scene is seen through.
+    pub medium: &'static Material,
 }
 
 impl Default for PreviewOptions {
@@ -53,7 +53,7 @@ impl Default for PreviewOptions {
             scene: SceneKind::Glass,
             size: DEFAULT_SIZE,
             spread_px: DEFAULT_SPREAD_PX,
-            medium: "N-BK7".into(),
+            medium: materials::lookup("N-BK7").expect("N-BK7 is catalogued"),
         }
     }
 }
@@ -98,9 +98,7 @@ pub fn compute(
     options: &PreviewOptions,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Result<Preview, PictureError> {
-    let medium = materials::lookup(&options.medium).ok_or_else(|| Error::UnknownMaterial {
-        name: options.medium.clone(),
-    })?;
+    let medium = options.medium;
     let frames: Vec<Frames> = configs
         .iter()
         .map(crate::generate_frames)
