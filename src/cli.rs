@@ -283,8 +283,8 @@ pub struct EvalArgs {
     #[arg(long, value_name = "NAME", default_value = "N-BK7", value_parser = parse_material)]
     pub medium: String,
 
-    /// Which spectra the scene shows: judging (two ColorChecker measurements and
-    /// Luo's memory colours, held out from fitting) or training (CIE 224 CES and
+    /// Which spectra the scene shows: judging (Ohta's ColorChecker and Luo's
+    /// memory colours, held out from fitting) or training (CIE 224 CES and
     /// CIE 13.3 TCS, what the spectral method's placement was fitted on).
     #[arg(long, value_name = "SET", default_value = "judging",
           value_parser = PossibleValuesParser::new(["judging", "training"]))]
