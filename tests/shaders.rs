@@ -1005,19 +1005,15 @@ fn snippet_only_appends_to_the_reference_layouts() {
     }
 }
 
-// ---------------------------------------------------------------- README
+// ---------------------------------------------------------------- docs/shaders.md
 
-/// The README's shader examples: (language, flags of the block they follow, code).
-fn readme_examples() -> Vec<(String, Vec<String>, String)> {
-    let readme =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
-    let section = readme
-        .split("\n## Shader languages\n")
-        .nth(1)
-        .expect("the README has a Shader languages section");
-    let section = section.split("\n## ").next().unwrap();
+/// The shader guide's examples: (language, flags of the block they follow, code).
+fn guide_examples() -> Vec<(String, Vec<String>, String)> {
+    let guide =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/shaders.md"))
+            .unwrap();
     let mut out = Vec::new();
-    let mut blocks = section.split("\n```");
+    let mut blocks = guide.split("\n```");
     blocks.next();
     while let (Some(block), Some(_prose)) = (blocks.next(), blocks.next()) {
         let (language, code) = block.split_once('\n').unwrap();
@@ -1041,8 +1037,8 @@ fn specgen_output(flags: &[String]) -> String {
 }
 
 #[test]
-fn readme_examples_compile() {
-    let examples = readme_examples();
+fn guide_examples_compile() {
+    let examples = guide_examples();
     let languages: Vec<&str> = examples.iter().map(|(l, _, _)| l.as_str()).collect();
     assert_eq!(
         languages,
@@ -1084,9 +1080,9 @@ fn readme_examples_compile() {
                         .args(["--edition", "2021", "-A", "dead_code", "-o"])
                         .arg(&exe)
                         .arg(&path),
-                    "rustc on the README example",
+                    "rustc on the guide's Rust example",
                 );
-                run(&mut Command::new(&exe), "the README's Rust example");
+                run(&mut Command::new(&exe), "the guide's Rust example");
             }
             "cpp" => {
                 if let Some(cxx) = have_cxx() {
@@ -1100,7 +1096,7 @@ fn readme_examples_compile() {
                             .args(["-std=c++17", "-Wall", "-Werror", "-o"])
                             .arg(scratch("readme-cpp"))
                             .arg(&path),
-                        "the README's C++ example",
+                        "the guide's C++ example",
                     );
                 }
             }
