@@ -1,4 +1,4 @@
-//! JSON: the whole table, full double precision, schema documented in the README.
+//! JSON: the whole table, full double precision, schema documented in docs/shaders.md.
 //! Several frames share the configuration and list their numbers under `frames`.
 
 use crate::config::Config;
