@@ -156,9 +156,9 @@ impl Config {
         if self.mode == Mode::Fraunhofer && !(3..=4).contains(&self.samples) {
             return Err(Error::FraunhoferCount { got: self.samples });
         }
-        if let (true, Some((table_min, table_max))) =
-            (self.mode.uses_range(), self.cmf.table_range())
-            && (self.min_nm < table_min || self.max_nm > table_max)
+        let table = self.cmf.table_range().filter(|_| self.mode.uses_range());
+        if let Some((table_min, table_max)) = table
+            .filter(|&(table_min, table_max)| self.min_nm < table_min || self.max_nm > table_max)
         {
             return Err(Error::RangeOutsideTable {
                 table: self.cmf.name(),

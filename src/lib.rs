@@ -16,16 +16,46 @@
 //! sample wavelengths, the K_n and the offsets; [`emit`] writes them in the
 //! language the user pastes them into.
 //!
-//! The pipeline is `Config → samples → matrices → Table`:
+//! The pipeline is `Config → samples → matrices → Table → emit`. A build
+//! script can write the constants for a shader at build time, with
+//! `specgen = { version = "0.1", default-features = false }` under
+//! `[build-dependencies]` (generation and emitting only):
 //!
 //! ```
-//! use specgen::{Config, Mode, emit::{emit, EmitOptions, Format}};
+//! // build.rs
+//! use specgen::emit::{EmitOptions, Format, emit_frames};
+//! use specgen::{Config, Method, optics::materials};
 //!
-//! let config = Config { samples: 8, mode: Mode::Gaussian, ..Config::default() };
-//! let table = specgen::generate(&config)?;
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! // Eight spectral bins, offsets of N-BK7, glTF's helium d line.
+//! let config = Config {
+//!     material: Some(materials::find("N-BK7")?),
+//!     reference_line: specgen::ReferenceLine::HeliumD,
+//!     ..Config::spectral(8)
+//! };
+//! assert_eq!(config.method, Method::Spectral);
+//! let frames = specgen::generate_frames(&config)?;
+//! let table = frames.first();
 //! assert_eq!(table.samples.len(), 8);
-//! // Σ K_n is the identity to the precision of the sRGB matrices.
-//! assert!(table.sum.max_abs_diff(&specgen::Mat3::IDENTITY) < 1e-6);
+//! // Σ K_n = I: an undispersed white stays white.
+//! assert!(table.sum.max_abs_diff(&specgen::Mat3::IDENTITY) < 1e-12);
+//!
+//! let wgsl = emit_frames(&frames, Format::Wgsl, EmitOptions { snippet: true, ..EmitOptions::default() });
+//! assert!(wgsl.contains("fn specgen_ior("));
+//! # let out_dir = std::env::temp_dir();
+//! // In a real build script: let out_dir = std::env::var("OUT_DIR")?;
+//! std::fs::write(std::path::Path::new(&out_dir).join("dispersion.wgsl"), wgsl)?;
+//! # Ok(())
+//! # }
+//! ```
+//!
+//! The reference tool's defaults (four Fraunhofer lines, the diagonal method)
+//! are [`Config::default`]:
+//!
+//! ```
+//! use specgen::emit::{EmitOptions, Format, emit};
+//!
+//! let table = specgen::generate(&specgen::Config::default())?;
 //! let glsl = emit(&table, Format::Glsl, EmitOptions::default());
 //! assert!(glsl.starts_with("const mat3 K0 = mat3("));
 //! # Ok::<(), specgen::Error>(())
@@ -43,7 +73,7 @@
 //! - `judge` (feature `judge`): colour difference, `eval`, `preview`, `plot`.
 //!
 //! # Features
-//! - `judge`: scoring and pictures ([`judge`]); pulls in palette, plotters, png
+//! - `judge`: scoring and pictures (the `judge` module); pulls in palette, plotters, png
 //!   and the DejaVu font.
 //! - `parallel`: renders previews on every core with rayon.
 //! - `cli` (default): the `specgen` binary; implies `judge` and `parallel` and pulls

@@ -43,7 +43,7 @@ const HEAT: [[f64; 3]; 8] = [
 ];
 
 /// The heat-map colour of `t` in [0, 1] (clamped).
-pub fn heat(t: f64) -> [u8; 3] {
+pub(crate) fn heat(t: f64) -> [u8; 3] {
     let x = if t.is_nan() { 1.0 } else { t.clamp(0.0, 1.0) } * (HEAT.len() - 1) as f64;
     let i = (x.floor() as usize).min(HEAT.len() - 2);
     let f = x - i as f64;
@@ -51,7 +51,7 @@ pub fn heat(t: f64) -> [u8; 3] {
 }
 
 /// The smallest of 1, 2, 5 × 10^k at or above `v` (at least 0.1).
-pub fn nice_ceiling(v: f64) -> f64 {
+pub(crate) fn nice_ceiling(v: f64) -> f64 {
     let v = if v.is_finite() { v.max(0.1) } else { 0.1 };
     let base = 10f64.powf(v.log10().floor());
     [1.0, 2.0, 5.0, 10.0]
@@ -62,7 +62,7 @@ pub fn nice_ceiling(v: f64) -> f64 {
 }
 
 /// A per-pixel ΔE as a heat-map from 0 to `scale`.
-pub fn heat_map(delta_e: &[f64], scale: f64) -> Vec<[u8; 3]> {
+pub(crate) fn heat_map(delta_e: &[f64], scale: f64) -> Vec<[u8; 3]> {
     delta_e.iter().map(|&d| heat(d / scale)).collect()
 }
 

@@ -22,7 +22,7 @@
 //! sensitivity and u the normalised dispersion (many narrow bins where the eye
 //! is sensitive and where the refraction changes fastest), and each bin's offset
 //! is the w-weighted mean of u over the bin. Both were fitted on the training
-//! scene of [`crate::judge::eval`]: `cargo run --release --example fit_spectral --
+//! scene of `judge::eval` (feature `judge`): `cargo run --release --example fit_spectral --
 //! --write` regenerates `spectral_fit.rs`. A sample's reported wavelength is
 //! where u takes its offset.
 //!

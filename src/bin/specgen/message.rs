@@ -12,10 +12,11 @@ pub fn one_line(e: &clap::Error) -> String {
         .unwrap_or(headline)
         .trim()
         .to_string();
-    if let Some(ContextValue::Strings(values)) = e.get(ContextKind::ValidValue)
-        && !values.is_empty()
-    {
-        line.push_str(&format!(" (allowed: {})", values.join(", ")));
+    match e.get(ContextKind::ValidValue) {
+        Some(ContextValue::Strings(values)) if !values.is_empty() => {
+            line.push_str(&format!(" (allowed: {})", values.join(", ")));
+        }
+        _ => {}
     }
     match e.get(ContextKind::SuggestedArg) {
         Some(ContextValue::String(s)) => line.push_str(&format!(" (did you mean '{s}'?)")),

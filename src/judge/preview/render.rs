@@ -171,7 +171,7 @@ fn sorted(values: &[f64]) -> (Vec<usize>, Vec<f64>) {
 }
 
 /// The spectral truth of `picture` seen through a medium whose normalised
-/// dispersion at 380, 381, …, 780 nm is `medium` ([`eval::medium_offsets`]): CIE
+/// dispersion at 380, 381, …, 780 nm is `medium` ([`medium_offsets`](crate::judge::eval::medium_offsets)): CIE
 /// XYZ per pixel, white at `observer.white`. `progress` hears of each row.
 pub fn truth(
     picture: &Picture,
@@ -206,7 +206,7 @@ pub fn truth(
 }
 
 /// The linear sRGB of each palette entry (what the approximation is given).
-pub fn palette_rgb(picture: &Picture, observer: &Observer) -> Vec<[f64; 3]> {
+pub(crate) fn palette_rgb(picture: &Picture, observer: &Observer) -> Vec<[f64; 3]> {
     picture
         .palette
         .iter()
