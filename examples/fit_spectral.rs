@@ -106,16 +106,68 @@ fn objective(scores: [[f64; 4]; 3], diagonal: [[f64; 4]; 3]) -> f64 {
     (r / 3.0).powf(1.0 / 16.0) + penalty
 }
 
+/// What the command line asks for.
+struct Options {
+    /// Replace `src/methods/spectral_fit.rs` with the result.
+    write: bool,
+    /// Refit only this size (`--only N`).
+    only: Option<usize>,
+    /// Refit only the exponents (`--exponents-only`).
+    exponents_only: bool,
+}
+
+impl Options {
+    fn from_args() -> Options {
+        let args: Vec<String> = std::env::args().collect();
+        Options {
+            write: args.iter().any(|a| a == "--write"),
+            only: args
+                .iter()
+                .position(|a| a == "--only")
+                .and_then(|i| args.get(i + 1))
+                .and_then(|v| v.parse().ok()),
+            exponents_only: args.iter().any(|a| a == "--exponents-only"),
+        }
+    }
+}
+
+/// A placement: bin edges and sample wavelengths, nm.
+type Placement = (Vec<f64>, Vec<f64>);
+
 fn main() -> Result<(), specgen::Error> {
-    let write = std::env::args().any(|a| a == "--write");
+    let options = Options::from_args();
     let base = Config {
         method: Method::Spectral,
         material: materials::lookup("N-BK7"),
         ..Config::spectral(4)
     };
     let bench = Bench::new(&base);
+    let exponents = fit_exponents(&bench, &base)?;
+    let (alpha, beta) = (exponents[0].1, exponents[0].2);
+    let mut fitted = Vec::new();
+    for n in (3..=FITTED_MAX_SAMPLES)
+        .filter(|n| !options.exponents_only && options.only.is_none_or(|o| o == *n))
+    {
+        let (edges, wl) = fit_placement(&bench, &base, n, (alpha, beta))?;
+        fitted.push((n, edges, wl));
+    }
+    // Sizes not refitted in this run keep their current placement.
+    for (size, e, w) in FITTED {
+        if !fitted.iter().any(|(n, _, _)| n == size) {
+            fitted.push((*size, e.to_vec(), w.to_vec()));
+        }
+    }
+    fitted.sort_by_key(|(n, _, _)| *n);
+    if options.write {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/src/methods/spectral_fit.rs");
+        std::fs::write(path, fit_source(&exponents, &fitted)).expect("the source tree is writable");
+        println!("wrote {path}");
+    }
+    Ok(())
+}
 
-    // Exponents for large N, one pair per size.
+/// The best placement exponents (α, β) on a grid, for each large size.
+fn fit_exponents(bench: &Bench, base: &Config) -> Result<Vec<(usize, f64, f64)>, specgen::Error> {
     let alphas = [0.0, 0.25, 0.5, 0.75, 1.0];
     let betas = [0.0, 0.25, 0.5, 0.75, 1.0];
     let mut exponents = Vec::new();
@@ -142,149 +194,145 @@ fn main() -> Result<(), specgen::Error> {
         );
         exponents.push((n, best.1, best.2));
     }
-    let (alpha, beta) = (exponents[0].1, exponents[0].2);
+    Ok(exponents)
+}
 
-    let mut fitted = Vec::new();
-    // `--only N` refits one size and keeps the others.
-    let args: Vec<String> = std::env::args().collect();
-    let only: Option<usize> = args
+/// The best placement of `n` bins: coordinate descent from the current table's
+/// placement and from the density rule at a few exponents.
+fn fit_placement(
+    bench: &Bench,
+    base: &Config,
+    n: usize,
+    (alpha, beta): (f64, f64),
+) -> Result<Placement, specgen::Error> {
+    let config = Config {
+        samples: n,
+        ..base.clone()
+    };
+    let diagonal = bench.diagonal(&config);
+    let response = Response::new(&config)?;
+    let score = |edges: &[f64], wl: &[f64]| {
+        objective(
+            bench.phases(&response.table_at(&config, edges, Some(wl))),
+            diagonal,
+        )
+    };
+    let mut starts: Vec<Placement> = FITTED
         .iter()
-        .position(|a| a == "--only")
-        .and_then(|i| args.get(i + 1))
-        .and_then(|v| v.parse().ok());
-    let exponents_only = args.iter().any(|a| a == "--exponents-only");
-    for n in (3..=FITTED_MAX_SAMPLES).filter(|n| !exponents_only && only.is_none_or(|o| o == *n)) {
-        let config = Config {
-            samples: n,
-            ..base.clone()
-        };
-        let diagonal = bench.diagonal(&config);
-        let response = Response::new(&config)?;
-        let score = |edges: &[f64], wl: &[f64]| {
-            objective(
-                bench.phases(&response.table_at(&config, edges, Some(wl))),
-                diagonal,
-            )
-        };
-        let mut best_overall: Option<(f64, f64, Vec<f64>, Vec<f64>)> = None;
-        // Start from the current table's placement and from the density rule
-        // at a few exponents; keep the best descent.
-        let mut starts: Vec<(Vec<f64>, Vec<f64>)> = FITTED
+        .filter(|(size, _, _)| *size == n)
+        .map(|(_, e, w)| (e.to_vec(), w.to_vec()))
+        .collect();
+    for (a0, b0) in [(alpha, beta), (0.25, 0.5), (1.0, 0.0)] {
+        let edges = response.bin_edges(n, a0, b0);
+        let wl = response
+            .table(&config, &edges)
+            .samples
             .iter()
-            .filter(|(size, _, _)| *size == n)
-            .map(|(_, e, w)| (e.to_vec(), w.to_vec()))
+            .map(|s| s.wavelength_nm)
             .collect();
-        for (a0, b0) in [(alpha, beta), (0.25, 0.5), (1.0, 0.0)] {
-            let edges = response.bin_edges(n, a0, b0);
-            let wl = response
-                .table(&config, &edges)
-                .samples
-                .iter()
-                .map(|s| s.wavelength_nm)
-                .collect();
-            starts.push((edges, wl));
-        }
-        for (mut edges, mut wl) in starts {
-            let mut best = score(&edges, &wl);
-            let start = best;
-            let mut step = 8.0;
-            while step >= 0.25 {
-                let mut improved = false;
-                for k in 1..n {
-                    for dir in [-1.0, 1.0] {
-                        let mut e = edges.clone();
-                        e[k] += dir * step;
-                        if e[k] <= e[k - 1] + 1.0 || e[k] >= e[k + 1] - 1.0 {
-                            continue;
-                        }
-                        let mut w = wl.clone();
-                        for j in [k - 1, k] {
-                            w[j] = w[j].clamp(e[j] + 0.1, e[j + 1] - 0.1);
-                        }
-                        let v = score(&e, &w);
-                        if v < best {
-                            (best, edges, wl, improved) = (v, e, w, true);
-                        }
-                    }
-                }
-                for k in 0..n {
-                    for dir in [-1.0, 1.0] {
-                        let mut w = wl.clone();
-                        w[k] += dir * step;
-                        if w[k] <= edges[k] || w[k] >= edges[k + 1] {
-                            continue;
-                        }
-                        let v = score(&edges, &w);
-                        if v < best {
-                            (best, wl, improved) = (v, w, true);
-                        }
-                    }
-                }
-                if !improved {
-                    step /= 2.0;
-                }
-            }
-            if best_overall.as_ref().is_none_or(|b| best < b.1) {
-                best_overall = Some((start, best, edges.clone(), wl.clone()));
-            }
-        }
-        let (start, best, edges, wl) = best_overall.expect("at least one start");
-        println!(
-            "N = {n}: objective {start:.4} -> {best:.4}; edges {edges:.2?}; wavelengths {wl:.2?}"
-        );
-        fitted.push((n, edges, wl));
+        starts.push((edges, wl));
     }
+    let mut best_overall: Option<(f64, f64, Placement)> = None;
+    for start in starts {
+        let start_score = score(&start.0, &start.1);
+        let (best, placement) = descend(n, start, start_score, &score);
+        if best_overall.as_ref().is_none_or(|b| best < b.1) {
+            best_overall = Some((start_score, best, placement));
+        }
+    }
+    let (start, best, (edges, wl)) = best_overall.expect("at least one start");
+    println!("N = {n}: objective {start:.4} -> {best:.4}; edges {edges:.2?}; wavelengths {wl:.2?}");
+    Ok((edges, wl))
+}
 
-    // Sizes not refitted in this run keep their current placement.
-    for (size, e, w) in FITTED {
-        if !fitted.iter().any(|(n, _, _)| n == size) {
-            fitted.push((*size, e.to_vec(), w.to_vec()));
+/// Coordinate descent on the interior edges and the sample wavelengths, halving
+/// the step from 8 nm to 0.25 nm whenever no move improves `score`.
+fn descend(
+    n: usize,
+    (mut edges, mut wl): Placement,
+    mut best: f64,
+    score: &dyn Fn(&[f64], &[f64]) -> f64,
+) -> (f64, Placement) {
+    let mut step = 8.0;
+    while step >= 0.25 {
+        let mut improved = false;
+        for k in 1..n {
+            for dir in [-1.0, 1.0] {
+                let mut e = edges.clone();
+                e[k] += dir * step;
+                if e[k] <= e[k - 1] + 1.0 || e[k] >= e[k + 1] - 1.0 {
+                    continue;
+                }
+                let mut w = wl.clone();
+                for j in [k - 1, k] {
+                    w[j] = w[j].clamp(e[j] + 0.1, e[j + 1] - 0.1);
+                }
+                let v = score(&e, &w);
+                if v < best {
+                    (best, edges, wl, improved) = (v, e, w, true);
+                }
+            }
+        }
+        for k in 0..n {
+            for dir in [-1.0, 1.0] {
+                let mut w = wl.clone();
+                w[k] += dir * step;
+                if w[k] <= edges[k] || w[k] >= edges[k + 1] {
+                    continue;
+                }
+                let v = score(&edges, &w);
+                if v < best {
+                    (best, wl, improved) = (v, w, true);
+                }
+            }
+        }
+        if !improved {
+            step /= 2.0;
         }
     }
-    fitted.sort_by_key(|(n, _, _)| *n);
-    if write {
-        let mut src = String::new();
-        writeln!(src, "//! The spectral method's fitted default placements.").unwrap();
-        writeln!(src, "//!").unwrap();
-        writeln!(
-            src,
-            "//! Generated by `cargo run --release --example fit_spectral -- --write`"
-        )
-        .unwrap();
-        writeln!(
-            src,
-            "//! (see examples/fit_spectral.rs for what is minimised); do not edit."
-        )
-        .unwrap();
-        writeln!(src).unwrap();
-        writeln!(
-            src,
-            "/// (N, α, β): exponents of the placement density w^α·|du/dλ|^β for sizes"
-        )
-        .unwrap();
-        writeln!(src, "/// beyond [`FITTED`]; a size uses the nearest entry.").unwrap();
-        writeln!(src, "pub const EXPONENTS: &[(usize, f64, f64)] = &[").unwrap();
-        for (n, a, b) in &exponents {
-            writeln!(src, "    ({n}, {a:?}, {b:?}),").unwrap();
-        }
-        writeln!(src, "];").unwrap();
-        writeln!(src).unwrap();
-        writeln!(
-            src,
-            "/// (N, bin edges from 380 to 780 nm, sample wavelengths), nm."
-        )
-        .unwrap();
-        writeln!(src, "#[rustfmt::skip]").unwrap();
-        writeln!(src, "pub const FITTED: &[(usize, &[f64], &[f64])] = &[").unwrap();
-        for (n, edges, wl) in &fitted {
-            let e: Vec<String> = edges.iter().map(|v| format!("{v:.2}")).collect();
-            let w: Vec<String> = wl.iter().map(|v| format!("{v:.2}")).collect();
-            writeln!(src, "    ({n}, &[{}], &[{}]),", e.join(", "), w.join(", ")).unwrap();
-        }
-        writeln!(src, "];").unwrap();
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/src/methods/spectral_fit.rs");
-        std::fs::write(path, src).expect("the source tree is writable");
-        println!("wrote {path}");
+    (best, (edges, wl))
+}
+
+/// The text of `src/methods/spectral_fit.rs` for these results.
+fn fit_source(exponents: &[(usize, f64, f64)], fitted: &[(usize, Vec<f64>, Vec<f64>)]) -> String {
+    let mut src = String::new();
+    writeln!(src, "//! The spectral method's fitted default placements.").unwrap();
+    writeln!(src, "//!").unwrap();
+    writeln!(
+        src,
+        "//! Generated by `cargo run --release --example fit_spectral -- --write`"
+    )
+    .unwrap();
+    writeln!(
+        src,
+        "//! (see examples/fit_spectral.rs for what is minimised); do not edit."
+    )
+    .unwrap();
+    writeln!(src).unwrap();
+    writeln!(
+        src,
+        "/// (N, α, β): exponents of the placement density w^α·|du/dλ|^β for sizes"
+    )
+    .unwrap();
+    writeln!(src, "/// beyond [`FITTED`]; a size uses the nearest entry.").unwrap();
+    writeln!(src, "pub const EXPONENTS: &[(usize, f64, f64)] = &[").unwrap();
+    for (n, a, b) in exponents {
+        writeln!(src, "    ({n}, {a:?}, {b:?}),").unwrap();
     }
-    Ok(())
+    writeln!(src, "];").unwrap();
+    writeln!(src).unwrap();
+    writeln!(
+        src,
+        "/// (N, bin edges from 380 to 780 nm, sample wavelengths), nm."
+    )
+    .unwrap();
+    writeln!(src, "#[rustfmt::skip]").unwrap();
+    writeln!(src, "pub const FITTED: &[(usize, &[f64], &[f64])] = &[").unwrap();
+    for (n, edges, wl) in fitted {
+        let e: Vec<String> = edges.iter().map(|v| format!("{v:.2}")).collect();
+        let w: Vec<String> = wl.iter().map(|v| format!("{v:.2}")).collect();
+        writeln!(src, "    ({n}, &[{}], &[{}]),", e.join(", "), w.join(", ")).unwrap();
+    }
+    writeln!(src, "];").unwrap();
+    src
 }
