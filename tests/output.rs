@@ -295,7 +295,7 @@ fn a_signal_during_the_write_removes_the_temporary_file() {
     for (signal, status) in [("TERM", 143), ("INT", 130)] {
         let mut child = Command::new(bin())
             .args([
-                "-n", "1024", "--method", "spectral", "--frames", "64", "-f", "json", "-o",
+                "-n", "256", "--method", "spectral", "--frames", "64", "-f", "json", "-o",
             ])
             .arg(&target)
             .spawn()

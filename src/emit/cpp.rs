@@ -40,17 +40,7 @@ const DIALECT: Dialect = Dialect {
     count: "const std::size_t {name} = {value};",
 };
 
-/// The shortest decimal that reads back as the same double, always with a `.`
-/// or an exponent so that it is a floating literal, and never `-0`.
-fn literal(value: f64) -> String {
-    // Writers check up front that every entry is finite.
-    if value == 0.0 {
-        return "0.0".to_string();
-    }
-    // Debug, unlike Display, keeps the `.0` on integral values and switches to
-    // exponent form for very small or large magnitudes.
-    format!("{value:?}")
-}
+use super::number::f64_literal as literal;
 
 fn padded(value: f64) -> String {
     let text = literal(value);

@@ -11,6 +11,30 @@ pub fn fixed_signed(value: f64) -> String {
     }
 }
 
+/// The shortest decimal that reads back as the same f32 (at most 9 significant
+/// digits), always with a `.` or an exponent so every target parses it as a
+/// float, and never `-0` (a zero's sign carries no meaning here and `-0.0` reads
+/// as a negated literal in some languages). `value` is rounded to f32 first;
+/// the writers only pass values that are finite as f32.
+pub fn f32_literal(value: f64) -> String {
+    let v = value as f32;
+    if v == 0.0 {
+        return "0.0".to_string();
+    }
+    // Debug, unlike Display, keeps the `.0` on integral values and switches to
+    // exponent form for very small or large magnitudes.
+    format!("{v:?}")
+}
+
+/// The shortest decimal that reads back as the same f64, with a `.` or an
+/// exponent and never `-0` (C++'s doubles).
+pub fn f64_literal(value: f64) -> String {
+    if value == 0.0 {
+        return "0.0".to_string();
+    }
+    format!("{value:?}")
+}
+
 /// Fixed, 8 decimals, sign only when negative.
 pub fn fixed(value: f64) -> String {
     format!("{value:.8}")

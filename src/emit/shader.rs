@@ -8,20 +8,7 @@ use crate::methods::Method;
 use crate::table::{Sample, Table};
 use std::io::{self, Write};
 
-/// The shortest decimal that reads back as the same f32 (at most 9 significant
-/// digits), always with a `.` or an exponent so every target parses it as a
-/// float, and never `-0` (a zero's sign carries no meaning here and `-0.0` reads
-/// as a negated literal in some languages).
-pub(super) fn f32_literal(value: f64) -> String {
-    // Writers check up front that every entry is finite as an f32.
-    let v = value as f32;
-    if v == 0.0 {
-        return "0.0".to_string();
-    }
-    // Debug, unlike Display, keeps the `.0` on integral values and switches to
-    // exponent form for very small or large magnitudes.
-    format!("{v:?}")
-}
+pub(super) use super::number::f32_literal;
 
 /// [`f32_literal`] with a space where a minus sign would stand, so columns of
 /// mixed signs line up.

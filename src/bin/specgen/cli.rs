@@ -1,7 +1,9 @@
 //! Command-line flags: every flag is declared and documented here, once.
 
 use clap::builder::{PossibleValuesParser, TypedValueParser};
-use clap::{ArgMatches, Args, Parser, Subcommand, parser::ValueSource};
+use clap::{
+    ArgMatches, Args, CommandFactory, FromArgMatches, Parser, Subcommand, parser::ValueSource,
+};
 use specgen::colour::basis::Basis;
 use specgen::emit::Format;
 use specgen::judge::eval::SceneSet;
@@ -456,5 +458,59 @@ fn parse_spread(s: &str) -> Result<f64, String> {
         _ => Err(format!(
             "expected a number of pixels from 0 to {MAX_SPREAD_PX}"
         )),
+    }
+}
+
+/// The configuration `--compare FLAGS` describes.
+pub fn compare_config(flags: &str) -> Result<specgen::Config, String> {
+    let words =
+        split_words(flags).ok_or_else(|| "invalid --compare: a quote is not closed".to_string())?;
+    let matches = CompareArgs::command()
+        .try_get_matches_from(words)
+        .map_err(|e| format!("invalid --compare: {}", super::message::one_line(&e)))?;
+    let args = CompareArgs::from_arg_matches(&matches)
+        .map_err(|e| format!("invalid --compare: {}", super::message::one_line(&e)))?;
+    args.generation
+        .config(&matches)
+        .map_err(|e| super::message::describe(&e))
+}
+
+/// Words separated by white space, with '…' and "…" quoting (for material
+/// names such as 'fused quartz'); `None` when a quote is left open.
+pub fn split_words(s: &str) -> Option<Vec<String>> {
+    let mut words = Vec::new();
+    let mut word: Option<String> = None;
+    let mut quote: Option<char> = None;
+    for c in s.chars() {
+        match (quote, c) {
+            (Some(q), c) if c == q => quote = None,
+            (Some(_), c) => word.get_or_insert_with(String::new).push(c),
+            (None, '\'' | '"') => {
+                quote = Some(c);
+                word.get_or_insert_with(String::new);
+            }
+            (None, c) if c.is_whitespace() => words.extend(word.take()),
+            (None, c) => word.get_or_insert_with(String::new).push(c),
+        }
+    }
+    if quote.is_some() {
+        return None;
+    }
+    words.extend(word);
+    Some(words)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::split_words;
+
+    #[test]
+    fn words_split_on_space_and_keep_quoted_names() {
+        assert_eq!(
+            split_words(" -n 8  --material 'fused quartz' --x \"\"").unwrap(),
+            ["-n", "8", "--material", "fused quartz", "--x", ""]
+        );
+        assert_eq!(split_words("-n 'open"), None);
+        assert!(split_words("   ").unwrap().is_empty());
     }
 }

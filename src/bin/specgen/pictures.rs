@@ -1,8 +1,8 @@
 //! `specgen plot` and `specgen preview`: check the flags, draw, write the file.
 
-use crate::cli::{CompareArgs, PlotArgs, PreviewArgs};
+use crate::cli::{PlotArgs, PreviewArgs, compare_config};
 use crate::output::Output;
-use clap::{ArgMatches, CommandFactory, FromArgMatches};
+use clap::ArgMatches;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use specgen::error::PictureError;
 use specgen::judge::plot::{self, PlotFormat};
@@ -153,45 +153,6 @@ fn own<'a>(matches: &'a ArgMatches, name: &str) -> &'a ArgMatches {
         .expect("dispatched on this subcommand")
 }
 
-/// The configuration `--compare FLAGS` describes.
-fn compare_config(flags: &str) -> Result<specgen::Config, String> {
-    let words =
-        split_words(flags).ok_or_else(|| "invalid --compare: a quote is not closed".to_string())?;
-    let matches = CompareArgs::command()
-        .try_get_matches_from(words)
-        .map_err(|e| format!("invalid --compare: {}", crate::message::one_line(&e)))?;
-    let args = CompareArgs::from_arg_matches(&matches)
-        .map_err(|e| format!("invalid --compare: {}", crate::message::one_line(&e)))?;
-    args.generation
-        .config(&matches)
-        .map_err(|e| crate::message::describe(&e))
-}
-
-/// Words separated by white space, with '…' and "…" quoting (for material
-/// names such as 'fused quartz'); `None` when a quote is left open.
-fn split_words(s: &str) -> Option<Vec<String>> {
-    let mut words = Vec::new();
-    let mut word: Option<String> = None;
-    let mut quote: Option<char> = None;
-    for c in s.chars() {
-        match (quote, c) {
-            (Some(q), c) if c == q => quote = None,
-            (Some(_), c) => word.get_or_insert_with(String::new).push(c),
-            (None, '\'' | '"') => {
-                quote = Some(c);
-                word.get_or_insert_with(String::new);
-            }
-            (None, c) if c.is_whitespace() => words.extend(word.take()),
-            (None, c) => word.get_or_insert_with(String::new).push(c),
-        }
-    }
-    if quote.is_some() {
-        return None;
-    }
-    words.extend(word);
-    Some(words)
-}
-
 /// A picture error as one line naming the flag at fault.
 fn describe(e: &PictureError, prefix: &str) -> String {
     match e {
@@ -199,20 +160,5 @@ fn describe(e: &PictureError, prefix: &str) -> String {
         PictureError::Spread { .. } => format!("invalid --spread: {e}"),
         PictureError::Size { .. } => format!("invalid --size: {e}"),
         PictureError::Drawing(_) => format!("cannot draw: {e}"),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::split_words;
-
-    #[test]
-    fn words_split_on_space_and_keep_quoted_names() {
-        assert_eq!(
-            split_words(" -n 8  --material 'fused quartz' --x \"\"").unwrap(),
-            ["-n", "8", "--material", "fused quartz", "--x", ""]
-        );
-        assert_eq!(split_words("-n 'open"), None);
-        assert!(split_words("   ").unwrap().is_empty());
     }
 }
