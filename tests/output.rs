@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::specgen;
+use common::{refused, specgen};
 use std::fs;
 use std::os::unix::fs::{FileTypeExt, MetadataExt, PermissionsExt};
 use std::path::Path;
@@ -28,6 +28,12 @@ fn is_root() -> bool {
 /// A path as a test passes it.
 fn s(p: &Path) -> &str {
     p.to_str().unwrap()
+}
+
+#[test]
+fn directories_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    refused(&["-o", s(dir.path())], "it is a directory");
 }
 
 #[test]

@@ -25,7 +25,10 @@ fuzz_target!(|data: &[u8]| {
         None => (&cli.generation, &matches),
         Some(Command::Eval(a)) => (&a.generation, matches.subcommand_matches("eval").unwrap()),
         Some(Command::Plot(a)) => (&a.generation, matches.subcommand_matches("plot").unwrap()),
-        Some(Command::Preview(a)) => (&a.generation, matches.subcommand_matches("preview").unwrap()),
+        Some(Command::Preview(a)) => (
+            &a.generation,
+            matches.subcommand_matches("preview").unwrap(),
+        ),
     };
     match generation.config(sub) {
         Ok(config) => check_config(

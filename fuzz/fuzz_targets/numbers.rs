@@ -15,19 +15,30 @@ fuzz_target!(|data: [u8; 8]| {
     let f = v as f32;
     if f.is_finite() {
         let text = f32_literal(v);
-        assert!(text.contains('.') || text.contains('e'), "{text} is not a float literal");
+        assert!(
+            text.contains('.') || text.contains('e'),
+            "{text} is not a float literal"
+        );
         assert!(!text.starts_with("-0.0") || f != 0.0, "{text}");
         assert_eq!(text.parse::<f32>().unwrap(), f, "{text} for {v:e}");
     }
     let text = f64_literal(v);
     assert!(text.contains('.') || text.contains('e'), "{text}");
-    assert_eq!(text.parse::<f64>().unwrap(), if v == 0.0 { 0.0 } else { v }, "{text}");
+    assert_eq!(
+        text.parse::<f64>().unwrap(),
+        if v == 0.0 { 0.0 } else { v },
+        "{text}"
+    );
     if v.abs() < 1e12 {
         for text in [fixed(v), fixed_signed(v).trim_start().to_string()] {
             let back: f64 = text.parse().unwrap();
             let ulp = v.abs() * f64::EPSILON * 4.0;
             assert!((back - v).abs() <= 5e-9 + ulp, "{text} for {v:e}");
-            assert_eq!(text.split_once('.').map(|(_, d)| d.len()), Some(8), "{text}");
+            assert_eq!(
+                text.split_once('.').map(|(_, d)| d.len()),
+                Some(8),
+                "{text}"
+            );
         }
     }
     let g = general(v);

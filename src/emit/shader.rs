@@ -207,7 +207,7 @@ pub(super) fn write_offsets_array(
         line(out, table)?;
         return write!(out, "{pad}{close}");
     }
-    write!(out, "{open}\n")?;
+    writeln!(out, "{open}")?;
     for (f, table) in frames.iter().enumerate() {
         if f > 0 {
             out.write_all(b",\n")?;
@@ -268,9 +268,9 @@ pub(super) fn write_preamble(
     } else {
         format!("{n} samples x {m} frames")
     };
-    write!(
+    writeln!(
         out,
-        "// specgen: {size}, {placement}, {offsets}, {} observer, reference line {}{weights}\n",
+        "// specgen: {size}, {placement}, {offsets}, {} observer, reference line {}{weights}",
         c.cmf.name(),
         c.reference_line.name(),
     )?;
@@ -286,9 +286,9 @@ pub(super) fn write_preamble(
         } else {
             format!(", frame {f}")
         };
-        write!(
+        writeln!(
             out,
-            "// Sample wavelengths (nm){which}: {}\n",
+            "// Sample wavelengths (nm){which}: {}",
             wavelengths.join(", ")
         )?;
     }

@@ -36,6 +36,12 @@ pub fn one_line(e: &clap::Error) -> String {
         (ErrorKind::UnknownArgument, Some(arg), _) => {
             format!("unexpected argument '{}' found", quoted(arg))
         }
+        (ErrorKind::InvalidSubcommand, _, _)
+            if context(ContextKind::InvalidSubcommand).is_some() =>
+        {
+            let name = context(ContextKind::InvalidSubcommand).unwrap_or_default();
+            format!("unrecognized subcommand '{}'", quoted(name))
+        }
         _ => {
             let rendered = e.render().to_string();
             let headline = rendered.lines().next().unwrap_or("invalid arguments");
@@ -59,5 +65,15 @@ pub fn one_line(e: &clap::Error) -> String {
         }
         _ => {}
     }
-    line
+    // Whatever clap quoted, no control character may break the line.
+    line.chars()
+        .flat_map(|c| {
+            let escaped: Vec<char> = if c.is_control() {
+                c.escape_debug().collect()
+            } else {
+                vec![c]
+            };
+            escaped
+        })
+        .collect()
 }
