@@ -2,6 +2,7 @@
 
 use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
+use crate::colour::working_space::ColourSpace;
 use crate::error::{Error, Setting};
 use crate::methods::Method;
 use crate::optics::dispersion::{DispersionModel, LINES_HELIUM_D, LINES_SODIUM_D, ReferenceLines};
@@ -72,8 +73,11 @@ pub struct Config {
     pub material: Option<&'static Material>,
     /// Number of per-frame sample sets (1 = a single set).
     pub frames: usize,
-    /// How the spectral method reads a linear-sRGB colour as a spectrum.
+    /// How the spectral method reads a colour as a spectrum (see
+    /// [`ColourSpace::default_basis`] for the best one in each space).
     pub basis: Basis,
+    /// The linear RGB the matrices act on: the renderer's working colour space.
+    pub colour_space: ColourSpace,
 }
 
 impl Default for Config {
@@ -91,6 +95,7 @@ impl Default for Config {
             material: None,
             frames: 1,
             basis: Basis::Mallett2019,
+            colour_space: ColourSpace::Srgb,
         }
     }
 }
@@ -109,6 +114,7 @@ impl Config {
 
     /// Check every setting and their combinations; the first problem found is returned.
     pub fn validate(&self) -> Result<(), Error> {
+        self.colour_space.validate()?;
         if !(MIN_SAMPLES..=MAX_SAMPLES).contains(&self.samples) {
             return Err(Error::SampleCount {
                 got: self.samples,

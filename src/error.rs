@@ -3,7 +3,21 @@
 //! Each variant names the setting at fault so that a front end can point at the
 //! flag or field the user wrote; see [`Error::setting`].
 
+use crate::colour::working_space::PrimariesProblem;
 use thiserror::Error;
+
+fn primaries_message(problem: PrimariesProblem) -> &'static str {
+    match problem {
+        PrimariesProblem::NonFinite => "every chromaticity coordinate must be a finite number",
+        PrimariesProblem::Collinear => {
+            "the three primaries lie on one line in the xy diagram and span no gamut"
+        }
+        PrimariesProblem::WhiteOutside => {
+            "the white point must lie strictly inside the triangle of the primaries"
+        }
+        PrimariesProblem::WhiteNoLuminance => "the white point's y must be positive",
+    }
+}
 
 /// The setting of a [`Config`](crate::Config) an error refers to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -22,6 +36,12 @@ pub enum Setting {
     Material,
     /// [`Config::frames`](crate::Config::frames).
     Frames,
+    /// [`Config::colour_space`](crate::Config::colour_space): which named space.
+    ColourSpace,
+    /// The primaries of a custom [`Config::colour_space`](crate::Config::colour_space).
+    Primaries,
+    /// The white point of a custom [`Config::colour_space`](crate::Config::colour_space).
+    White,
 }
 
 /// Everything that can go wrong when building a table.
@@ -110,6 +130,20 @@ pub enum Error {
         /// The requested count.
         frames: usize,
     },
+    /// No named colour space has this name.
+    #[error("unknown colour space '{name}'")]
+    UnknownColourSpace {
+        /// The name given.
+        name: String,
+    },
+    /// A custom colour space's primaries or white point span no usable gamut.
+    #[error("{}", primaries_message(*problem))]
+    InvalidPrimaries {
+        /// The primaries or the white point.
+        setting: Setting,
+        /// What is wrong.
+        problem: PrimariesProblem,
+    },
     /// The spectral method integrates 380-780 nm; this observer's table is narrower.
     #[error("the {cmf} table does not cover 380-780 nm, which the spectral method integrates")]
     ObserverTooNarrow {
@@ -127,6 +161,8 @@ impl Error {
             Error::UnknownMaterial { .. } => Setting::Material,
             Error::FrameCount { .. } | Error::FramesNeedSpectral { .. } => Setting::Frames,
             Error::ObserverTooNarrow { .. } => Setting::Cmf,
+            Error::UnknownColourSpace { .. } => Setting::ColourSpace,
+            Error::InvalidPrimaries { setting, .. } => *setting,
             Error::EmptyRange { .. } | Error::NoResponse { .. } => Setting::Min,
             Error::RangeOutsideTable { min, table_min, .. } => {
                 if min < table_min {

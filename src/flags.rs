@@ -17,6 +17,9 @@ pub fn flag(setting: Setting) -> &'static str {
         Setting::Cmf => "--cmf",
         Setting::Material => "--material",
         Setting::Frames => "--frames",
+        Setting::ColourSpace => "--colour-space",
+        Setting::Primaries => "--primaries",
+        Setting::White => "--white",
     }
 }
 
@@ -29,13 +32,35 @@ pub fn describe(e: &Error) -> String {
         Error::FraunhoferCount { .. } => "--n for --mode fraunhofer".to_string(),
         _ => flag(e.setting()).to_string(),
     };
-    let hint = match e {
+    let hint: &str = match e {
         Error::UnknownMaterial { .. } => " (see --list-materials)",
         Error::NoResponse { .. } => " (--no-correct)",
         Error::FramesNeedSpectral { .. } => " (--method spectral)",
+        Error::UnknownColourSpace { .. } => &space_names(),
+        Error::InvalidPrimaries {
+            setting: Setting::White,
+            ..
+        } => " (x,y inside the primaries' triangle, e.g. 0.3127,0.3290 for D65)",
+        Error::InvalidPrimaries { .. } => {
+            " (xr,yr,xg,yg,xb,yb: six finite numbers, three non-collinear points)"
+        }
         _ => "",
     };
     format!("invalid {flags}: {e}{hint}")
+}
+
+/// ` (allowed: …)` listing every name `--colour-space` takes.
+fn space_names() -> String {
+    use crate::colour::working_space::ColourSpace;
+    let names: Vec<&str> = ColourSpace::NAMED
+        .iter()
+        .map(|s| s.name())
+        .chain(ColourSpace::ALIASES.iter().map(|a| a.0))
+        .collect();
+    format!(
+        " (allowed: {}; or --primaries for others)",
+        names.join(", ")
+    )
 }
 
 #[cfg(test)]

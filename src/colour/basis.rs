@@ -11,41 +11,194 @@ use crate::colour::colorimetry::Colorimetry;
 use crate::colour::data::mallett2019::MALLETT2019_SRGB;
 use crate::colour::grid::VisibleGrid;
 use crate::colour::interpolate::interpolate_row;
+use crate::colour::matrix::Mat3;
 use crate::colour::observer::Cmf;
 use crate::colour::space::XYZ_TO_SRGB;
 use crate::colour::spectra;
+use crate::colour::working_space::ColourSpace;
 use serde::Serialize;
 use std::sync::OnceLock;
 
-/// Which spectral-upsampling basis reads a linear-sRGB colour as a spectrum.
+/// Which spectral-upsampling basis reads a colour as a spectrum.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Basis {
     /// Mallett & Yuksel (2019): smooth, non-negative, a partition of unity that
-    /// keeps red in the long wavelengths. The default.
+    /// keeps red in the long wavelengths. The default. Built for sRGB: in another
+    /// working space a colour is first converted to linear sRGB (the conjugated
+    /// basis), so a colour outside sRGB becomes a spectrum with negative parts.
     Mallett2019,
     /// The least-squares basis fitted to the training reflectances ([`fitted`]):
     /// the best linear estimate of measured spectra, not confined to [0, 1].
+    /// Built for sRGB, conjugated into other spaces like [`Basis::Mallett2019`].
     Fitted,
+    /// Three smooth bands built for the working space ([`GamutBands`]): a
+    /// non-negative partition of unity whose edges are fitted so that each band's
+    /// colour in the space comes as close as it can to that primary's unit vector.
+    Gamut,
 }
 
 impl Basis {
     /// Every basis, in the order `--help` lists them.
-    pub const ALL: [Basis; 2] = [Basis::Mallett2019, Basis::Fitted];
+    pub const ALL: [Basis; 3] = [Basis::Mallett2019, Basis::Fitted, Basis::Gamut];
 
     /// The name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
         match self {
             Basis::Fitted => "fitted",
             Basis::Mallett2019 => "mallett2019",
+            Basis::Gamut => "gamut",
         }
     }
 
-    /// (b_r, b_g, b_b) at `lambda_nm`.
+    /// (b_r, b_g, b_b) at `lambda_nm`, for linear sRGB.
     pub fn at(self, lambda_nm: f64) -> [f64; 3] {
-        match self {
-            Basis::Fitted => fitted_at(lambda_nm),
-            Basis::Mallett2019 => mallett2019(lambda_nm),
+        self.in_space(&ColourSpace::Srgb).at(lambda_nm)
+    }
+
+    /// The basis reading colours of `space` (which must be valid).
+    pub fn in_space(self, space: &ColourSpace) -> SpaceBasis {
+        let kind = match self {
+            Basis::Gamut => SpaceBasisKind::Gamut(GamutBands::fit(space)),
+            srgb_basis => SpaceBasisKind::Srgb {
+                basis: srgb_basis,
+                // ρ = b·c_sRGB = b·(A⁻¹ c): the row b(λ) times A⁻¹.
+                to_srgb: (!space.is_srgb()).then(|| space.to_srgb()),
+            },
+        };
+        SpaceBasis { kind }
+    }
+}
+
+/// A [`Basis`] in the coordinates of one working space: (b_r, b_g, b_b)(λ)
+/// with ρ(λ) = b(λ)·c for a colour c of that space.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpaceBasis {
+    kind: SpaceBasisKind,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum SpaceBasisKind {
+    /// An sRGB basis, conjugated when the space is not sRGB.
+    Srgb {
+        basis: Basis,
+        to_srgb: Option<Mat3>,
+    },
+    Gamut(GamutBands),
+}
+
+impl SpaceBasis {
+    /// (b_r, b_g, b_b) at `lambda_nm`.
+    pub fn at(&self, lambda_nm: f64) -> [f64; 3] {
+        match &self.kind {
+            SpaceBasisKind::Srgb { basis, to_srgb } => {
+                let b = match basis {
+                    Basis::Fitted => fitted_at(lambda_nm),
+                    _ => mallett2019(lambda_nm),
+                };
+                match to_srgb {
+                    None => b,
+                    Some(m) => [0, 1, 2].map(|c| (0..3).map(|k| b[k] * m.at(k, c)).sum()),
+                }
+            }
+            SpaceBasisKind::Gamut(bands) => bands.at(lambda_nm),
+        }
+    }
+}
+
+/// Three bands that partition the visible range smoothly:
+///
+/// ```text
+/// b_b(λ) = 1 − σ((λ − λ_bg)/w),  b_r(λ) = σ((λ − λ_gr)/w),  b_g = 1 − b_b − b_r
+/// ```
+///
+/// with σ the logistic function. Each is in [0, 1], they sum to 1 (white is the
+/// perfect reflector, grey stays flat), and every transition takes the same
+/// width [`GamutBands::WIDTH_NM`] (10-90 % over 4.4·w), so the spectra are as
+/// smooth as measured LED and filter edges. The two edges λ_bg < λ_gr are
+/// fitted per space: they minimise Σ_k ‖RGB(b_k) − e_k‖², each band's colour
+/// (lit by D65, CIE 1931 2°, converted into the space) against that primary's
+/// unit vector. A wider gamut moves the edges apart from the green band's
+/// centre less than it narrows what each band must reach, so its bands are
+/// more saturated than sRGB's; no smooth spectrum reaches primaries on the
+/// spectral locus (Rec.2020) or outside it (ACES), so the fit is a best
+/// approach, and the spectral method divides out what remains.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GamutBands {
+    /// Blue-green edge λ_bg, nm.
+    pub blue_green_nm: f64,
+    /// Green-red edge λ_gr, nm.
+    pub green_red_nm: f64,
+}
+
+impl GamutBands {
+    /// The logistic width w of both edges, nm.
+    pub const WIDTH_NM: f64 = 10.0;
+
+    /// (b_r, b_g, b_b) at `lambda_nm`; zero outside 380–780 nm and for NaN.
+    pub fn at(&self, lambda_nm: f64) -> [f64; 3] {
+        let (lo, hi) = VisibleGrid::RANGE_NM;
+        if !(lo..=hi).contains(&lambda_nm) {
+            return [0.0; 3];
+        }
+        let sigma = |edge: f64| 1.0 / (1.0 + (-(lambda_nm - edge) / Self::WIDTH_NM).exp());
+        let (rise_g, rise_r) = (sigma(self.blue_green_nm), sigma(self.green_red_nm));
+        [rise_r, rise_g - rise_r, 1.0 - rise_g]
+    }
+
+    /// The bands fitted to `space`'s primaries (see [`GamutBands`]).
+    pub fn fit(space: &ColourSpace) -> GamutBands {
+        let colorimetry = Colorimetry::new(Cmf::Cie1931);
+        let to_rgb = space.from_xyz();
+        let cost = |bg: f64, gr: f64| {
+            let bands = GamutBands {
+                blue_green_nm: bg,
+                green_red_nm: gr,
+            };
+            let mut xyz = [[0.0; 3]; 3];
+            for (i, w) in colorimetry.weights.iter().enumerate() {
+                let b = bands.at(VisibleGrid::wavelength(i));
+                for k in 0..3 {
+                    for j in 0..3 {
+                        xyz[k][j] += w[j] * b[k];
+                    }
+                }
+            }
+            (0..3)
+                .map(|k| {
+                    let rgb = to_rgb.apply(xyz[k]);
+                    (0..3)
+                        .map(|j| (rgb[j] - if j == k { 1.0 } else { 0.0 }).powi(2))
+                        .sum::<f64>()
+                })
+                .sum::<f64>()
+        };
+        // A coarse grid, then finer ones around the best point.
+        let mut best = (f64::INFINITY, 480.0, 580.0);
+        let search = |centre: (f64, f64), half: f64, step: f64, best: &mut (f64, f64, f64)| {
+            let steps = (2.0 * half / step).round() as i32;
+            for i in 0..=steps {
+                for j in 0..=steps {
+                    let bg = centre.0 - half + i as f64 * step;
+                    let gr = centre.1 - half + j as f64 * step;
+                    if gr <= bg + 1.0 {
+                        continue;
+                    }
+                    let c = cost(bg, gr);
+                    if c < best.0 {
+                        *best = (c, bg, gr);
+                    }
+                }
+            }
+        };
+        search((500.0, 580.0), 100.0, 4.0, &mut best);
+        for (half, step) in [(4.0, 0.5), (0.5, 0.05), (0.05, 0.005)] {
+            let centre = (best.1, best.2);
+            search(centre, half, step, &mut best);
+        }
+        GamutBands {
+            blue_green_nm: best.1,
+            green_red_nm: best.2,
         }
     }
 }

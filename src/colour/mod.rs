@@ -4,9 +4,11 @@
 //! Every published table sits in `data/`, one file per dataset with its source
 //! named at the top.
 
+pub mod adaptation;
 pub mod basis;
 pub mod colorimetry;
 mod data;
+pub mod emitters;
 pub mod grid;
 pub mod illuminant;
 pub(crate) mod interpolate;
@@ -15,3 +17,4 @@ pub mod observer;
 pub mod reflectance;
 pub mod space;
 pub mod spectra;
+pub mod working_space;

@@ -23,6 +23,9 @@ struct ConfigOut<'a> {
     correct: bool,
     reference_line: ReferenceOut<'a>,
     frames: usize,
+    /// Absent for sRGB (every output before working spaces existed was sRGB).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    colour_space: Option<crate::colour::working_space::ColourSpace>,
 }
 
 /// The material the offsets come from, with what the shader needs of it.
@@ -109,6 +112,7 @@ fn config_out(c: &Config) -> ConfigOut<'_> {
         basis: spectral.then(|| c.basis.name()),
         correct: c.correct,
         frames: c.frames,
+        colour_space: (!c.colour_space.is_srgb()).then_some(c.colour_space),
         reference_line: ReferenceOut {
             name: c.reference_line.name(),
             reference_nm: lines.reference,

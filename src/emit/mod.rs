@@ -103,6 +103,13 @@ pub fn emit_frames(frames: &Frames, format: Format, options: EmitOptions) -> Str
 /// [`emit_frames`] on tables known to be a non-empty sequence of equal size.
 fn emit_tables(frames: &[Table], format: Format, options: EmitOptions) -> String {
     let note = material_note(&frames[0].config);
+    // The working space, after the material, where the reference layouts end;
+    // nothing for sRGB, whose output stays the reference tool's.
+    let note = match (note, space_note(&frames[0].config)) {
+        (Some(m), Some(s)) if format == Format::Text => Some(format!("{m}\n{s}")),
+        (Some(m), Some(s)) => Some(format!("{m}\n// {s}")),
+        (m, s) => m.or(s),
+    };
     match format {
         // The reference layouts end with the material, so their usual lines keep
         // their places; JSON has a `material` object; the other formats say it
@@ -120,6 +127,12 @@ fn emit_tables(frames: &[Table], format: Format, options: EmitOptions) -> String
         Format::Msl => msl::emit(frames, options),
         Format::Rust => rust::emit(frames, options),
     }
+}
+
+/// The working space the matrices act on, one line; `None` for sRGB.
+fn space_note(config: &crate::config::Config) -> Option<String> {
+    let space = config.colour_space;
+    (!space.is_srgb()).then(|| format!("K_n act on linear RGB of {}", space.describe()))
 }
 
 /// What the shader needs of the material the offsets come from, one line:

@@ -222,6 +222,9 @@ pub(super) fn preamble(frames: &[Table], options: EmitOptions, dialect: &Dialect
         c.reference_line.name(),
     ));
     out.push_str(&note);
+    if let Some(space) = super::space_note(c) {
+        out.push_str(&format!("// {space}\n"));
+    }
     for (f, table) in frames.iter().enumerate() {
         let wavelengths: Vec<String> = table
             .samples

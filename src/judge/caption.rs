@@ -39,5 +39,8 @@ pub fn describe(config: &Config) -> String {
     if config.reference_line != crate::ReferenceLine::SodiumD {
         parts.push(format!("reference line {}", config.reference_line.name()));
     }
+    if !config.colour_space.is_srgb() {
+        parts.push(format!("in {}", config.colour_space.name()));
+    }
     parts.join(", ")
 }

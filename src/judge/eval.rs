@@ -8,17 +8,19 @@
 //!
 //! - Truth: at each pixel centre x, the CIE 1931 2° response (1 nm steps,
 //!   380–780 nm) to the spectrum that each wavelength sees at x + s·u(λ).
-//! - Approximation: `Σ_n K_n · c(x + s·offset_n)` with c the linear sRGB
-//!   of the patch there, averaged over the frames of a temporal sequence.
+//! - Approximation: `Σ_n K_n · c(x + s·offset_n)` with c the colour of the
+//!   patch there in the configuration's working space (linear sRGB by
+//!   default), averaged over the frames of a temporal sequence.
 //!
-//! Both become CIELAB against the scene's white; the score is CIEDE2000.
+//! Both become CIELAB (D65) against the scene's white, the approximation read
+//! back from the working space to XYZ; the score is CIEDE2000.
 
 use crate::colour::colorimetry::Colorimetry;
 use crate::colour::grid::VisibleGrid;
 use crate::colour::matrix::Mat3;
 use crate::colour::observer::Cmf;
-use crate::colour::space::{XYZ_TO_SRGB, srgb_to_xyz_exact};
 use crate::colour::spectra;
+use crate::colour::working_space::ColourSpace;
 use crate::config::Config;
 use crate::error::Error;
 use crate::judge::difference::{ciede2000, lab};
@@ -146,7 +148,7 @@ pub struct Truth {
     pub phase: f64,
     /// CIELAB of each pixel.
     pub lab: Vec<[f64; 3]>,
-    /// Linear sRGB of each patch (what the approximation is given).
+    /// Each patch's colour in the working space (what the approximation is given).
     patch_rgb: Vec<[f64; 3]>,
     /// Observer white, for Lab.
     white: [f64; 3],
@@ -169,6 +171,28 @@ impl Truth {
         spread_px: f64,
         phase: f64,
     ) -> Truth {
+        Truth::sampled_in(
+            scene,
+            observer,
+            medium,
+            spread_px,
+            phase,
+            &ColourSpace::Srgb,
+        )
+    }
+
+    /// As [`Truth::sampled_at`], for tables that act on colours of `space`: the
+    /// approximation is given each patch's colour in that space, and its
+    /// result is read back to XYZ from that space.
+    pub fn sampled_in(
+        scene: &Scene,
+        observer: &Observer,
+        medium: &[f64],
+        spread_px: f64,
+        phase: f64,
+        space: &ColourSpace,
+    ) -> Truth {
+        let to_rgb = space.from_xyz();
         let shifts: Vec<f64> = medium.iter().map(|u| spread_px * u).collect();
         let lab = (0..scene.width())
             .map(|px| {
@@ -186,7 +210,7 @@ impl Truth {
         let patch_rgb = scene
             .patches
             .iter()
-            .map(|p| XYZ_TO_SRGB.apply(observer.xyz(&p.reflectance)))
+            .map(|p| to_rgb.apply(observer.xyz(&p.reflectance)))
             .collect();
         Truth {
             spread_px,
@@ -194,7 +218,7 @@ impl Truth {
             lab,
             patch_rgb,
             white: observer.white,
-            to_xyz: srgb_to_xyz_exact(),
+            to_xyz: space.to_xyz_exact(),
         }
     }
 
@@ -239,6 +263,10 @@ pub enum SceneSet {
     Judging,
     /// [`spectra::training_sets`]: what the spectral method's placement was fitted on.
     Training,
+    /// [`emitters::wide_gamut`](crate::colour::emitters::wide_gamut): LEDs and
+    /// lasers clipped into Rec.2020, mostly outside sRGB; held out from every fit.
+    #[serde(rename = "wide-gamut")]
+    WideGamut,
 }
 
 impl SceneSet {
@@ -247,8 +275,12 @@ impl SceneSet {
         match self {
             SceneSet::Judging => "judging",
             SceneSet::Training => "training",
+            SceneSet::WideGamut => "wide-gamut",
         }
     }
+
+    /// Every set, in the order `--help` lists them.
+    pub const ALL: [SceneSet; 3] = [SceneSet::Judging, SceneSet::Training, SceneSet::WideGamut];
 }
 
 /// The standard scene of `set`, every spectrum resampled to 1 nm over 380–780 nm.
@@ -256,6 +288,13 @@ pub fn scene(set: SceneSet, patch_px: usize) -> Scene {
     let sets = match set {
         SceneSet::Judging => spectra::judging_sets(),
         SceneSet::Training => spectra::training_sets(),
+        SceneSet::WideGamut => {
+            let patches = crate::colour::emitters::wide_gamut()
+                .into_iter()
+                .map(|(name, reflectance)| Patch { name, reflectance })
+                .collect();
+            return Scene::from_spectra(set.name(), patches, patch_px);
+        }
     };
     let patches = sets
         .iter()
@@ -323,6 +362,8 @@ pub struct Report {
     pub patch_px: usize,
     /// The medium's name.
     pub medium: &'static str,
+    /// The working space the tables act on and the scene's colours are given in.
+    pub colour_space: ColourSpace,
     /// One row per spread.
     pub rows: Vec<Row>,
 }
@@ -369,7 +410,14 @@ pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
         .spreads_px
         .iter()
         .map(|&spread_px| {
-            let truth = Truth::sampled_at(&scene, &observer, &offsets, spread_px, options.phase);
+            let truth = Truth::sampled_in(
+                &scene,
+                &observer,
+                &offsets,
+                spread_px,
+                options.phase,
+                &config.colour_space,
+            );
             let (mode, best) = candidates
                 .iter()
                 .map(|(mode, t)| (*mode, truth.score(&scene, std::slice::from_ref(t))))
@@ -388,6 +436,7 @@ pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
         patches: scene.patches.len(),
         patch_px: scene.patch_px,
         medium: medium.name,
+        colour_space: config.colour_space,
         rows,
     })
 }

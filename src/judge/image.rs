@@ -1,6 +1,7 @@
 //! Linear colours to 8-bit sRGB pixels, the ΔE heat-map palette, and PNG encoding.
 
 use crate::colour::space::XYZ_TO_SRGB;
+use crate::colour::working_space::ColourSpace;
 use crate::error::PictureError;
 use crate::judge::preview::render::Image;
 
@@ -18,6 +19,21 @@ pub fn encode_srgb(linear: f64) -> u8 {
 /// An image of linear sRGB as 8-bit sRGB.
 pub fn to_srgb8(image: &Image) -> Vec<[u8; 3]> {
     image.pixels.iter().map(|p| p.map(encode_srgb)).collect()
+}
+
+/// An image of linear `space` RGB as 8-bit sRGB: converted to linear sRGB,
+/// then every channel clipped to [0, 1] (no tone mapping, so in-gamut colours
+/// are shown exactly and out-of-gamut ones keep their hue roughly).
+pub fn space_to_srgb8(image: &Image, space: &ColourSpace) -> Vec<[u8; 3]> {
+    if space.is_srgb() {
+        return to_srgb8(image);
+    }
+    let to_srgb = space.to_srgb();
+    image
+        .pixels
+        .iter()
+        .map(|&p| to_srgb.apply(p).map(encode_srgb))
+        .collect()
 }
 
 /// An image of CIE XYZ as 8-bit sRGB (out-of-gamut colours clamped per channel).

@@ -175,8 +175,9 @@ fn matching_functions<DB: DrawingBackend>(
         .map(|k| curve(range, |l| config.cmf.sample(l)[k]))
         .collect();
     let basis: Vec<Vec<(f64, f64)>> = if config.method == Method::Spectral {
+        let space_basis = config.basis.in_space(&config.colour_space);
         (0..3)
-            .map(|k| curve(range, |l| config.basis.at(l)[k]))
+            .map(|k| curve(range, |l| space_basis.at(l)[k]))
             .collect()
     } else {
         Vec::new()

@@ -1,11 +1,16 @@
-//! The specification's method: K_n = M_XYZ→sRGB · Diag(W_n) · M_sRGB→XYZ.
+//! The specification's method: K_n = M_XYZ→RGB · Diag(W_n) · M_RGB→XYZ.
 //!
 //! Each XYZ component of the input is spread over the samples in the shape of
 //! that component's own matching function: W_n = CMF(λ_n)·w_n, normalised so
-//! that Σ W_n = (1, 1, 1) and therefore Σ K_n = M_XYZ→sRGB · M_sRGB→XYZ ≈ I.
+//! that Σ W_n = (1, 1, 1) and therefore Σ K_n = M_XYZ→RGB · M_RGB→XYZ ≈ I.
+//!
+//! The RGB is the configuration's working space ([`crate::colour::working_space`]):
+//! M_RGB→XYZ is its normalised primary matrix, and for a white other than D65
+//! the XYZ are D65-relative (M_XYZ→RGB = NPM⁻¹ · Bradford(D65 → white)), so
+//! that the operator is the sRGB one seen through the space's conversion from
+//! sRGB. For sRGB the matrices are the reference tool's rounded ones.
 
 use crate::colour::matrix::Mat3;
-use crate::colour::space::{SRGB_TO_XYZ, XYZ_TO_SRGB};
 use crate::config::Config;
 use crate::error::Error;
 use crate::optics::dispersion::average_offset_distance;
@@ -50,10 +55,11 @@ pub fn generate(config: &Config) -> Result<Table, Error> {
         }
     }
 
+    let (to_rgb, to_xyz) = (config.colour_space.from_xyz(), config.colour_space.to_xyz());
     let mut sum = Mat3::ZERO;
     let mut samples = Vec::with_capacity(quadrature.len());
     for (index, (q, w)) in quadrature.iter().zip(&weights).enumerate() {
-        let matrix = XYZ_TO_SRGB.sandwich_diagonal(*w, &SRGB_TO_XYZ);
+        let matrix = to_rgb.sandwich_diagonal(*w, &to_xyz);
         sum = sum + matrix;
         samples.push(Sample {
             index,

@@ -30,11 +30,17 @@
 //! through its bin from frame to frame.
 //!
 //! `--mode`, `--min` and `--max` do not apply: the bins always cover 380–780 nm.
+//!
+//! In a working space other than sRGB ([`crate::colour::working_space`]),
+//! M_XYZ→sRGB becomes the space's conversion from D65-relative XYZ and b the
+//! basis read in the space's coordinates ([`crate::colour::basis::Basis::in_space`]).
+//! With an sRGB basis (Mallett–Yuksel, fitted) that is b·A⁻¹, A the space's
+//! conversion from linear sRGB, so K_n = A·K_n(sRGB)·A⁻¹: the same light
+//! transport as in sRGB. The `gamut` basis is built for the space instead.
 
 use crate::colour::grid::VisibleGrid;
 use crate::colour::illuminant;
 use crate::colour::matrix::Mat3;
-use crate::colour::space::XYZ_TO_SRGB;
 use crate::config::Config;
 use crate::error::Error;
 use crate::optics::dispersion::average_offset_distance;
@@ -71,20 +77,23 @@ impl Response {
         let lambda: Vec<f64> = (0..cells)
             .map(|i| VisibleGrid::RANGE_NM.0 + (i as f64 + 0.5) * STEP_NM)
             .collect();
+        // The working space's RGB, and the basis reading that RGB as a spectrum.
+        let to_rgb = config.colour_space.from_xyz();
+        let basis = config.basis.in_space(&config.colour_space);
         let mut y_norm = 0.0;
         let mut raw = Vec::with_capacity(cells);
         for &l in &lambda {
             let cmf = config.cmf.sample(l);
             let e = illuminant::d65(l);
             y_norm += cmf[1] * e * STEP_NM;
-            raw.push((cmf.map(|v| v * e * STEP_NM), config.basis.at(l)));
+            raw.push((cmf.map(|v| v * e * STEP_NM), basis.at(l)));
         }
         let mut cell = Vec::with_capacity(cells);
         let mut white_xyz = Vec::with_capacity(cells);
         let mut sensitivity = Vec::with_capacity(cells);
         for (xyz, b) in &raw {
             let xyz = xyz.map(|v| v / y_norm);
-            let rgb = XYZ_TO_SRGB.apply(xyz);
+            let rgb = to_rgb.apply(xyz);
             let mut m = [[0.0; 3]; 3];
             for r in 0..3 {
                 for c in 0..3 {

@@ -3,6 +3,7 @@
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{ArgMatches, Args, Parser, Subcommand, parser::ValueSource};
 use specgen::colour::basis::Basis;
+use specgen::colour::working_space::{ColourSpace, D65_XY, Primaries};
 use specgen::emit::Format;
 use specgen::{
     Cmf, Config, DispersionModel, MAX_FRAMES, MAX_SAMPLES, MIN_SAMPLES, Method, Mode,
@@ -132,11 +133,32 @@ pub struct GenerationArgs {
     pub material: Option<String>,
 
     /// Spectral-upsampling basis of --method spectral: mallett2019 (Mallett &
-    /// Yuksel 2019, smooth and within [0, 1]) or fitted (least squares on the
-    /// training reflectances; about as accurate, less physical).
-    #[arg(long, value_name = "BASIS", default_value = "mallett2019",
-          value_parser = named(&Basis::ALL, Basis::name))]
-    pub basis: Basis,
+    /// Yuksel 2019, smooth and within [0, 1]; built for sRGB and converted into
+    /// other spaces), fitted (least squares on the training reflectances; about
+    /// as accurate, less physical) or gamut (three smooth bands fitted to the
+    /// working space's primaries). Default: the most accurate in the space
+    /// (see docs/colour-spaces.md).
+    #[arg(long, value_name = "BASIS", value_parser = named(&Basis::ALL, Basis::name))]
+    pub basis: Option<Basis>,
+
+    /// The linear working colour space the matrices act on: srgb (alias rec709;
+    /// the default), display-p3 (alias p3-d65), rec2020, acescg (alias ap1) or
+    /// aces2065-1. The ACES spaces take D65 content through a Bradford
+    /// adaptation. See docs/colour-spaces.md for which engine renders in which.
+    #[arg(long, value_name = "NAME", conflicts_with = "primaries", value_parser = parse_colour_space)]
+    pub colour_space: Option<ColourSpace>,
+
+    /// A custom working space instead of --colour-space: the red, green and blue
+    /// primaries as CIE 1931 xy chromaticities, xr,yr,xg,yg,xb,yb.
+    #[arg(long, value_name = "xr,yr,xg,yg,xb,yb", allow_hyphen_values = true,
+          value_parser = parse_primaries)]
+    pub primaries: Option<[[f64; 2]; 3]>,
+
+    /// The white point of --primaries, x,y (default D65, 0.3127,0.3290); a white
+    /// other than D65 takes D65 content through a Bradford adaptation.
+    #[arg(long, value_name = "x,y", requires = "primaries", allow_hyphen_values = true,
+          value_parser = parse_white)]
+    pub white: Option<[f64; 2]>,
 
     /// Number of per-frame sample sets M for temporal accumulation (1 to 1024; more
     /// than 1 needs --method spectral). Index the arrays with frame % M.
@@ -160,6 +182,7 @@ impl GenerationArgs {
     /// The library configuration these flags describe. `matches` tells which of
     /// the observer flags came last.
     pub fn config(&self, matches: &ArgMatches) -> Result<Config, specgen::Error> {
+        let space = self.colour_space()?;
         Ok(Config {
             samples: self.n,
             mode: self.mode,
@@ -172,8 +195,22 @@ impl GenerationArgs {
             method: self.method,
             material: self.material.as_deref().map(materials::find).transpose()?,
             frames: self.frames,
-            basis: self.basis,
+            basis: self.basis.unwrap_or(space.default_basis()),
+            colour_space: space,
         })
+    }
+
+    /// The working space of --colour-space or --primaries/--white (validated).
+    pub fn colour_space(&self) -> Result<ColourSpace, specgen::Error> {
+        let space = match self.primaries {
+            Some(rgb) => ColourSpace::Custom(Primaries {
+                rgb,
+                white: self.white.unwrap_or(D65_XY),
+            }),
+            None => self.colour_space.unwrap_or_default(),
+        };
+        space.validate()?;
+        Ok(space)
     }
 
     fn chosen_cmf(&self, matches: &ArgMatches) -> Cmf {
@@ -207,6 +244,44 @@ where
             .find(|&&v| name(v) == s)
             .expect("the parser admitted only known names")
     })
+}
+
+fn parse_colour_space(s: &str) -> Result<ColourSpace, String> {
+    ColourSpace::from_name(s).map_err(|_| {
+        let names: Vec<&str> = ColourSpace::NAMED
+            .iter()
+            .map(|s| s.name())
+            .chain(ColourSpace::ALIASES.iter().map(|a| a.0))
+            .collect();
+        format!(
+            "unknown colour space (allowed: {}; or --primaries for others)",
+            names.join(", ")
+        )
+    })
+}
+
+/// `count` comma-separated finite numbers.
+fn parse_numbers(s: &str, count: usize, what: &str) -> Result<Vec<f64>, String> {
+    let values: Option<Vec<f64>> = s
+        .split(',')
+        .map(|v| v.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
+        .collect();
+    match values {
+        Some(v) if v.len() == count => Ok(v),
+        _ => Err(format!(
+            "expected {what}: {count} finite numbers separated by commas"
+        )),
+    }
+}
+
+fn parse_primaries(s: &str) -> Result<[[f64; 2]; 3], String> {
+    let v = parse_numbers(s, 6, "xr,yr,xg,yg,xb,yb")?;
+    Ok([[v[0], v[1]], [v[2], v[3]], [v[4], v[5]]])
+}
+
+fn parse_white(s: &str) -> Result<[f64; 2], String> {
+    let v = parse_numbers(s, 2, "x,y")?;
+    Ok([v[0], v[1]])
 }
 
 fn parse_count(s: &str) -> Result<usize, String> {
@@ -284,10 +359,12 @@ pub struct EvalArgs {
     pub medium: String,
 
     /// Which spectra the scene shows: judging (two ColorChecker measurements and
-    /// Luo's memory colours, held out from fitting) or training (CIE 224 CES and
-    /// CIE 13.3 TCS, what the spectral method's placement was fitted on).
+    /// Luo's memory colours, held out from fitting), training (CIE 224 CES and
+    /// CIE 13.3 TCS, what the spectral method's placement was fitted on) or
+    /// wide-gamut (Gaussian LEDs and laser lines clipped into Rec.2020, mostly
+    /// outside sRGB; held out from fitting).
     #[arg(long, value_name = "SET", default_value = "judging",
-          value_parser = PossibleValuesParser::new(["judging", "training"]))]
+          value_parser = PossibleValuesParser::new(["judging", "training", "wide-gamut"]))]
     pub scene: String,
 
     /// Width of each patch of the scene in pixels (4 to 4096).

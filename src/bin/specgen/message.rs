@@ -12,6 +12,12 @@ pub fn one_line(e: &clap::Error) -> String {
         .unwrap_or(headline)
         .trim()
         .to_string();
+    // A missing argument is named on the lines below the headline.
+    if e.kind() == clap::error::ErrorKind::MissingRequiredArgument
+        && let Some(ContextValue::Strings(missing)) = e.get(ContextKind::InvalidArg)
+    {
+        line.push_str(&format!(" {}", missing.join(", ")));
+    }
     if let Some(ContextValue::Strings(values)) = e.get(ContextKind::ValidValue)
         && !values.is_empty()
     {

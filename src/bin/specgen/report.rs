@@ -10,11 +10,10 @@ use specgen::{Config, Error};
 pub fn eval(config: &Config, args: &EvalArgs) -> Result<String, Error> {
     let options = EvalOptions {
         medium: args.medium.clone(),
-        scene: if args.scene == "training" {
-            SceneSet::Training
-        } else {
-            SceneSet::Judging
-        },
+        scene: SceneSet::ALL
+            .into_iter()
+            .find(|s| s.name() == args.scene)
+            .unwrap_or(SceneSet::Judging),
         patch_px: args.patch,
         phase: args.phase,
         ..EvalOptions::default()
@@ -32,19 +31,25 @@ pub fn eval(config: &Config, args: &EvalArgs) -> Result<String, Error> {
 
 fn render(config: &Config, report: &Report) -> String {
     let mut out = format!(
-        "scene: {} ({} patches of {} px), medium: {}, N = {}, method: {}{}\n",
+        "scene: {} ({} patches of {} px), medium: {}, N = {}, method: {}{}{}\n",
         report.scene,
         report.patches,
         report.patch_px,
         report.medium,
         config.samples,
         config.method.name(),
+        if config.method == specgen::Method::Spectral {
+            format!(", basis: {}", config.basis.name())
+        } else {
+            String::new()
+        },
         if config.frames > 1 {
             format!(", {}-frame average", config.frames)
         } else {
             String::new()
         },
     );
+    out.push_str(&format!("{}\n", config.colour_space.describe()));
     out.push_str("CIEDE2000       this config              diagonal, best mode\n");
     out.push_str("spread    mean     p99     max      mean     p99     max  mode\n");
     for row in &report.rows {

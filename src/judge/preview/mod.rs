@@ -20,7 +20,9 @@ pub(crate) mod render;
 mod scene;
 
 pub use panels::{Panel, compose_png};
-pub use render::{Image, approximation, delta_e, input, palette_rgb, truth};
+pub use render::{
+    Image, approximation, delta_e, delta_e_in, input, palette_in, palette_rgb, truth,
+};
 pub use scene::{
     DEFAULT_SIZE, DEFAULT_SPREAD_PX, EVAL_HEIGHT_PX, MAX_SIDE, MAX_SPREAD_PX, MIN_SIDE, Picture,
     SceneKind, Spread, check_size, check_spread,
@@ -30,7 +32,7 @@ use crate::config::Config;
 use crate::error::{Error, PictureError};
 use crate::judge::caption::{describe, trim};
 use crate::judge::eval::{self, Observer, Stats};
-use crate::judge::image::{heat_map, nice_ceiling, to_srgb8, xyz_to_srgb8};
+use crate::judge::image::{heat_map, nice_ceiling, space_to_srgb8, xyz_to_srgb8};
 use crate::optics::materials;
 use crate::table::Frames;
 
@@ -123,7 +125,13 @@ pub fn compute(
             .expect("just added")
             .1;
         let image = approximation(&picture, &observer, frames, progress);
-        let delta_e = delta_e(truth, &image, observer.white, progress);
+        let delta_e = delta_e_in(
+            truth,
+            &image,
+            observer.white,
+            &config.colour_space,
+            progress,
+        );
         approximations.push(Approximation {
             config: config.clone(),
             stats: Stats::of(&delta_e),
@@ -170,10 +178,15 @@ impl Preview {
             };
             panels.push(Panel {
                 caption: format!(
-                    "Approximation{which}: Σ K_n c(x + s·offset_n), {}",
-                    describe(&a.config)
+                    "Approximation{which}: Σ K_n c(x + s·offset_n), {}{}",
+                    describe(&a.config),
+                    if a.config.colour_space.is_srgb() {
+                        ""
+                    } else {
+                        "; shown as sRGB, out-of-gamut channels clipped"
+                    }
                 ),
-                pixels: to_srgb8(&a.image),
+                pixels: space_to_srgb8(&a.image, &a.config.colour_space),
                 scale: None,
             });
             panels.push(Panel {

@@ -4,7 +4,7 @@
 
 use super::scene::{Layout, Picture};
 use crate::colour::matrix::Mat3;
-use crate::colour::space::{XYZ_TO_SRGB, srgb_to_xyz_exact};
+use crate::colour::working_space::ColourSpace;
 use crate::judge::difference::{ciede2000, lab};
 use crate::judge::eval::Observer;
 use crate::table::Table;
@@ -207,10 +207,16 @@ pub fn truth(
 
 /// The linear sRGB of each palette entry (what the approximation is given).
 pub fn palette_rgb(picture: &Picture, observer: &Observer) -> Vec<[f64; 3]> {
+    palette_in(picture, observer, &ColourSpace::Srgb)
+}
+
+/// Each palette entry's colour in `space` (what a table for that space is given).
+pub fn palette_in(picture: &Picture, observer: &Observer, space: &ColourSpace) -> Vec<[f64; 3]> {
+    let to_rgb = space.from_xyz();
     picture
         .palette
         .iter()
-        .map(|p| XYZ_TO_SRGB.apply(observer.xyz(&p.reflectance)))
+        .map(|p| to_rgb.apply(observer.xyz(&p.reflectance)))
         .collect()
 }
 
@@ -228,8 +234,8 @@ pub fn input(picture: &Picture, observer: &Observer) -> Image {
     }
 }
 
-/// `Σ_n K_n · c(x + s·offset_n)` averaged over `frames` (not empty), in linear
-/// sRGB per pixel, unclamped.
+/// `Σ_n K_n · c(x + s·offset_n)` averaged over `frames` (not empty), per pixel
+/// in the tables' working space (linear sRGB by default), unclamped.
 pub fn approximation(
     picture: &Picture,
     observer: &Observer,
@@ -255,7 +261,7 @@ pub fn approximation(
         }
         prefix.push(acc);
     }
-    let colours = palette_rgb(picture, observer);
+    let colours = palette_in(picture, observer, &frames[0].config.colour_space);
     // Undispersed pixels are summed frame by frame, as `eval` sums every pixel.
     let totals = colours
         .iter()
@@ -286,7 +292,18 @@ pub fn delta_e(
     white: [f64; 3],
     progress: &(dyn Fn(u64) + Sync),
 ) -> Vec<f64> {
-    let to_xyz = srgb_to_xyz_exact();
+    delta_e_in(truth, approx, white, &ColourSpace::Srgb, progress)
+}
+
+/// [`delta_e`] of an approximation in `space`.
+pub fn delta_e_in(
+    truth: &Image,
+    approx: &Image,
+    white: [f64; 3],
+    space: &ColourSpace,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Vec<f64> {
+    let to_xyz = space.to_xyz_exact();
     let mut out = vec![0.0; truth.pixels.len()];
     rows_mut(&mut out, truth.width)
         .enumerate()

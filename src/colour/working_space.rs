@@ -1,0 +1,383 @@
+//! Working colour spaces: the linear RGB a renderer shades in.
+//!
+//! A space is three primaries and a white point, as CIE 1931 xy
+//! chromaticities. Its RGB → XYZ matrix is the normalised primary matrix of
+//! SMPTE RP 177-1993: the primaries' XYZ columns, each scaled so that
+//! RGB (1, 1, 1) is the white at Y = 1, in full double precision.
+//!
+//! Every colour specgen reads is relative to D65 (the scene is lit by D65; an
+//! engine's sRGB textures are D65). A space whose white is not D65 (the ACES
+//! spaces, whose white is near D60) receives that content through a Bradford
+//! adaptation from D65 to its white, as ACES' own sRGB input transforms and
+//! engines' colour pipelines do (Unreal's working-colour-space conversions,
+//! OpenColorIO's ACES configurations): D65 white becomes RGB (1, 1, 1), and
+//! the operator K_n that specgen writes for the space is the sRGB operator seen
+//! through that conversion. [`ColourSpace::from_xyz`] is the whole map from
+//! D65-relative XYZ into the space's RGB.
+//!
+//! `srgb` keeps the rounded published matrices of [`crate::colour::space`] (the
+//! reference tool's), so that its output is unchanged.
+
+use crate::colour::adaptation::{bradford, xy_to_xyz};
+use crate::colour::basis::Basis;
+use crate::colour::matrix::Mat3;
+use crate::colour::space::{SRGB_TO_XYZ, XYZ_TO_SRGB, srgb_to_xyz_exact};
+use crate::error::{Error, Setting};
+use serde::Serialize;
+use serde::ser::{SerializeStruct, Serializer};
+
+/// CIE D65 as ITU-R BT.709, BT.2020 and SMPTE EG 432-1 (Display P3) give it.
+pub const D65_XY: [f64; 2] = [0.3127, 0.3290];
+/// The ACES white point (SMPTE ST 2065-1:2012, near D60).
+pub const ACES_WHITE_XY: [f64; 2] = [0.32168, 0.33767];
+
+/// Three primaries and a white point, CIE 1931 xy.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Primaries {
+    /// Red, green and blue primaries, (x, y) each.
+    pub rgb: [[f64; 2]; 3],
+    /// The white point, (x, y): the colour of RGB (1, 1, 1).
+    pub white: [f64; 2],
+}
+
+/// What is wrong with a set of [`Primaries`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PrimariesProblem {
+    /// A coordinate is NaN or infinite.
+    NonFinite,
+    /// The three primaries lie on one line (or two coincide): they span no gamut.
+    Collinear,
+    /// The white point is on or outside the primaries' triangle, so some
+    /// primary would have to be added with a negative amount to make white.
+    WhiteOutside,
+    /// The white point's y is not positive (it has no luminance).
+    WhiteNoLuminance,
+}
+
+impl Primaries {
+    /// Check that the primaries span a gamut containing the white point.
+    pub fn check(&self) -> Result<(), PrimariesProblem> {
+        let all = self.rgb.iter().flatten().chain(&self.white);
+        if all.clone().any(|v| !v.is_finite()) {
+            return Err(PrimariesProblem::NonFinite);
+        }
+        let [r, g, b] = self.rgb;
+        let cross = |o: [f64; 2], p: [f64; 2], q: [f64; 2]| {
+            (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0])
+        };
+        let area = cross(r, g, b);
+        // Relative to the triangle's size, so that nearly coincident points count.
+        let side = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
+        let longest = side(r, g).max(side(g, b)).max(side(b, r));
+        if longest == 0.0 || area.abs() <= 1e-6 * longest * longest {
+            return Err(PrimariesProblem::Collinear);
+        }
+        if self.white[1] <= 0.0 {
+            return Err(PrimariesProblem::WhiteNoLuminance);
+        }
+        let w = self.white;
+        let inside = [cross(w, g, b), cross(r, w, b), cross(r, g, w)]
+            .iter()
+            .all(|&a| a / area > 1e-9);
+        if !inside {
+            return Err(PrimariesProblem::WhiteOutside);
+        }
+        Ok(())
+    }
+
+    /// The normalised primary matrix (SMPTE RP 177): RGB → XYZ with the white at
+    /// Y = 1. Assumes [`Primaries::check`] passed.
+    pub fn npm(&self) -> Mat3 {
+        // Columns x, y, z = 1 − x − y of each primary (any scale: the white fixes it).
+        let mut p = [[0.0; 3]; 3];
+        for (c, [x, y]) in self.rgb.iter().enumerate() {
+            p[0][c] = *x;
+            p[1][c] = *y;
+            p[2][c] = 1.0 - x - y;
+        }
+        let p = Mat3(p);
+        let white = xy_to_xyz(self.white);
+        let scale = p
+            .inverse()
+            .expect("checked primaries are not collinear")
+            .apply(white);
+        Mat3(p.0.map(|row| [0, 1, 2].map(|c| row[c] * scale[c])))
+    }
+
+    /// Whether the white point is D65 ([`D65_XY`]) exactly.
+    pub fn is_d65(&self) -> bool {
+        self.white == D65_XY
+    }
+}
+
+/// A linear working colour space.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum ColourSpace {
+    /// Linear sRGB / ITU-R BT.709 primaries, D65: what every real-time engine
+    /// renders in by default. Uses the reference tool's rounded matrices.
+    #[default]
+    Srgb,
+    /// Display P3 (SMPTE EG 432-1 P3 primaries with D65), linear.
+    DisplayP3,
+    /// ITU-R BT.2020 primaries, D65, linear.
+    Rec2020,
+    /// ACEScg: AP1 primaries, ACES white (SMPTE ST 2065-1 / Academy S-2014-004).
+    AcesCg,
+    /// ACES2065-1: AP0 primaries, ACES white (SMPTE ST 2065-1).
+    Aces2065_1,
+    /// Primaries and white given by the user.
+    Custom(Primaries),
+}
+
+impl ColourSpace {
+    /// The named spaces, in the order `--help` lists them.
+    pub const NAMED: [ColourSpace; 5] = [
+        ColourSpace::Srgb,
+        ColourSpace::DisplayP3,
+        ColourSpace::Rec2020,
+        ColourSpace::AcesCg,
+        ColourSpace::Aces2065_1,
+    ];
+
+    /// Other spellings [`ColourSpace::from_name`] accepts, with what they mean.
+    pub const ALIASES: [(&'static str, ColourSpace); 3] = [
+        ("rec709", ColourSpace::Srgb),
+        ("p3-d65", ColourSpace::DisplayP3),
+        ("ap1", ColourSpace::AcesCg),
+    ];
+
+    /// The name used on the command line and in JSON (`custom` for given primaries).
+    pub fn name(&self) -> &'static str {
+        match self {
+            ColourSpace::Srgb => "srgb",
+            ColourSpace::DisplayP3 => "display-p3",
+            ColourSpace::Rec2020 => "rec2020",
+            ColourSpace::AcesCg => "acescg",
+            ColourSpace::Aces2065_1 => "aces2065-1",
+            ColourSpace::Custom(_) => "custom",
+        }
+    }
+
+    /// The named space called `name` (case-insensitive, aliases included).
+    pub fn from_name(name: &str) -> Result<ColourSpace, Error> {
+        let lower = name.to_ascii_lowercase();
+        ColourSpace::NAMED
+            .iter()
+            .map(|s| (s.name(), *s))
+            .chain(ColourSpace::ALIASES)
+            .find(|(n, _)| *n == lower)
+            .map(|(_, s)| s)
+            .ok_or_else(|| Error::UnknownColourSpace {
+                name: name.to_string(),
+            })
+    }
+
+    /// The spectral method's most accurate basis in this space, as measured with
+    /// `specgen eval` (docs/colour-spaces.md gives the figures).
+    pub fn default_basis(&self) -> Basis {
+        Basis::Mallett2019
+    }
+
+    /// Whether this is sRGB, whose output is the reference tool's.
+    pub fn is_srgb(&self) -> bool {
+        *self == ColourSpace::Srgb
+    }
+
+    /// The primaries and white point, as the standards give them.
+    pub fn primaries(&self) -> Primaries {
+        let p = |rgb: [[f64; 2]; 3], white: [f64; 2]| Primaries { rgb, white };
+        match self {
+            // ITU-R BT.709-6, item 1.3.
+            ColourSpace::Srgb => p([[0.64, 0.33], [0.30, 0.60], [0.15, 0.06]], D65_XY),
+            // SMPTE EG 432-1:2010 (P3 primaries) with D65, as Apple's Display P3.
+            ColourSpace::DisplayP3 => p([[0.680, 0.320], [0.265, 0.690], [0.150, 0.060]], D65_XY),
+            // ITU-R BT.2020-2, table 3.
+            ColourSpace::Rec2020 => p([[0.708, 0.292], [0.170, 0.797], [0.131, 0.046]], D65_XY),
+            // Academy S-2014-004 (ACEScg), AP1.
+            ColourSpace::AcesCg => p(
+                [[0.713, 0.293], [0.165, 0.830], [0.128, 0.044]],
+                ACES_WHITE_XY,
+            ),
+            // SMPTE ST 2065-1:2012, AP0.
+            ColourSpace::Aces2065_1 => p(
+                [[0.7347, 0.2653], [0.0, 1.0], [0.0001, -0.0770]],
+                ACES_WHITE_XY,
+            ),
+            ColourSpace::Custom(p) => *p,
+        }
+    }
+
+    /// Check a custom space's primaries (the named ones are always valid).
+    pub fn validate(&self) -> Result<(), Error> {
+        match self {
+            ColourSpace::Custom(p) => p.check().map_err(|problem| Error::InvalidPrimaries {
+                setting: match problem {
+                    PrimariesProblem::WhiteOutside | PrimariesProblem::WhiteNoLuminance => {
+                        Setting::White
+                    }
+                    PrimariesProblem::NonFinite if p.white.iter().any(|v| !v.is_finite()) => {
+                        Setting::White
+                    }
+                    _ => Setting::Primaries,
+                },
+                problem,
+            }),
+            _ => Ok(()),
+        }
+    }
+
+    /// The space's own RGB → XYZ (relative to its white, Y = 1): the normalised
+    /// primary matrix, or for sRGB the reference tool's rounded matrix.
+    pub fn npm(&self) -> Mat3 {
+        match self {
+            ColourSpace::Srgb => SRGB_TO_XYZ,
+            _ => self.primaries().npm(),
+        }
+    }
+
+    /// D65-relative XYZ → the space's RGB: the inverse NPM after, for a white
+    /// other than D65, the Bradford adaptation from D65 to that white. For sRGB
+    /// the reference tool's rounded [`XYZ_TO_SRGB`].
+    pub fn from_xyz(&self) -> Mat3 {
+        match self {
+            ColourSpace::Srgb => XYZ_TO_SRGB,
+            _ => {
+                let p = self.primaries();
+                let inverse = p.npm().inverse().expect("checked primaries are invertible");
+                if p.is_d65() {
+                    inverse
+                } else {
+                    inverse * bradford(xy_to_xyz(D65_XY), xy_to_xyz(p.white))
+                }
+            }
+        }
+    }
+
+    /// The space's RGB → D65-relative XYZ, the matrix the diagonal method and
+    /// scoring read colours with: for sRGB the reference tool's rounded
+    /// [`SRGB_TO_XYZ`] (whose product with [`XYZ_TO_SRGB`] is the identity to
+    /// about 1e-7), otherwise the exact inverse of [`ColourSpace::from_xyz`].
+    pub fn to_xyz(&self) -> Mat3 {
+        match self {
+            ColourSpace::Srgb => SRGB_TO_XYZ,
+            _ => self.to_xyz_exact(),
+        }
+    }
+
+    /// The exact inverse of [`ColourSpace::from_xyz`], for round trips that must
+    /// return what they were given (evaluation, previews).
+    pub fn to_xyz_exact(&self) -> Mat3 {
+        match self {
+            ColourSpace::Srgb => srgb_to_xyz_exact(),
+            _ => self
+                .from_xyz()
+                .inverse()
+                .expect("checked primaries are invertible"),
+        }
+    }
+
+    /// Linear sRGB → this space (A), through D65-relative XYZ: the identity for
+    /// sRGB. An engine brings sRGB textures into the space with this matrix.
+    pub fn from_srgb(&self) -> Mat3 {
+        match self {
+            ColourSpace::Srgb => Mat3::IDENTITY,
+            _ => self.from_xyz() * srgb_to_xyz_exact(),
+        }
+    }
+
+    /// This space → linear sRGB (A⁻¹): the identity for sRGB.
+    pub fn to_srgb(&self) -> Mat3 {
+        match self {
+            ColourSpace::Srgb => Mat3::IDENTITY,
+            _ => XYZ_TO_SRGB * self.to_xyz_exact(),
+        }
+    }
+
+    /// One line naming the space for comments and captions: its name, primaries
+    /// and white, and the adaptation when the white is not D65.
+    pub fn describe(&self) -> String {
+        let p = self.primaries();
+        let xy = |c: [f64; 2]| format!("{} {}", c[0], c[1]);
+        let adaptation = if self.is_srgb() || p.is_d65() {
+            ""
+        } else {
+            ", D65 content Bradford-adapted to this white"
+        };
+        format!(
+            "colour space {} (primaries xy R {}, G {}, B {}; white {}{adaptation})",
+            self.name(),
+            xy(p.rgb[0]),
+            xy(p.rgb[1]),
+            xy(p.rgb[2]),
+            xy(p.white),
+        )
+    }
+}
+
+/// `{"name": …, "primaries": [xr, yr, xg, yg, xb, yb], "white": [x, y]}`.
+impl Serialize for ColourSpace {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let p = self.primaries();
+        let primaries: Vec<f64> = p.rgb.iter().flatten().copied().collect();
+        let mut s = serializer.serialize_struct("ColourSpace", 3)?;
+        s.serialize_field("name", self.name())?;
+        s.serialize_field("primaries", &primaries)?;
+        s.serialize_field("white", &p.white)?;
+        s.end()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_round_trip() {
+        for s in ColourSpace::NAMED {
+            assert_eq!(ColourSpace::from_name(s.name()), Ok(s));
+        }
+        assert_eq!(ColourSpace::from_name("Rec709"), Ok(ColourSpace::Srgb));
+        assert!(matches!(
+            ColourSpace::from_name("adobe-rgb"),
+            Err(Error::UnknownColourSpace { .. })
+        ));
+    }
+
+    #[test]
+    fn srgb_keeps_the_reference_matrices() {
+        let s = ColourSpace::Srgb;
+        assert_eq!(s.from_xyz(), XYZ_TO_SRGB);
+        assert_eq!(s.to_xyz(), SRGB_TO_XYZ);
+        assert_eq!(s.from_srgb(), Mat3::IDENTITY);
+        // The NPM of the BT.709 primaries agrees with the rounded matrix.
+        assert!(s.primaries().npm().max_abs_diff(&SRGB_TO_XYZ) < 1e-4);
+    }
+
+    #[test]
+    fn degenerate_primaries_are_refused() {
+        let good = ColourSpace::Rec2020.primaries();
+        let with = |f: &dyn Fn(&mut Primaries)| {
+            let mut p = good;
+            f(&mut p);
+            p.check()
+        };
+        assert_eq!(good.check(), Ok(()));
+        assert_eq!(
+            with(&|p| p.rgb[1] = [0.4195, 0.169]),
+            Err(PrimariesProblem::Collinear)
+        );
+        assert_eq!(
+            with(&|p| p.white = [0.8, 0.1]),
+            Err(PrimariesProblem::WhiteOutside)
+        );
+        assert_eq!(
+            with(&|p| p.rgb[0][0] = f64::NAN),
+            Err(PrimariesProblem::NonFinite)
+        );
+        assert_eq!(
+            with(&|p| p.rgb[2] = p.rgb[0]),
+            Err(PrimariesProblem::Collinear)
+        );
+        assert_eq!(ColourSpace::Aces2065_1.primaries().check(), Ok(()));
+    }
+}
