@@ -349,8 +349,9 @@ mod tests {
         assert_eq!(s.from_xyz(), XYZ_TO_SRGB);
         assert_eq!(s.to_xyz(), SRGB_TO_XYZ);
         assert_eq!(s.from_srgb(), Mat3::IDENTITY);
-        // The NPM of the BT.709 primaries agrees with the rounded matrix.
-        assert!(s.primaries().npm().max_abs_diff(&SRGB_TO_XYZ) < 1e-4);
+        // The NPM of the BT.709 primaries agrees with the rounded matrix (whose
+        // white is the tabulated D65, not the rounded chromaticity).
+        assert!(s.primaries().npm().max_abs_diff(&SRGB_TO_XYZ) < 3e-4);
     }
 
     #[test]
