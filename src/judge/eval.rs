@@ -14,6 +14,15 @@
 //!
 //! Both become CIELAB (D65) against the scene's white, the approximation read
 //! back from the working space to XYZ; the score is CIEDE2000.
+//! Beside it the report gives the per-nanometre limit of the configuration's
+//! basis (one matrix per nm, what the spectral method tends to) and, for a
+//! temporal sequence, the convergence curve over M = 1, 2, 4, … frames and the
+//! flicker: how far each frame's image lies from the frame average.
+//!
+//! A pixel sees each patch through a run of samples with neighbouring offsets,
+//! so the approximation sums their matrices from running sums ([`Truth::render`]):
+//! its cost grows with the number of patches a pixel's samples cross, not with
+//! N·M.
 
 use crate::colour::colorimetry::Colorimetry;
 use crate::colour::grid::VisibleGrid;
@@ -28,7 +37,7 @@ use crate::methods::Method;
 use crate::optics::dispersion::ReferenceLines;
 use crate::optics::materials::{self, Material};
 use crate::sampling::Mode;
-use crate::table::Table;
+use crate::table::{Frames, Table};
 use serde::Serialize;
 
 /// The F–C spreads `specgen eval` reports, pixels.
@@ -222,36 +231,116 @@ impl Truth {
         }
     }
 
+    /// Linear sRGB of each pixel of the frame average of `frames`:
+    /// `Σ_f Σ_n K_{f,n} · c(x + s·offset_{f,n}) / M`, no clamping.
+    pub fn render(&self, scene: &Scene, frames: &[Table]) -> Vec<[f64; 3]> {
+        let weight = 1.0 / frames.len() as f64;
+        let pooled = Pooled::new(
+            frames
+                .iter()
+                .flat_map(|t| t.samples.iter().map(|s| (s.offset, s.matrix))),
+            self.spread_px,
+            weight,
+        );
+        (0..scene.width())
+            .map(|px| pooled.apply(self, scene, px as f64 + self.phase))
+            .collect()
+    }
+
+    /// CIELAB of a rendered linear-sRGB colour, against the scene's white.
+    fn lab_of(&self, rgb: [f64; 3]) -> [f64; 3] {
+        // No clamp: the truth itself leaves the sRGB gamut at saturated
+        // fringes, and the score compares colours, not displays.
+        lab(self.to_xyz.apply(rgb), self.white)
+    }
+
     /// Per-pixel CIEDE2000 of the frame average of `frames` against the truth.
     pub fn delta_e(&self, scene: &Scene, frames: &[Table]) -> Vec<f64> {
-        let weight = 1.0 / frames.len() as f64;
-        (0..scene.width())
-            .map(|px| {
-                let x = px as f64 + self.phase;
-                let mut rgb = [0.0; 3];
-                for table in frames {
-                    let mut frame = [0.0; 3];
-                    for s in &table.samples {
-                        let c = self.patch_rgb[scene.patch_at(x + self.spread_px * s.offset)];
-                        let part = s.matrix.apply(c);
-                        for k in 0..3 {
-                            frame[k] += part[k];
-                        }
-                    }
-                    // No clamp: the truth itself leaves the sRGB gamut at saturated
-                    // fringes, and the score compares colours, not displays.
-                    for k in 0..3 {
-                        rgb[k] += weight * frame[k];
-                    }
-                }
-                ciede2000(self.lab[px], lab(self.to_xyz.apply(rgb), self.white))
-            })
+        self.render(scene, frames)
+            .into_iter()
+            .zip(&self.lab)
+            .map(|(rgb, truth)| ciede2000(*truth, self.lab_of(rgb)))
             .collect()
     }
 
     /// Summary statistics of [`Truth::delta_e`].
     pub fn score(&self, scene: &Scene, frames: &[Table]) -> Stats {
         Stats::of(&self.delta_e(scene, frames))
+    }
+
+    /// Frame-to-frame variation of `frames`: at each pixel, the mean over the
+    /// frames of the CIEDE2000 between that frame's image and the frame
+    /// average; summarised over the pixels. Zero for a single frame.
+    pub fn flicker(&self, scene: &Scene, frames: &[Table]) -> Stats {
+        let average: Vec<[f64; 3]> = self
+            .render(scene, frames)
+            .into_iter()
+            .map(|rgb| self.lab_of(rgb))
+            .collect();
+        let mut sum = vec![0.0; scene.width()];
+        for table in frames {
+            let pooled = Pooled::new(
+                table.samples.iter().map(|s| (s.offset, s.matrix)),
+                self.spread_px,
+                1.0,
+            );
+            for (px, total) in sum.iter_mut().enumerate() {
+                let rgb = pooled.apply(self, scene, px as f64 + self.phase);
+                *total += ciede2000(average[px], self.lab_of(rgb));
+            }
+        }
+        let m = frames.len() as f64;
+        Stats::of(&sum.iter().map(|s| s / m).collect::<Vec<_>>())
+    }
+}
+
+/// Samples of one or many frames sorted by where they look (spread × offset),
+/// with running sums of their matrices. A pixel sees each patch through a run
+/// of consecutive samples, so it costs a binary search per patch it crosses,
+/// not a matrix product per sample.
+struct Pooled {
+    /// spread × offset of each sample, ascending.
+    shift: Vec<f64>,
+    /// prefix[i] = Σ_{j < i} weight · K_j.
+    prefix: Vec<Mat3>,
+}
+
+impl Pooled {
+    fn new(samples: impl Iterator<Item = (f64, Mat3)>, spread_px: f64, weight: f64) -> Pooled {
+        let mut samples: Vec<(f64, Mat3)> = samples.map(|(o, m)| (spread_px * o, m)).collect();
+        samples.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut prefix = Vec::with_capacity(samples.len() + 1);
+        let mut running = Mat3::ZERO;
+        prefix.push(running);
+        for (_, m) in &samples {
+            running = running + Mat3(m.0.map(|row| row.map(|v| v * weight)));
+            prefix.push(running);
+        }
+        Pooled {
+            shift: samples.into_iter().map(|s| s.0).collect(),
+            prefix,
+        }
+    }
+
+    /// Σ weight · K_i · c(x + shift_i).
+    fn apply(&self, truth: &Truth, scene: &Scene, x: f64) -> [f64; 3] {
+        let width = scene.patch_px as f64;
+        let count = scene.patches.len() as i64;
+        let mut rgb = [0.0; 3];
+        let mut i = 0;
+        while i < self.shift.len() {
+            let cell = ((x + self.shift[i]) / width).floor();
+            let boundary = (cell + 1.0) * width;
+            let j = i + 1 + self.shift[i + 1..].partition_point(|&s| x + s < boundary);
+            let patch = (cell as i64).rem_euclid(count) as usize;
+            let k = self.prefix[j] + Mat3(self.prefix[i].0.map(|row| row.map(|v| -v)));
+            let part = k.apply(truth.patch_rgb[patch]);
+            for c in 0..3 {
+                rgb[c] += part[c];
+            }
+            i = j;
+        }
+        rgb
     }
 }
 
@@ -270,6 +359,9 @@ pub enum SceneSet {
 }
 
 impl SceneSet {
+    /// Every scene set, in the order `--help` lists them.
+    pub const ALL: [SceneSet; 3] = [SceneSet::Judging, SceneSet::Training, SceneSet::WideGamut];
+
     /// The name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
         match self {
@@ -278,9 +370,6 @@ impl SceneSet {
             SceneSet::WideGamut => "wide-gamut",
         }
     }
-
-    /// Every set, in the order `--help` lists them.
-    pub const ALL: [SceneSet; 3] = [SceneSet::Judging, SceneSet::Training, SceneSet::WideGamut];
 }
 
 /// The standard scene of `set`, every spectrum resampled to 1 nm over 380–780 nm.
@@ -314,8 +403,8 @@ pub fn scene(set: SceneSet, patch_px: usize) -> Scene {
 /// What `specgen eval` measures besides the configuration itself.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EvalOptions {
-    /// The medium's material name (see [`materials::lookup`]).
-    pub medium: String,
+    /// The medium the scene is seen through.
+    pub medium: &'static Material,
     /// Which spectra the scene shows.
     pub scene: SceneSet,
     /// Width of each patch, pixels.
@@ -329,7 +418,7 @@ pub struct EvalOptions {
 impl Default for EvalOptions {
     fn default() -> Self {
         EvalOptions {
-            medium: "N-BK7".into(),
+            medium: materials::lookup("N-BK7").expect("N-BK7 is catalogued"),
             scene: SceneSet::Judging,
             patch_px: DEFAULT_PATCH_PX,
             spreads_px: SPREADS_PX.to_vec(),
@@ -349,6 +438,34 @@ pub struct Row {
     pub diagonal_best: Stats,
     /// Which mode that was.
     pub diagonal_best_mode: &'static str,
+    /// The per-nanometre limit of the configuration's basis and observer: one
+    /// matrix per nanometre, what the spectral method tends to as N or M grows.
+    pub limit: Stats,
+    /// With several frames: the average of M = 1, 2, 4, … frames (each its own
+    /// `--frames M` sequence, the requested M last).
+    pub convergence: Vec<Point>,
+    /// With several frames: how far each frame's image lies from the frame
+    /// average ([`Truth::flicker`]).
+    pub flicker: Option<Stats>,
+}
+
+/// One point of a convergence curve.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Point {
+    /// Number of frames M.
+    pub frames: usize,
+    /// Scores of the M-frame average.
+    pub stats: Stats,
+}
+
+/// The frame counts of a convergence curve up to `frames`: 1, 2, 4, … and
+/// `frames` itself.
+pub fn curve_frames(frames: usize) -> Vec<usize> {
+    let mut out: Vec<usize> = std::iter::successors(Some(1usize), |m| m.checked_mul(2))
+        .take_while(|&m| m < frames)
+        .collect();
+    out.push(frames.max(1));
+    out
 }
 
 /// The result of `specgen eval`.
@@ -393,16 +510,39 @@ pub fn diagonal_candidates(config: &Config) -> Vec<Config> {
         .collect()
 }
 
-/// Score `config` on the scene of `options`, beside the diagonal method's best mode.
+/// Score `config` on the scene of `options`, beside the diagonal method's best
+/// mode and the per-nanometre limit; with several frames also the convergence
+/// curve and the flicker.
 pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
     let frames = crate::generate_frames(config)?;
-    let medium = materials::lookup(&options.medium).ok_or_else(|| Error::UnknownMaterial {
-        name: options.medium.clone(),
-    })?;
+    let medium = options.medium;
     let candidates: Vec<(Mode, Table)> = diagonal_candidates(config)
         .into_iter()
         .map(|c| crate::generate(&c).map(|t| (c.mode, t)))
         .collect::<Result<_, _>>()?;
+    let limit = crate::methods::spectral::per_nanometre(&Config {
+        cmf: if config.method == Method::Spectral {
+            config.cmf
+        } else {
+            Method::Spectral.default_cmf()
+        },
+        ..config.clone()
+    })?;
+    // The shorter sequences of the curve; the requested one is `frames`.
+    let shorter: Vec<Frames> = if config.frames > 1 {
+        curve_frames(config.frames)
+            .into_iter()
+            .filter(|&m| m < config.frames)
+            .map(|m| {
+                crate::generate_frames(&Config {
+                    frames: m,
+                    ..config.clone()
+                })
+            })
+            .collect::<Result<_, _>>()?
+    } else {
+        Vec::new()
+    };
     let scene = scene(options.scene, options.patch_px);
     let observer = Observer::default();
     let offsets = medium_offsets(medium, &config.reference_line.lines());
@@ -423,11 +563,31 @@ pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
                 .map(|(mode, t)| (*mode, truth.score(&scene, std::slice::from_ref(t))))
                 .min_by(|a, b| a.1.mean.total_cmp(&b.1.mean))
                 .expect("there is always a candidate mode");
+            let stats = truth.score(&scene, &frames);
+            let (convergence, flicker) = if config.frames > 1 {
+                let mut curve: Vec<Point> = shorter
+                    .iter()
+                    .map(|f| Point {
+                        frames: f.len(),
+                        stats: truth.score(&scene, f),
+                    })
+                    .collect();
+                curve.push(Point {
+                    frames: frames.len(),
+                    stats,
+                });
+                (curve, Some(truth.flicker(&scene, &frames)))
+            } else {
+                (Vec::new(), None)
+            };
             Row {
                 spread_px,
-                config: truth.score(&scene, &frames),
+                config: stats,
                 diagonal_best: best,
                 diagonal_best_mode: mode.name(),
+                limit: truth.score(&scene, std::slice::from_ref(&limit)),
+                convergence,
+                flicker,
             }
         })
         .collect();
