@@ -76,7 +76,7 @@ pub struct Config {
     /// Number of per-frame sample sets (1 = a single set).
     pub frames: usize,
     /// How the spectral method reads a colour as a spectrum (see
-    /// [`ColourSpace::default_basis`] for the best one in each space).
+    /// [`Basis::default_for`] for the best one in each space).
     pub basis: Basis,
     /// The linear RGB the matrices act on: the renderer's working colour space.
     pub colour_space: ColourSpace,

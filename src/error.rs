@@ -3,7 +3,6 @@
 //! Each variant names the setting at fault so that a front end can point at the
 //! flag or field the user wrote; see [`Error::setting`].
 
-use crate::colour::working_space::PrimariesProblem;
 use thiserror::Error;
 
 fn primaries_message(problem: PrimariesProblem) -> &'static str {
@@ -42,6 +41,20 @@ pub enum Setting {
     Primaries,
     /// The white point of a custom [`Config::colour_space`](crate::Config::colour_space).
     White,
+}
+
+/// What is wrong with a set of [`Primaries`](crate::colour::working_space::Primaries).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PrimariesProblem {
+    /// A coordinate is NaN or infinite.
+    NonFinite,
+    /// The three primaries lie on one line (or two coincide): they span no gamut.
+    Collinear,
+    /// The white point is on or outside the primaries' triangle, so some
+    /// primary would have to be added with a negative amount to make white.
+    WhiteOutside,
+    /// The white point's y is not positive (it has no luminance).
+    WhiteNoLuminance,
 }
 
 /// Everything that can go wrong when building a table.

@@ -51,6 +51,13 @@ impl Basis {
         }
     }
 
+    /// The spectral method's most accurate basis in `space`, as measured with
+    /// `specgen eval` (docs/colour-spaces.md gives the figures): the Mallett–Yuksel
+    /// basis, read through the space's conversion from sRGB, in every space so far.
+    pub fn default_for(_space: &ColourSpace) -> Basis {
+        Basis::Mallett2019
+    }
+
     /// (b_r, b_g, b_b) at `lambda_nm`, for linear sRGB.
     pub fn at(self, lambda_nm: f64) -> [f64; 3] {
         self.in_space(&ColourSpace::Srgb).at(lambda_nm)

@@ -19,9 +19,9 @@
 //! reference tool's), so that its output is unchanged.
 
 use crate::colour::adaptation::{bradford, xy_to_xyz};
-use crate::colour::basis::Basis;
 use crate::colour::matrix::Mat3;
 use crate::colour::space::{SRGB_TO_XYZ, XYZ_TO_SRGB, srgb_to_xyz_exact};
+pub use crate::error::PrimariesProblem;
 use crate::error::{Error, Setting};
 use serde::Serialize;
 use serde::ser::{SerializeStruct, Serializer};
@@ -38,20 +38,6 @@ pub struct Primaries {
     pub rgb: [[f64; 2]; 3],
     /// The white point, (x, y): the colour of RGB (1, 1, 1).
     pub white: [f64; 2],
-}
-
-/// What is wrong with a set of [`Primaries`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum PrimariesProblem {
-    /// A coordinate is NaN or infinite.
-    NonFinite,
-    /// The three primaries lie on one line (or two coincide): they span no gamut.
-    Collinear,
-    /// The white point is on or outside the primaries' triangle, so some
-    /// primary would have to be added with a negative amount to make white.
-    WhiteOutside,
-    /// The white point's y is not positive (it has no luminance).
-    WhiteNoLuminance,
 }
 
 impl Primaries {
@@ -170,12 +156,6 @@ impl ColourSpace {
             .ok_or_else(|| Error::UnknownColourSpace {
                 name: name.to_string(),
             })
-    }
-
-    /// The spectral method's most accurate basis in this space, as measured with
-    /// `specgen eval` (docs/colour-spaces.md gives the figures).
-    pub fn default_basis(&self) -> Basis {
-        Basis::Mallett2019
     }
 
     /// Whether this is sRGB, whose output is the reference tool's.

@@ -218,7 +218,7 @@ impl GenerationArgs {
             method: self.method,
             material: self.material,
             frames: self.frames,
-            basis: self.basis.unwrap_or(space.default_basis()),
+            basis: self.basis.unwrap_or(Basis::default_for(&space)),
             colour_space: space,
         })
     }
