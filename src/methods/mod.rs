@@ -2,7 +2,7 @@
 
 pub mod diagonal;
 pub mod spectral;
-mod spectral_fit;
+pub(crate) mod spectral_fit;
 
 use crate::colour::observer::Cmf;
 use serde::Serialize;

@@ -1,0 +1,64 @@
+//! The spectral method: bins that partition the visible range.
+//!
+//! The linear-sRGB input `c` is read as the reflectance spectrum ρ(λ) = b(λ)·c
+//! through a spectral-upsampling basis b (by default Mallett & Yuksel's 2019
+//! basis, [`crate::colour::basis`]), lit by D65. Sample n stands for bin n of a partition of 380–780 nm and gets
+//!
+//! ```text
+//! K_n = M_XYZ→sRGB · ∫_bin n CMF(λ)·D65(λ)·b(λ)ᵀ dλ / ∫ ȳ(λ)·D65(λ) dλ
+//! ```
+//!
+//! so that a pixel's colour is the observer's response to the spectrum, bin by
+//! bin, each bin seen through its own refraction. Σ K_n is the basis's
+//! reproduction of the sRGB primaries (the identity to about 1e-3); the small
+//! residual is divided out on the right, so Σ K_n = I exactly. As the bins get
+//! narrower the approximation converges to a spectral render of the upsampled
+//! spectrum, unlike the diagonal method, whose error stops falling.
+//!
+//! Placement ([`Placement::default_for`]): for N up to [`FITTED_MAX_SAMPLES`]
+//! the bin edges and sample wavelengths are the fitted ones of [`FITTED`];
+//! for larger N the edges sit at equal quantiles of a placement density
+//! p(λ) = w(λ)^α · |du/dλ|^β, with w = (x̄ + ȳ + z̄)·D65 the observer's
+//! sensitivity and u the normalised dispersion (many narrow bins where the eye
+//! is sensitive and where the refraction changes fastest), and each bin's offset
+//! is the w-weighted mean of u over the bin. Both were fitted on the training
+//! scene of `judge::eval` (feature `judge`): `cargo run --release --example fit_spectral --
+//! --write` regenerates `spectral_fit.rs`. A sample's reported wavelength is
+//! where u takes its offset.
+//!
+//! Temporal sequences ([`generate_frames`], [`FrameScheme`]) keep the bins and
+//! cut each into M strata: frame f samples one stratum of every bin, with that
+//! stratum's own matrix, and is then corrected so that its matrices sum to I.
+//! Over the M frames every stratum is visited once, so the frame average tends
+//! to the per-nanometre limit ([`per_nanometre`]) as M grows.
+//!
+//! `--mode`, `--min` and `--max` do not apply: the bins always cover 380–780 nm.
+//!
+//! In a working space other than sRGB ([`crate::colour::working_space`]),
+//! M_XYZ→sRGB becomes the space's conversion from D65-relative XYZ and b the
+//! basis read in the space's coordinates ([`crate::colour::basis::Basis::in_space`]).
+//! With an sRGB basis (Mallett–Yuksel, fitted) that is b·A⁻¹, A the space's
+//! conversion from linear sRGB, so K_n = A·K_n(sRGB)·A⁻¹: the same light
+//! transport as in sRGB. The `gamut` basis is built for the space instead.
+
+mod frames;
+mod placement;
+mod response;
+
+pub use super::spectral_fit::{EXPONENTS, FITTED};
+pub use frames::{
+    Correction, FrameScheme, Order, Strata, generate_frame, generate_frame_with, generate_frames,
+    generate_frames_with, per_nanometre,
+};
+pub use placement::{FITTED_MAX_SAMPLES, Placement, exponents_for};
+pub use response::Response;
+
+use crate::config::Config;
+use crate::error::Error;
+use crate::table::Table;
+
+/// Build the table of `config` (validated first) with the spectral method and
+/// the default placement.
+pub fn generate(config: &Config) -> Result<Table, Error> {
+    generate_frame(config, 0)
+}
