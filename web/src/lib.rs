@@ -1,0 +1,407 @@
+//! The specgen playground: the library compiled to WebAssembly for a static
+//! page (`web/static/`) that renders dispersion on the GPU with the very WGSL
+//! or GLSL specgen emits, beside the spectral truth of `specgen preview`.
+//!
+//! Everything numeric happens here, in the library's own code: reading the
+//! address ([`query`]), building the tables, the code panel (what the command
+//! line prints), the plot, the truth, the approximation and their CIEDE2000,
+//! the scene's geometry and background ([`scene`]), and the CPU model of the
+//! page's shader that a verification compares the GPU with. The page's
+//! JavaScript only draws and shows.
+
+pub mod query;
+pub mod scene;
+
+use query::Settings;
+use scene::{BENCH_SIZE, Optics, SIZE, Texture, View};
+use serde::Serialize;
+use specgen::emit::{EmitOptions, Format, emit_frames};
+use specgen::eval::{self, Observer, Stats};
+use specgen::plot::{self, PlotFormat};
+use specgen::preview::{self, Image, Picture};
+use specgen::table::Table;
+use specgen::{Error, Setting, materials};
+use wasm_bindgen::prelude::*;
+
+/// A library error as the command line prints it after `specgen: `.
+pub fn describe(e: &Error) -> String {
+    let flags = match e {
+        Error::EmptyRange { .. } | Error::NoResponse { .. } => "--min/--max".to_string(),
+        Error::RangeOutsideTable { table, .. } => format!("--min/--max for --cmf {table}"),
+        Error::FraunhoferCount { .. } => "--n for --mode fraunhofer".to_string(),
+        _ => match e.setting() {
+            Setting::Samples => "--n",
+            Setting::Mode => "--mode",
+            Setting::Min => "--min",
+            Setting::Max => "--max",
+            Setting::Cmf => "--cmf",
+            Setting::Material => "--material",
+            Setting::Frames => "--frames",
+        }
+        .to_string(),
+    };
+    format!("invalid {flags}: {e}")
+}
+
+/// What the page needs to know after an address was read.
+#[derive(Debug, Serialize)]
+struct Summary<'a> {
+    ok: bool,
+    error: Option<String>,
+    command: String,
+    format: &'static str,
+    samples: usize,
+    frames: usize,
+    cmf: &'static str,
+    material: Option<&'a str>,
+    ior: f64,
+    abbe: f64,
+    gltf_dispersion: Option<f64>,
+    spread_px: f64,
+    medium: &'a str,
+    background: &'static str,
+    backend: &'static str,
+    verify: bool,
+    size: usize,
+    bench_size: usize,
+    caption: String,
+}
+
+/// The truth is the costly part and depends on the scene alone: kept while
+/// only the constants change.
+#[derive(Debug, Clone, PartialEq)]
+struct TruthKey {
+    scene: query::Scene,
+    line: specgen::ReferenceLine,
+}
+
+/// One page's state: the last settings that built, and what was computed from them.
+#[wasm_bindgen]
+pub struct Playground {
+    settings: Settings,
+    frames: Vec<Table>,
+    optics: Optics,
+    picture: Picture,
+    background_key: Option<query::Background>,
+    view: View,
+    observer: Observer,
+    truth: Option<(TruthKey, Image)>,
+    approximation: Option<Image>,
+    delta_e: Vec<f64>,
+    stats: Option<Stats>,
+}
+
+impl Default for Playground {
+    fn default() -> Self {
+        Playground::new()
+    }
+}
+
+#[wasm_bindgen]
+impl Playground {
+    /// The default settings, built.
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Playground {
+        let settings = query::parse("").expect("the defaults parse");
+        let frames = specgen::generate_frames(&settings.config).expect("the defaults build");
+        let medium = materials::lookup(settings.scene.medium).expect("catalogued");
+        let optics = Optics::of(&settings.scene, medium, settings.config.reference_line);
+        let picture = scene::background(settings.scene.background, SIZE);
+        let view = View::prism(SIZE, SIZE, settings.scene.spread_px, &optics);
+        Playground {
+            settings,
+            frames,
+            optics,
+            picture,
+            background_key: None,
+            view,
+            observer: Observer::default(),
+            truth: None,
+            approximation: None,
+            delta_e: Vec::new(),
+            stats: None,
+        }
+    }
+
+    /// Read an address query. On success the state is rebuilt; on a refusal it
+    /// is kept as it was. Returns a JSON [`Summary`]; `error` is the line the
+    /// command line prints after `specgen: `.
+    pub fn update(&mut self, query: &str) -> String {
+        let result = query::parse(query).and_then(|s| {
+            let frames = specgen::generate_frames(&s.config).map_err(|e| describe(&e))?;
+            Ok((s, frames))
+        });
+        let error = match result {
+            Ok((settings, frames)) => {
+                self.apply(settings, frames);
+                None
+            }
+            Err(e) => Some(e),
+        };
+        self.summary(error)
+    }
+
+    /// The names each select of the page offers, JSON: `{"method": [...], ...}`.
+    pub fn choices() -> String {
+        use specgen::basis::Basis;
+        use specgen::{Cmf, DispersionModel, Method, Mode, ReferenceLine};
+        let names = |v: Vec<&'static str>| serde_json::Value::from(v);
+        let catalogue: Vec<&str> = materials::all().iter().map(|m| m.name).collect();
+        serde_json::json!({
+            "method": names(Method::ALL.iter().map(|v| v.name()).collect()),
+            "mode": names(Mode::ALL.iter().map(|v| v.name()).collect()),
+            "dispersion": names(DispersionModel::ALL.iter().map(|v| v.name()).collect()),
+            "cmf": names(Cmf::ALL.iter().map(|v| v.name()).collect()),
+            "basis": names(Basis::ALL.iter().map(|v| v.name()).collect()),
+            "reference-line": names(vec![ReferenceLine::SodiumD.name(), ReferenceLine::HeliumD.name()]),
+            "format": names(Format::ALL.iter().map(|v| v.name()).collect()),
+            "background": names(query::Background::ALL.iter().map(|v| v.name()).collect()),
+            "material": catalogue.clone(),
+            "medium": catalogue,
+        })
+        .to_string()
+    }
+
+    /// The code panel: what `specgen` prints for the current flags.
+    pub fn code(&self) -> String {
+        emit_frames(&self.frames, self.settings.format, self.settings.options)
+    }
+
+    /// The constants and helpers the WebGPU renderer compiles (`--format wgsl --snippet`).
+    pub fn shader_wgsl(&self) -> String {
+        self.snippet(Format::Wgsl)
+    }
+
+    /// The constants and helpers the WebGL2 renderer compiles (`--format glsl --snippet`).
+    pub fn shader_glsl(&self) -> String {
+        self.snippet(Format::Glsl)
+    }
+
+    /// The figure of `specgen plot` for the current settings, as SVG.
+    pub fn plot_svg(&self) -> String {
+        match plot::plot(&self.settings.config, PlotFormat::Svg, plot::DEFAULT_SIZE) {
+            Ok(bytes) => String::from_utf8(bytes).unwrap_or_default(),
+            Err(e) => format!("<!-- {e} -->"),
+        }
+    }
+
+    /// Width of the background texture, texels (its height is the render's).
+    pub fn background_width(&self) -> usize {
+        self.picture.width
+    }
+
+    /// The background as RGBA f32 linear sRGB, one texel per pixel.
+    pub fn background(&self) -> Vec<f32> {
+        Texture::of_picture(&self.picture, &self.observer).rgba
+    }
+
+    /// The live render's view (entry, power, 0, 0 per pixel).
+    pub fn view(&self) -> Vec<f32> {
+        self.view.rgba()
+    }
+
+    /// The verification bench's background, [`BENCH_SIZE`] square.
+    pub fn bench_background(&self) -> Vec<f32> {
+        Texture::bench(BENCH_SIZE, BENCH_SIZE).rgba
+    }
+
+    /// The verification bench's view: the same prism at [`BENCH_SIZE`].
+    pub fn bench_view(&self) -> Vec<f32> {
+        self.bench().rgba()
+    }
+
+    /// The CPU model of the page's shader on the bench (linear fetches), RGBA f32.
+    pub fn bench_model(&self) -> Vec<f32> {
+        let texture = Texture::bench(BENCH_SIZE, BENCH_SIZE);
+        scene::shader_model(&self.frames, &self.optics, &self.bench(), &texture, true)
+    }
+
+    /// The CPU model of the page's shader on the live scene (texel fetches), RGBA f32.
+    pub fn live_model(&self) -> Vec<f32> {
+        let texture = Texture::of_picture(&self.picture, &self.observer);
+        scene::shader_model(&self.frames, &self.optics, &self.view, &texture, false)
+    }
+
+    /// The largest absolute difference between two float images (RGB only).
+    pub fn max_abs_diff(a: &[f32], b: &[f32]) -> f64 {
+        if a.len() != b.len() {
+            return f64::INFINITY;
+        }
+        a.chunks(4)
+            .zip(b.chunks(4))
+            .flat_map(|(p, q)| (0..3).map(move |k| (f64::from(p[k]) - f64::from(q[k])).abs()))
+            .fold(0.0, f64::max)
+    }
+
+    /// The spectral truth of the current scene (kept while the scene and the
+    /// reference line stay), then the approximation and its CIEDE2000.
+    /// Returns JSON: mean, p99, max ΔE and the heat map's scale.
+    pub fn render_cpu(&mut self) -> String {
+        let key = TruthKey {
+            scene: self.settings.scene.clone(),
+            line: self.settings.config.reference_line,
+        };
+        let quiet = |_: u64| {};
+        let view = |x, y| self.view.truth_at(&self.optics, x, y);
+        if self.truth.as_ref().map(|t| &t.0) != Some(&key) {
+            let medium = materials::lookup(key.scene.medium).expect("catalogued");
+            let u = eval::medium_offsets(medium, &key.line.lines());
+            let image = preview::truth_through(&self.picture, &self.observer, &u, &view, &quiet);
+            self.truth = Some((key, image));
+        }
+        let truth = &self.truth.as_ref().expect("just computed").1;
+        let approx =
+            preview::approximation_through(&self.picture, &self.observer, &self.frames, &view, &quiet);
+        self.delta_e = preview::delta_e(truth, &approx, self.observer.white, &quiet);
+        let stats = Stats::of(&self.delta_e);
+        self.approximation = Some(approx);
+        self.stats = Some(stats);
+        serde_json::json!({
+            "mean": stats.mean,
+            "p99": stats.p99,
+            "max": stats.max,
+            "scale": self.heat_scale(),
+        })
+        .to_string()
+    }
+
+    /// The truth as RGBA8 sRGB (after [`Playground::render_cpu`]).
+    pub fn truth_rgba(&self) -> Vec<u8> {
+        self.truth
+            .as_ref()
+            .map_or_else(Vec::new, |t| rgba8(&preview::xyz_to_srgb8(&t.1)))
+    }
+
+    /// The CPU approximation as RGBA8 sRGB (after [`Playground::render_cpu`]).
+    pub fn approximation_rgba(&self) -> Vec<u8> {
+        self.approximation
+            .as_ref()
+            .map_or_else(Vec::new, |a| rgba8(&preview::to_srgb8(a)))
+    }
+
+    /// The ΔE heat map as RGBA8, from 0 to the scale [`Playground::render_cpu`] reports.
+    pub fn heat_rgba(&self) -> Vec<u8> {
+        rgba8(&preview::heat_map(&self.delta_e, self.heat_scale()))
+    }
+}
+
+impl Playground {
+    fn apply(&mut self, settings: Settings, frames: Vec<Table>) {
+        let medium = materials::lookup(settings.scene.medium).expect("catalogued");
+        self.optics = Optics::of(&settings.scene, medium, settings.config.reference_line);
+        if self.background_key != Some(settings.scene.background) {
+            self.picture = scene::background(settings.scene.background, SIZE);
+            self.background_key = Some(settings.scene.background);
+        }
+        self.view = View::prism(SIZE, SIZE, settings.scene.spread_px, &self.optics);
+        self.settings = settings;
+        self.frames = frames;
+    }
+
+    fn bench(&self) -> View {
+        View::prism(BENCH_SIZE, BENCH_SIZE, self.settings.scene.spread_px, &self.optics)
+    }
+
+    fn snippet(&self, format: Format) -> String {
+        let options = EmitOptions {
+            debug: false,
+            snippet: true,
+        };
+        emit_frames(&self.frames, format, options)
+    }
+
+    /// The heat map's top: twice the mean, rounded up to 1, 2 or 5 × 10^k, as
+    /// `specgen preview` scales its own.
+    fn heat_scale(&self) -> f64 {
+        preview::nice_ceiling(2.0 * self.stats.map_or(0.0, |s| s.mean))
+    }
+
+    fn summary(&self, error: Option<String>) -> String {
+        let s = &self.settings;
+        let summary = Summary {
+            ok: error.is_none(),
+            error,
+            command: s.command_line(),
+            format: s.format.name(),
+            samples: s.config.samples,
+            frames: s.config.frames,
+            cmf: s.config.cmf.name(),
+            material: s.config.material.as_deref(),
+            ior: self.optics.ior,
+            abbe: self.optics.abbe,
+            gltf_dispersion: self.optics.gltf_dispersion,
+            spread_px: s.scene.spread_px,
+            medium: s.scene.medium,
+            background: s.scene.background.name(),
+            backend: s.backend.name(),
+            verify: s.verify,
+            size: SIZE,
+            bench_size: BENCH_SIZE,
+            caption: preview::describe(&s.config),
+        };
+        serde_json::to_string(&summary).expect("plain data serialises")
+    }
+}
+
+fn rgba8(rgb: &[[u8; 3]]) -> Vec<u8> {
+    rgb.iter().flat_map(|p| [p[0], p[1], p[2], 255]).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_refused_address_keeps_the_last_good_state() {
+        let mut p = Playground::new();
+        let ok: serde_json::Value = serde_json::from_str(&p.update("n=8&mode=gaussian")).unwrap();
+        assert_eq!(ok["ok"], true);
+        let code = p.code();
+        let bad: serde_json::Value = serde_json::from_str(&p.update("mode=fraunhofer&n=5")).unwrap();
+        assert_eq!(bad["ok"], false);
+        assert_eq!(
+            bad["error"],
+            "invalid --n for --mode fraunhofer: the Fraunhofer lines come in sets of 3 (F, D, C) or 4 (F, e, D, C), got 5"
+        );
+        assert_eq!(bad["samples"], 8, "the last good settings");
+        assert_eq!(p.code(), code);
+    }
+
+    #[test]
+    fn the_cpu_render_scores_the_prism() {
+        let mut p = Playground::new();
+        p.update("n=4");
+        let fraunhofer: serde_json::Value = serde_json::from_str(&p.render_cpu()).unwrap();
+        p.update("n=32&method=spectral");
+        let spectral: serde_json::Value = serde_json::from_str(&p.render_cpu()).unwrap();
+        let (f, s) = (
+            fraunhofer["mean"].as_f64().unwrap(),
+            spectral["mean"].as_f64().unwrap(),
+        );
+        assert!(f > 0.0 && s > 0.0, "{f} {s}");
+        assert!(s < f, "32 spectral bins beat 4 Fraunhofer lines: {s} vs {f}");
+        assert_eq!(p.truth_rgba().len(), SIZE * SIZE * 4);
+        assert_eq!(p.heat_rgba().len(), SIZE * SIZE * 4);
+    }
+
+    #[test]
+    fn the_live_model_is_the_library_approximation_where_nothing_is_clamped() {
+        // The texel fetches of the page's shader are the library's regions.
+        let mut p = Playground::new();
+        p.update("n=8&method=spectral");
+        p.render_cpu();
+        let model = p.live_model();
+        let approx = p.approximation.as_ref().unwrap();
+        let mut compared = 0;
+        for (i, a) in approx.pixels.iter().enumerate() {
+            if a.iter().all(|&v| v > 1e-6) {
+                for k in 0..3 {
+                    let d = (f64::from(model[4 * i + k]) - a[k]).abs();
+                    assert!(d < 1e-5, "pixel {i}: {d}");
+                }
+                compared += 1;
+            }
+        }
+        assert!(compared > SIZE * SIZE / 2, "{compared}");
+    }
+}

@@ -1,0 +1,496 @@
+// The two renderers of the playground. Both compile the constants and helpers
+// specgen emits (WGSL for WebGPU, GLSL ES 3.00 for WebGL2) into one fragment
+// shader that, per pixel and per sample n, takes the IOR from the emitted
+// helper, deflects the ray through the prism by that IOR, fetches the
+// background where it lands and combines the N fetches with the emitted
+// combination (the K_n, clamped at 0). Frames of a temporal sequence are
+// accumulated into a float target, a running average as TAA keeps one.
+//
+// Inputs (all RGBA float textures, read texel by texel):
+//   background: linear sRGB, rows repeat across the width;
+//   view:       per pixel, x = where the undeflected ray meets the background
+//               (pixels along the row), y = the prism's deflection per unit of
+//               (n - 1), 0 off the glass;
+//   previous:   the running average so far.
+// Uniforms: ior, abbe (or glTF dispersion), frame, weight = 1 / (frame + 1),
+// linear (1: mix the two nearest texels, as the verification bench does).
+
+const WGSL_MAIN = (n, framed, gltf) => `
+struct Params {
+    ior: f32,
+    dispersion: f32,
+    frame: u32,
+    weight: f32,
+    linear: u32,
+    pad0: u32,
+    pad1: u32,
+    pad2: u32,
+};
+@group(0) @binding(0) var<uniform> P: Params;
+@group(0) @binding(1) var background: texture_2d<f32>;
+@group(0) @binding(2) var view: texture_2d<f32>;
+@group(0) @binding(3) var previous: texture_2d<f32>;
+
+@vertex
+fn playground_vertex(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+    let corners = array<vec2<f32>, 3>(vec2<f32>(-1.0, -1.0), vec2<f32>(3.0, -1.0), vec2<f32>(-1.0, 3.0));
+    return vec4<f32>(corners[i], 0.0, 1.0);
+}
+
+fn playground_texel(x: i32, y: i32) -> vec3<f32> {
+    let w = i32(textureDimensions(background).x);
+    return textureLoad(background, vec2<i32>(((x % w) + w) % w, y), 0).rgb;
+}
+
+fn playground_fetch(p: f32, y: i32) -> vec3<f32> {
+    if (P.linear == 0u) {
+        return playground_texel(i32(floor(p)), y);
+    }
+    let t = p - 0.5;
+    let i = floor(t);
+    let a = playground_texel(i32(i), y);
+    let b = playground_texel(i32(i) + 1, y);
+    return a + (b - a) * (t - i);
+}
+
+@fragment
+fn playground_fragment(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
+    let xy = vec2<i32>(position.xy);
+    let v = textureLoad(view, xy, 0);
+    var s: array<vec3<f32>, ${n}>;
+    for (var n = 0u; n < ${n}u; n++) {
+        let ior_n = ${gltf ? 'specgen_ior_gltf' : 'specgen_ior'}(P.ior, P.dispersion, ${framed ? 'P.frame, ' : ''}n);
+        s[n] = playground_fetch(v.x + v.y * (ior_n - 1.0), xy.y);
+    }
+    let c = specgen_combine(${framed ? 'P.frame, ' : ''}s);
+    let before = textureLoad(previous, xy, 0).rgb;
+    return vec4<f32>(before + (c - before) * P.weight, 1.0);
+}
+`;
+
+const WGSL_DISPLAY = `
+@group(0) @binding(0) var image: texture_2d<f32>;
+
+@vertex
+fn display_vertex(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+    let corners = array<vec2<f32>, 3>(vec2<f32>(-1.0, -1.0), vec2<f32>(3.0, -1.0), vec2<f32>(-1.0, 3.0));
+    return vec4<f32>(corners[i], 0.0, 1.0);
+}
+
+fn encode(v: f32) -> f32 {
+    let c = clamp(v, 0.0, 1.0);
+    return select(1.055 * pow(c, 1.0 / 2.4) - 0.055, 12.92 * c, c <= 0.0031308);
+}
+
+@fragment
+fn display_fragment(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
+    let c = textureLoad(image, vec2<i32>(position.xy), 0).rgb;
+    return vec4<f32>(encode(c.r), encode(c.g), encode(c.b), 1.0);
+}
+`;
+
+const GLSL_HEAD = `#version 300 es
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+`;
+
+const GLSL_MAIN = (n, framed, gltf) => `
+uniform float uIor;
+uniform float uDispersion;
+uniform int uFrame;
+uniform float uWeight;
+uniform int uLinear;
+uniform sampler2D uBackground;
+uniform sampler2D uView;
+uniform sampler2D uPrevious;
+out vec4 outColour;
+
+vec3 playgroundTexel(int x, int y) {
+    int w = textureSize(uBackground, 0).x;
+    int wrapped = x - w * int(floor(float(x) / float(w)));
+    return texelFetch(uBackground, ivec2(wrapped, y), 0).rgb;
+}
+
+vec3 playgroundFetch(float p, int y) {
+    if (uLinear == 0) {
+        return playgroundTexel(int(floor(p)), y);
+    }
+    float t = p - 0.5;
+    float i = floor(t);
+    vec3 a = playgroundTexel(int(i), y);
+    vec3 b = playgroundTexel(int(i) + 1, y);
+    return a + (b - a) * (t - i);
+}
+
+void main() {
+    // Row y of every texture is drawn at gl_FragCoord.y = y, so a read-back
+    // row is the model's row; the display pass turns the picture upright.
+    ivec2 xy = ivec2(gl_FragCoord.xy);
+    vec4 v = texelFetch(uView, xy, 0);
+    vec3 s[${n}];
+    for (int n = 0; n < ${n}; n++) {
+        float iorN = ${gltf ? 'specgenIorGltf' : 'specgenIor'}(uIor, uDispersion, ${framed ? 'uFrame, ' : ''}n);
+        s[n] = playgroundFetch(v.x + v.y * (iorN - 1.0), xy.y);
+    }
+    vec3 c = specgenCombine(${framed ? 'uFrame, ' : ''}s);
+    vec3 before = texelFetch(uPrevious, xy, 0).rgb;
+    outColour = vec4(before + (c - before) * uWeight, 1.0);
+}
+`;
+
+const GLSL_VERTEX = `#version 300 es
+void main() {
+    vec2 corners[3] = vec2[](vec2(-1.0, -1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0));
+    gl_Position = vec4(corners[gl_VertexID], 0.0, 1.0);
+}
+`;
+
+const GLSL_DISPLAY = GLSL_HEAD + `
+uniform sampler2D uImage;
+out vec4 outColour;
+float encode(float v) {
+    float c = clamp(v, 0.0, 1.0);
+    return c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055;
+}
+void main() {
+    ivec2 size = textureSize(uImage, 0);
+    ivec2 xy = ivec2(gl_FragCoord.xy);
+    vec3 c = texelFetch(uImage, ivec2(xy.x, size.y - 1 - xy.y), 0).rgb;
+    outColour = vec4(encode(c.r), encode(c.g), encode(c.b), 1.0);
+}
+`;
+
+/// A shader that failed to compile, with the compiler's words.
+export class ShaderError extends Error {}
+
+// ---------------------------------------------------------------- WebGPU
+
+export class WebGpuRenderer {
+  static async create(canvas) {
+    if (!navigator.gpu) return null;
+    const adapter = await navigator.gpu.requestAdapter();
+    if (!adapter) return null;
+    const device = await adapter.requestDevice();
+    return new WebGpuRenderer(canvas, device);
+  }
+
+  constructor(canvas, device) {
+    this.name = 'webgpu';
+    this.device = device;
+    this.canvas = canvas;
+    this.context = canvas.getContext('webgpu');
+    this.format = navigator.gpu.getPreferredCanvasFormat();
+    this.context.configure({ device, format: this.format, alphaMode: 'opaque' });
+    const tex = (binding) => ({
+      binding,
+      visibility: GPUShaderStage.FRAGMENT,
+      texture: { sampleType: 'unfilterable-float' },
+    });
+    this.layout = device.createBindGroupLayout({
+      entries: [
+        { binding: 0, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
+        tex(1), tex(2), tex(3),
+      ],
+    });
+    this.displayLayout = device.createBindGroupLayout({ entries: [tex(0)] });
+    const display = device.createShaderModule({ code: WGSL_DISPLAY });
+    this.display = device.createRenderPipeline({
+      layout: device.createPipelineLayout({ bindGroupLayouts: [this.displayLayout] }),
+      vertex: { module: display, entryPoint: 'display_vertex' },
+      fragment: { module: display, entryPoint: 'display_fragment', targets: [{ format: this.format }] },
+    });
+    this.uniforms = device.createBuffer({ size: 32, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    this.pipeline = null;
+    this.code = null;
+  }
+
+  /// Compile `constants` (the emitted WGSL) with the page's shader.
+  async program(constants, n, framed, gltf) {
+    const code = constants + WGSL_MAIN(n, framed, gltf);
+    if (code === this.code) return;
+    const device = this.device;
+    device.pushErrorScope('validation');
+    const module = device.createShaderModule({ code });
+    const info = await module.getCompilationInfo();
+    const errors = info.messages.filter((m) => m.type === 'error');
+    if (errors.length) {
+      await device.popErrorScope();
+      throw new ShaderError(errors.map((m) => `${m.lineNum}:${m.linePos} ${m.message}`).join('; '));
+    }
+    const pipeline = device.createRenderPipeline({
+      layout: device.createPipelineLayout({ bindGroupLayouts: [this.layout] }),
+      vertex: { module, entryPoint: 'playground_vertex' },
+      fragment: { module, entryPoint: 'playground_fragment', targets: [{ format: 'rgba32float' }] },
+    });
+    const error = await device.popErrorScope();
+    if (error) throw new ShaderError(error.message);
+    this.pipeline = pipeline;
+    this.code = code;
+  }
+
+  texture(width, height, data, usage = 0) {
+    const t = this.device.createTexture({
+      size: [width, height],
+      format: 'rgba32float',
+      usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST | usage,
+    });
+    if (data) {
+      this.device.queue.writeTexture({ texture: t }, data, { bytesPerRow: width * 16 }, [width, height]);
+    }
+    return t;
+  }
+
+  /// A scene: the background and view textures, and two float targets.
+  scene(bgWidth, height, background, width, view) {
+    const target = GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC;
+    return {
+      width,
+      height,
+      background: this.texture(bgWidth, height, background),
+      view: this.texture(width, height, view),
+      targets: [this.texture(width, height, null, target), this.texture(width, height, null, target)],
+      latest: 0,
+    };
+  }
+
+  destroy(scene) {
+    if (!scene) return;
+    for (const t of [scene.background, scene.view, ...scene.targets]) t.destroy();
+  }
+
+  /// Accumulate frames `first` .. `first + count - 1` of the sequence.
+  frames(scene, optics, first, count, linear) {
+    const device = this.device;
+    for (let f = first; f < first + count; f++) {
+      const values = new ArrayBuffer(32);
+      const floats = new Float32Array(values);
+      const ints = new Uint32Array(values);
+      floats[0] = optics.ior;
+      floats[1] = optics.dispersion;
+      ints[2] = f;
+      floats[3] = 1 / (f + 1);
+      ints[4] = linear ? 1 : 0;
+      device.queue.writeBuffer(this.uniforms, 0, values);
+      const from = scene.targets[scene.latest];
+      const to = scene.targets[1 - scene.latest];
+      const group = device.createBindGroup({
+        layout: this.layout,
+        entries: [
+          { binding: 0, resource: { buffer: this.uniforms } },
+          { binding: 1, resource: scene.background.createView() },
+          { binding: 2, resource: scene.view.createView() },
+          { binding: 3, resource: from.createView() },
+        ],
+      });
+      const encoder = device.createCommandEncoder();
+      const pass = encoder.beginRenderPass({
+        colorAttachments: [{ view: to.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
+      });
+      pass.setPipeline(this.pipeline);
+      pass.setBindGroup(0, group);
+      pass.draw(3);
+      pass.end();
+      device.queue.submit([encoder.finish()]);
+      scene.latest = 1 - scene.latest;
+    }
+  }
+
+  /// Show the running average on the canvas.
+  show(scene) {
+    const device = this.device;
+    const group = device.createBindGroup({
+      layout: this.displayLayout,
+      entries: [{ binding: 0, resource: scene.targets[scene.latest].createView() }],
+    });
+    const encoder = device.createCommandEncoder();
+    const pass = encoder.beginRenderPass({
+      colorAttachments: [{
+        view: this.context.getCurrentTexture().createView(),
+        loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1],
+      }],
+    });
+    pass.setPipeline(this.display);
+    pass.setBindGroup(0, group);
+    pass.draw(3);
+    pass.end();
+    device.queue.submit([encoder.finish()]);
+  }
+
+  async finish() {
+    await this.device.queue.onSubmittedWorkDone();
+  }
+
+  /// The running average, RGBA f32, rows from the top.
+  async read(scene) {
+    const bytesPerRow = scene.width * 16;
+    const buffer = this.device.createBuffer({
+      size: bytesPerRow * scene.height,
+      usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ,
+    });
+    const encoder = this.device.createCommandEncoder();
+    encoder.copyTextureToBuffer(
+      { texture: scene.targets[scene.latest] },
+      { buffer, bytesPerRow },
+      [scene.width, scene.height],
+    );
+    this.device.queue.submit([encoder.finish()]);
+    await buffer.mapAsync(GPUMapMode.READ);
+    const out = new Float32Array(buffer.getMappedRange().slice(0));
+    buffer.unmap();
+    buffer.destroy();
+    return out;
+  }
+}
+
+// ---------------------------------------------------------------- WebGL2
+
+export class WebGl2Renderer {
+  static create(canvas) {
+    const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true });
+    if (!gl) return null;
+    if (!gl.getExtension('EXT_color_buffer_float')) {
+      throw new Error('this browser\'s WebGL2 cannot draw into float targets (EXT_color_buffer_float)');
+    }
+    return new WebGl2Renderer(gl);
+  }
+
+  constructor(gl) {
+    this.name = 'webgl2';
+    this.gl = gl;
+    this.vertex = this.compile(gl.VERTEX_SHADER, GLSL_VERTEX);
+    this.display = this.link(this.compile(gl.FRAGMENT_SHADER, GLSL_DISPLAY));
+    this.vao = gl.createVertexArray();
+    this.framebuffer = gl.createFramebuffer();
+    this.program_ = null;
+    this.code = null;
+  }
+
+  compile(type, source) {
+    const gl = this.gl;
+    const shader = gl.createShader(type);
+    gl.shaderSource(shader, source);
+    gl.compileShader(shader);
+    if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
+      const log = gl.getShaderInfoLog(shader);
+      gl.deleteShader(shader);
+      throw new ShaderError(log);
+    }
+    return shader;
+  }
+
+  link(fragment) {
+    const gl = this.gl;
+    const program = gl.createProgram();
+    gl.attachShader(program, this.vertex);
+    gl.attachShader(program, fragment);
+    gl.linkProgram(program);
+    gl.deleteShader(fragment);
+    if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
+      const log = gl.getProgramInfoLog(program);
+      gl.deleteProgram(program);
+      throw new ShaderError(log);
+    }
+    return program;
+  }
+
+  /// Compile `constants` (the emitted GLSL) with the page's shader.
+  async program(constants, n, framed, gltf) {
+    const code = GLSL_HEAD + constants + GLSL_MAIN(n, framed, gltf);
+    if (code === this.code) return;
+    const program = this.link(this.compile(this.gl.FRAGMENT_SHADER, code));
+    if (this.program_) this.gl.deleteProgram(this.program_);
+    this.program_ = program;
+    this.code = code;
+  }
+
+  texture(width, height, data) {
+    const gl = this.gl;
+    const t = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, t);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, width, height, 0, gl.RGBA, gl.FLOAT, data);
+    return t;
+  }
+
+  scene(bgWidth, height, background, width, view) {
+    return {
+      width,
+      height,
+      background: this.texture(bgWidth, height, background),
+      view: this.texture(width, height, view),
+      targets: [this.texture(width, height, null), this.texture(width, height, null)],
+      latest: 0,
+    };
+  }
+
+  destroy(scene) {
+    if (!scene) return;
+    for (const t of [scene.background, scene.view, ...scene.targets]) this.gl.deleteTexture(t);
+  }
+
+  bind(unit, texture, program, name) {
+    const gl = this.gl;
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.uniform1i(gl.getUniformLocation(program, name), unit);
+  }
+
+  frames(scene, optics, first, count, linear) {
+    const gl = this.gl;
+    const p = this.program_;
+    gl.useProgram(p);
+    gl.bindVertexArray(this.vao);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.framebuffer);
+    gl.viewport(0, 0, scene.width, scene.height);
+    const at = (name) => gl.getUniformLocation(p, name);
+    gl.uniform1f(at('uIor'), optics.ior);
+    gl.uniform1f(at('uDispersion'), optics.dispersion);
+    gl.uniform1i(at('uLinear'), linear ? 1 : 0);
+    this.bind(0, scene.background, p, 'uBackground');
+    this.bind(1, scene.view, p, 'uView');
+    for (let f = first; f < first + count; f++) {
+      const from = scene.targets[scene.latest];
+      const to = scene.targets[1 - scene.latest];
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, to, 0);
+      this.bind(2, from, p, 'uPrevious');
+      gl.uniform1i(at('uFrame'), f);
+      gl.uniform1f(at('uWeight'), 1 / (f + 1));
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      scene.latest = 1 - scene.latest;
+    }
+    // Leave no target bound to a texture unit it might be drawn into next.
+    gl.activeTexture(gl.TEXTURE2);
+    gl.bindTexture(gl.TEXTURE_2D, null);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  }
+
+  show(scene) {
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+    gl.useProgram(this.display);
+    gl.bindVertexArray(this.vao);
+    this.bind(0, scene.targets[scene.latest], this.display, 'uImage');
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+  }
+
+  async finish() {
+    // A one-pixel read waits for everything drawn so far.
+    const gl = this.gl;
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+  }
+
+  async read(scene) {
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.framebuffer);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, scene.targets[scene.latest], 0);
+    const out = new Float32Array(scene.width * scene.height * 4);
+    gl.readPixels(0, 0, scene.width, scene.height, gl.RGBA, gl.FLOAT, out);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    return out;
+  }
+}
