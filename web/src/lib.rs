@@ -16,32 +16,15 @@ use query::Settings;
 use scene::{BENCH_SIZE, Optics, SIZE, Texture, View};
 use serde::Serialize;
 use specgen::emit::{EmitOptions, Format, emit_frames};
-use specgen::eval::{self, Observer, Stats};
-use specgen::plot::{self, PlotFormat};
-use specgen::preview::{self, Image, Picture};
+use specgen::flags::describe;
+use specgen::judge::caption;
+use specgen::judge::eval::{self, Observer, Stats};
+use specgen::judge::image;
+use specgen::judge::plot::{self, PlotFormat};
+use specgen::judge::preview::{self, Image, Picture};
+use specgen::optics::materials;
 use specgen::table::Table;
-use specgen::{Error, Setting, materials};
 use wasm_bindgen::prelude::*;
-
-/// A library error as the command line prints it after `specgen: `.
-pub fn describe(e: &Error) -> String {
-    let flags = match e {
-        Error::EmptyRange { .. } | Error::NoResponse { .. } => "--min/--max".to_string(),
-        Error::RangeOutsideTable { table, .. } => format!("--min/--max for --cmf {table}"),
-        Error::FraunhoferCount { .. } => "--n for --mode fraunhofer".to_string(),
-        _ => match e.setting() {
-            Setting::Samples => "--n",
-            Setting::Mode => "--mode",
-            Setting::Min => "--min",
-            Setting::Max => "--max",
-            Setting::Cmf => "--cmf",
-            Setting::Material => "--material",
-            Setting::Frames => "--frames",
-        }
-        .to_string(),
-    };
-    format!("invalid {flags}: {e}")
-}
 
 /// What the page needs to know after an address was read.
 #[derive(Debug, Serialize)]
@@ -143,7 +126,7 @@ impl Playground {
 
     /// The names each select of the page offers, JSON: `{"method": [...], ...}`.
     pub fn choices() -> String {
-        use specgen::basis::Basis;
+        use specgen::Basis;
         use specgen::{Cmf, DispersionModel, Method, Mode, ReferenceLine};
         let names = |v: Vec<&'static str>| serde_json::Value::from(v);
         let catalogue: Vec<&str> = materials::all().iter().map(|m| m.name).collect();
@@ -185,14 +168,21 @@ impl Playground {
         }
     }
 
-    /// Width of the background texture, texels (its height is the render's).
+    /// Width of the background's rows, pixels (they repeat across the render).
     pub fn background_width(&self) -> usize {
         self.picture.width
     }
 
-    /// The background as RGBA f32 linear sRGB, one texel per pixel.
+    /// The background as RGBA f32 linear sRGB, one texel per pixel, rows
+    /// folded as [`Texture::folded`] says; its texture width is
+    /// [`Playground::texture_width`] of [`Playground::background_width`].
     pub fn background(&self) -> Vec<f32> {
-        Texture::of_picture(&self.picture, &self.observer).rgba
+        Texture::of_picture(&self.picture, &self.observer).folded().2
+    }
+
+    /// The width of the texture that holds rows `row_width` wide.
+    pub fn texture_width(row_width: usize) -> usize {
+        row_width.min(scene::MAX_TEXTURE_WIDTH)
     }
 
     /// The live render's view (entry, power, 0, 0 per pixel).
@@ -202,7 +192,7 @@ impl Playground {
 
     /// The verification bench's background, [`BENCH_SIZE`] square.
     pub fn bench_background(&self) -> Vec<f32> {
-        Texture::bench(BENCH_SIZE, BENCH_SIZE).rgba
+        Texture::bench(BENCH_SIZE, BENCH_SIZE).folded().2
     }
 
     /// The verification bench's view: the same prism at [`BENCH_SIZE`].
@@ -242,7 +232,11 @@ impl Playground {
             line: self.settings.config.reference_line,
         };
         let quiet = |_: u64| {};
-        let view = |x, y| self.view.truth_at(&self.optics, x, y);
+        let at = |x, y| self.view.truth_at(&self.optics, x, y);
+        let view = preview::View {
+            width: SIZE,
+            at: &at,
+        };
         if self.truth.as_ref().map(|t| &t.0) != Some(&key) {
             let medium = materials::lookup(key.scene.medium).expect("catalogued");
             let u = eval::medium_offsets(medium, &key.line.lines());
@@ -269,19 +263,19 @@ impl Playground {
     pub fn truth_rgba(&self) -> Vec<u8> {
         self.truth
             .as_ref()
-            .map_or_else(Vec::new, |t| rgba8(&preview::xyz_to_srgb8(&t.1)))
+            .map_or_else(Vec::new, |t| rgba8(&image::xyz_to_srgb8(&t.1)))
     }
 
     /// The CPU approximation as RGBA8 sRGB (after [`Playground::render_cpu`]).
     pub fn approximation_rgba(&self) -> Vec<u8> {
         self.approximation
             .as_ref()
-            .map_or_else(Vec::new, |a| rgba8(&preview::to_srgb8(a)))
+            .map_or_else(Vec::new, |a| rgba8(&image::to_srgb8(a)))
     }
 
     /// The ΔE heat map as RGBA8, from 0 to the scale [`Playground::render_cpu`] reports.
     pub fn heat_rgba(&self) -> Vec<u8> {
-        rgba8(&preview::heat_map(&self.delta_e, self.heat_scale()))
+        rgba8(&image::heat_map(&self.delta_e, self.heat_scale()))
     }
 }
 
@@ -313,7 +307,7 @@ impl Playground {
     /// The heat map's top: twice the mean, rounded up to 1, 2 or 5 × 10^k, as
     /// `specgen preview` scales its own.
     fn heat_scale(&self) -> f64 {
-        preview::nice_ceiling(2.0 * self.stats.map_or(0.0, |s| s.mean))
+        image::nice_ceiling(2.0 * self.stats.map_or(0.0, |s| s.mean))
     }
 
     fn summary(&self, error: Option<String>) -> String {
@@ -337,7 +331,7 @@ impl Playground {
             verify: s.verify,
             size: SIZE,
             bench_size: BENCH_SIZE,
-            caption: preview::describe(&s.config),
+            caption: caption::describe(&s.config),
         };
         serde_json::to_string(&summary).expect("plain data serialises")
     }
@@ -382,6 +376,14 @@ mod tests {
         assert!(s < f, "32 spectral bins beat 4 Fraunhofer lines: {s} vs {f}");
         assert_eq!(p.truth_rgba().len(), SIZE * SIZE * 4);
         assert_eq!(p.heat_rgba().len(), SIZE * SIZE * 4);
+        // The eval strips are wider than the render: their rows repeat.
+        for background in ["judging", "training"] {
+            p.update(&format!("background={background}"));
+            assert_ne!(p.background_width(), SIZE);
+            let stats: serde_json::Value = serde_json::from_str(&p.render_cpu()).unwrap();
+            assert!(stats["mean"].as_f64().unwrap() > 0.0, "{background}");
+            assert_eq!(p.truth_rgba().len(), SIZE * SIZE * 4);
+        }
     }
 
     #[test]

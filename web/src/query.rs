@@ -7,11 +7,11 @@
 //! `spread`, `medium`, `ior`, `abbe`, `gltf-dispersion`) and the page's
 //! (`backend`, `verify`) are read here too.
 
-use specgen::basis::Basis;
 use specgen::emit::{EmitOptions, Format};
+use specgen::optics::materials;
 use specgen::{
-    Cmf, Config, DispersionModel, MAX_FRAMES, MAX_SAMPLES, MIN_SAMPLES, Method, Mode,
-    ReferenceLine, materials,
+    Basis, Cmf, Config, DispersionModel, MAX_FRAMES, MAX_SAMPLES, MIN_SAMPLES, Method, Mode,
+    ReferenceLine,
 };
 
 /// Which background the glass stands in front of.
@@ -245,7 +245,7 @@ pub fn parse(query: &str) -> Result<Settings, String> {
         "analytic" if analytic => Some(Cmf::Wyman),
         _ => None,
     });
-    config.cmf = chosen.unwrap_or(Cmf::default_for(config.method));
+    config.cmf = chosen.unwrap_or(config.method.default_cmf());
 
     let mut scene = Scene::default();
     if let Some(v) = get("background") {
@@ -465,7 +465,7 @@ fn parse_wavelength(s: &str) -> Result<f64, String> {
 }
 
 fn parse_spread(s: &str) -> Result<f64, String> {
-    use specgen::preview::MAX_SPREAD_PX;
+    use specgen::judge::preview::MAX_SPREAD_PX;
     match s.parse::<f64>() {
         Ok(v) if (0.0..=MAX_SPREAD_PX).contains(&v) => Ok(v),
         _ => Err(format!(

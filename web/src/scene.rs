@@ -18,9 +18,9 @@
 //! scene's `spread` inside it.
 
 use crate::query::{Background, Scene};
-use specgen::eval::{self, Observer, SceneSet};
-use specgen::materials::Material;
-use specgen::preview::{self, Picture};
+use specgen::Material;
+use specgen::judge::eval::{self, Observer, SceneSet};
+use specgen::judge::preview::{self, Picture};
 use specgen::table::Table;
 
 /// Side of the live render, pixels.
@@ -147,6 +147,9 @@ pub fn background(kind: Background, height: usize) -> Picture {
     }
 }
 
+/// The widest texture the page makes: every WebGPU and WebGL2 device takes 4096.
+pub const MAX_TEXTURE_WIDTH: usize = 4096;
+
 /// A texture of linear sRGB, RGBA f32 texels.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Texture {
@@ -196,6 +199,25 @@ impl Texture {
             height,
             rgba,
         }
+    }
+
+    /// The texels as the GPU gets them: rows wider than [`MAX_TEXTURE_WIDTH`]
+    /// (the eval strips) folded into several texture rows, row y's texel x at
+    /// texture row `y·C + x / w` and column `x % w`, w the texture's width and
+    /// C = ⌈width / w⌉ (the last piece padded). Returns (w, height·C, texels).
+    pub fn folded(&self) -> (usize, usize, Vec<f32>) {
+        let w = self.width.min(MAX_TEXTURE_WIDTH);
+        let pieces = self.width.div_ceil(w);
+        let mut out = vec![0.0; w * self.height * pieces * 4];
+        for y in 0..self.height {
+            for x in 0..self.width {
+                let (row, col) = (y * pieces + x / w, x % w);
+                let from = 4 * (y * self.width + x);
+                let to = 4 * (row * w + col);
+                out[to..to + 4].copy_from_slice(&self.rgba[from..from + 4]);
+            }
+        }
+        (w, self.height * pieces, out)
     }
 
     fn texel(&self, x: i64, y: usize) -> [f64; 3] {
@@ -260,7 +282,8 @@ pub fn shader_model(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use specgen::{Config, ReferenceLine, materials};
+    use specgen::optics::materials;
+    use specgen::{Config, ReferenceLine};
 
     fn optics() -> Optics {
         let bk7 = materials::lookup("N-BK7").unwrap();
@@ -313,6 +336,18 @@ mod tests {
             assert!((mid[k] - (a[k] + b[k]) / 2.0).abs() < 1e-12);
         }
         assert_eq!(t.fetch(8.5, 0, true), t.texel(0, 0));
+    }
+
+    #[test]
+    fn wide_rows_fold_into_texture_rows() {
+        let t = Texture::bench(MAX_TEXTURE_WIDTH + 10, 3);
+        let (w, h, texels) = t.folded();
+        assert_eq!((w, h), (MAX_TEXTURE_WIDTH, 6));
+        let at = |row: usize, col: usize| &texels[4 * (row * w + col)..4 * (row * w + col) + 4];
+        let logical = |x: usize, y: usize| &t.rgba[4 * (y * t.width + x)..4 * (y * t.width + x) + 4];
+        assert_eq!(at(2 * 2 + 1, 9), logical(MAX_TEXTURE_WIDTH + 9, 2));
+        assert_eq!(at(2 * 2, 7), logical(7, 2));
+        assert_eq!(at(1, 10), &[0.0; 4], "padding");
     }
 
     #[test]

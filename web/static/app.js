@@ -266,4 +266,19 @@ async function start() {
   await refresh();
 }
 
+/// The live render read back and compared with the library's CPU model of
+/// the shader on the live scene: the largest difference and how many pixels
+/// differ by more than 1e-3 (a sample landing within float rounding of a
+/// region's edge may fetch the texel beside it). For tests and the curious.
+window.specgenLiveAgreement = async () => {
+  const gpu = await renderer.read(liveScene);
+  const cpu = playground.live_model();
+  let over = 0;
+  for (let i = 0; i < gpu.length; i += 4) {
+    const d = Math.max(Math.abs(gpu[i] - cpu[i]), Math.abs(gpu[i + 1] - cpu[i + 1]), Math.abs(gpu[i + 2] - cpu[i + 2]));
+    if (!(d <= 1e-3)) over++;
+  }
+  return { max_abs_diff: Playground.max_abs_diff(gpu, cpu), pixels_over: over, pixels: gpu.length / 4 };
+};
+
 start().catch(fail);

@@ -22,7 +22,7 @@ struct Params {
     frame: u32,
     weight: f32,
     linear: u32,
-    pad0: u32,
+    row_width: u32,
     pad1: u32,
     pad2: u32,
 };
@@ -37,9 +37,14 @@ fn playground_vertex(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f
     return vec4<f32>(corners[i], 0.0, 1.0);
 }
 
+// Background rows repeat every row_width texels; rows wider than the
+// texture are folded into consecutive texture rows.
 fn playground_texel(x: i32, y: i32) -> vec3<f32> {
+    let row = i32(P.row_width);
     let w = i32(textureDimensions(background).x);
-    return textureLoad(background, vec2<i32>(((x % w) + w) % w, y), 0).rgb;
+    let pieces = (row + w - 1) / w;
+    let wrapped = ((x % row) + row) % row;
+    return textureLoad(background, vec2<i32>(wrapped % w, y * pieces + wrapped / w), 0).rgb;
 }
 
 fn playground_fetch(p: f32, y: i32) -> vec3<f32> {
@@ -101,15 +106,19 @@ uniform float uDispersion;
 uniform int uFrame;
 uniform float uWeight;
 uniform int uLinear;
+uniform int uRowWidth;
 uniform sampler2D uBackground;
 uniform sampler2D uView;
 uniform sampler2D uPrevious;
 out vec4 outColour;
 
+// Background rows repeat every uRowWidth texels; rows wider than the
+// texture are folded into consecutive texture rows.
 vec3 playgroundTexel(int x, int y) {
     int w = textureSize(uBackground, 0).x;
-    int wrapped = x - w * int(floor(float(x) / float(w)));
-    return texelFetch(uBackground, ivec2(wrapped, y), 0).rgb;
+    int pieces = (uRowWidth + w - 1) / w;
+    int wrapped = x - uRowWidth * int(floor(float(x) / float(uRowWidth)));
+    return texelFetch(uBackground, ivec2(wrapped % w, y * pieces + wrapped / w), 0).rgb;
 }
 
 vec3 playgroundFetch(float p, int y) {
@@ -160,6 +169,15 @@ void main() {
     outColour = vec4(encode(c.r), encode(c.g), encode(c.b), 1.0);
 }
 `;
+
+/// The widest texture made (the library's MAX_TEXTURE_WIDTH).
+const MAX_TEXTURE_WIDTH = 4096;
+
+/// The texture size that holds `height` rows `rowWidth` wide, folded.
+function folded(rowWidth, height) {
+  const w = Math.min(rowWidth, MAX_TEXTURE_WIDTH);
+  return [w, height * Math.ceil(rowWidth / w)];
+}
 
 /// A shader that failed to compile, with the compiler's words.
 export class ShaderError extends Error {}
@@ -241,13 +259,16 @@ export class WebGpuRenderer {
     return t;
   }
 
-  /// A scene: the background and view textures, and two float targets.
-  scene(bgWidth, height, background, width, view) {
+  /// A scene: the background (rows `rowWidth` wide, folded as the library
+  /// folds them) and view textures, and two float targets.
+  scene(rowWidth, height, background, width, view) {
     const target = GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC;
+    const [w, h] = folded(rowWidth, height);
     return {
       width,
       height,
-      background: this.texture(bgWidth, height, background),
+      rowWidth,
+      background: this.texture(w, h, background),
       view: this.texture(width, height, view),
       targets: [this.texture(width, height, null, target), this.texture(width, height, null, target)],
       latest: 0,
@@ -271,6 +292,7 @@ export class WebGpuRenderer {
       ints[2] = f;
       floats[3] = 1 / (f + 1);
       ints[4] = linear ? 1 : 0;
+      ints[5] = scene.rowWidth;
       device.queue.writeBuffer(this.uniforms, 0, values);
       const from = scene.targets[scene.latest];
       const to = scene.targets[1 - scene.latest];
@@ -416,11 +438,13 @@ export class WebGl2Renderer {
     return t;
   }
 
-  scene(bgWidth, height, background, width, view) {
+  scene(rowWidth, height, background, width, view) {
+    const [w, h] = folded(rowWidth, height);
     return {
       width,
       height,
-      background: this.texture(bgWidth, height, background),
+      rowWidth,
+      background: this.texture(w, h, background),
       view: this.texture(width, height, view),
       targets: [this.texture(width, height, null), this.texture(width, height, null)],
       latest: 0,
@@ -450,6 +474,7 @@ export class WebGl2Renderer {
     gl.uniform1f(at('uIor'), optics.ior);
     gl.uniform1f(at('uDispersion'), optics.dispersion);
     gl.uniform1i(at('uLinear'), linear ? 1 : 0);
+    gl.uniform1i(at('uRowWidth'), scene.rowWidth);
     this.bind(0, scene.background, p, 'uBackground');
     this.bind(1, scene.view, p, 'uView');
     for (let f = first; f < first + count; f++) {

@@ -20,7 +20,10 @@ pub(crate) mod render;
 mod scene;
 
 pub use panels::{Panel, compose_png};
-pub use render::{Image, approximation, delta_e, input, palette_rgb, truth};
+pub use render::{
+    Image, View, approximation, approximation_through, delta_e, input, palette_rgb, truth,
+    truth_through,
+};
 pub use scene::{
     DEFAULT_SIZE, DEFAULT_SPREAD_PX, EVAL_HEIGHT_PX, MAX_SIDE, MAX_SPREAD_PX, MIN_SIDE, Picture,
     SceneKind, Spread, check_size, check_spread,

@@ -136,22 +136,42 @@ impl Runs for ApproxRuns {
     }
 }
 
-/// Evaluate every pixel of `picture`, rows in parallel, reporting each finished row.
+/// How an image sees a picture: `width` pixels across and as many rows as the
+/// picture, pixel (x, y) looking along row y at `at(x, y)` = (the position,
+/// pixels, that the reference line lands on; the F–C spread there, pixels). A
+/// picture's own [`Spread`](super::Spread) is the view of its width with
+/// `at(x, y) = (x + 0.5, spread at x)`.
+pub struct View<'a> {
+    /// Width of the image, pixels (the picture's rows repeat along it).
+    pub width: usize,
+    /// Where each pixel looks.
+    pub at: &'a (dyn Fn(usize, usize) -> (f64, f64) + Sync),
+}
+
+/// The spread of each column of `picture` (what its own view reads).
+fn own_spreads(picture: &Picture) -> Vec<f64> {
+    let width = picture.width;
+    (0..width).map(|px| picture.spread.at(px, width)).collect()
+}
+
+/// Evaluate every pixel of `picture` as `view` sees it, rows in parallel,
+/// reporting each finished row.
 fn render(
     picture: &Picture,
     runs: &impl Runs,
     coeff: &[f64],
+    view: &View,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Image {
-    let width = picture.width;
-    let spreads: Vec<f64> = (0..width).map(|px| picture.spread.at(px, width)).collect();
+    let width = view.width;
     let mut pixels = vec![[0.0; 3]; width * picture.height];
     rows_mut(&mut pixels, width)
         .enumerate()
         .for_each(|(y, row)| {
             let layout = picture.layout(y);
             for (px, out) in row.iter_mut().enumerate() {
-                *out = integrate(runs, coeff, layout, px as f64 + 0.5, spreads[px]);
+                let (x, s) = (view.at)(px, y);
+                *out = integrate(runs, coeff, layout, x, s);
             }
             progress(1);
         });
@@ -179,6 +199,24 @@ pub fn truth(
     medium: &[f64],
     progress: &(dyn Fn(u64) + Sync),
 ) -> Image {
+    let spreads = own_spreads(picture);
+    let at = |px: usize, _| (px as f64 + 0.5, spreads[px]);
+    let view = View {
+        width: picture.width,
+        at: &at,
+    };
+    truth_through(picture, observer, medium, &view, progress)
+}
+
+/// [`truth`] with each pixel seen as `view` says rather than through the
+/// picture's own spread: for a glass whose shape sets where each pixel looks.
+pub fn truth_through(
+    picture: &Picture,
+    observer: &Observer,
+    medium: &[f64],
+    view: &View,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Image {
     let (order, coeff) = sorted(medium);
     let stride = order.len() + 1;
     let mut prefix = Vec::with_capacity(picture.palette.len() * stride);
@@ -202,7 +240,7 @@ pub fn truth(
         prefix,
         totals,
     };
-    render(picture, &runs, &coeff, progress)
+    render(picture, &runs, &coeff, view, progress)
 }
 
 /// The linear sRGB of each palette entry (what the approximation is given).
@@ -234,6 +272,23 @@ pub fn approximation(
     picture: &Picture,
     observer: &Observer,
     frames: &[Table],
+    progress: &(dyn Fn(u64) + Sync),
+) -> Image {
+    let spreads = own_spreads(picture);
+    let at = |px: usize, _| (px as f64 + 0.5, spreads[px]);
+    let view = View {
+        width: picture.width,
+        at: &at,
+    };
+    approximation_through(picture, observer, frames, &view, progress)
+}
+
+/// [`approximation`] with each pixel seen as `view` says (see [`truth_through`]).
+pub fn approximation_through(
+    picture: &Picture,
+    observer: &Observer,
+    frames: &[Table],
+    view: &View,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Image {
     let weight = 1.0 / frames.len() as f64;
@@ -275,7 +330,7 @@ pub fn approximation(
         colours,
         totals,
     };
-    render(picture, &runs, &coeff, progress)
+    render(picture, &runs, &coeff, view, progress)
 }
 
 /// Per-pixel CIEDE2000 of `approx` (linear sRGB) against `truth` (XYZ), both
