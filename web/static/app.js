@@ -123,7 +123,7 @@ async function drawLive(summary, mine) {
   for (let first = 0; first < m; first += perTick) {
     const count = Math.min(perTick, m - first);
     renderer.frames(liveScene, optics(summary), first, count, false);
-    renderer.show(liveScene);
+    await renderer.show(liveScene);
     $('accumulated').textContent = m > 1 ? `${first + count} of ${m} frames accumulated` : '';
     if (first + count < m) {
       await nextFrame();
@@ -218,6 +218,7 @@ function onControlChange(event) {
 
 function fail(e) {
   publish({ ready: true, error: `the page failed: ${e && e.message ? e.message : e}` });
+  if (e && e.stack) $("error").dataset.stack = e.stack;
   $('error').textContent = status.error;
   $('error').hidden = false;
 }

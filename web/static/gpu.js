@@ -196,10 +196,13 @@ export class WebGpuRenderer {
   constructor(canvas, device) {
     this.name = 'webgpu';
     this.device = device;
+    // The picture is drawn into a texture and copied onto a 2D canvas rather
+    // than presented through a WebGPU canvas: headless Chromium on
+    // SwiftShader fails every later GPU callback once a WebGPU canvas has
+    // presented, and one 1 MB copy per shown frame costs little.
     this.canvas = canvas;
-    this.context = canvas.getContext('webgpu');
-    this.format = navigator.gpu.getPreferredCanvasFormat();
-    this.context.configure({ device, format: this.format, alphaMode: 'opaque' });
+    this.context2d = canvas.getContext('2d');
+    this.format = 'rgba8unorm';
     const tex = (binding) => ({
       binding,
       visibility: GPUShaderStage.FRAGMENT,
@@ -318,25 +321,45 @@ export class WebGpuRenderer {
     }
   }
 
-  /// Show the running average on the canvas.
-  show(scene) {
+  /// Show the running average on the canvas (sRGB-encoded on the GPU).
+  async show(scene) {
     const device = this.device;
+    const { width, height } = scene;
+    if (!this.shown || this.shown.width !== width || this.shown.height !== height) {
+      if (this.shown) this.shown.destroy();
+      this.shown = device.createTexture({
+        size: [width, height],
+        format: this.format,
+        usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC,
+      });
+    }
     const group = device.createBindGroup({
       layout: this.displayLayout,
       entries: [{ binding: 0, resource: scene.targets[scene.latest].createView() }],
     });
     const encoder = device.createCommandEncoder();
     const pass = encoder.beginRenderPass({
-      colorAttachments: [{
-        view: this.context.getCurrentTexture().createView(),
-        loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1],
-      }],
+      colorAttachments: [{ view: this.shown.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
     });
     pass.setPipeline(this.display);
     pass.setBindGroup(0, group);
     pass.draw(3);
     pass.end();
+    const bytesPerRow = Math.ceil((width * 4) / 256) * 256;
+    const buffer = device.createBuffer({ size: bytesPerRow * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ });
+    encoder.copyTextureToBuffer({ texture: this.shown }, { buffer, bytesPerRow }, [width, height]);
     device.queue.submit([encoder.finish()]);
+    await buffer.mapAsync(GPUMapMode.READ);
+    const rows = new Uint8Array(buffer.getMappedRange());
+    const pixels = new Uint8ClampedArray(width * height * 4);
+    for (let y = 0; y < height; y++) {
+      pixels.set(rows.subarray(y * bytesPerRow, y * bytesPerRow + width * 4), y * width * 4);
+    }
+    buffer.unmap();
+    buffer.destroy();
+    this.canvas.width = width;
+    this.canvas.height = height;
+    this.context2d.putImageData(new ImageData(pixels, width, height), 0, 0);
   }
 
   async finish() {
