@@ -225,7 +225,9 @@ impl Playground {
 
     /// The spectral truth of the current scene (kept while the scene and the
     /// reference line stay), then the approximation and its CIEDE2000.
-    /// Returns JSON: mean, p99, max ΔE and the heat map's scale.
+    /// Returns JSON: mean, p99, max ΔE and the heat map's scale; with several
+    /// frames also `first_frame_mean`, the mean ΔE of frame 0 alone, which the
+    /// average improves on.
     pub fn render_cpu(&mut self) -> String {
         let key = TruthKey {
             scene: self.settings.scene.clone(),
@@ -247,6 +249,12 @@ impl Playground {
         let approx =
             preview::approximation_through(&self.picture, &self.observer, &self.frames, &view, &quiet);
         self.delta_e = preview::delta_e(truth, &approx, self.observer.white, &quiet);
+        let first_frame_mean = (self.frames.len() > 1).then(|| {
+            let one = &self.frames[..1];
+            let image =
+                preview::approximation_through(&self.picture, &self.observer, one, &view, &quiet);
+            Stats::of(&preview::delta_e(truth, &image, self.observer.white, &quiet)).mean
+        });
         let stats = Stats::of(&self.delta_e);
         self.approximation = Some(approx);
         self.stats = Some(stats);
@@ -255,6 +263,7 @@ impl Playground {
             "p99": stats.p99,
             "max": stats.max,
             "scale": self.heat_scale(),
+            "first_frame_mean": first_frame_mean,
         })
         .to_string()
     }

@@ -185,7 +185,9 @@ async function refresh({ runVerify = false } = {}) {
   putImage($('heat'), playground.heat_rgba(), summary.size, summary.size);
   const t3 = performance.now();
   $('stats').textContent = `CIEDE2000 truth vs approximation: mean ${stats.mean.toFixed(3)}, ` +
-    `p99 ${stats.p99.toFixed(3)}, max ${stats.max.toFixed(3)}`;
+    `p99 ${stats.p99.toFixed(3)}, max ${stats.max.toFixed(3)}` +
+    (stats.first_frame_mean === null ? '' :
+      `; frame 0 alone: mean ${stats.first_frame_mean.toFixed(3)}, the ${summary.frames}-frame average: ${stats.mean.toFixed(3)}`);
   $('scale').textContent = `0 … ${stats.scale}+`;
   $('plot').innerHTML = playground.plot_svg();
   const t4 = performance.now();
