@@ -5,7 +5,7 @@ use crate::colour::observer::Cmf;
 use crate::error::{Error, Setting};
 use crate::methods::Method;
 use crate::optics::dispersion::{DispersionModel, LINES_HELIUM_D, LINES_SODIUM_D, ReferenceLines};
-use crate::optics::materials::{self, Material};
+use crate::optics::materials::Material;
 use crate::sampling::Mode;
 use serde::Serialize;
 
@@ -47,7 +47,9 @@ impl ReferenceLine {
 }
 
 /// The settings of one table. [`Config::default`] is the reference tool's default.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+///
+/// It serialises (serde) in the shape of the `config` object of the JSON output.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Config {
     /// Number of wavelength samples, N.
     pub samples: usize,
@@ -68,8 +70,8 @@ pub struct Config {
     /// How the matrices are built.
     pub method: Method,
     /// A catalogued material whose measured dispersion replaces [`Config::dispersion`]
-    /// for the offsets (looked up with [`materials::lookup`]).
-    pub material: Option<String>,
+    /// for the offsets ([`find`](crate::optics::materials::find) looks one up by name).
+    pub material: Option<&'static Material>,
     /// Number of per-frame sample sets (1 = a single set).
     pub frames: usize,
     /// How the spectral method reads a linear-sRGB colour as a spectrum.
@@ -122,7 +124,6 @@ impl Config {
                 max: MAX_FRAMES,
             });
         }
-        self.resolved_material()?;
         if self.frames > 1 && self.method == Method::Diagonal {
             return Err(Error::FramesNeedSpectral {
                 frames: self.frames,
@@ -155,9 +156,9 @@ impl Config {
         if self.mode == Mode::Fraunhofer && !(3..=4).contains(&self.samples) {
             return Err(Error::FraunhoferCount { got: self.samples });
         }
-        if let (true, Some((table_min, table_max))) =
-            (self.mode.uses_range(), self.cmf.table_range())
-            && (self.min_nm < table_min || self.max_nm > table_max)
+        let table = self.cmf.table_range().filter(|_| self.mode.uses_range());
+        if let Some((table_min, table_max)) = table
+            .filter(|&(table_min, table_max)| self.min_nm < table_min || self.max_nm > table_max)
         {
             return Err(Error::RangeOutsideTable {
                 table: self.cmf.name(),
@@ -170,23 +171,13 @@ impl Config {
         Ok(())
     }
 
-    /// The catalogued material named by [`Config::material`], if any.
-    pub fn resolved_material(&self) -> Result<Option<&'static Material>, Error> {
-        match &self.material {
-            None => Ok(None),
-            Some(name) => materials::lookup(name)
-                .map(Some)
-                .ok_or_else(|| Error::UnknownMaterial { name: name.clone() }),
-        }
-    }
-
     /// The normalised IOR offset at `lambda_nm`: the material's measured dispersion
     /// when one is set, otherwise the analytic model, relative to the reference lines.
-    pub fn offset_at(&self, lambda_nm: f64) -> Result<f64, Error> {
+    pub fn offset_at(&self, lambda_nm: f64) -> f64 {
         let lines = self.reference_line.lines();
-        Ok(match self.resolved_material()? {
+        match self.material {
             Some(material) => material.normalised_offset(lambda_nm, &lines),
             None => self.dispersion.offset(lambda_nm, &lines),
-        })
+        }
     }
 }

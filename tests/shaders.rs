@@ -7,7 +7,7 @@
 
 use specgen::emit::{EmitOptions, Format, emit, emit_frames};
 use specgen::table::Table;
-use specgen::{Cmf, Config, DispersionModel, Method, Mode, ReferenceLine};
+use specgen::{Cmf, Config, DispersionModel, Frames, Method, Mode, ReferenceLine};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -1005,19 +1005,15 @@ fn snippet_only_appends_to_the_reference_layouts() {
     }
 }
 
-// ---------------------------------------------------------------- README
+// ---------------------------------------------------------------- docs/shaders.md
 
-/// The README's shader examples: (language, flags of the block they follow, code).
-fn readme_examples() -> Vec<(String, Vec<String>, String)> {
-    let readme =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
-    let section = readme
-        .split("\n## Shader languages\n")
-        .nth(1)
-        .expect("the README has a Shader languages section");
-    let section = section.split("\n## ").next().unwrap();
+/// The shader guide's examples: (language, flags of the block they follow, code).
+fn guide_examples() -> Vec<(String, Vec<String>, String)> {
+    let guide =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/shaders.md"))
+            .unwrap();
     let mut out = Vec::new();
-    let mut blocks = section.split("\n```");
+    let mut blocks = guide.split("\n```");
     blocks.next();
     while let (Some(block), Some(_prose)) = (blocks.next(), blocks.next()) {
         let (language, code) = block.split_once('\n').unwrap();
@@ -1041,8 +1037,8 @@ fn specgen_output(flags: &[String]) -> String {
 }
 
 #[test]
-fn readme_examples_compile() {
-    let examples = readme_examples();
+fn guide_examples_compile() {
+    let examples = guide_examples();
     let languages: Vec<&str> = examples.iter().map(|(l, _, _)| l.as_str()).collect();
     assert_eq!(
         languages,
@@ -1084,9 +1080,9 @@ fn readme_examples_compile() {
                         .args(["--edition", "2021", "-A", "dead_code", "-o"])
                         .arg(&exe)
                         .arg(&path),
-                    "rustc on the README example",
+                    "rustc on the guide's Rust example",
                 );
-                run(&mut Command::new(&exe), "the README's Rust example");
+                run(&mut Command::new(&exe), "the guide's Rust example");
             }
             "cpp" => {
                 if let Some(cxx) = have_cxx() {
@@ -1100,7 +1096,7 @@ fn readme_examples_compile() {
                             .args(["-std=c++17", "-Wall", "-Werror", "-o"])
                             .arg(scratch("readme-cpp"))
                             .arg(&path),
-                        "the README's C++ example",
+                        "the guide's C++ example",
                     );
                 }
             }
@@ -1133,7 +1129,7 @@ fn debug_comments_keep_the_modules_valid() {
 // ---------------------------------------------------------------- frames
 
 /// Temporal sequences: M in {2, 5} frames of N in {3, 4, 8} spectral samples.
-fn sequences() -> Vec<Vec<Table>> {
+fn sequences() -> Vec<Frames> {
     let mut out = Vec::new();
     for frames in [2, 5] {
         for samples in [3, 4, 8] {
@@ -1147,7 +1143,7 @@ fn sequences() -> Vec<Vec<Table>> {
     out
 }
 
-fn frames_code(frames: &[Table], format: Format, snippet: bool) -> String {
+fn frames_code(frames: &Frames, format: Format, snippet: bool) -> String {
     emit_frames(
         frames,
         format,
@@ -1196,7 +1192,7 @@ fn assert_frame_probes(language: &str, frames: &[Table], got: &[f64]) {
 /// The numbers are read from the JSON text with `str::parse`, which rounds
 /// correctly (serde_json's own parser, without its `float_roundtrip` feature,
 /// may be an ulp off), so that doubles can be compared exactly.
-fn expected_frame_numbers(frames: &[Table], by_columns: bool) -> Vec<f64> {
+fn expected_frame_numbers(frames: &Frames, by_columns: bool) -> Vec<f64> {
     let json = emit_frames(frames, Format::Json, EmitOptions::default());
     let mut matrices = Vec::new();
     let mut offsets = Vec::new();
@@ -1549,7 +1545,7 @@ fn frames_wgsl_helpers_compiled_to_spirv_match_each_frame() {
 
 /// The emitted GLSL of a sequence inside a minimal fragment shader: the
 /// helpers drawing frame `f`, or (without them) a use of the last entries.
-fn glsl_frames_shader(frames: &[Table], snippet: bool, f: usize) -> String {
+fn glsl_frames_shader(frames: &Frames, snippet: bool, f: usize) -> String {
     let (m, n) = (frames.len(), frames[0].samples.len());
     let body = if snippet {
         let frame = counter(f, m);

@@ -43,7 +43,7 @@ const HEAT: [[f64; 3]; 8] = [
 ];
 
 /// The heat-map colour of `t` in [0, 1] (clamped).
-pub fn heat(t: f64) -> [u8; 3] {
+pub(crate) fn heat(t: f64) -> [u8; 3] {
     let x = if t.is_nan() { 1.0 } else { t.clamp(0.0, 1.0) } * (HEAT.len() - 1) as f64;
     let i = (x.floor() as usize).min(HEAT.len() - 2);
     let f = x - i as f64;

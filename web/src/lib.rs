@@ -23,7 +23,7 @@ use specgen::judge::image;
 use specgen::judge::plot::{self, PlotFormat};
 use specgen::judge::preview::{self, Image, Picture};
 use specgen::optics::materials;
-use specgen::table::Table;
+use specgen::table::Frames;
 use wasm_bindgen::prelude::*;
 
 /// What the page needs to know after an address was read.
@@ -62,7 +62,7 @@ struct TruthKey {
 #[wasm_bindgen]
 pub struct Playground {
     settings: Settings,
-    frames: Vec<Table>,
+    frames: Frames,
     optics: Optics,
     picture: Picture,
     background_key: Option<query::Background>,
@@ -289,7 +289,7 @@ impl Playground {
 }
 
 impl Playground {
-    fn apply(&mut self, settings: Settings, frames: Vec<Table>) {
+    fn apply(&mut self, settings: Settings, frames: Frames) {
         let medium = materials::lookup(settings.scene.medium).expect("catalogued");
         self.optics = Optics::of(&settings.scene, medium, settings.config.reference_line);
         if self.background_key != Some(settings.scene.background) {
@@ -329,7 +329,7 @@ impl Playground {
             samples: s.config.samples,
             frames: s.config.frames,
             cmf: s.config.cmf.name(),
-            material: s.config.material.as_deref(),
+            material: s.config.material.map(|m| m.name),
             ior: self.optics.ior,
             abbe: self.optics.abbe,
             gltf_dispersion: self.optics.gltf_dispersion,

@@ -10,8 +10,8 @@
 use specgen::emit::{EmitOptions, Format};
 use specgen::optics::materials;
 use specgen::{
-    Basis, Cmf, Config, DispersionModel, MAX_FRAMES, MAX_SAMPLES, MIN_SAMPLES, Method, Mode,
-    ReferenceLine,
+    Basis, Cmf, Config, DispersionModel, MAX_FRAMES, MAX_SAMPLES, MIN_SAMPLES, Material, Method,
+    Mode, ReferenceLine,
 };
 
 /// Which background the glass stands in front of.
@@ -254,14 +254,11 @@ pub fn parse(query: &str) -> Result<Settings, String> {
     if let Some(v) = get("spread") {
         scene.spread_px = parse_spread(v).map_err(|e| invalid("spread", v, &e))?;
     }
-    let medium = match (get("medium"), &config.material) {
-        (Some(v), _) => parse_material(v).map_err(|e| invalid("medium", v, &e))?,
-        (None, Some(m)) => m.clone(),
-        (None, None) => "N-BK7".to_string(),
+    scene.medium = match (get("medium"), config.material) {
+        (Some(v), _) => parse_material(v).map_err(|e| invalid("medium", v, &e))?.name,
+        (None, Some(m)) => m.name,
+        (None, None) => Scene::default().medium,
     };
-    scene.medium = materials::lookup(&medium)
-        .expect("parse_material admits catalogued names only")
-        .name;
     scene.ior = number(get("ior"), "ior", "a number from 1 to 4", |v| (1.0..=4.0).contains(&v))?;
     scene.abbe = number(get("abbe"), "abbe", "a number from 1 to 1000", |v| {
         (1.0..=1000.0).contains(&v)
@@ -289,9 +286,9 @@ pub fn parse(query: &str) -> Result<Settings, String> {
                 }
             }
             ("material", _) => {
-                if let Some(m) = &config.material {
+                if let Some(m) = config.material {
                     flags.push(flag.to_string());
-                    flags.push(m.clone());
+                    flags.push(m.name.to_string());
                 }
             }
             (_, Some(_)) => {
@@ -447,9 +444,9 @@ fn parse_frames(s: &str) -> Result<usize, String> {
     }
 }
 
-fn parse_material(s: &str) -> Result<String, String> {
+fn parse_material(s: &str) -> Result<&'static Material, String> {
     match materials::lookup(s) {
-        Some(m) => Ok(m.name.to_string()),
+        Some(m) => Ok(m),
         None => {
             let names: Vec<&str> = materials::all().iter().map(|m| m.name).collect();
             Err(format!("unknown material (allowed: {})", names.join(", ")))
@@ -507,7 +504,7 @@ mod tests {
         assert_eq!(s.config.samples, 8);
         assert_eq!(s.config.method, Method::Spectral);
         assert_eq!(s.config.cmf, Cmf::Cie1931, "the spectral method's default observer");
-        assert_eq!(s.config.material.as_deref(), Some("N-BK7"));
+        assert_eq!(s.config.material.map(|m| m.name), Some("N-BK7"));
         assert_eq!(s.config.frames, 4);
         assert_eq!(s.format, Format::Wgsl);
         assert!(s.options.snippet && !s.options.debug);
@@ -564,7 +561,7 @@ mod tests {
     #[test]
     fn values_are_decoded_and_quoted_back() {
         let s = parse("material=fused%20quartz&medium=water&min=400.5").unwrap();
-        assert_eq!(s.config.material.as_deref(), Some("fused-silica"));
+        assert_eq!(s.config.material.map(|m| m.name), Some("fused-silica"));
         assert_eq!(s.scene.medium, "water");
         assert_eq!(s.config.min_nm, 400.5);
         assert_eq!(shell_quote("fused quartz"), "'fused quartz'");
