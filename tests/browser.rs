@@ -36,7 +36,8 @@ struct Site {
 fn site() -> Option<&'static Site> {
     static SITE: OnceLock<Result<Site, String>> = OnceLock::new();
     let site = SITE.get_or_init(|| {
-        let chromium = find_chromium().ok_or("no Chromium on the PATH (Debian: apt-get install chromium)")?;
+        let chromium =
+            find_chromium().ok_or("no Chromium on the PATH (Debian: apt-get install chromium)")?;
         let dist = site::build(Tools::Require).map_err(|e| e.to_string())?;
         let server = Server::start(&dist, 0).map_err(|e| e.to_string())?;
         Ok(Site {
@@ -61,7 +62,11 @@ fn cli(args: &[&str]) -> String {
         .args(args)
         .output()
         .unwrap();
-    assert!(out.status.success(), "specgen {args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "specgen {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     String::from_utf8(out.stdout).unwrap()
 }
 
@@ -71,7 +76,11 @@ fn cli_refusal(args: &[&str]) -> String {
         .args(args)
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(2), "specgen {args:?} was not refused");
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "specgen {args:?} was not refused"
+    );
     let stderr = String::from_utf8(out.stderr).unwrap();
     stderr
         .trim_end()
@@ -84,31 +93,99 @@ fn cli_refusal(args: &[&str]) -> String {
 /// them: N = 3, 4, 8, 32, both methods, 1 and 4 frames, both IOR helpers and
 /// every output format.
 const CASES: &[(&str, &[&str])] = &[
-    ("n=3&format=glsl&snippet", &["--n", "3", "--format", "glsl", "--snippet"]),
+    (
+        "n=3&format=glsl&snippet",
+        &["--n", "3", "--format", "glsl", "--snippet"],
+    ),
     ("", &[]),
     (
         "n=8&method=spectral&format=wgsl&snippet",
-        &["--n", "8", "--method", "spectral", "--format", "wgsl", "--snippet"],
+        &[
+            "--n",
+            "8",
+            "--method",
+            "spectral",
+            "--format",
+            "wgsl",
+            "--snippet",
+        ],
     ),
     (
         "n=4&method=spectral&material=N-SF11&frames=4&format=json&gltf-dispersion=0.6",
-        &["--n", "4", "--method", "spectral", "--material", "N-SF11", "--frames", "4", "--format", "json"],
+        &[
+            "--n",
+            "4",
+            "--method",
+            "spectral",
+            "--material",
+            "N-SF11",
+            "--frames",
+            "4",
+            "--format",
+            "json",
+        ],
     ),
     (
         "n=8&mode=gaussian&min=400&max=700&format=hlsl&debug&snippet",
-        &["--n", "8", "--mode", "gaussian", "--min", "400", "--max", "700", "--format", "hlsl", "--debug", "--snippet"],
+        &[
+            "--n",
+            "8",
+            "--mode",
+            "gaussian",
+            "--min",
+            "400",
+            "--max",
+            "700",
+            "--format",
+            "hlsl",
+            "--debug",
+            "--snippet",
+        ],
     ),
     (
         "n=32&method=spectral&frames=4&format=msl&snippet&reference-line=d",
-        &["--n", "32", "--method", "spectral", "--frames", "4", "--reference-line", "d", "--format", "msl", "--snippet"],
+        &[
+            "--n",
+            "32",
+            "--method",
+            "spectral",
+            "--frames",
+            "4",
+            "--reference-line",
+            "d",
+            "--format",
+            "msl",
+            "--snippet",
+        ],
     ),
     (
         "n=4&mode=linear&cmf=cie1964&no-correct&format=cpp&snippet&background=judging",
-        &["--n", "4", "--mode", "linear", "--cmf", "cie1964", "--no-correct", "--format", "cpp", "--snippet"],
+        &[
+            "--n",
+            "4",
+            "--mode",
+            "linear",
+            "--cmf",
+            "cie1964",
+            "--no-correct",
+            "--format",
+            "cpp",
+            "--snippet",
+        ],
     ),
     (
         "n=32&method=spectral&basis=fitted&format=rust&snippet&spread=48",
-        &["--n", "32", "--method", "spectral", "--basis", "fitted", "--format", "rust", "--snippet"],
+        &[
+            "--n",
+            "32",
+            "--method",
+            "spectral",
+            "--basis",
+            "fitted",
+            "--format",
+            "rust",
+            "--snippet",
+        ],
     ),
 ];
 
@@ -138,7 +215,11 @@ fn timings(b: &mut Browser) -> (f64, f64) {
     let v = b
         .eval("[document.getElementById('timings').dataset.gpuMs, document.getElementById('timings').dataset.cpuMs]")
         .unwrap();
-    let ms = |i: usize| v[i].as_str().and_then(|s| s.parse().ok()).unwrap_or(f64::NAN);
+    let ms = |i: usize| {
+        v[i].as_str()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(f64::NAN)
+    };
     (ms(0), ms(1))
 }
 
@@ -147,7 +228,11 @@ fn check_backend(gpu: Gpu) {
     let mut b = Browser::launch(&site.chromium, gpu, (1400, 1000)).unwrap();
     let backend = gpu.name();
     for (query, args) in CASES {
-        let url = format!("{}?{query}{}backend={backend}&verify", site.url, if query.is_empty() { "" } else { "&" });
+        let url = format!(
+            "{}?{query}{}backend={backend}&verify",
+            site.url,
+            if query.is_empty() { "" } else { "&" }
+        );
         b.navigate(&url).unwrap();
         let s = status(&mut b);
         assert_eq!(s["error"], Value::Null, "{url}: {s}");
@@ -157,12 +242,25 @@ fn check_backend(gpu: Gpu) {
         let diff = s["gpu_cpu_max_abs_diff"].as_f64().unwrap_or(f64::NAN);
         assert!(diff <= 1e-3, "{url}: GPU vs CPU model {diff}");
         let live = b.eval("specgenLiveAgreement()").unwrap();
-        let (over, pixels) = (live["pixels_over"].as_u64().unwrap(), live["pixels"].as_u64().unwrap());
-        assert!(pixels > 0 && over * 1000 < pixels, "{url}: the live render is not the model's: {live}");
+        let (over, pixels) = (
+            live["pixels_over"].as_u64().unwrap(),
+            live["pixels"].as_u64().unwrap(),
+        );
+        assert!(
+            pixels > 0 && over * 1000 < pixels,
+            "{url}: the live render is not the model's: {live}"
+        );
         let code = b.text_of("code").unwrap().unwrap();
-        assert_eq!(code, cli(args), "{url}: the code panel is not the binary's output");
+        assert_eq!(
+            code,
+            cli(args),
+            "{url}: the code panel is not the binary's output"
+        );
         let command = b.text_of("command").unwrap().unwrap();
-        let expected = std::iter::once("specgen").chain(args.iter().copied()).collect::<Vec<_>>().join(" ");
+        let expected = std::iter::once("specgen")
+            .chain(args.iter().copied())
+            .collect::<Vec<_>>()
+            .join(" ");
         assert_eq!(command, expected, "{url}");
         eprintln!(
             "{backend} {query:?}: mean ΔE {mean:.4}, bench GPU vs CPU model {diff:.3e}, live: {over} of {pixels} pixels beyond 1e-3"
@@ -171,14 +269,17 @@ fn check_backend(gpu: Gpu) {
 
     // Changes within the page: render time per change, then refusals that
     // keep the last good render.
-    b.navigate(&format!("{}?method=spectral&backend={backend}", site.url)).unwrap();
+    b.navigate(&format!("{}?method=spectral&backend={backend}", site.url))
+        .unwrap();
     status(&mut b);
     for n in ["4", "8", "32", "4"] {
         set_control(&mut b, "c-n", n);
         let s = status(&mut b);
         assert_eq!(s["error"], Value::Null, "n = {n}: {s}");
         let (gpu_ms, cpu_ms) = timings(&mut b);
-        eprintln!("{backend} change to N = {n} (spectral, 512x512): GPU {gpu_ms:.1} ms, CPU truth + ΔE {cpu_ms:.1} ms");
+        eprintln!(
+            "{backend} change to N = {n} (spectral, 512x512): GPU {gpu_ms:.1} ms, CPU truth + ΔE {cpu_ms:.1} ms"
+        );
     }
     set_control(&mut b, "c-method", "diagonal");
     let good = status(&mut b);
@@ -189,8 +290,15 @@ fn check_backend(gpu: Gpu) {
         set_control(&mut b, control, value);
         let s = status(&mut b);
         assert_eq!(s["error"], cli_refusal(args), "{control} = {value}");
-        assert_eq!(s["mean_delta_e"], good["mean_delta_e"], "the last good render stays");
-        assert_eq!(b.text_of("code").unwrap().unwrap(), code, "the last good code stays");
+        assert_eq!(
+            s["mean_delta_e"], good["mean_delta_e"],
+            "the last good render stays"
+        );
+        assert_eq!(
+            b.text_of("code").unwrap().unwrap(),
+            code,
+            "the last good code stays"
+        );
         assert_eq!(
             b.text_of("error").unwrap().unwrap(),
             format!("specgen: {}", s["error"].as_str().unwrap())
@@ -200,12 +308,17 @@ fn check_backend(gpu: Gpu) {
         assert_eq!(status(&mut b)["error"], Value::Null);
     }
     // An empty range is refused in every mode, as the binary does.
-    b.navigate(&format!("{}?min=700&max=400&backend={backend}", site.url)).unwrap();
+    b.navigate(&format!("{}?min=700&max=400&backend={backend}", site.url))
+        .unwrap();
     let s = status(&mut b);
     assert_eq!(s["error"], cli_refusal(&["--min", "700", "--max", "400"]));
 
     if gpu == Gpu::WebGpu {
-        b.navigate(&format!("{}?n=8&method=spectral&format=wgsl&snippet&backend={backend}", site.url)).unwrap();
+        b.navigate(&format!(
+            "{}?n=8&method=spectral&format=wgsl&snippet&backend={backend}",
+            site.url
+        ))
+        .unwrap();
         status(&mut b);
         let png = b.screenshot(1400).unwrap();
         assert_eq!(&png[1..4], b"PNG");
@@ -215,7 +328,11 @@ fn check_backend(gpu: Gpu) {
             std::fs::write(root.join("docs").join("playground.png"), &png).unwrap();
         }
     }
-    assert!(b.errors.is_empty(), "the console shows errors: {:#?}", b.errors);
+    assert!(
+        b.errors.is_empty(),
+        "the console shows errors: {:#?}",
+        b.errors
+    );
     for w in &b.warnings {
         eprintln!("{backend} console warning: {w}");
     }

@@ -107,7 +107,7 @@ impl Playground {
     }
 
     /// Read an address query. On success the state is rebuilt; on a refusal it
-    /// is kept as it was. Returns a JSON [`Summary`]; `error` is the line the
+    /// is kept as it was. Returns a JSON summary of what the page shows; `error` is the line the
     /// command line prints after `specgen: `.
     pub fn update(&mut self, query: &str) -> String {
         let result = query::parse(query).and_then(|s| {
@@ -177,7 +177,9 @@ impl Playground {
     /// folded as [`Texture::folded`] says; its texture width is
     /// [`Playground::texture_width`] of [`Playground::background_width`].
     pub fn background(&self) -> Vec<f32> {
-        Texture::of_picture(&self.picture, &self.observer).folded().2
+        Texture::of_picture(&self.picture, &self.observer)
+            .folded()
+            .2
     }
 
     /// The width of the texture that holds rows `row_width` wide.
@@ -246,14 +248,25 @@ impl Playground {
             self.truth = Some((key, image));
         }
         let truth = &self.truth.as_ref().expect("just computed").1;
-        let approx =
-            preview::approximation_through(&self.picture, &self.observer, &self.frames, &view, &quiet);
+        let approx = preview::approximation_through(
+            &self.picture,
+            &self.observer,
+            &self.frames,
+            &view,
+            &quiet,
+        );
         self.delta_e = preview::delta_e(truth, &approx, self.observer.white, &quiet);
         let first_frame_mean = (self.frames.len() > 1).then(|| {
             let one = &self.frames[..1];
             let image =
                 preview::approximation_through(&self.picture, &self.observer, one, &view, &quiet);
-            Stats::of(&preview::delta_e(truth, &image, self.observer.white, &quiet)).mean
+            Stats::of(&preview::delta_e(
+                truth,
+                &image,
+                self.observer.white,
+                &quiet,
+            ))
+            .mean
         });
         let stats = Stats::of(&self.delta_e);
         self.approximation = Some(approx);
@@ -302,7 +315,12 @@ impl Playground {
     }
 
     fn bench(&self) -> View {
-        View::prism(BENCH_SIZE, BENCH_SIZE, self.settings.scene.spread_px, &self.optics)
+        View::prism(
+            BENCH_SIZE,
+            BENCH_SIZE,
+            self.settings.scene.spread_px,
+            &self.optics,
+        )
     }
 
     fn snippet(&self, format: Format) -> String {
@@ -360,7 +378,8 @@ mod tests {
         let ok: serde_json::Value = serde_json::from_str(&p.update("n=8&mode=gaussian")).unwrap();
         assert_eq!(ok["ok"], true);
         let code = p.code();
-        let bad: serde_json::Value = serde_json::from_str(&p.update("mode=fraunhofer&n=5")).unwrap();
+        let bad: serde_json::Value =
+            serde_json::from_str(&p.update("mode=fraunhofer&n=5")).unwrap();
         assert_eq!(bad["ok"], false);
         assert_eq!(
             bad["error"],
@@ -382,7 +401,10 @@ mod tests {
             spectral["mean"].as_f64().unwrap(),
         );
         assert!(f > 0.0 && s > 0.0, "{f} {s}");
-        assert!(s < f, "32 spectral bins beat 4 Fraunhofer lines: {s} vs {f}");
+        assert!(
+            s < f,
+            "32 spectral bins beat 4 Fraunhofer lines: {s} vs {f}"
+        );
         assert_eq!(p.truth_rgba().len(), SIZE * SIZE * 4);
         assert_eq!(p.heat_rgba().len(), SIZE * SIZE * 4);
         // The eval strips are wider than the render: their rows repeat.

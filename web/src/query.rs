@@ -189,7 +189,12 @@ pub fn parse(query: &str) -> Result<Settings, String> {
         values.retain(|(k, _)| *k != known);
         values.push((known, value.clone()));
     }
-    let get = |key: &str| values.iter().find(|(k, _)| *k == key).map(|(_, v)| v.as_str());
+    let get = |key: &str| {
+        values
+            .iter()
+            .find(|(k, _)| *k == key)
+            .map(|(_, v)| v.as_str())
+    };
 
     let mut config = Config::default();
     if let Some(v) = get("n") {
@@ -205,7 +210,12 @@ pub fn parse(query: &str) -> Result<Settings, String> {
         config.max_nm = parse_wavelength(v).map_err(|e| invalid("max", v, &e))?;
     }
     if let Some(v) = get("dispersion") {
-        config.dispersion = named(&DispersionModel::ALL, DispersionModel::name, "dispersion", v)?;
+        config.dispersion = named(
+            &DispersionModel::ALL,
+            DispersionModel::name,
+            "dispersion",
+            v,
+        )?;
     }
     let cmf = match get("cmf") {
         Some(v) => Some(named(&Cmf::ALL, Cmf::name, "cmf", v)?),
@@ -255,11 +265,17 @@ pub fn parse(query: &str) -> Result<Settings, String> {
         scene.spread_px = parse_spread(v).map_err(|e| invalid("spread", v, &e))?;
     }
     scene.medium = match (get("medium"), config.material) {
-        (Some(v), _) => parse_material(v).map_err(|e| invalid("medium", v, &e))?.name,
+        (Some(v), _) => {
+            parse_material(v)
+                .map_err(|e| invalid("medium", v, &e))?
+                .name
+        }
         (None, Some(m)) => m.name,
         (None, None) => Scene::default().medium,
     };
-    scene.ior = number(get("ior"), "ior", "a number from 1 to 4", |v| (1.0..=4.0).contains(&v))?;
+    scene.ior = number(get("ior"), "ior", "a number from 1 to 4", |v| {
+        (1.0..=4.0).contains(&v)
+    })?;
     scene.abbe = number(get("abbe"), "abbe", "a number from 1 to 1000", |v| {
         (1.0..=1000.0).contains(&v)
     })?;
@@ -474,8 +490,7 @@ fn parse_spread(s: &str) -> Result<f64, String> {
 /// `s` as one word of a POSIX shell command.
 fn shell_quote(s: &str) -> String {
     let plain = !s.is_empty()
-        && s
-            .chars()
+        && s.chars()
             .all(|c| c.is_ascii_alphanumeric() || "-_./=:,+".contains(c));
     if plain {
         s.to_string()
@@ -503,7 +518,11 @@ mod tests {
         let s = parse("?n=8&method=spectral&material=bk7&frames=4&format=wgsl&snippet").unwrap();
         assert_eq!(s.config.samples, 8);
         assert_eq!(s.config.method, Method::Spectral);
-        assert_eq!(s.config.cmf, Cmf::Cie1931, "the spectral method's default observer");
+        assert_eq!(
+            s.config.cmf,
+            Cmf::Cie1931,
+            "the spectral method's default observer"
+        );
         assert_eq!(s.config.material.map(|m| m.name), Some("N-BK7"));
         assert_eq!(s.config.frames, 4);
         assert_eq!(s.format, Format::Wgsl);
@@ -517,7 +536,10 @@ mod tests {
 
     #[test]
     fn the_last_observer_flag_wins() {
-        assert_eq!(parse("cmf=cie1964&lut").unwrap().config.cmf, Cmf::Cie1931Table5nm);
+        assert_eq!(
+            parse("cmf=cie1964&lut").unwrap().config.cmf,
+            Cmf::Cie1931Table5nm
+        );
         assert_eq!(parse("lut&cmf=cie1964").unwrap().config.cmf, Cmf::Cie1964);
         assert_eq!(parse("lut&analytic").unwrap().config.cmf, Cmf::Wyman);
         assert_eq!(parse("analytic&lut=0").unwrap().config.cmf, Cmf::Wyman);
@@ -547,7 +569,10 @@ mod tests {
             parse("snippet=yes").unwrap_err(),
             "unexpected value 'yes' for '--snippet' found; no more were expected"
         );
-        assert_eq!(parse("bogus=1").unwrap_err(), "unknown setting 'bogus' in the address");
+        assert_eq!(
+            parse("bogus=1").unwrap_err(),
+            "unknown setting 'bogus' in the address"
+        );
         assert_eq!(
             parse("backend=vulkan").unwrap_err(),
             "invalid value 'vulkan' for backend (allowed: auto, webgpu, webgl2)"

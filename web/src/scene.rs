@@ -96,9 +96,8 @@ impl View {
         for y in 0..height {
             for x in 0..width {
                 let p = (x as f64 + 0.5, y as f64 + 0.5);
-                let inside = p.1 <= left.1
-                    && side(apex, left, p) <= 0.0
-                    && side(right, apex, p) <= 0.0;
+                let inside =
+                    p.1 <= left.1 && side(apex, left, p) <= 0.0 && side(right, apex, p) <= 0.0;
                 entry.push(p.0 as f32);
                 powers.push(if inside { power } else { 0.0 });
             }
@@ -126,7 +125,10 @@ impl View {
     pub fn truth_at(&self, optics: &Optics, x: usize, y: usize) -> (f64, f64) {
         let i = y * self.width + x;
         let (e, p) = (f64::from(self.entry[i]), f64::from(self.power[i]));
-        (e + p * (optics.ior - 1.0), p * (optics.ior - 1.0) / optics.abbe)
+        (
+            e + p * (optics.ior - 1.0),
+            p * (optics.ior - 1.0) / optics.abbe,
+        )
     }
 }
 
@@ -140,7 +142,9 @@ fn side(a: (f64, f64), b: (f64, f64), p: (f64, f64)) -> f64 {
 pub fn background(kind: Background, height: usize) -> Picture {
     match kind {
         Background::Glass => Picture::glass(SIZE, height, 0.0),
-        Background::Judging => Picture::eval(SceneSet::Judging, eval::DEFAULT_PATCH_PX, height, 0.0),
+        Background::Judging => {
+            Picture::eval(SceneSet::Judging, eval::DEFAULT_PATCH_PX, height, 0.0)
+        }
         Background::Training => {
             Picture::eval(SceneSet::Training, eval::DEFAULT_PATCH_PX, height, 0.0)
         }
@@ -344,7 +348,8 @@ mod tests {
         let (w, h, texels) = t.folded();
         assert_eq!((w, h), (MAX_TEXTURE_WIDTH, 6));
         let at = |row: usize, col: usize| &texels[4 * (row * w + col)..4 * (row * w + col) + 4];
-        let logical = |x: usize, y: usize| &t.rgba[4 * (y * t.width + x)..4 * (y * t.width + x) + 4];
+        let logical =
+            |x: usize, y: usize| &t.rgba[4 * (y * t.width + x)..4 * (y * t.width + x) + 4];
         assert_eq!(at(2 * 2 + 1, 9), logical(MAX_TEXTURE_WIDTH + 9, 2));
         assert_eq!(at(2 * 2, 7), logical(7, 2));
         assert_eq!(at(1, 10), &[0.0; 4], "padding");

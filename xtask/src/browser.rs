@@ -51,10 +51,15 @@ pub fn find_chromium() -> Option<PathBuf> {
         return Some(PathBuf::from(p));
     }
     let path = std::env::var_os("PATH")?;
-    ["chromium", "chromium-browser", "google-chrome", "google-chrome-stable"]
-        .iter()
-        .flat_map(|name| std::env::split_paths(&path).map(move |dir| dir.join(name)))
-        .find(|p| p.is_file())
+    [
+        "chromium",
+        "chromium-browser",
+        "google-chrome",
+        "google-chrome-stable",
+    ]
+    .iter()
+    .flat_map(|name| std::env::split_paths(&path).map(move |dir| dir.join(name)))
+    .find(|p| p.is_file())
 }
 
 /// A running browser with one page open.
@@ -102,12 +107,11 @@ fn http(port: u16, method: &str, path: &str) -> Result<String, String> {
     loop {
         let text = String::from_utf8_lossy(&buf).to_string();
         if let Some((head, body)) = text.split_once("\r\n\r\n") {
-            let length = head
-                .lines()
-                .find_map(|l| {
-                    let (k, v) = l.split_once(':')?;
-                    k.eq_ignore_ascii_case("content-length").then(|| v.trim().parse::<usize>().ok())?
-                });
+            let length = head.lines().find_map(|l| {
+                let (k, v) = l.split_once(':')?;
+                k.eq_ignore_ascii_case("content-length")
+                    .then(|| v.trim().parse::<usize>().ok())?
+            });
             if length.is_some_and(|n| body.len() >= n) {
                 return Ok(body.to_string());
             }
@@ -170,7 +174,12 @@ impl Browser {
         };
         let url = match rx.recv_timeout(START_TIMEOUT) {
             Ok(url) => url,
-            Err(_) => return Err(fail(&mut child, "Chromium did not open DevTools in 30 s".into())),
+            Err(_) => {
+                return Err(fail(
+                    &mut child,
+                    "Chromium did not open DevTools in 30 s".into(),
+                ));
+            }
         };
         let port: u16 = url
             .strip_prefix("ws://127.0.0.1:")
@@ -184,7 +193,10 @@ impl Browser {
             Ok(p) => p,
             Err(e) => return Err(fail(&mut child, e)),
         };
-        let ws_url = page["webSocketDebuggerUrl"].as_str().unwrap_or("").to_string();
+        let ws_url = page["webSocketDebuggerUrl"]
+            .as_str()
+            .unwrap_or("")
+            .to_string();
         let stream = TcpStream::connect(("127.0.0.1", port)).map_err(|e| e.to_string())?;
         stream
             .set_read_timeout(Some(Duration::from_millis(200)))
@@ -233,7 +245,11 @@ impl Browser {
                             .collect()
                     })
                     .unwrap_or_default();
-                let line = format!("console.{}: {}", params["type"].as_str().unwrap_or("?"), text.join(" "));
+                let line = format!(
+                    "console.{}: {}",
+                    params["type"].as_str().unwrap_or("?"),
+                    text.join(" ")
+                );
                 match params["type"].as_str() {
                     Some("error" | "assert") => self.errors.push(line),
                     Some("warning") => self.warnings.push(line),
@@ -270,7 +286,8 @@ impl Browser {
         while Instant::now() < deadline {
             match self.socket.read() {
                 Ok(Message::Text(text)) => {
-                    let v: Value = serde_json::from_str(text.as_str()).map_err(|e| e.to_string())?;
+                    let v: Value =
+                        serde_json::from_str(text.as_str()).map_err(|e| e.to_string())?;
                     if v["id"].as_u64() == Some(id) {
                         if let Some(err) = v.get("error") {
                             return Err(format!("{method}: {err}"));
@@ -285,7 +302,10 @@ impl Browser {
                 Err(e) => return Err(format!("{method}: {e}")),
             }
         }
-        Err(format!("{method}: no answer in {} s", CALL_TIMEOUT.as_secs()))
+        Err(format!(
+            "{method}: no answer in {} s",
+            CALL_TIMEOUT.as_secs()
+        ))
     }
 
     /// Open `url` in the page.
@@ -347,7 +367,10 @@ impl Browser {
             "Emulation.setDeviceMetricsOverride",
             json!({"width": width, "height": height, "deviceScaleFactor": 1, "mobile": false}),
         )?;
-        let r = self.call("Page.captureScreenshot", json!({"format": "png", "captureBeyondViewport": true}))?;
+        let r = self.call(
+            "Page.captureScreenshot",
+            json!({"format": "png", "captureBeyondViewport": true}),
+        )?;
         decode_base64(r["data"].as_str().unwrap_or(""))
     }
 }
@@ -372,7 +395,10 @@ fn decode_base64(s: &str) -> Result<Vec<u8>, String> {
             _ => return None,
         } as u32)
     };
-    let bytes: Vec<u8> = s.bytes().filter(|&c| c != b'=' && !c.is_ascii_whitespace()).collect();
+    let bytes: Vec<u8> = s
+        .bytes()
+        .filter(|&c| c != b'=' && !c.is_ascii_whitespace())
+        .collect();
     let mut out = Vec::with_capacity(bytes.len() * 3 / 4);
     for chunk in bytes.chunks(4) {
         let mut acc = 0u32;

@@ -40,7 +40,8 @@ fn run(args: Vec<String>) -> Result<(), String> {
     let dist = site::build(Tools::Install).map_err(|e| e.to_string())?;
     println!("built {}", dist.display());
     if serve {
-        let server = Server::start(&dist, port).map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;
+        let server = Server::start(&dist, port)
+            .map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;
         println!("serving on {} (Ctrl-C stops)", server.url());
         loop {
             std::thread::park();

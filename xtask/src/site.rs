@@ -85,7 +85,10 @@ fn cargo() -> Command {
 
 /// The installed `wasm-bindgen`'s version, if any.
 pub fn installed_wasm_bindgen() -> Option<String> {
-    let out = Command::new("wasm-bindgen").arg("--version").output().ok()?;
+    let out = Command::new("wasm-bindgen")
+        .arg("--version")
+        .output()
+        .ok()?;
     let text = String::from_utf8_lossy(&out.stdout);
     text.split_whitespace().nth(1).map(str::to_string)
 }
@@ -95,7 +98,11 @@ fn has_target() -> bool {
     Command::new("rustup")
         .args(["target", "list", "--installed"])
         .output()
-        .map_or(true, |o| String::from_utf8_lossy(&o.stdout).lines().any(|l| l == TARGET))
+        .map_or(true, |o| {
+            String::from_utf8_lossy(&o.stdout)
+                .lines()
+                .any(|l| l == TARGET)
+        })
 }
 
 /// Check (and with [`Tools::Install`] install) the target and the CLI.
@@ -116,7 +123,9 @@ pub fn ensure_tools(tools: Tools) -> Result<(), BuildError> {
         let have = installed.map_or("none".to_string(), |v| format!("version {v}"));
         match tools {
             Tools::Install => {
-                eprintln!("installing wasm-bindgen-cli {wanted} (found {have}); this takes a few minutes");
+                eprintln!(
+                    "installing wasm-bindgen-cli {wanted} (found {have}); this takes a few minutes"
+                );
                 run(cargo().args(["install", "wasm-bindgen-cli", "--version", &wanted]))?;
             }
             Tools::Require => {
@@ -162,9 +171,7 @@ pub fn build(tools: Tools) -> Result<PathBuf, BuildError> {
     let entries = std::fs::read_dir(&statics)
         .map_err(|e| BuildError::Failed(format!("cannot read {}: {e}", statics.display())))?;
     for entry in entries {
-        let path = entry
-            .map_err(|e| BuildError::Failed(e.to_string()))?
-            .path();
+        let path = entry.map_err(|e| BuildError::Failed(e.to_string()))?.path();
         if path.is_file() {
             let to = dist.join(path.file_name().expect("a file has a name"));
             std::fs::copy(&path, &to)
