@@ -514,7 +514,7 @@ mod tests {
     }
 
     #[test]
-    fn the_issue_example_reads_as_its_flags() {
+    fn a_shared_link_reads_as_its_flags() {
         let s = parse("?n=8&method=spectral&material=bk7&frames=4&format=wgsl&snippet").unwrap();
         assert_eq!(s.config.samples, 8);
         assert_eq!(s.config.method, Method::Spectral);
