@@ -67,7 +67,7 @@ pub(crate) fn heat(t: f64) -> [u8; 3] {
 }
 
 /// The smallest of 1, 2, 5 × 10^k at or above `v` (at least 0.1).
-pub(crate) fn nice_ceiling(v: f64) -> f64 {
+pub fn nice_ceiling(v: f64) -> f64 {
     let v = if v.is_finite() { v.max(0.1) } else { 0.1 };
     let base = 10f64.powf(v.log10().floor());
     [1.0, 2.0, 5.0, 10.0]
@@ -78,7 +78,7 @@ pub(crate) fn nice_ceiling(v: f64) -> f64 {
 }
 
 /// A per-pixel ΔE as a heat-map from 0 to `scale`.
-pub(crate) fn heat_map(delta_e: &[f64], scale: f64) -> Vec<[u8; 3]> {
+pub fn heat_map(delta_e: &[f64], scale: f64) -> Vec<[u8; 3]> {
     delta_e.iter().map(|&d| heat(d / scale)).collect()
 }
 
