@@ -37,6 +37,19 @@ impl std::fmt::Display for Num1 {
     }
 }
 
+fn primaries_message(problem: PrimariesProblem) -> &'static str {
+    match problem {
+        PrimariesProblem::NonFinite => "every chromaticity coordinate must be a finite number",
+        PrimariesProblem::Collinear => {
+            "the three primaries lie on one line in the xy diagram and span no gamut"
+        }
+        PrimariesProblem::WhiteOutside => {
+            "the white point must lie strictly inside the triangle of the primaries"
+        }
+        PrimariesProblem::WhiteNoLuminance => "the white point's y must be positive",
+    }
+}
+
 /// The setting of a [`Config`](crate::Config) an error refers to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Setting {
@@ -54,6 +67,26 @@ pub enum Setting {
     Material,
     /// [`Config::frames`](crate::Config::frames).
     Frames,
+    /// [`Config::colour_space`](crate::Config::colour_space): which named space.
+    ColourSpace,
+    /// The primaries of a custom [`Config::colour_space`](crate::Config::colour_space).
+    Primaries,
+    /// The white point of a custom [`Config::colour_space`](crate::Config::colour_space).
+    White,
+}
+
+/// What is wrong with a set of [`Primaries`](crate::colour::working_space::Primaries).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PrimariesProblem {
+    /// A coordinate is NaN or infinite.
+    NonFinite,
+    /// The three primaries lie on one line (or two coincide): they span no gamut.
+    Collinear,
+    /// The white point is on or outside the primaries' triangle, so some
+    /// primary would have to be added with a negative amount to make white.
+    WhiteOutside,
+    /// The white point's y is not positive (it has no luminance).
+    WhiteNoLuminance,
 }
 
 /// Everything that can go wrong when building a table.
@@ -198,6 +231,20 @@ pub enum Error {
         /// The value computed.
         value: f64,
     },
+    /// No named colour space has this name.
+    #[error("unknown colour space '{name}'")]
+    UnknownColourSpace {
+        /// The name given.
+        name: String,
+    },
+    /// A custom colour space's primaries or white point span no usable gamut.
+    #[error("{}", primaries_message(*problem))]
+    InvalidPrimaries {
+        /// The primaries or the white point.
+        setting: Setting,
+        /// What is wrong.
+        problem: PrimariesProblem,
+    },
     /// The spectral method integrates 380-780 nm; this observer's table is narrower.
     #[error("the {cmf} table does not cover 380-780 nm, which the spectral method integrates")]
     ObserverTooNarrow {
@@ -225,6 +272,8 @@ impl Error {
                     Setting::Max
                 }
             }
+            Error::UnknownColourSpace { .. } => Setting::ColourSpace,
+            Error::InvalidPrimaries { setting, .. } => *setting,
             Error::RangeOutsideTable { min, table_min, .. } => {
                 if min < table_min {
                     Setting::Min

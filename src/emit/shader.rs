@@ -275,6 +275,9 @@ pub(super) fn write_preamble(
         c.reference_line.name(),
     )?;
     out.write_all(note.as_bytes())?;
+    if let Some(space) = super::space_note(c) {
+        writeln!(out, "// {space}")?;
+    }
     for (f, table) in frames.iter().enumerate() {
         let wavelengths: Vec<String> = table
             .samples

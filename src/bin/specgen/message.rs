@@ -52,6 +52,12 @@ pub fn one_line(e: &clap::Error) -> String {
                 .to_string()
         }
     };
+    // A missing argument is named on the lines below the headline.
+    if e.kind() == clap::error::ErrorKind::MissingRequiredArgument
+        && let Some(ContextValue::Strings(missing)) = e.get(ContextKind::InvalidArg)
+    {
+        line.push_str(&format!(" {}", missing.join(", ")));
+    }
     match e.get(ContextKind::ValidValue) {
         Some(ContextValue::Strings(values)) if !values.is_empty() => {
             line.push_str(&format!(" (allowed: {})", values.join(", ")));
