@@ -156,7 +156,12 @@ impl Config {
         }
         for (setting, value) in [(Setting::Min, self.min_nm), (Setting::Max, self.max_nm)] {
             if !(MIN_WAVELENGTH_NM..=MAX_WAVELENGTH_NM).contains(&value) {
-                return Err(Error::InvalidWavelength { setting, value });
+                return Err(Error::InvalidWavelength {
+                    setting,
+                    value,
+                    lowest: MIN_WAVELENGTH_NM,
+                    highest: MAX_WAVELENGTH_NM,
+                });
             }
         }
         // Checked in every mode, as the reference tool does, so a script's

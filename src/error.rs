@@ -112,8 +112,8 @@ pub enum Error {
     /// [`MIN_WAVELENGTH_NM`](crate::MIN_WAVELENGTH_NM)..=[`MAX_WAVELENGTH_NM`](crate::MAX_WAVELENGTH_NM).
     #[error(
         "a wavelength must be a number of nanometres from {} to {}, got {}",
-        Num(crate::config::MIN_WAVELENGTH_NM),
-        Num(crate::config::MAX_WAVELENGTH_NM),
+        Num(*lowest),
+        Num(*highest),
         Num(*value)
     )]
     InvalidWavelength {
@@ -121,6 +121,10 @@ pub enum Error {
         setting: Setting,
         /// The value given.
         value: f64,
+        /// Smallest wavelength accepted, nm.
+        lowest: f64,
+        /// Largest wavelength accepted, nm.
+        highest: f64,
     },
     /// The range is empty or reversed.
     #[error(

@@ -5,7 +5,7 @@
 //! M·N-entry `offsets`, each double with the fewest digits that read back
 //! exactly.
 
-use super::EmitOptions;
+use super::options::EmitOptions;
 use super::reference::{self, Spelling};
 use super::shader::{
     Arrays, COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, write_arrays,

@@ -4,7 +4,7 @@
 //! as `const mat3 K[M*N]` and `const float offsets[M*N]` with f32 literals, in
 //! the style of the other shader languages.
 
-use super::EmitOptions;
+use super::options::EmitOptions;
 use super::reference::{self, Spelling};
 use super::shader::{
     Arrays, Dialect, MatrixSpelling, c_like_ior_helpers, combine_entry, f32_literal, f32_padded,

@@ -3,7 +3,7 @@
 //! each K_n is listed by rows and applied as `mul(K[n], s)`. Several frames make
 //! both arrays M·N long.
 
-use super::EmitOptions;
+use super::options::EmitOptions;
 use super::shader::{
     Arrays, Dialect, MatrixSpelling, c_like_ior_helpers, combine_entry, f32_literal, f32_padded,
     write_arrays,

@@ -5,81 +5,25 @@
 //! takes a temporal sequence of tables (one per frame, [`emit_frames`]); a
 //! sequence of one frame is written in the single-table layout of [`emit`].
 
+mod common;
 mod cpp;
 mod glsl;
 mod hlsl;
 mod json;
 mod msl;
 pub mod number;
+mod options;
 mod reference;
 mod rust;
 mod shader;
 mod text;
 mod wgsl;
 
+pub use options::{EmitOptions, Format};
+
 use crate::table::{Frames, Table};
-use serde::Serialize;
+use common::{material_note, space_note};
 use std::io::{self, Write};
-
-/// Output formats.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Format {
-    /// Human-readable matrices (rows) and offsets; the reference tool's default.
-    Text,
-    /// GLSL `const mat3` / `const float[]` declarations (column order).
-    Glsl,
-    /// C++ `const std::array<double, N>` declarations (column order).
-    Cpp,
-    /// One JSON object with every setting and full-precision numbers.
-    Json,
-    /// WGSL `const` module-scope declarations (`mat3x3<f32>` by columns).
-    Wgsl,
-    /// HLSL `static const float3x3` declarations (constructor by rows, `mul(K, s)`).
-    Hlsl,
-    /// Metal Shading Language `constant metal::float3x3` declarations (by columns).
-    Msl,
-    /// Rust `pub const` arrays, `K[n][row][column]`.
-    Rust,
-}
-
-impl Format {
-    /// Every format, in the order `--help` lists them.
-    pub const ALL: [Format; 8] = [
-        Format::Text,
-        Format::Glsl,
-        Format::Cpp,
-        Format::Json,
-        Format::Wgsl,
-        Format::Hlsl,
-        Format::Msl,
-        Format::Rust,
-    ];
-
-    /// The name used on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Format::Text => "text",
-            Format::Glsl => "glsl",
-            Format::Cpp => "cpp",
-            Format::Json => "json",
-            Format::Wgsl => "wgsl",
-            Format::Hlsl => "hlsl",
-            Format::Msl => "msl",
-            Format::Rust => "rust",
-        }
-    }
-}
-
-/// Options that change what is written but not the numbers.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct EmitOptions {
-    /// Also print Σ W_n and Σ K_n before the constants.
-    pub debug: bool,
-    /// Also write the helper functions (per-sample IOR, clamped combination)
-    /// beside the constants, in the code formats.
-    pub snippet: bool,
-}
 
 /// Write `table` in `format`.
 ///
@@ -172,106 +116,4 @@ fn write_tables(
         Format::Msl => msl::write(out, frames, options),
         Format::Rust => rust::write(out, frames, options),
     }
-}
-
-/// The working space the matrices act on, one line; `None` for sRGB.
-fn space_note(config: &crate::config::Config) -> Option<String> {
-    let space = config.colour_space;
-    (!space.is_srgb()).then(|| format!("K_n act on linear RGB of {}", space.describe()))
-}
-
-/// What the shader needs of the material the offsets come from, one line:
-/// its name, n at the reference line, Abbe number and glTF `dispersion`
-/// (always 20/V_d, helium d, as `KHR_materials_dispersion` defines it).
-fn material_note(config: &crate::config::Config) -> Option<String> {
-    let material = config.material?;
-    let lines = config.reference_line.lines();
-    let (n, v) = (material.reference_index(&lines), material.abbe(&lines));
-    let line = config.reference_line.name();
-    Some(format!(
-        "Material: {} (n_{line} = {n:.5}, V_{line} = {v:.2}, glTF dispersion = 20/V_d = {:.4}): ior_n = {n:.5} + {:.6} * offsets[n]",
-        material.name,
-        material.gltf_dispersion(),
-        (n - 1.0) / v
-    ))
-}
-
-/// The `// Debug Info` block shared by the code formats, written as comments so the
-/// output still compiles.
-fn debug_comment(table: &Table) -> String {
-    use number::{fixed_signed, general};
-    let s = table.xyz_weight_sum;
-    let mut out = format!(
-        "// Debug Info:\n// Sum Wn: {}, {}, {}\n// Sum Kn (rows):\n",
-        general(s[0]),
-        general(s[1]),
-        general(s[2])
-    );
-    for row in &table.sum.0 {
-        let cells: Vec<String> = row.iter().map(|&v| fixed_signed(v)).collect();
-        out.push_str(&format!("// {}\n", cells.join(" ")));
-    }
-    out
-}
-
-/// [`debug_comment`] of a single table, or of each frame under a line naming it.
-fn write_debug_comments(out: &mut dyn Write, frames: &[Table]) -> io::Result<()> {
-    if let [table] = frames {
-        return out.write_all(debug_comment(table).as_bytes());
-    }
-    for (f, table) in frames.iter().enumerate() {
-        write!(
-            out,
-            "// Frame {f} of {}:\n{}",
-            frames.len(),
-            debug_comment(table)
-        )?;
-    }
-    Ok(())
-}
-
-/// Every sample of a sequence in the order of the flattened arrays, as
-/// (entry, frame, sample): entry f·N + n is frame f's sample n.
-fn entries(frames: &[Table]) -> impl Iterator<Item = (usize, usize, &crate::table::Sample)> {
-    let n = frames[0].samples.len();
-    frames.iter().enumerate().flat_map(move |(f, table)| {
-        table
-            .samples
-            .iter()
-            .enumerate()
-            .map(move |(i, s)| (f * n + i, f, s))
-    })
-}
-
-/// The wavelength label of a sample, e.g. `486.1nm`.
-fn wavelength_label(lambda_nm: f64) -> String {
-    format!("{lambda_nm:.1}nm")
-}
-
-/// The matrices listed column by column (GLSL's constructor order), with the
-/// layout shared by the GLSL and C++ emitters.
-fn column_major_body(m: &crate::colour::matrix::Mat3) -> String {
-    use number::fixed_signed;
-    let cols: Vec<String> = (0..3)
-        .map(|c| {
-            let col = m.column(c);
-            format!(
-                "    {}, {}, {}",
-                fixed_signed(col[0]),
-                fixed_signed(col[1]),
-                fixed_signed(col[2])
-            )
-        })
-        .collect();
-    cols.join(",\n")
-}
-
-/// Offsets joined as the reference tool prints them (fixed, 8 decimals).
-fn offsets_list(table: &Table, separator: &str) -> String {
-    table
-        .samples
-        .iter()
-        .map(|s| number::fixed(s.offset))
-        .collect::<Vec<_>>()
-        .join(separator)
 }

@@ -4,7 +4,7 @@
 //! not depend on `using namespace metal;`; literals carry `f` because Metal has
 //! no `double`. Several frames make both arrays M·N long.
 
-use super::EmitOptions;
+use super::options::EmitOptions;
 use super::shader::{
     Arrays, Dialect, MatrixSpelling, c_like_ior_helpers, combine_entry, f32_literal, f32_padded,
     write_arrays,

@@ -2,8 +2,9 @@
 //! constant per K_n listed column by column under its wavelength, the offsets
 //! array and the average offset distance.
 
+use super::common::{column_major_body, debug_comment, offsets_list, wavelength_label};
 use super::number::fixed;
-use super::{EmitOptions, column_major_body, debug_comment, offsets_list, wavelength_label};
+use super::options::EmitOptions;
 use crate::table::Table;
 use std::io::{self, Write};
 

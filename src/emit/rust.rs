@@ -2,7 +2,7 @@
 //! arrays of f32, each K_n row-major as `K[n][row][column]`, the orientation of
 //! the JSON `matrix`. Several frames make both arrays M·N long.
 
-use super::EmitOptions;
+use super::options::EmitOptions;
 use super::shader::{
     Arrays, COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, f32_literal,
     f32_padded, write_arrays,

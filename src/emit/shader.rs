@@ -3,7 +3,8 @@
 //! module, the layout of a sequence's arrays, and the wording of the helper
 //! functions' comments.
 
-use super::{EmitOptions, write_debug_comments};
+use super::common::write_debug_comments;
+use super::options::EmitOptions;
 use crate::methods::Method;
 use crate::table::{Sample, Table};
 use std::io::{self, Write};
@@ -68,7 +69,7 @@ pub(super) fn write_matrix_entries(
         })
     };
     let total = frames.len() * frames[0].samples.len();
-    for (i, f, s) in super::entries(frames) {
+    for (i, f, s) in super::common::entries(frames) {
         write!(
             out,
             "    // {}\n    {}\n",
@@ -262,7 +263,7 @@ pub(super) fn write_preamble(
         None => format!("{} offsets", c.dispersion.name()),
     };
     let weights = if c.correct { "" } else { ", raw weights" };
-    let note = super::material_note(c).map_or(String::new(), |n| format!("// {n}\n"));
+    let note = super::common::material_note(c).map_or(String::new(), |n| format!("// {n}\n"));
     let size = if m == 1 {
         format!("{n} samples")
     } else {
@@ -275,7 +276,7 @@ pub(super) fn write_preamble(
         c.reference_line.name(),
     )?;
     out.write_all(note.as_bytes())?;
-    if let Some(space) = super::space_note(c) {
+    if let Some(space) = super::common::space_note(c) {
         writeln!(out, "// {space}")?;
     }
     for (f, table) in frames.iter().enumerate() {

@@ -1,8 +1,9 @@
 //! The reference tool's plain-text layout: each K_n by rows, then the offsets;
 //! several frames as one such block each, under a line naming the frame.
 
+use super::common::{offsets_list, wavelength_label};
 use super::number::{fixed, fixed_signed, general};
-use super::{EmitOptions, offsets_list, wavelength_label};
+use super::options::EmitOptions;
 use crate::colour::matrix::Mat3;
 use crate::table::Table;
 use std::io::{self, Write};

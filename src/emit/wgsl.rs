@@ -3,7 +3,7 @@
 //! `array<f32, N>`, and with `--snippet` the helper functions. Several frames
 //! make both arrays M·N long.
 
-use super::EmitOptions;
+use super::options::EmitOptions;
 use super::shader::{
     Arrays, COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, combine_entry,
     f32_literal, f32_padded, write_arrays,

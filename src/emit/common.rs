@@ -1,0 +1,109 @@
+//! Writers every format shares: notes on the space and the material, the debug
+//! block, the flattened entries of a sequence, labels and lists.
+
+use crate::table::Table;
+use std::io::{self, Write};
+
+/// The working space the matrices act on, one line; `None` for sRGB.
+pub(super) fn space_note(config: &crate::config::Config) -> Option<String> {
+    let space = config.colour_space;
+    (!space.is_srgb()).then(|| format!("K_n act on linear RGB of {}", space.describe()))
+}
+
+/// What the shader needs of the material the offsets come from, one line:
+/// its name, n at the reference line, Abbe number and glTF `dispersion`
+/// (always 20/V_d, helium d, as `KHR_materials_dispersion` defines it).
+pub(super) fn material_note(config: &crate::config::Config) -> Option<String> {
+    let material = config.material?;
+    let lines = config.reference_line.lines();
+    let (n, v) = (material.reference_index(&lines), material.abbe(&lines));
+    let line = config.reference_line.name();
+    Some(format!(
+        "Material: {} (n_{line} = {n:.5}, V_{line} = {v:.2}, glTF dispersion = 20/V_d = {:.4}): ior_n = {n:.5} + {:.6} * offsets[n]",
+        material.name,
+        material.gltf_dispersion(),
+        (n - 1.0) / v
+    ))
+}
+
+/// The `// Debug Info` block shared by the code formats, written as comments so the
+/// output still compiles.
+pub(super) fn debug_comment(table: &Table) -> String {
+    use super::number::{fixed_signed, general};
+    let s = table.xyz_weight_sum;
+    let mut out = format!(
+        "// Debug Info:\n// Sum Wn: {}, {}, {}\n// Sum Kn (rows):\n",
+        general(s[0]),
+        general(s[1]),
+        general(s[2])
+    );
+    for row in &table.sum.0 {
+        let cells: Vec<String> = row.iter().map(|&v| fixed_signed(v)).collect();
+        out.push_str(&format!("// {}\n", cells.join(" ")));
+    }
+    out
+}
+
+/// [`debug_comment`] of a single table, or of each frame under a line naming it.
+pub(super) fn write_debug_comments(out: &mut dyn Write, frames: &[Table]) -> io::Result<()> {
+    if let [table] = frames {
+        return out.write_all(debug_comment(table).as_bytes());
+    }
+    for (f, table) in frames.iter().enumerate() {
+        write!(
+            out,
+            "// Frame {f} of {}:\n{}",
+            frames.len(),
+            debug_comment(table)
+        )?;
+    }
+    Ok(())
+}
+
+/// Every sample of a sequence in the order of the flattened arrays, as
+/// (entry, frame, sample): entry f·N + n is frame f's sample n.
+pub(super) fn entries(
+    frames: &[Table],
+) -> impl Iterator<Item = (usize, usize, &crate::table::Sample)> {
+    let n = frames[0].samples.len();
+    frames.iter().enumerate().flat_map(move |(f, table)| {
+        table
+            .samples
+            .iter()
+            .enumerate()
+            .map(move |(i, s)| (f * n + i, f, s))
+    })
+}
+
+/// The wavelength label of a sample, e.g. `486.1nm`.
+pub(super) fn wavelength_label(lambda_nm: f64) -> String {
+    format!("{lambda_nm:.1}nm")
+}
+
+/// The matrices listed column by column (GLSL's constructor order), with the
+/// layout shared by the GLSL and C++ emitters.
+pub(super) fn column_major_body(m: &crate::colour::matrix::Mat3) -> String {
+    use super::number::fixed_signed;
+    let cols: Vec<String> = (0..3)
+        .map(|c| {
+            let col = m.column(c);
+            format!(
+                "    {}, {}, {}",
+                fixed_signed(col[0]),
+                fixed_signed(col[1]),
+                fixed_signed(col[2])
+            )
+        })
+        .collect();
+    cols.join(",\n")
+}
+
+/// Offsets joined as the reference tool prints them (fixed, 8 decimals).
+pub(super) fn offsets_list(table: &Table, separator: &str) -> String {
+    table
+        .samples
+        .iter()
+        .map(|s| super::number::fixed(s.offset))
+        .collect::<Vec<_>>()
+        .join(separator)
+}
