@@ -391,3 +391,31 @@ pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
         rows,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stats_take_the_rank_ceil_99_percent() {
+        // 1, 2, …, n in a scrambled order: the 99th percentile is the value of
+        // rank ⌈0.99·n⌉ (from 1), so n = 100 gives 99 and n = 101 gives 100.
+        for (n, p99) in [
+            (1, 1.0),
+            (2, 2.0),
+            (10, 10.0),
+            (100, 99.0),
+            (101, 100.0),
+            (200, 198.0),
+            (1000, 990.0),
+        ] {
+            let values: Vec<f64> = (0..n).map(|i| ((i * 37) % n + 1) as f64).collect();
+            let stats = Stats::of(&values);
+            assert_eq!(stats.p99, p99, "n = {n}");
+            assert_eq!(stats.max, n as f64, "n = {n}");
+            assert_eq!(stats.mean, (n + 1) as f64 / 2.0, "n = {n}");
+        }
+        let stats = Stats::of(&[0.5, 4.0, 0.25, 1.25]);
+        assert_eq!((stats.mean, stats.p99, stats.max), (1.5, 4.0, 4.0));
+    }
+}

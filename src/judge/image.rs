@@ -82,3 +82,72 @@ pub fn encode_png(width: usize, height: usize, rgb: &[u8]) -> Result<Vec<u8>, Pi
     }
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn srgb_encoding_of_known_values() {
+        // IEC 61966-2-1: 12.92·v up to 0.0031308, 1.055·v^(1/2.4) − 0.055 above.
+        for (linear, code) in [
+            (0.0, 0),
+            (0.002, 7),        // 12.92 · 0.002 · 255 = 6.59
+            (0.003_130_8, 10), // 10.31 at the join of the two pieces
+            (0.01, 25),        // 25.46
+            (0.18, 118),       // 18 % grey: 117.65
+            (0.214, 127),      // 127.49
+            (0.5, 188),        // 187.52
+            (0.8, 231),        // 231.11
+            (1.0, 255),
+            (-0.5, 0),
+            (3.0, 255),
+        ] {
+            assert_eq!(encode_srgb(linear), code, "linear {linear}");
+        }
+    }
+
+    #[test]
+    fn heat_map_colours() {
+        assert_eq!(heat(0.0), [0, 0, 4]);
+        assert_eq!(heat(1.0 / 7.0), [40, 11, 84]);
+        assert_eq!(heat(0.1), [28, 8, 60]);
+        assert_eq!(heat(0.3), [107, 23, 109]);
+        assert_eq!(heat(0.5), [186, 57, 83]);
+        assert_eq!(heat(0.9), [251, 212, 76]);
+        assert_eq!(heat(1.0), [252, 255, 164]);
+        // Out of range and undefined values are clamped.
+        assert_eq!(heat(-2.0), [0, 0, 4]);
+        assert_eq!(heat(7.0), [252, 255, 164]);
+        assert_eq!(heat(f64::NAN), [252, 255, 164]);
+        assert_eq!(
+            heat_map(&[0.0, 2.5, 5.0, 10.0], 5.0),
+            vec![[0, 0, 4], [186, 57, 83], [252, 255, 164], [252, 255, 164]]
+        );
+    }
+
+    #[test]
+    fn nice_ceilings() {
+        for (v, c) in [
+            (0.0, 0.1),
+            (0.05, 0.1),
+            (0.1, 0.1),
+            (0.11, 0.2),
+            (0.3, 0.5),
+            (1.0, 1.0),
+            (1.5, 2.0),
+            (2.0, 2.0),
+            (4.9, 5.0),
+            (7.0, 10.0),
+            (42.0, 50.0),
+            (f64::NAN, 0.1),
+            (f64::INFINITY, 0.1),
+        ] {
+            let got = nice_ceiling(v);
+            assert!(
+                (got - c).abs() <= 1e-12 * c,
+                "nice_ceiling({v}) = {got}, not {c}"
+            );
+        }
+    }
+}

@@ -362,3 +362,31 @@ fn radical_inverse_slot(i: usize, count: usize) -> usize {
     // order[slot] = index whose radical inverse ranks `slot`; invert it.
     order.iter().position(|&(_, j)| j == i).expect("i < count")
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn frame_quantiles_visit_evenly_spaced_slots_in_radical_inverse_order() {
+        let quantiles = |frames: usize| -> Vec<f64> {
+            (0..frames).map(|m| frame_quantile(m, frames)).collect()
+        };
+        assert_eq!(quantiles(1), [0.5]);
+        assert_eq!(quantiles(2), [0.25, 0.75]);
+        // Radical inverses of 0, 1, 2 are 0, ½, ¼: slots 0, 2, 1 of three.
+        assert_eq!(quantiles(3), [1.0 / 6.0, 5.0 / 6.0, 0.5]);
+        // Powers of two are bit-reversed: slots 0, 2, 1, 3 and 0, 4, 2, 6, 1, 5, 3, 7.
+        assert_eq!(quantiles(4), [0.125, 0.625, 0.375, 0.875]);
+        let eighths: Vec<f64> = [0, 4, 2, 6, 1, 5, 3, 7]
+            .iter()
+            .map(|&s| (s as f64 + 0.5) / 8.0)
+            .collect();
+        assert_eq!(quantiles(8), eighths);
+        // Five: radical inverses 0, ½, ¼, ¾, ⅛ rank 0, 3, 2, 4, 1.
+        assert_eq!(quantiles(5), [0.1, 0.7, 0.5, 0.9, 0.3]);
+        // The frame counter wraps, and no frames reads as one.
+        assert_eq!(frame_quantile(9, 4), frame_quantile(1, 4));
+        assert_eq!(frame_quantile(0, 0), 0.5);
+    }
+}
