@@ -75,3 +75,160 @@ pub fn generate(config: &Config) -> Result<Table, Error> {
         average_offset_distance,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::colour::observer::Cmf;
+    use crate::emit::{EmitOptions, Format, emit};
+    use crate::optics::dispersion::DispersionModel;
+    use crate::sampling::Mode;
+
+    /// The reference tool's output (Google Filament's `tools/specgen`), as
+    /// `tests/data/reference/index.json` lists it.
+    #[test]
+    fn reproduces_the_reference_tool_byte_for_byte() {
+        let n5_linear = Config {
+            samples: 5,
+            mode: Mode::Linear,
+            min_nm: 400.0,
+            max_nm: 700.0,
+            dispersion: DispersionModel::Linear,
+            ..Config::default()
+        };
+        let n8_lut = Config {
+            samples: 8,
+            mode: Mode::Gaussian,
+            cmf: Cmf::Cie1931Table5nm,
+            ..Config::default()
+        };
+        let cases = [
+            (
+                Config::default(),
+                Format::Text,
+                include_str!(
+                    "../../tests/data/reference/n4-fraunhofer-420-680-cauchy-analytic-correct.text"
+                ),
+            ),
+            (
+                Config::default(),
+                Format::Glsl,
+                include_str!(
+                    "../../tests/data/reference/n4-fraunhofer-420-680-cauchy-analytic-correct.glsl"
+                ),
+            ),
+            (
+                Config::default(),
+                Format::Cpp,
+                include_str!(
+                    "../../tests/data/reference/n4-fraunhofer-420-680-cauchy-analytic-correct.cpp"
+                ),
+            ),
+            (
+                n8_lut,
+                Format::Glsl,
+                include_str!(
+                    "../../tests/data/reference/n8-gaussian-420-680-cauchy-lut-correct.glsl"
+                ),
+            ),
+            (
+                n5_linear,
+                Format::Text,
+                include_str!(
+                    "../../tests/data/reference/n5-linear-400-700-linear-analytic-correct.text"
+                ),
+            ),
+        ];
+        for (config, format, want) in cases {
+            let table = generate(&config).unwrap();
+            assert_eq!(
+                emit(&table, format, EmitOptions::default()),
+                want,
+                "{config:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_matrices_sum_to_the_product_of_the_srgb_matrices() {
+        // Σ W_n = (1, 1, 1), so Σ K_n = M_XYZ→sRGB · M_sRGB→XYZ, which differs
+        // from the identity by the rounding of the published matrices.
+        let product = XYZ_TO_SRGB * SRGB_TO_XYZ;
+        let residual = product.max_abs_diff(&Mat3::IDENTITY);
+        assert!(residual > 1.8e-7 && residual < 1.9e-7, "{residual}");
+        for (samples, mode) in [
+            (3, Mode::Fraunhofer),
+            (8, Mode::Gaussian),
+            (17, Mode::Linear),
+        ] {
+            let table = generate(&Config {
+                samples,
+                mode,
+                ..Config::default()
+            })
+            .unwrap();
+            for k in 0..3 {
+                assert!((table.xyz_weight_sum[k] - 1.0).abs() < 1e-15);
+            }
+            let sum = table.samples.iter().fold(Mat3::ZERO, |a, s| a + s.matrix);
+            assert_eq!(sum, table.sum);
+            assert!(sum.max_abs_diff(&product) < 1e-15, "N = {samples}");
+            // Each matrix is the sandwich of its own weights.
+            for s in &table.samples {
+                let m = XYZ_TO_SRGB.sandwich_diagonal(s.xyz_weight, &SRGB_TO_XYZ);
+                assert_eq!(s.matrix, m);
+            }
+        }
+    }
+
+    #[test]
+    fn uncorrected_weights_are_the_observer_times_the_quadrature() {
+        let config = Config {
+            samples: 5,
+            mode: Mode::Linear,
+            min_nm: 400.0,
+            max_nm: 700.0,
+            correct: false,
+            ..Config::default()
+        };
+        let table = generate(&config).unwrap();
+        let mut sum = [0.0; 3];
+        for s in &table.samples {
+            assert_eq!(s.weight, 75.0);
+            let cmf = config.cmf.sample(s.wavelength_nm);
+            for k in 0..3 {
+                assert_eq!(s.xyz_weight[k], cmf[k] * 75.0);
+                sum[k] += s.xyz_weight[k];
+            }
+        }
+        assert_eq!(table.xyz_weight_sum, sum);
+        // The Wyman fit integrates to about 106.9 (ȳ) over 400-700 nm at 75 nm steps.
+        assert!(sum.iter().all(|&s| s > 50.0 && s < 150.0), "{sum:?}");
+    }
+
+    #[test]
+    fn a_range_without_response_is_refused_when_normalising() {
+        let config = Config {
+            samples: 4,
+            mode: Mode::Linear,
+            min_nm: 700.0,
+            max_nm: 780.0,
+            cmf: Cmf::Cie1931Table5nm,
+            ..Config::default()
+        };
+        assert!(matches!(
+            generate(&config),
+            Err(Error::NoResponse {
+                component: "z̄",
+                min: 700.0,
+                max: 780.0
+            })
+        ));
+        let raw = generate(&Config {
+            correct: false,
+            ..config
+        })
+        .unwrap();
+        assert_eq!(raw.xyz_weight_sum[2], 0.0);
+    }
+}
