@@ -174,27 +174,55 @@ fn json_carries_the_same_numbers_as_text() {
     assert_eq!(json["config"]["cmf"], "wyman");
     let samples = json["samples"].as_array().unwrap();
     assert_eq!(samples.len(), 6);
-    // Text prints rows of K_n; JSON's matrix is row-major too.
-    let first_row: Vec<f64> = text
-        .lines()
-        .nth(1)
+    // Text prints rows of K_n (8 decimals); JSON's matrix is row-major too.
+    let mut lines = text.lines();
+    for (i, s) in samples.iter().enumerate() {
+        assert_eq!(s["index"], i);
+        let label = lines.next().unwrap();
+        let nm = s["wavelength_nm"].as_f64().unwrap();
+        assert_eq!(label, format!("K{i} ({nm:.1}nm):"));
+        for r in 0..3 {
+            let row: Vec<f64> = lines
+                .next()
+                .unwrap()
+                .split_whitespace()
+                .map(|v| v.parse().unwrap())
+                .collect();
+            assert_eq!(row.len(), 3);
+            for c in 0..3 {
+                let v = s["matrix"][r][c].as_f64().unwrap();
+                assert!(
+                    (v - row[c]).abs() <= 5e-9,
+                    "K{i}[{r}][{c}]: {v} vs {}",
+                    row[c]
+                );
+            }
+        }
+    }
+    let offsets: Vec<f64> = lines
+        .next()
+        .unwrap()
+        .strip_prefix("Offsets: ")
         .unwrap()
         .split_whitespace()
         .map(|v| v.parse().unwrap())
         .collect();
-    for c in 0..3 {
-        let v = samples[0]["matrix"][0][c].as_f64().unwrap();
-        assert!((v - first_row[c]).abs() <= 5e-9, "{v} vs {}", first_row[c]);
+    assert_eq!(offsets.len(), 6);
+    for (s, o) in samples.iter().zip(&offsets) {
+        assert!((s["offset"].as_f64().unwrap() - o).abs() <= 5e-9);
     }
-    for (i, s) in samples.iter().enumerate() {
-        assert_eq!(s["index"], i);
-    }
+    // Σ W_n = (1, 1, 1), so Σ K_n is the product of the two published sRGB
+    // matrices, which misses the identity by their rounding (about 1.9e-7).
+    let product = specgen::colour::space::XYZ_TO_SRGB * specgen::colour::space::SRGB_TO_XYZ;
     let sum = &json["sum"];
     for r in 0..3 {
         for c in 0..3 {
-            let expected = if r == c { 1.0 } else { 0.0 };
-            assert!((sum[r][c].as_f64().unwrap() - expected).abs() < 1e-6);
+            let v = sum[r][c].as_f64().unwrap();
+            assert!((v - product.0[r][c]).abs() < 1e-15, "sum[{r}][{c}] = {v}");
         }
+    }
+    for k in 0..3 {
+        assert!((json["xyz_weight_sum"][k].as_f64().unwrap() - 1.0).abs() < 1e-15);
     }
     // Fraunhofer ignores the range, and JSON says so.
     let json: Value =
@@ -288,6 +316,165 @@ fn materials_are_case_insensitive_and_listed() {
     }
 }
 
+fn json_of(args: &[&str]) -> Value {
+    let out = specgen().args(args).args(["-f", "json"]).output().unwrap();
+    assert!(out.status.success(), "{args:?}");
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn a_material_replaces_the_offset_model_and_says_so() {
+    let offsets = |json: &Value| -> Vec<f64> {
+        json["samples"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["offset"].as_f64().unwrap())
+            .collect()
+    };
+    let plain = json_of(&[]);
+    assert!(plain["config"]["material"].is_null());
+    assert_eq!(plain["config"]["dispersion"], "cauchy");
+    // SCHOTT's data sheet: n_d = 1.51680, V_d = 64.17 (helium d); at sodium D
+    // (589.3 nm, F 486.1, C 656.3) the Sellmeier fit gives 1.51673 and 64.13.
+    for (line, n, v) in [(None, 1.51673, 64.13), (Some("d"), 1.51680, 64.17)] {
+        let mut args = vec!["--material", "N-BK7"];
+        args.extend(line.map(|l| ["--reference-line", l]).into_iter().flatten());
+        let json = json_of(&args);
+        let m = &json["config"]["material"];
+        assert_eq!(m["name"], "N-BK7", "{args:?}");
+        assert!(m["source"].as_str().unwrap().starts_with("SCHOTT"), "{m}");
+        let (index, abbe) = (
+            m["reference_index"].as_f64().unwrap(),
+            m["abbe"].as_f64().unwrap(),
+        );
+        assert!((index - n).abs() < 5e-6, "{args:?}: n = {index}");
+        assert!((abbe - v).abs() < 5e-3, "{args:?}: V = {abbe}");
+        assert_eq!(m["gltf_dispersion"].as_f64().unwrap(), 20.0 / abbe);
+        assert!(
+            json["config"]["dispersion"].is_null(),
+            "the model is not used"
+        );
+        // Same wavelengths, other offsets: the glass's, zero at the reference line.
+        let (with, without) = (offsets(&json), offsets(&plain));
+        assert_eq!(with.len(), without.len());
+        assert!(with[0] != without[0] && with[1] != without[1], "{with:?}");
+        assert!(with[3] != without[3], "{with:?}");
+        // The Fraunhofer lines F and C, 1 apart in the normalised offset.
+        assert!((with[0] - with[3] - 1.0).abs() < 0.02, "{with:?}");
+    }
+    // The reference layouts end with the material line; glsl and cpp the same as a comment.
+    let last = |format: &str| -> String {
+        let out = specgen()
+            .args(["--material", "N-BK7", "-f", format])
+            .output()
+            .unwrap();
+        String::from_utf8(out.stdout)
+            .unwrap()
+            .lines()
+            .last()
+            .unwrap()
+            .to_string()
+    };
+    let line = "Material: N-BK7 (n_D = 1.51673, V_D = 64.13, glTF dispersion = 20/V = 0.3119): \
+                ior_n = 1.51673 + 0.008057 * offsets[n]";
+    assert_eq!(last("text"), line);
+    assert_eq!(last("glsl"), format!("// {line}"));
+    assert_eq!(last("cpp"), format!("// {line}"));
+}
+
+#[test]
+fn the_cie_2015_observers_weight_the_samples_with_their_tables() {
+    // CIE 170-2:2015 XYZ functions (CVRL), rows at 400, 475, 550, 625 and 700 nm.
+    let tables = [
+        (
+            "cie2015-2",
+            [
+                [0.02214302, 0.002452194, 0.109609],
+                [0.129192, 0.1535066, 0.9991789],
+                [0.4494206, 0.9890228, 0.003790291],
+                [0.8135565, 0.3609245, 0.0],
+                [0.01096778, 0.004195941, 0.0],
+            ],
+        ),
+        (
+            "cie2015-10",
+            [
+                [0.01879338, 0.002589775, 0.08508254],
+                [0.1283167, 0.2312426, 1.010952],
+                [0.537417, 0.99075, 0.002323578],
+                [0.7603498, 0.3351794, 0.0],
+                [0.009816228, 0.00377614, 0.0],
+            ],
+        ),
+    ];
+    let range = ["-n", "5", "-m", "linear", "-s", "400", "-e", "700", "--cmf"];
+    for (cmf, rows) in tables {
+        let mut args = range.to_vec();
+        args.extend([cmf, "--no-correct"]);
+        let raw = json_of(&args);
+        assert_eq!(raw["config"]["cmf"], cmf);
+        for (s, row) in raw["samples"].as_array().unwrap().iter().zip(rows) {
+            for k in 0..3 {
+                // Weight 75 nm: the spacing of the five samples.
+                let w = s["xyz_weight"][k].as_f64().unwrap();
+                assert!((w - 75.0 * row[k]).abs() < 1e-12, "{cmf} {s}");
+            }
+        }
+        // Normalised, each component's weights sum to 1 and Σ K_n is as ever.
+        let mut args = range.to_vec();
+        args.push(cmf);
+        let json = json_of(&args);
+        let sum: Vec<f64> = (0..3)
+            .map(|k| {
+                json["samples"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|s| s["xyz_weight"][k].as_f64().unwrap())
+                    .sum()
+            })
+            .collect();
+        assert!(sum.iter().all(|s| (s - 1.0).abs() < 1e-12), "{sum:?}");
+        assert_ne!(json["samples"], json_of(&range[..8])["samples"]);
+    }
+    // Their tables start at 390 nm.
+    refused(
+        &["-m", "linear", "-s", "385", "--cmf", "cie2015-2"],
+        "390-830",
+    );
+}
+
+#[test]
+fn debug_with_frames_prints_each_frames_sums() {
+    let args = ["-d", "--method", "spectral", "-n", "3", "--frames", "2"];
+    let text = String::from_utf8(specgen().args(args).output().unwrap().stdout).unwrap();
+    let blocks: Vec<&str> = text.split("Frame ").skip(1).collect();
+    assert_eq!(blocks.len(), 2, "{text}");
+    for (f, block) in blocks.iter().enumerate() {
+        // The spectral bins integrate D65 under CIE 1931 from 380 to 780 nm:
+        // Σ W_n is that white, (0.95042, 1, 1.08858).
+        assert!(
+            block.starts_with(&format!(
+                "{f} of 2:\n// Debug Info:\n// Sum Wn: 0.95042, 1, 1.08858\nSum Kn:\n \
+                 1.00000000 -0.00000000 -0.00000000\n 0.00000000  1.00000000 -0.00000000\n \
+                 0.00000000  0.00000000  1.00000000\nK0 ("
+            )),
+            "{block}"
+        );
+    }
+    for format in ["wgsl", "glsl", "cpp", "hlsl", "msl", "rust"] {
+        let out = specgen().args(args).args(["-f", format]).output().unwrap();
+        let code = String::from_utf8(out.stdout).unwrap();
+        let comments: Vec<&str> = code.lines().take_while(|l| l.starts_with("//")).collect();
+        // Per frame: its name, then the six lines of the single-set block.
+        assert!(comments.len() >= 14, "{format}: {code}");
+        assert_eq!(comments[0], "// Frame 0 of 2:", "{format}");
+        assert_eq!(comments[7], "// Frame 1 of 2:", "{format}");
+        assert_eq!(comments[1], "// Debug Info:", "{format}");
+        assert_eq!(comments[2], "// Sum Wn: 0.95042, 1, 1.08858", "{format}");
+    }
+}
 #[test]
 fn eval_refuses_bad_values_and_reports() {
     refused(&["eval", "--medium", "cheese"], "--medium");

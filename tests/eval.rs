@@ -14,7 +14,7 @@ use serde_json::Value;
 use std::path::PathBuf;
 
 /// (golden file stem, flags after `eval`).
-const CASES: [(&str, &str); 7] = [
+const CASES: [(&str, &str); 8] = [
     ("default", ""),
     ("n4-spectral-bk7", "-n 4 --method spectral --material N-BK7"),
     (
@@ -27,6 +27,10 @@ const CASES: [(&str, &str); 7] = [
         "-n 8 --method spectral --scene training",
     ),
     ("n6-gaussian-patch-16", "-n 6 -m gaussian --patch 16"),
+    (
+        "n6-spectral-fitted",
+        "-n 6 --method spectral --basis fitted",
+    ),
     (
         "n8-spectral-medium-sf11-line-d",
         "-n 8 --method spectral --medium N-SF11 --reference-line d",

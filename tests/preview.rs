@@ -201,6 +201,193 @@ fn png_size(bytes: &[u8]) -> (usize, usize) {
     (be(16), be(20))
 }
 
+/// The text elements of an SVG, in order.
+fn svg_texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .map(|t| {
+            let body = &t[t.find('>').unwrap() + 1..t.find("</text>").unwrap()];
+            body.trim().replace("&apos;", "'")
+        })
+        .collect()
+}
+
+/// The configuration the command line builds from `flags` (those of [`FLAG_SETS`]).
+fn configs_by_flags(flags: &str) -> Config {
+    let i = FLAG_SETS.iter().position(|f| *f == flags).unwrap();
+    let mut all = configs();
+    all.push(Config {
+        samples: 5,
+        mode: Mode::Gaussian,
+        cmf: specgen::Cmf::Cie1931Table5nm,
+        dispersion: specgen::DispersionModel::Linear,
+        correct: false,
+        ..Config::default()
+    });
+    all.swap_remove(i)
+}
+
+fn describe(config: &Config) -> String {
+    specgen::judge::caption::describe(config)
+}
+
+#[test]
+fn plot_shows_64_of_many_matrices_and_every_frames_samples() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("many.svg");
+    let config = Config {
+        samples: 100,
+        method: Method::Spectral,
+        frames: 3,
+        ..Config::default()
+    };
+    succeeds(&[
+        "plot",
+        "-o",
+        path.to_str().unwrap(),
+        "-n",
+        "100",
+        "--method",
+        "spectral",
+        "--frames",
+        "3",
+    ]);
+    let svg = std::fs::read_to_string(&path).unwrap();
+    let labels = svg_texts(&svg);
+    assert_eq!(
+        labels[0],
+        format!("specgen: {} (frame 1 of 3)", describe(&config))
+    );
+    assert!(
+        labels.contains(&"K_n (linear sRGB, row = output channel), 64 of 100 shown".to_string())
+    );
+    assert!(labels.contains(&"other frames' samples".to_string()));
+    // 64 matrices, evenly picked from K0 to K99, with frame 0's wavelengths.
+    let frames = specgen::generate_frames(&config).unwrap();
+    let shown: Vec<&String> = labels
+        .iter()
+        .filter(|l| l.starts_with('K') && l.contains(" · "))
+        .collect();
+    assert_eq!(shown.len(), 64);
+    for (i, label) in shown.iter().enumerate() {
+        let s = &frames[0].samples[i * 99 / 63];
+        assert_eq!(**label, format!("K{} · {:.1} nm", s.index, s.wavelength_nm));
+    }
+    // Frame 0's samples as large dots, the other frames' as small ones.
+    let dots = |r: &str| svg.matches(&format!("r=\"{r}\"")).count();
+    assert!(dots("5") >= 100 && dots("5") <= 101, "{}", dots("5"));
+    assert!(dots("2") >= 200 && dots("2") <= 201, "{}", dots("2"));
+}
+
+#[test]
+fn preview_panels_come_in_order_truth_approximation_error() {
+    let configs = [configs()[2].clone(), configs()[4].clone()];
+    let options = PreviewOptions {
+        size: (40, 20),
+        spread_px: 6.0,
+        ..PreviewOptions::default()
+    };
+    let preview = preview::compute(&configs, &options, &|_| {}).unwrap();
+    let panels = preview.panels();
+    assert_eq!(panels.len(), 5);
+    assert!(
+        panels[0].caption.starts_with("Spectral truth"),
+        "{}",
+        panels[0].caption
+    );
+    assert_eq!(panels[0].pixels, image::xyz_to_srgb8(&preview.truth));
+    for (i, a) in preview.approximations.iter().enumerate() {
+        let (picture, error) = (&panels[1 + 2 * i], &panels[2 + 2 * i]);
+        assert!(
+            picture
+                .caption
+                .starts_with(&format!("Approximation {}: ", i + 1))
+        );
+        assert!(
+            picture.caption.ends_with(&describe(&a.config)),
+            "{}",
+            picture.caption
+        );
+        assert_eq!(picture.pixels, image::to_srgb8(&a.image));
+        assert_eq!(
+            error.caption,
+            format!(
+                "CIEDE2000 {}, truth vs approximation: mean {:.3}, p99 {:.3}, max {:.3}",
+                i + 1,
+                a.stats.mean,
+                a.stats.p99,
+                a.stats.max
+            )
+        );
+        let scale = error.scale.unwrap();
+        assert_eq!(error.pixels, image::heat_map(&a.delta_e, scale));
+        assert_eq!(picture.scale, None);
+    }
+    assert_eq!(preview.approximations[0].config, configs[0]);
+    assert_eq!(preview.approximations[1].config, configs[1]);
+    // In the PNG each panel sits under its 22 px caption strip, in that order.
+    let png = preview.png().unwrap();
+    let mut reader = png::Decoder::new(std::io::Cursor::new(png))
+        .read_info()
+        .unwrap();
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    assert_eq!((info.width, info.height), (40, 5 * (20 + 22)));
+    for (i, panel) in panels.iter().enumerate() {
+        let top = i * (20 + 22) + 22;
+        let rows = &buf[top * 40 * 3..(top + 20) * 40 * 3];
+        let want: Vec<u8> = panel.pixels.iter().flatten().copied().collect();
+        assert_eq!(rows, &want[..], "panel {i}");
+    }
+}
+
+#[test]
+fn preview_through_another_medium_reports_what_eval_reports() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("strip.png");
+    let flags = [
+        "-n",
+        "8",
+        "--method",
+        "spectral",
+        "--reference-line",
+        "d",
+        "--medium",
+        "N-SF11",
+    ];
+    let mut eval_args = vec!["eval", "--format", "json"];
+    eval_args.extend(flags);
+    let report: Value = serde_json::from_str(&succeeds(&eval_args)).unwrap();
+    assert_eq!(report["report"]["medium"], "N-SF11");
+    let row = &report["report"]["rows"][1];
+    assert_eq!(row["spread_px"], 8.0);
+    let mut args = vec![
+        "preview",
+        "--scene",
+        "eval",
+        "--size",
+        "16x16",
+        "--spread",
+        "8",
+        "-o",
+        path.to_str().unwrap(),
+    ];
+    args.extend(flags);
+    let stdout = succeeds(&args);
+    assert!(
+        stdout.lines().next().unwrap().ends_with("through N-SF11"),
+        "{stdout}"
+    );
+    assert_eq!(
+        reported_mean(&stdout),
+        format!("{:.6}", row["config"]["mean"].as_f64().unwrap())
+    );
+    // Another glass moves the figure: N-BK7's is not N-SF11's.
+    let mut bk7 = args.clone();
+    bk7.truncate(bk7.len() - 2);
+    assert_ne!(reported_mean(&succeeds(&bk7)), reported_mean(&stdout));
+}
+
 /// Run the binary, expecting success; its stdout.
 fn succeeds(args: &[&str]) -> String {
     let out = specgen().args(args).output().unwrap();
@@ -245,7 +432,18 @@ fn plot_writes_png_and_svg_for_many_configurations() {
                 assert!(text.starts_with("<svg"), "{args:?}");
                 // Text is kept as text: the titles and the labels are searchable.
                 assert!(text.contains("wavelength (nm)"), "{args:?}");
-                assert!(text.contains("K0"), "{args:?}");
+                let config = configs_by_flags(flags);
+                let labels = svg_texts(&text);
+                let title = match config.frames {
+                    1 => format!("specgen: {}", describe(&config)),
+                    m => format!("specgen: {} (frame 1 of {m})", describe(&config)),
+                };
+                assert_eq!(labels[0], title, "{args:?}");
+                let table = &specgen::generate_frames(&config).unwrap()[0];
+                for s in &table.samples {
+                    let label = format!("K{} · {:.1} nm", s.index, s.wavelength_nm);
+                    assert!(labels.contains(&label), "{args:?}: no {label}");
+                }
             }
         }
     }
@@ -269,8 +467,8 @@ fn preview_writes_pictures_for_many_configurations() {
         assert!(stdout.contains("CIEDE2000 mean"), "{args:?}: {stdout}");
         let (w, h) = png_size(&std::fs::read(&path).unwrap());
         assert_eq!(w, 96, "{args:?}");
-        // Three panels, each under a caption strip.
-        assert!(h > 3 * 48 && h < 3 * (48 + 60), "{args:?}: height {h}");
+        // Three panels, each under a caption strip of max(22, width / 40) px.
+        assert_eq!(h, 3 * (48 + 22), "{args:?}");
     }
     let stdout = succeeds(&[
         "preview",
@@ -284,7 +482,7 @@ fn preview_writes_pictures_for_many_configurations() {
     assert_eq!(stdout.lines().count(), 3, "{stdout}");
     assert!(stdout.contains("offsets of fused-silica"), "{stdout}");
     let (_, h) = png_size(&std::fs::read(&path).unwrap());
-    assert!(h > 5 * 32, "five panels: height {h}");
+    assert_eq!(h, 5 * (32 + 22), "five panels");
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
 }
 

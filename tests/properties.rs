@@ -1,6 +1,8 @@
 //! Properties over many random valid configurations.
 
 use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
+use specgen::colour::space::{SRGB_TO_XYZ, XYZ_TO_SRGB};
 use specgen::{Cmf, Config, DispersionModel, Mat3, Mode, ReferenceLine};
 
 fn any_config() -> impl Strategy<Value = Config> {
@@ -54,15 +56,21 @@ proptest! {
         };
         prop_assert_eq!(table.samples.len(), config.samples);
         let sum = table.samples.iter().fold(Mat3::ZERO, |acc, s| acc + s.matrix);
-        prop_assert!(sum.max_abs_diff(&Mat3::IDENTITY) < 1e-6, "{:?}", sum);
+        // Σ W_n = (1, 1, 1), so Σ K_n is the product of the published sRGB
+        // matrices, which misses the identity by their rounding (1.9e-7).
+        let product = XYZ_TO_SRGB * SRGB_TO_XYZ;
+        prop_assert!(sum.max_abs_diff(&product) < 1e-14, "{:?}", sum);
+        prop_assert!(sum.max_abs_diff(&Mat3::IDENTITY) < 2e-7, "{:?}", sum);
         prop_assert!(table.sum.max_abs_diff(&sum) < 1e-15);
         for k in 0..3 {
             prop_assert!((table.xyz_weight_sum[k] - 1.0).abs() < 1e-12);
         }
-        // White in, white out.
+        // White in, white out (to the same rounding).
         let white = table.combine(&vec![[1.0; 3]; config.samples]);
-        for v in white {
-            prop_assert!((v - 1.0).abs() < 1e-6);
+        for (r, v) in white.iter().enumerate() {
+            let want: f64 = product.0[r].iter().sum();
+            prop_assert!((v - want).abs() < 1e-14, "{} vs {}", v, want);
+            prop_assert!((v - 1.0).abs() < 2e-7);
         }
     }
 
@@ -89,21 +97,13 @@ proptest! {
     }
 
     #[test]
-    fn offset_is_zero_at_the_reference_line_and_spans_one_from_f_to_c(
-        model in prop_oneof![Just(DispersionModel::Cauchy), Just(DispersionModel::Linear)],
-        line in prop_oneof![Just(ReferenceLine::SodiumD), Just(ReferenceLine::HeliumD)],
-    ) {
-        let lines = line.lines();
-        prop_assert_eq!(model.offset(lines.reference, &lines), 0.0);
-        let span = model.offset(lines.f, &lines) - model.offset(lines.c, &lines);
-        prop_assert!((span - 1.0).abs() < 1e-12);
-    }
-
-    #[test]
     fn uncorrected_weights_are_the_raw_quadrature(config in any_config()) {
         let raw = specgen::generate(&Config { correct: false, ..config.clone() }).unwrap();
-        let Ok(normalised) = specgen::generate(&config) else {
-            return Ok(());
+        let normalised = match specgen::generate(&config) {
+            Ok(table) => table,
+            // Only a range that misses a matching function may not be normalised.
+            Err(specgen::Error::NoResponse { .. }) => return Ok(()),
+            Err(e) => return Err(TestCaseError::fail(format!("{e} for {config:?}"))),
         };
         for (r, n) in raw.samples.iter().zip(&normalised.samples) {
             let cmf = config.cmf.sample(r.wavelength_nm);
@@ -114,11 +114,4 @@ proptest! {
             }
         }
     }
-}
-
-#[test]
-fn helium_d_line_has_zero_offset_at_587_56() {
-    let lines = ReferenceLine::HeliumD.lines();
-    assert_eq!(lines.reference, 587.56);
-    assert_eq!(DispersionModel::Cauchy.offset(587.56, &lines), 0.0);
 }

@@ -3,7 +3,7 @@
 //! `INSTA_UPDATE=always cargo test --test snapshots` and inspect the diff.
 
 use specgen::emit::{EmitOptions, Format, emit_frames};
-use specgen::{Config, Mode};
+use specgen::{Config, Mode, ReferenceLine};
 
 /// A temporal sequence: `--frames 3 -n 4 --method spectral`, with the helpers.
 fn frames_case() -> (&'static str, &'static str, Config, EmitOptions) {
@@ -46,7 +46,13 @@ fn cases() -> Vec<(&'static str, &'static str, Config, EmitOptions)> {
 }
 
 fn check(format: Format) {
-    check_cases(format, cases());
+    let mut cases = cases();
+    // glsl and cpp reproduce the reference tool, whose own output for the
+    // defaults `tests/golden.rs` compares byte for byte.
+    if matches!(format, Format::Glsl | Format::Cpp) {
+        cases.retain(|c| c.0 != "default");
+    }
+    check_cases(format, cases);
 }
 
 fn check_cases(format: Format, cases: Vec<(&str, &str, Config, EmitOptions)>) {
@@ -108,4 +114,85 @@ fn text_frames() {
 #[test]
 fn json_frames() {
     check_cases(Format::Json, vec![frames_case()]);
+}
+
+#[test]
+fn wgsl_material_at_the_helium_d_line() {
+    check_cases(
+        Format::Wgsl,
+        vec![(
+            "material-bk7-line-d",
+            "--material N-BK7 --reference-line d --snippet",
+            Config {
+                material: Some("N-BK7".into()),
+                reference_line: ReferenceLine::HeliumD,
+                ..Config::default()
+            },
+            EmitOptions {
+                snippet: true,
+                ..EmitOptions::default()
+            },
+        )],
+    );
+}
+
+/// What a snapshot file holds below its header.
+fn snapshot_body(name: &str) -> String {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/snapshots")
+        .join(format!("snapshots__{name}.snap"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let (_, body) = text
+        .strip_prefix("---\n")
+        .and_then(|t| t.split_once("\n---\n"))
+        .unwrap_or_else(|| panic!("{}: no header", path.display()));
+    body.to_string()
+}
+
+/// insta trims the newlines around a snapshot, so on their own the snapshots
+/// do not pin how an output begins and ends: each format's output is, byte for
+/// byte, its snapshot's trimmed text and exactly one final newline.
+#[test]
+fn outputs_end_with_exactly_one_newline() {
+    for format in [
+        Format::Wgsl,
+        Format::Hlsl,
+        Format::Msl,
+        Format::Rust,
+        Format::Glsl,
+        Format::Cpp,
+        Format::Text,
+        Format::Json,
+    ] {
+        let mut checked = 0;
+        for (name, _, config, options) in cases() {
+            let snapshot = format!("{}-{name}", format.name());
+            let exists = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join(format!("tests/snapshots/snapshots__{snapshot}.snap"))
+                .exists();
+            if !exists {
+                continue;
+            }
+            let frames = specgen::generate_frames(&config).unwrap();
+            let out = emit_frames(&frames, format, options);
+            // The file holds the trimmed text and one newline.
+            assert_eq!(out, snapshot_body(&snapshot), "{snapshot}");
+            checked += 1;
+        }
+        // Text and JSON have the frames snapshot only; the code formats all four
+        // (glsl and cpp three: their defaults are golden files).
+        assert!(checked >= 1, "no snapshot of {}", format.name());
+    }
+    // The formats whose defaults the golden files hold, and a body that is not
+    // trimmed at its start either.
+    let glsl = emit_frames(
+        &specgen::generate_frames(&Config::default()).unwrap(),
+        Format::Glsl,
+        EmitOptions::default(),
+    );
+    assert!(
+        glsl.starts_with("const mat3 K0")
+            && glsl.ends_with(";\n// Average offset distance: 0.33333333\n"),
+        "{glsl}"
+    );
 }

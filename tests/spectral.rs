@@ -85,7 +85,9 @@ fn pure_red_stays_in_the_long_wavelengths() {
             "N = {n}: {share:.3} of red in samples above 575 nm"
         );
     }
-    // The diagonal method, by contrast, sends a third of red to the blue samples.
+    // The diagonal method, by contrast, sends about 15 % of red to the samples
+    // below 575 nm: K0 and K1's red-to-red entries in the reference tool's
+    // default output are 0.00581637 and 0.14291703.
     let diagonal = specgen::generate(&Config::default()).unwrap();
     let blue_red: f64 = diagonal
         .samples
@@ -93,7 +95,7 @@ fn pure_red_stays_in_the_long_wavelengths() {
         .filter(|s| s.wavelength_nm < 575.0)
         .map(|s| s.matrix.0[0][0])
         .sum();
-    assert!(blue_red > 0.1, "{blue_red}");
+    assert!((blue_red - 0.14873340).abs() < 1e-8, "{blue_red}");
 }
 
 #[test]
@@ -173,15 +175,26 @@ fn mode_and_range_do_not_restrict_the_spectral_method() {
 
 #[test]
 fn helium_d_line_gives_zero_offset_at_587_56() {
-    let config = Config {
-        reference_line: ReferenceLine::HeliumD,
-        ..spectral(4)
-    };
-    assert_eq!(config.offset_at(587.56).unwrap(), 0.0);
-    let bk7 = materials::lookup("n-bk7").unwrap();
+    // glTF's reference: helium d 587.56 nm with hydrogen F 486.13 and C 656.27.
     let lines = ReferenceLine::HeliumD.lines();
-    let span = bk7.normalised_offset(lines.f, &lines) - bk7.normalised_offset(lines.c, &lines);
-    assert!((span - 1.0).abs() < 1e-12);
+    assert_eq!(
+        (lines.reference, lines.f, lines.c),
+        (587.56, 486.13, 656.27)
+    );
+    for config in [
+        Config {
+            reference_line: ReferenceLine::HeliumD,
+            ..spectral(4)
+        },
+        Config {
+            reference_line: ReferenceLine::HeliumD,
+            material: None,
+            ..Config::default()
+        },
+    ] {
+        assert_eq!(config.offset_at(587.56).unwrap(), 0.0, "{config:?}");
+        assert_ne!(config.offset_at(589.3).unwrap(), 0.0, "{config:?}");
+    }
 }
 
 #[test]
@@ -235,4 +248,26 @@ fn diagonal_frames_are_refused() {
             Err(specgen::Error::FrameCount { .. })
         ));
     }
+}
+
+#[test]
+fn the_fitted_basis_gives_other_matrices_that_still_sum_to_the_identity() {
+    let mallett = specgen::generate(&spectral(6)).unwrap();
+    let fitted = specgen::generate(&Config {
+        basis: specgen::Basis::Fitted,
+        ..spectral(6)
+    })
+    .unwrap();
+    assert_eq!(fitted.config.basis, specgen::Basis::Fitted);
+    assert_eq!(fitted.samples.len(), 6);
+    let sum = fitted.samples.iter().fold(Mat3::ZERO, |a, s| a + s.matrix);
+    assert!(sum.max_abs_diff(&Mat3::IDENTITY) < 1e-12, "{sum:?}");
+    for (f, m) in fitted.samples.iter().zip(&mallett.samples) {
+        assert!(f.matrix.max_abs_diff(&m.matrix) > 1e-4, "K{}", f.index);
+    }
+    // The same scene scores differently, and both beat the diagonal method.
+    let (a, b) = (judged(&[fitted], 8.0), judged(&[mallett], 8.0));
+    assert!((a - b).abs() > 1e-3, "{a} vs {b}");
+    let diagonal = judged(&[specgen::generate(&Config::default()).unwrap()], 8.0);
+    assert!(a < diagonal && b < diagonal, "{a}, {b} vs {diagonal}");
 }

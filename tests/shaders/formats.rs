@@ -104,8 +104,22 @@ fn frames_json_lists_every_frame_under_one_configuration() {
                     );
                 }
             }
-            assert_eq!(frame["xyz_weight_sum"].as_array().unwrap().len(), 3);
-            assert!(frame["average_offset_distance"].as_f64().unwrap() > 0.0);
+            // The bins integrate D65 under CIE 1931 over 380-780 nm: Σ W_n is
+            // that white, Y = 1 and X, Z within 1e-3 of CIE 015's 0.95047, 1.08883.
+            let w = &frame["xyz_weight_sum"];
+            assert_eq!(w.as_array().unwrap().len(), 3);
+            assert!((w[1].as_f64().unwrap() - 1.0).abs() < 1e-12, "{w}");
+            assert!((w[0].as_f64().unwrap() - 0.95047).abs() < 1e-3, "{w}");
+            assert!((w[2].as_f64().unwrap() - 1.08883).abs() < 1e-3, "{w}");
+            assert_eq!(
+                w, &list[0]["xyz_weight_sum"],
+                "the same bins in every frame"
+            );
+            // The mean distance between neighbouring offsets of this frame.
+            let o = table.offsets();
+            let mean = o.windows(2).map(|p| (p[0] - p[1]).abs()).sum::<f64>() / (n - 1) as f64;
+            let got = frame["average_offset_distance"].as_f64().unwrap();
+            assert!((got - mean).abs() <= 1e-15 * mean, "{got} vs {mean}");
         }
         // Each frame's entry is the single-table object of that frame, less
         // its configuration.

@@ -3,7 +3,7 @@
 
 use crate::tables::*;
 use crate::tools::{folded_output, glslang, require_glslang};
-use specgen::emit::{EmitOptions, Format, emit};
+use specgen::emit::{EmitOptions, Format, emit, emit_frames};
 use specgen::{Mode, Table};
 
 #[test]
@@ -103,6 +103,16 @@ fn debug_comments_keep_the_shader_compiling() {
         emit(&table, Format::Hlsl, options)
     );
     glslang(&hlsl, "debug.hlsl", &["-D", "-e", "main"]);
+    let frames = &sequences()[0];
+    let hlsl = format!(
+        "{}float4 main() : SV_Target0 {{\n    return float4(mul(K[1], float3(1.0, 1.0, 1.0)), offsets[4]);\n}}\n",
+        emit_frames(frames, Format::Hlsl, options)
+    );
+    assert!(
+        hlsl.starts_with("// Frame 0 of 2:\n// Debug Info:"),
+        "{hlsl}"
+    );
+    glslang(&hlsl, "debug-frames.hlsl", &["-D", "-e", "main"]);
 }
 
 #[test]

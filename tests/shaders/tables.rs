@@ -74,6 +74,14 @@ pub fn probe_tables() -> Vec<Table> {
             method: Method::Spectral,
             ..Config::default()
         }),
+        // glTF's line: the helpers' `iorGltf` is exact there.
+        table(Config {
+            samples: 5,
+            mode: Mode::Gaussian,
+            material: Some("N-BK7".into()),
+            reference_line: ReferenceLine::HeliumD,
+            ..Config::default()
+        }),
     ]
 }
 

@@ -4,7 +4,7 @@
 use crate::naga_eval::{constant_values, parse_wgsl, validate};
 use crate::tables::*;
 use crate::tools::{folded_output, require_glslang, scratch};
-use specgen::emit::{EmitOptions, Format, emit};
+use specgen::emit::{EmitOptions, Format, emit, emit_frames};
 use specgen::{Mode, Table};
 
 #[test]
@@ -117,6 +117,12 @@ fn debug_comments_keep_the_module_valid() {
     let wgsl = emit(&table, Format::Wgsl, options);
     assert!(wgsl.starts_with("// Debug Info:"), "{wgsl}");
     validate(&parse_wgsl(&wgsl), &wgsl);
+    // A sequence's block names each frame.
+    for frames in sequences() {
+        let wgsl = emit_frames(&frames, Format::Wgsl, options);
+        assert!(wgsl.starts_with("// Frame 0 of "), "{wgsl}");
+        validate(&parse_wgsl(&wgsl), &wgsl);
+    }
 }
 
 #[test]
