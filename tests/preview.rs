@@ -224,7 +224,12 @@ fn configs_by_flags(flags: &str) -> Config {
         correct: false,
         ..Config::default()
     });
-    all.swap_remove(i)
+    let mut config = all.swap_remove(i);
+    // The command line's spectral method takes its own observer.
+    if config.method == Method::Spectral {
+        config.cmf = Method::Spectral.default_cmf();
+    }
+    config
 }
 
 fn describe(config: &Config) -> String {
@@ -238,6 +243,7 @@ fn plot_shows_64_of_many_matrices_and_every_frames_samples() {
     let config = Config {
         samples: 100,
         method: Method::Spectral,
+        cmf: Method::Spectral.default_cmf(),
         frames: 3,
         ..Config::default()
     };
