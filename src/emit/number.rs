@@ -66,5 +66,19 @@ mod tests {
         assert_eq!(general(0.00001234), "1.234e-05");
         assert_eq!(general(-2.5), "-2.5");
         assert_eq!(general(999999.7), "1e+06");
+        // Zero and the values without an exponent form are written as they are.
+        assert_eq!(general(0.0), "0");
+        assert_eq!(general(f64::NAN), "NaN");
+        assert_eq!(general(f64::INFINITY), "inf");
+        assert_eq!(general(f64::NEG_INFINITY), "-inf");
+    }
+
+    #[test]
+    fn fixed_has_eight_decimals_and_a_sign_only_when_negative() {
+        assert_eq!(fixed(0.70795215), "0.70795215");
+        assert_eq!(fixed(-0.29204785), "-0.29204785");
+        assert_eq!(fixed(0.0), "0.00000000");
+        assert_eq!(fixed(1.0 / 3.0), "0.33333333");
+        assert_eq!(fixed(2.0 / 3.0), "0.66666667");
     }
 }
