@@ -350,7 +350,15 @@ fn a_material_replaces_the_offset_model_and_says_so() {
         );
         assert!((index - n).abs() < 5e-6, "{args:?}: n = {index}");
         assert!((abbe - v).abs() < 5e-3, "{args:?}: V = {abbe}");
-        assert_eq!(m["gltf_dispersion"].as_f64().unwrap(), 20.0 / abbe);
+        // glTF's dispersion is 20/V_d at helium d whatever the reference line.
+        let gltf = m["gltf_dispersion"].as_f64().unwrap();
+        assert!((gltf - 20.0 / 64.17).abs() < 2e-5, "{args:?}: {gltf}");
+        assert_eq!(
+            gltf,
+            specgen::optics::materials::lookup("N-BK7")
+                .unwrap()
+                .gltf_dispersion()
+        );
         assert!(
             json["config"]["dispersion"].is_null(),
             "the model is not used"
@@ -376,7 +384,7 @@ fn a_material_replaces_the_offset_model_and_says_so() {
             .unwrap()
             .to_string()
     };
-    let line = "Material: N-BK7 (n_D = 1.51673, V_D = 64.13, glTF dispersion = 20/V = 0.3119): \
+    let line = "Material: N-BK7 (n_D = 1.51673, V_D = 64.13, glTF dispersion = 20/V_d = 0.3117): \
                 ior_n = 1.51673 + 0.008057 * offsets[n]";
     assert_eq!(last("text"), line);
     assert_eq!(last("glsl"), format!("// {line}"));
@@ -454,12 +462,26 @@ fn debug_with_frames_prints_each_frames_sums() {
     for (f, block) in blocks.iter().enumerate() {
         // The spectral bins integrate D65 under CIE 1931 from 380 to 780 nm:
         // Σ W_n is that white, (0.95042, 1, 1.08858).
+        let head = format!("{f} of 2:\n// Debug Info:\n// Sum Wn: 0.95042, 1, 1.08858\nSum Kn:\n");
+        assert!(block.starts_with(&head), "{block}");
+        // Σ K_n of every frame is the identity (the sign of a rounded zero is noise).
+        let rows: Vec<Vec<f64>> = block[head.len()..]
+            .lines()
+            .take(3)
+            .map(|l| l.split_whitespace().map(|v| v.parse().unwrap()).collect())
+            .collect();
+        for (r, row) in rows.iter().enumerate() {
+            for (c, v) in row.iter().enumerate() {
+                let want = if r == c { 1.0 } else { 0.0 };
+                assert!((v - want).abs() < 1e-8, "{block}");
+            }
+        }
         assert!(
-            block.starts_with(&format!(
-                "{f} of 2:\n// Debug Info:\n// Sum Wn: 0.95042, 1, 1.08858\nSum Kn:\n \
-                 1.00000000 -0.00000000 -0.00000000\n 0.00000000  1.00000000 -0.00000000\n \
-                 0.00000000  0.00000000  1.00000000\nK0 ("
-            )),
+            block[head.len()..]
+                .lines()
+                .nth(3)
+                .unwrap()
+                .starts_with("K0 ("),
             "{block}"
         );
     }

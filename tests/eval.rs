@@ -105,7 +105,8 @@ fn reports_match_the_pinned_figures() {
 
         // The text is the JSON rounded to three decimals, row by row.
         let rows = got["report"]["rows"].as_array().unwrap();
-        let lines: Vec<&str> = text.lines().skip(3).collect();
+        // After the header, the colour space and the two heading lines.
+        let lines: Vec<&str> = text.lines().skip(4).take(rows.len()).collect();
         assert_eq!(lines.len(), rows.len(), "{flags}");
         for (line, row) in lines.iter().zip(rows) {
             let words: Vec<&str> = line.split_whitespace().collect();
@@ -132,7 +133,8 @@ fn the_header_names_the_scene_the_medium_and_the_configuration() {
     // patches each.
     assert_eq!(
         first("-n 8 --method spectral --scene training --medium water --patch 8"),
-        "scene: training (565 patches of 8 px), medium: water, N = 8, method: spectral"
+        "scene: training (565 patches of 8 px), medium: water, N = 8, method: spectral, \
+         basis: mallett2019"
     );
 }
 
@@ -203,7 +205,7 @@ fn frame_averages_keep_the_diagonal_comparison_and_say_how_many_frames() {
         text.lines()
             .next()
             .unwrap()
-            .ends_with("N = 4, method: spectral, 4-frame average"),
+            .ends_with("N = 4, method: spectral, basis: mallett2019, 4-frame average"),
         "{text}"
     );
 }

@@ -11,18 +11,12 @@ fn readme_examples_path() -> PathBuf {
 }
 
 /// The documented shader examples: (language, flags of the block they follow,
-/// code), from the document's "Shader languages" section (the whole document
-/// when it has no such section).
+/// code), every block of the guide that starts with a `// follows: specgen …` line.
 fn examples() -> Vec<(String, Vec<String>, String)> {
     let path = readme_examples_path();
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let section = text
-        .split("\n## Shader languages\n")
-        .nth(1)
-        .unwrap_or(&text);
-    let section = section.split("\n## ").next().unwrap();
     let mut out = Vec::new();
-    let mut blocks = section.split("\n```");
+    let mut blocks = text.split("\n```");
     blocks.next();
     while let (Some(block), Some(_prose)) = (blocks.next(), blocks.next()) {
         let (language, code) = block.split_once('\n').unwrap();
