@@ -53,10 +53,10 @@ pub fn one_line(e: &clap::Error) -> String {
         }
     };
     // A missing argument is named on the lines below the headline.
-    if e.kind() == clap::error::ErrorKind::MissingRequiredArgument
-        && let Some(ContextValue::Strings(missing)) = e.get(ContextKind::InvalidArg)
-    {
-        line.push_str(&format!(" {}", missing.join(", ")));
+    if e.kind() == clap::error::ErrorKind::MissingRequiredArgument {
+        if let Some(ContextValue::Strings(missing)) = e.get(ContextKind::InvalidArg) {
+            line.push_str(&format!(" {}", missing.join(", ")));
+        }
     }
     match e.get(ContextKind::ValidValue) {
         Some(ContextValue::Strings(values)) if !values.is_empty() => {
