@@ -302,7 +302,7 @@ fn preview_panels_come_in_order_truth_approximation_error() {
         "{}",
         panels[0].caption
     );
-    assert_eq!(panels[0].pixels, image::xyz_to_srgb8(&preview.truth));
+    assert_eq!(panels[0].pixels, preview.truth);
     for (i, a) in preview.approximations.iter().enumerate() {
         let (picture, error) = (&panels[1 + 2 * i], &panels[2 + 2 * i]);
         assert!(
@@ -315,7 +315,7 @@ fn preview_panels_come_in_order_truth_approximation_error() {
             "{}",
             picture.caption
         );
-        assert_eq!(picture.pixels, image::to_srgb8(&a.image));
+        assert_eq!(picture.pixels, a.pixels);
         assert_eq!(
             error.caption,
             format!(
@@ -596,7 +596,7 @@ fn captions_are_drawn_with_the_embedded_font() {
     // No system font is consulted, so text must appear on a machine without any.
     let blank = preview::Panel {
         caption: String::new(),
-        pixels: vec![[0, 0, 0]; 200 * 16],
+        pixels: vec![[0, 0, 0]; 200 * 16].into(),
         scale: None,
     };
     let titled = preview::Panel {

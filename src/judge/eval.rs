@@ -134,6 +134,19 @@ pub struct Stats {
 }
 
 impl Stats {
+    /// Summarise values stored as f32 (not empty): the mean summed in f64.
+    pub fn of_f32(values: &[f32]) -> Stats {
+        let mut sorted = values.to_vec();
+        sorted.sort_by(f32::total_cmp);
+        let mean = sorted.iter().map(|&v| f64::from(v)).sum::<f64>() / sorted.len() as f64;
+        let rank = ((0.99 * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len()) - 1;
+        Stats {
+            mean,
+            p99: f64::from(sorted[rank]),
+            max: f64::from(sorted[sorted.len() - 1]),
+        }
+    }
+
     /// Summarise `values` (not empty).
     pub fn of(values: &[f64]) -> Stats {
         let mut sorted = values.to_vec();

@@ -78,8 +78,8 @@ pub fn nice_ceiling(v: f64) -> f64 {
 }
 
 /// A per-pixel ΔE as a heat-map from 0 to `scale`.
-pub fn heat_map(delta_e: &[f64], scale: f64) -> Vec<[u8; 3]> {
-    delta_e.iter().map(|&d| heat(d / scale)).collect()
+pub fn heat_map<T: Copy + Into<f64>>(delta_e: &[T], scale: f64) -> Vec<[u8; 3]> {
+    delta_e.iter().map(|&d| heat(d.into() / scale)).collect()
 }
 
 /// 8-bit RGB rows as a PNG file.

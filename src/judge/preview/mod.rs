@@ -14,6 +14,10 @@
 //! pixel costs the regions it crosses: a prefix sum over that order turns each
 //! run into one subtraction. The approximation does the same over its samples
 //! sorted by offset, which also keeps long temporal sequences cheap.
+//!
+//! [`compute`] renders in bands of rows and keeps only what the picture shows:
+//! 8-bit panels and an f32 ΔE per pixel, about 10 bytes a pixel for one
+//! configuration, so an 8192×8192 preview stays near a gigabyte.
 
 mod panels;
 pub(crate) mod render;
@@ -36,6 +40,7 @@ use crate::judge::eval::{self, Observer, Stats};
 use crate::judge::image::{heat_map, nice_ceiling, space_to_srgb8, xyz_to_srgb8};
 use crate::optics::materials::{self, Material};
 use crate::table::Frames;
+use std::borrow::Cow;
 
 /// What a preview shows besides the configurations.
 #[derive(Debug, Clone, PartialEq)]
@@ -66,10 +71,11 @@ impl Default for PreviewOptions {
 pub struct Approximation {
     /// The configuration.
     pub config: Config,
-    /// Linear sRGB per pixel.
-    pub image: Image,
-    /// CIEDE2000 per pixel against the truth.
-    pub delta_e: Vec<f64>,
+    /// The approximation as 8-bit sRGB per pixel (from the configuration's
+    /// working space, out-of-gamut channels clipped).
+    pub pixels: Vec<[u8; 3]>,
+    /// CIEDE2000 per pixel against the truth (computed in f64, stored as f32).
+    pub delta_e: Vec<f32>,
     /// Summary of `delta_e`.
     pub stats: Stats,
 }
@@ -81,11 +87,25 @@ pub struct Preview {
     pub picture: Picture,
     /// The medium's name.
     pub medium: &'static str,
-    /// CIE XYZ per pixel, through the first configuration's reference lines.
-    pub truth: Image,
+    /// The truth through the first configuration's reference lines, as 8-bit
+    /// sRGB per pixel.
+    pub truth: Vec<[u8; 3]>,
     /// One per configuration, in order.
     pub approximations: Vec<Approximation>,
 }
+
+/// What [`compute`] keeps of one configuration while it renders band by band:
+/// its 8-bit pixels, its ΔE, and their sum and largest value in f64 (so that the
+/// mean is `eval`'s rather than that of rounded values).
+struct Kept {
+    pixels: Vec<[u8; 3]>,
+    delta_e: Vec<f32>,
+    sum: f64,
+    max: f64,
+}
+
+/// Pixels rendered at a time by [`compute`] (a band of whole rows).
+const BAND_PIXELS: usize = 1 << 21;
 
 /// Rows of work [`compute`] reports for `configs` configurations.
 pub fn work_rows(picture: &Picture, configs: &[Config]) -> u64 {
@@ -94,11 +114,23 @@ pub fn work_rows(picture: &Picture, configs: &[Config]) -> u64 {
     (picture.height * (lines.len() + 2 * configs.len())) as u64
 }
 
-/// Render the truth once and every configuration's approximation and ΔE.
-/// `progress` hears of every finished row (see [`work_rows`]).
+/// Render the truth once per reference line and every configuration's
+/// approximation and ΔE, band by band. `progress` hears of every finished row
+/// (see [`work_rows`]).
 pub fn compute(
     configs: &[Config],
     options: &PreviewOptions,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<Preview, PictureError> {
+    let band = (BAND_PIXELS / options.size.0.max(1)).max(1);
+    compute_in_bands(configs, options, band, progress)
+}
+
+/// [`compute`], `band` rows at a time.
+fn compute_in_bands(
+    configs: &[Config],
+    options: &PreviewOptions,
+    band: usize,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Result<Preview, PictureError> {
     let medium = options.medium;
@@ -108,38 +140,70 @@ pub fn compute(
         .collect::<Result<_, _>>()?;
     let picture = Picture::of_kind(options.scene, options.size, options.spread_px)?;
     let observer = Observer::default();
-    let mut truths: Vec<(crate::ReferenceLine, Image)> = Vec::new();
-    let mut approximations = Vec::with_capacity(configs.len());
-    for (config, frames) in configs.iter().zip(&frames) {
-        // A table's offsets are relative to its reference lines; the truth is
-        // displaced the same way, as `eval` does.
+    // A table's offsets are relative to its reference lines; the truth is
+    // displaced the same way, as `eval` does: one truth per line in use.
+    let mut lines: Vec<(crate::ReferenceLine, Vec<f64>)> = Vec::new();
+    for config in configs {
         let line = config.reference_line;
-        if !truths.iter().any(|(l, _)| *l == line) {
-            let u = eval::medium_offsets(medium, &line.lines());
-            truths.push((line, truth(&picture, &observer, &u, progress)));
+        if !lines.iter().any(|(l, _)| *l == line) {
+            lines.push((line, eval::medium_offsets(medium, &line.lines())));
         }
-        let truth = &truths
-            .iter()
-            .find(|(l, _)| *l == line)
-            .expect("just added")
-            .1;
-        let image = approximation(&picture, &observer, frames, progress);
-        let delta_e = delta_e_in(
-            truth,
-            &image,
-            observer.white,
-            &config.colour_space,
-            progress,
-        );
-        approximations.push(Approximation {
-            config: config.clone(),
-            stats: Stats::of(&delta_e),
-            image,
-            delta_e,
-        });
     }
+    let pixels = picture.width * picture.height;
+    let mut truth8 = Vec::with_capacity(pixels);
+    let mut kept: Vec<Kept> = configs
+        .iter()
+        .map(|_| Kept {
+            pixels: Vec::with_capacity(pixels),
+            delta_e: Vec::with_capacity(pixels),
+            sum: 0.0,
+            max: 0.0,
+        })
+        .collect();
+    for start in (0..picture.height).step_by(band) {
+        let rows = start..(start + band).min(picture.height);
+        let truths: Vec<Image> = lines
+            .iter()
+            .map(|(_, u)| render::truth_rows(&picture, &observer, u, rows.clone(), progress))
+            .collect();
+        truth8.extend(xyz_to_srgb8(&truths[0]));
+        for ((config, frames), kept) in configs.iter().zip(&frames).zip(&mut kept) {
+            let line = lines
+                .iter()
+                .position(|(l, _)| *l == config.reference_line)
+                .expect("every configuration's line has its truth");
+            let image =
+                render::approximation_rows(&picture, &observer, frames, rows.clone(), progress);
+            let band_delta_e = delta_e_in(
+                &truths[line],
+                &image,
+                observer.white,
+                &config.colour_space,
+                progress,
+            );
+            kept.delta_e.extend(band_delta_e.iter().map(|&d| d as f32));
+            kept.sum += band_delta_e.iter().sum::<f64>();
+            kept.max = band_delta_e.iter().copied().fold(kept.max, f64::max);
+            kept.pixels
+                .extend(space_to_srgb8(&image, &config.colour_space));
+        }
+    }
+    let approximations = configs
+        .iter()
+        .zip(kept)
+        .map(|(config, kept)| Approximation {
+            config: config.clone(),
+            stats: Stats {
+                mean: kept.sum / kept.delta_e.len() as f64,
+                max: kept.max,
+                ..Stats::of_f32(&kept.delta_e)
+            },
+            pixels: kept.pixels,
+            delta_e: kept.delta_e,
+        })
+        .collect();
     Ok(Preview {
-        truth: truths.swap_remove(0).1,
+        truth: truth8,
         picture,
         medium: medium.name,
         approximations,
@@ -150,7 +214,7 @@ impl Preview {
     /// The panels: truth, then each approximation followed by its ΔE heat-map,
     /// every heat-map on one shared scale: twice the worst mean, so typical
     /// errors sit mid-scale and the worst fringes saturate.
-    pub fn panels(&self) -> Vec<Panel> {
+    pub fn panels(&self) -> Vec<Panel<'_>> {
         let worst_mean = self
             .approximations
             .iter()
@@ -166,7 +230,7 @@ impl Preview {
                 "Spectral truth (1 nm steps, 380-780 nm) through {}, {spread}",
                 self.medium
             ),
-            pixels: xyz_to_srgb8(&self.truth),
+            pixels: Cow::Borrowed(&self.truth),
             scale: None,
         }];
         for (i, a) in self.approximations.iter().enumerate() {
@@ -185,7 +249,7 @@ impl Preview {
                         "; shown as sRGB, out-of-gamut channels clipped"
                     }
                 ),
-                pixels: space_to_srgb8(&a.image, &a.config.colour_space),
+                pixels: Cow::Borrowed(&a.pixels),
                 scale: None,
             });
             panels.push(Panel {
@@ -193,7 +257,7 @@ impl Preview {
                     "CIEDE2000{which}, truth vs approximation: mean {:.3}, p99 {:.3}, max {:.3}",
                     a.stats.mean, a.stats.p99, a.stats.max
                 ),
-                pixels: heat_map(&a.delta_e, scale),
+                pixels: Cow::Owned(heat_map(&a.delta_e, scale)),
                 scale: Some(scale),
             });
         }
@@ -203,5 +267,41 @@ impl Preview {
     /// The whole preview as one PNG.
     pub fn png(&self) -> Result<Vec<u8>, PictureError> {
         compose_png(self.picture.width, self.picture.height, &self.panels())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::judge::image::to_srgb8;
+
+    #[test]
+    fn bands_render_what_one_pass_renders() {
+        let configs = [Config::spectral(4), Config::default()];
+        let options = PreviewOptions {
+            size: (40, 23),
+            spread_px: 9.0,
+            ..PreviewOptions::default()
+        };
+        let picture = Picture::of_kind(options.scene, options.size, options.spread_px).unwrap();
+        let observer = Observer::default();
+        let u = eval::medium_offsets(options.medium, &crate::ReferenceLine::SodiumD.lines());
+        let truth = truth(&picture, &observer, &u, &|_| {});
+        for band in [1, 5, 23, 100] {
+            let preview = compute_in_bands(&configs, &options, band, &|_| {}).unwrap();
+            assert_eq!(preview.truth, xyz_to_srgb8(&truth), "band {band}");
+            for (config, a) in configs.iter().zip(&preview.approximations) {
+                let frames = crate::generate_frames(config).unwrap();
+                let image = approximation(&picture, &observer, &frames, &|_| {});
+                assert_eq!(a.pixels, to_srgb8(&image), "band {band}");
+                let de = delta_e(&truth, &image, observer.white, &|_| {});
+                let de32: Vec<f32> = de.iter().map(|&d| d as f32).collect();
+                assert_eq!(a.delta_e, de32, "band {band}");
+                let stats = Stats::of(&de);
+                assert!((a.stats.mean - stats.mean).abs() < 1e-12, "band {band}");
+                assert_eq!(a.stats.max, stats.max, "band {band}");
+                assert_eq!(a.stats.p99, f64::from(stats.p99 as f32), "band {band}");
+            }
+        }
     }
 }

@@ -10,6 +10,7 @@ use crate::judge::eval::Observer;
 use crate::table::Table;
 #[cfg(feature = "parallel")]
 use rayon::prelude::*;
+use std::ops::Range;
 
 /// The rows of an image buffer, on every core with the `parallel` feature.
 #[cfg(feature = "parallel")]
@@ -161,13 +162,15 @@ fn render(
     runs: &impl Runs,
     coeff: &[f64],
     view: &View,
+    rows: Range<usize>,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Image {
     let width = view.width;
-    let mut pixels = vec![[0.0; 3]; width * picture.height];
+    let mut pixels = vec![[0.0; 3]; width * rows.len()];
     rows_mut(&mut pixels, width)
         .enumerate()
-        .for_each(|(y, row)| {
+        .for_each(|(i, row)| {
+            let y = rows.start + i;
             let layout = picture.layout(y);
             for (px, out) in row.iter_mut().enumerate() {
                 let (x, s) = (view.at)(px, y);
@@ -177,7 +180,7 @@ fn render(
         });
     Image {
         width,
-        height: picture.height,
+        height: rows.len(),
         pixels,
     }
 }
@@ -199,13 +202,7 @@ pub fn truth(
     medium: &[f64],
     progress: &(dyn Fn(u64) + Sync),
 ) -> Image {
-    let spreads = own_spreads(picture);
-    let at = |px: usize, _| (px as f64 + 0.5, spreads[px]);
-    let view = View {
-        width: picture.width,
-        at: &at,
-    };
-    truth_through(picture, observer, medium, &view, progress)
+    truth_rows(picture, observer, medium, 0..picture.height, progress)
 }
 
 /// [`truth`] with each pixel seen as `view` says rather than through the
@@ -217,6 +214,31 @@ pub fn truth_through(
     view: &View,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Image {
+    let (runs, coeff) = truth_runs(picture, observer, medium);
+    render(picture, &runs, &coeff, view, 0..picture.height, progress)
+}
+
+/// Rows `rows` of [`truth`] (the picture's own view).
+pub(crate) fn truth_rows(
+    picture: &Picture,
+    observer: &Observer,
+    medium: &[f64],
+    rows: Range<usize>,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Image {
+    let spreads = own_spreads(picture);
+    let at = |px: usize, _| (px as f64 + 0.5, spreads[px]);
+    let view = View {
+        width: picture.width,
+        at: &at,
+    };
+    let (runs, coeff) = truth_runs(picture, observer, medium);
+    render(picture, &runs, &coeff, &view, rows, progress)
+}
+
+/// The truth's prefix sums over the wavelengths sorted by `medium`'s
+/// dispersion, and those sorted coefficients.
+fn truth_runs(picture: &Picture, observer: &Observer, medium: &[f64]) -> (TruthRuns, Vec<f64>) {
     let (order, coeff) = sorted(medium);
     let stride = order.len() + 1;
     let mut prefix = Vec::with_capacity(picture.palette.len() * stride);
@@ -240,7 +262,7 @@ pub fn truth_through(
         prefix,
         totals,
     };
-    render(picture, &runs, &coeff, view, progress)
+    (runs, coeff)
 }
 
 /// The linear sRGB of each palette entry (what the approximation is given).
@@ -284,13 +306,7 @@ pub fn approximation(
     frames: &[Table],
     progress: &(dyn Fn(u64) + Sync),
 ) -> Image {
-    let spreads = own_spreads(picture);
-    let at = |px: usize, _| (px as f64 + 0.5, spreads[px]);
-    let view = View {
-        width: picture.width,
-        at: &at,
-    };
-    approximation_through(picture, observer, frames, &view, progress)
+    approximation_rows(picture, observer, frames, 0..picture.height, progress)
 }
 
 /// [`approximation`] with each pixel seen as `view` says (see [`truth_through`]).
@@ -301,6 +317,35 @@ pub fn approximation_through(
     view: &View,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Image {
+    let (runs, coeff) = approximation_runs(picture, observer, frames);
+    render(picture, &runs, &coeff, view, 0..picture.height, progress)
+}
+
+/// Rows `rows` of [`approximation`] (the picture's own view).
+pub(crate) fn approximation_rows(
+    picture: &Picture,
+    observer: &Observer,
+    frames: &[Table],
+    rows: Range<usize>,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Image {
+    let spreads = own_spreads(picture);
+    let at = |px: usize, _| (px as f64 + 0.5, spreads[px]);
+    let view = View {
+        width: picture.width,
+        at: &at,
+    };
+    let (runs, coeff) = approximation_runs(picture, observer, frames);
+    render(picture, &runs, &coeff, &view, rows, progress)
+}
+
+/// The approximation's prefix sums of the frame-weighted K_n in offset order,
+/// and the sorted offsets.
+fn approximation_runs(
+    picture: &Picture,
+    observer: &Observer,
+    frames: &[Table],
+) -> (ApproxRuns, Vec<f64>) {
     let weight = 1.0 / frames.len() as f64;
     let samples: Vec<(f64, Mat3)> = frames
         .iter()
@@ -340,7 +385,7 @@ pub fn approximation_through(
         colours,
         totals,
     };
-    render(picture, &runs, &coeff, view, progress)
+    (runs, coeff)
 }
 
 /// Per-pixel CIEDE2000 of `approx` (linear sRGB) against `truth` (XYZ), both
