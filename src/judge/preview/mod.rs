@@ -23,7 +23,7 @@ mod panels;
 pub(crate) mod render;
 mod scene;
 
-pub use panels::{Panel, compose_png};
+pub use panels::{Panel, compose_png, compose_png_from};
 pub use render::{
     Image, View, approximation, approximation_through, delta_e, delta_e_in, input, truth,
     truth_through,
@@ -215,31 +215,40 @@ impl Preview {
     /// every heat-map on one shared scale: twice the worst mean, so typical
     /// errors sit mid-scale and the worst fringes saturate.
     pub fn panels(&self) -> Vec<Panel<'_>> {
-        let worst_mean = self
-            .approximations
-            .iter()
-            .map(|a| a.stats.mean)
-            .fold(0.0, f64::max);
-        let scale = nice_ceiling(2.0 * worst_mean);
-        let spread = match self.picture.spread {
-            Spread::Uniform(s) => format!("F-C spread {} px", trim(s)),
-            Spread::Ramp(s) => format!("F-C spread 0 → {} px, left to right", trim(s)),
-        };
-        let mut panels = vec![Panel {
-            caption: format!(
-                "Spectral truth (1 nm steps, 380-780 nm) through {}, {spread}",
-                self.medium
-            ),
-            pixels: Cow::Borrowed(&self.truth),
-            scale: None,
-        }];
-        for (i, a) in self.approximations.iter().enumerate() {
-            let which = if self.approximations.len() > 1 {
-                format!(" {}", i + 1)
-            } else {
-                String::new()
+        (0..self.panel_count()).map(|i| self.panel(i)).collect()
+    }
+
+    /// How many panels [`Preview::panels`] has.
+    pub fn panel_count(&self) -> usize {
+        1 + 2 * self.approximations.len()
+    }
+
+    /// Panel `index` of [`Preview::panels`], made on its own (a heat-map's
+    /// pixels only while it is needed).
+    pub fn panel(&self, index: usize) -> Panel<'_> {
+        if index == 0 {
+            let spread = match self.picture.spread {
+                Spread::Uniform(s) => format!("F-C spread {} px", trim(s)),
+                Spread::Ramp(s) => format!("F-C spread 0 → {} px, left to right", trim(s)),
             };
-            panels.push(Panel {
+            return Panel {
+                caption: format!(
+                    "Spectral truth (1 nm steps, 380-780 nm) through {}, {spread}",
+                    self.medium
+                ),
+                pixels: Cow::Borrowed(&self.truth),
+                scale: None,
+            };
+        }
+        let i = (index - 1) / 2;
+        let a = &self.approximations[i];
+        let which = if self.approximations.len() > 1 {
+            format!(" {}", i + 1)
+        } else {
+            String::new()
+        };
+        if index % 2 == 1 {
+            return Panel {
                 caption: format!(
                     "Approximation{which}: Σ K_n c(x + s·offset_n), {}{}",
                     describe(&a.config),
@@ -251,22 +260,28 @@ impl Preview {
                 ),
                 pixels: Cow::Borrowed(&a.pixels),
                 scale: None,
-            });
-            panels.push(Panel {
-                caption: format!(
-                    "CIEDE2000{which}, truth vs approximation: mean {:.3}, p99 {:.3}, max {:.3}",
-                    a.stats.mean, a.stats.p99, a.stats.max
-                ),
-                pixels: Cow::Owned(heat_map(&a.delta_e, scale)),
-                scale: Some(scale),
-            });
+            };
         }
-        panels
+        let worst_mean = self
+            .approximations
+            .iter()
+            .map(|a| a.stats.mean)
+            .fold(0.0, f64::max);
+        let scale = nice_ceiling(2.0 * worst_mean);
+        Panel {
+            caption: format!(
+                "CIEDE2000{which}, truth vs approximation: mean {:.3}, p99 {:.3}, max {:.3}",
+                a.stats.mean, a.stats.p99, a.stats.max
+            ),
+            pixels: Cow::Owned(heat_map(&a.delta_e, scale)),
+            scale: Some(scale),
+        }
     }
 
-    /// The whole preview as one PNG.
+    /// The whole preview as one PNG, each panel made as it is written.
     pub fn png(&self) -> Result<Vec<u8>, PictureError> {
-        compose_png(self.picture.width, self.picture.height, &self.panels())
+        let (width, height) = (self.picture.width, self.picture.height);
+        compose_png_from(width, height, self.panel_count(), |i| self.panel(i))
     }
 }
 

@@ -31,9 +31,24 @@ fn caption_height(width: usize) -> usize {
 /// strip is ever drawn into a buffer of its own, so composing costs the PNG and
 /// no second copy of the panels.
 pub fn compose_png(width: usize, height: usize, panels: &[Panel]) -> Result<Vec<u8>, PictureError> {
+    compose_png_from(width, height, panels.len(), |i| Panel {
+        caption: panels[i].caption.clone(),
+        pixels: Cow::Borrowed(&panels[i].pixels),
+        scale: panels[i].scale,
+    })
+}
+
+/// [`compose_png`] of `count` panels, panel `i` made by `panel(i)` just before it
+/// is written and dropped after.
+pub fn compose_png_from<'a>(
+    width: usize,
+    height: usize,
+    count: usize,
+    panel: impl Fn(usize) -> Panel<'a>,
+) -> Result<Vec<u8>, PictureError> {
     register_font();
     let caption_h = caption_height(width);
-    let total_h = panels.len() * (caption_h + height);
+    let total_h = count * (caption_h + height);
     let failed = |e: png::EncodingError| PictureError::Drawing(e.to_string());
     let mut out = Vec::new();
     {
@@ -46,9 +61,9 @@ pub fn compose_png(width: usize, height: usize, panels: &[Panel]) -> Result<Vec<
         let mut stream = writer.stream_writer().map_err(failed)?;
         let io = |e: std::io::Error| PictureError::Drawing(e.to_string());
         let mut row = vec![0u8; width * 3];
-        for panel in panels {
+        for panel in (0..count).map(panel) {
             stream
-                .write_all(&caption_strip(width, caption_h, panel)?)
+                .write_all(&caption_strip(width, caption_h, &panel)?)
                 .map_err(io)?;
             for pixels in panel.pixels.chunks(width) {
                 for (out, p) in row.chunks_exact_mut(3).zip(pixels) {
