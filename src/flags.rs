@@ -5,7 +5,10 @@
 //! query uses the same names) points at the flag at fault with [`describe`], so
 //! a refused setting reads the same wherever it is shown.
 
+use crate::colour::working_space::ColourSpace;
+use crate::config::{MAX_FRAMES, MAX_SAMPLES, MAX_WAVELENGTH_NM, MIN_SAMPLES, MIN_WAVELENGTH_NM};
 use crate::error::{Error, Setting};
+use crate::optics::materials::{self, Material};
 
 /// The long flag that sets `setting`.
 pub fn flag(setting: Setting) -> &'static str {
@@ -54,7 +57,6 @@ pub fn describe(e: &Error) -> String {
 
 /// ` (allowed: …)` listing every name `--colour-space` takes.
 fn space_names() -> String {
-    use crate::colour::working_space::ColourSpace;
     let names: Vec<&str> = ColourSpace::NAMED
         .iter()
         .map(|s| s.name())
@@ -64,6 +66,64 @@ fn space_names() -> String {
         " (allowed: {}; or --primaries for others)",
         names.join(", ")
     )
+}
+
+// The value parsers of the command line, with its wording: `Err` is what
+// follows "invalid value 'V' for 'FLAG': ".
+
+/// `--n`: an integer from [`MIN_SAMPLES`] to [`MAX_SAMPLES`].
+pub fn parse_count(s: &str) -> Result<usize, String> {
+    let allowed = format!("expected an integer from {MIN_SAMPLES} to {MAX_SAMPLES}");
+    match s.parse::<i64>() {
+        Ok(n) if (MIN_SAMPLES as i64..=MAX_SAMPLES as i64).contains(&n) => Ok(n as usize),
+        _ => Err(allowed),
+    }
+}
+
+/// `--frames`: an integer from 1 to [`MAX_FRAMES`].
+pub fn parse_frames(s: &str) -> Result<usize, String> {
+    match s.parse::<i64>() {
+        Ok(m) if (1..=MAX_FRAMES as i64).contains(&m) => Ok(m as usize),
+        _ => Err(format!("expected an integer from 1 to {MAX_FRAMES}")),
+    }
+}
+
+/// `--material`, `--medium`: a catalogued material, by name or alias.
+pub fn parse_material(s: &str) -> Result<&'static Material, String> {
+    match materials::lookup(s) {
+        Some(m) => Ok(m),
+        None => {
+            let names: Vec<&str> = materials::all().iter().map(|m| m.name).collect();
+            Err(format!("unknown material (allowed: {})", names.join(", ")))
+        }
+    }
+}
+
+/// `--min`, `--max`: nanometres from [`MIN_WAVELENGTH_NM`] to [`MAX_WAVELENGTH_NM`].
+pub fn parse_wavelength(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if (MIN_WAVELENGTH_NM..=MAX_WAVELENGTH_NM).contains(&v) => Ok(v),
+        _ => Err(format!(
+            "expected a number of nanometres from {MIN_WAVELENGTH_NM} to {MAX_WAVELENGTH_NM}"
+        )),
+    }
+}
+
+/// `--colour-space`: a named working space or an alias.
+pub fn parse_colour_space(s: &str) -> Result<ColourSpace, String> {
+    ColourSpace::from_name(s).map_err(|_| format!("unknown colour space{}", space_names()))
+}
+
+/// `--spread`: pixels from 0 to the preview's largest spread.
+#[cfg(feature = "judge")]
+pub fn parse_spread(s: &str) -> Result<f64, String> {
+    use crate::judge::preview::MAX_SPREAD_PX;
+    match s.parse::<f64>() {
+        Ok(v) if (0.0..=MAX_SPREAD_PX).contains(&v) => Ok(v),
+        _ => Err(format!(
+            "expected a number of pixels from 0 to {MAX_SPREAD_PX}"
+        )),
+    }
 }
 
 #[cfg(test)]

@@ -8,11 +8,8 @@
 //! (`backend`, `verify`) are read here too.
 
 use specgen::emit::{EmitOptions, Format};
-use specgen::optics::materials;
-use specgen::{
-    Basis, Cmf, Config, DispersionModel, MAX_FRAMES, MAX_SAMPLES, MIN_SAMPLES, Material, Method,
-    Mode, ReferenceLine,
-};
+use specgen::flags::{parse_count, parse_frames, parse_material, parse_spread, parse_wavelength};
+use specgen::{Basis, Cmf, Config, DispersionModel, Method, Mode, ReferenceLine};
 
 /// Which background the glass stands in front of.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -440,50 +437,6 @@ fn number(
             Ok(x) if x.is_finite() && ok(x) => Ok(Some(x)),
             _ => Err(format!("invalid value '{v}' for {key}: expected {allowed}")),
         },
-    }
-}
-
-// The value parsers of the command line, with its wording.
-
-fn parse_count(s: &str) -> Result<usize, String> {
-    let allowed = format!("expected an integer from {MIN_SAMPLES} to {MAX_SAMPLES}");
-    match s.parse::<i64>() {
-        Ok(n) if (MIN_SAMPLES as i64..=MAX_SAMPLES as i64).contains(&n) => Ok(n as usize),
-        _ => Err(allowed),
-    }
-}
-
-fn parse_frames(s: &str) -> Result<usize, String> {
-    match s.parse::<i64>() {
-        Ok(m) if (1..=MAX_FRAMES as i64).contains(&m) => Ok(m as usize),
-        _ => Err(format!("expected an integer from 1 to {MAX_FRAMES}")),
-    }
-}
-
-fn parse_material(s: &str) -> Result<&'static Material, String> {
-    match materials::lookup(s) {
-        Some(m) => Ok(m),
-        None => {
-            let names: Vec<&str> = materials::all().iter().map(|m| m.name).collect();
-            Err(format!("unknown material (allowed: {})", names.join(", ")))
-        }
-    }
-}
-
-fn parse_wavelength(s: &str) -> Result<f64, String> {
-    match s.parse::<f64>() {
-        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
-        _ => Err("expected a positive, finite number of nanometres".to_string()),
-    }
-}
-
-fn parse_spread(s: &str) -> Result<f64, String> {
-    use specgen::judge::preview::MAX_SPREAD_PX;
-    match s.parse::<f64>() {
-        Ok(v) if (0.0..=MAX_SPREAD_PX).contains(&v) => Ok(v),
-        _ => Err(format!(
-            "expected a number of pixels from 0 to {MAX_SPREAD_PX}"
-        )),
     }
 }
 

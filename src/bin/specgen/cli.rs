@@ -7,11 +7,11 @@ use clap::{
 use specgen::colour::basis::Basis;
 use specgen::colour::working_space::{ColourSpace, D65_XY, Primaries};
 use specgen::emit::Format;
-use specgen::judge::eval::SceneSet;
-use specgen::{
-    Cmf, Config, DispersionModel, MAX_FRAMES, MAX_SAMPLES, MIN_SAMPLES, Material, Method, Mode,
-    ReferenceLine, optics::materials,
+use specgen::flags::{
+    parse_colour_space, parse_count, parse_frames, parse_material, parse_spread, parse_wavelength,
 };
+use specgen::judge::eval::SceneSet;
+use specgen::{Cmf, Config, DispersionModel, Material, Method, Mode, ReferenceLine};
 use std::path::PathBuf;
 
 /// The section `--mode`'s help points at, in every command's `--help`.
@@ -292,20 +292,6 @@ where
     })
 }
 
-fn parse_colour_space(s: &str) -> Result<ColourSpace, String> {
-    ColourSpace::from_name(s).map_err(|_| {
-        let names: Vec<&str> = ColourSpace::NAMED
-            .iter()
-            .map(|s| s.name())
-            .chain(ColourSpace::ALIASES.iter().map(|a| a.0))
-            .collect();
-        format!(
-            "unknown colour space (allowed: {}; or --primaries for others)",
-            names.join(", ")
-        )
-    })
-}
-
 /// `count` comma-separated finite numbers.
 fn parse_numbers(s: &str, count: usize, what: &str) -> Result<Vec<f64>, String> {
     let values: Option<Vec<f64>> = s
@@ -330,31 +316,6 @@ fn parse_white(s: &str) -> Result<[f64; 2], String> {
     Ok([v[0], v[1]])
 }
 
-fn parse_count(s: &str) -> Result<usize, String> {
-    let allowed = format!("expected an integer from {MIN_SAMPLES} to {MAX_SAMPLES}");
-    match s.parse::<i64>() {
-        Ok(n) if (MIN_SAMPLES as i64..=MAX_SAMPLES as i64).contains(&n) => Ok(n as usize),
-        _ => Err(allowed),
-    }
-}
-
-fn parse_frames(s: &str) -> Result<usize, String> {
-    match s.parse::<i64>() {
-        Ok(m) if (1..=MAX_FRAMES as i64).contains(&m) => Ok(m as usize),
-        _ => Err(format!("expected an integer from 1 to {MAX_FRAMES}")),
-    }
-}
-
-fn parse_material(s: &str) -> Result<&'static Material, String> {
-    match materials::lookup(s) {
-        Some(m) => Ok(m),
-        None => {
-            let names: Vec<&str> = materials::all().iter().map(|m| m.name).collect();
-            Err(format!("unknown material (allowed: {})", names.join(", ")))
-        }
-    }
-}
-
 fn parse_patch(s: &str) -> Result<usize, String> {
     match s.parse::<i64>() {
         Ok(v) if (4..=4096).contains(&v) => Ok(v as usize),
@@ -366,16 +327,6 @@ fn parse_phase(s: &str) -> Result<f64, String> {
     match s.parse::<f64>() {
         Ok(v) if (0.0..1.0).contains(&v) => Ok(v),
         _ => Err("expected a fraction of a pixel from 0 up to (not including) 1".to_string()),
-    }
-}
-
-fn parse_wavelength(s: &str) -> Result<f64, String> {
-    use specgen::{MAX_WAVELENGTH_NM, MIN_WAVELENGTH_NM};
-    match s.parse::<f64>() {
-        Ok(v) if (MIN_WAVELENGTH_NM..=MAX_WAVELENGTH_NM).contains(&v) => Ok(v),
-        _ => Err(format!(
-            "expected a number of nanometres from {MIN_WAVELENGTH_NM} to {MAX_WAVELENGTH_NM}"
-        )),
     }
 }
 
@@ -526,16 +477,6 @@ fn parse_sides(s: &str, min: usize, max: usize) -> Result<(usize, usize), String
     s.split_once(['x', 'X'])
         .and_then(|(w, h)| Some((side(w)?, side(h)?)))
         .ok_or_else(|| format!("expected WIDTHxHEIGHT, each an integer from {min} to {max}"))
-}
-
-fn parse_spread(s: &str) -> Result<f64, String> {
-    use specgen::judge::preview::MAX_SPREAD_PX;
-    match s.parse::<f64>() {
-        Ok(v) if (0.0..=MAX_SPREAD_PX).contains(&v) => Ok(v),
-        _ => Err(format!(
-            "expected a number of pixels from 0 to {MAX_SPREAD_PX}"
-        )),
-    }
 }
 
 /// The configuration `--compare FLAGS` describes.

@@ -149,10 +149,13 @@ pub struct View<'a> {
     pub at: &'a (dyn Fn(usize, usize) -> (f64, f64) + Sync),
 }
 
-/// The spread of each column of `picture` (what its own view reads).
-fn own_spreads(picture: &Picture) -> Vec<f64> {
+/// `f` of the picture's own view: pixel (x, y) looks at x + 0.5 with the
+/// picture's spread at column x.
+fn with_own_view<R>(picture: &Picture, f: impl FnOnce(&View) -> R) -> R {
     let width = picture.width;
-    (0..width).map(|px| picture.spread.at(px, width)).collect()
+    let spreads: Vec<f64> = (0..width).map(|px| picture.spread.at(px, width)).collect();
+    let at = |px: usize, _| (px as f64 + 0.5, spreads[px]);
+    f(&View { width, at: &at })
 }
 
 /// Evaluate every pixel of `picture` as `view` sees it, rows in parallel,
@@ -226,14 +229,10 @@ pub(crate) fn truth_rows(
     rows: Range<usize>,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Image {
-    let spreads = own_spreads(picture);
-    let at = |px: usize, _| (px as f64 + 0.5, spreads[px]);
-    let view = View {
-        width: picture.width,
-        at: &at,
-    };
     let (runs, coeff) = truth_runs(picture, observer, medium);
-    render(picture, &runs, &coeff, &view, rows, progress)
+    with_own_view(picture, |view| {
+        render(picture, &runs, &coeff, view, rows, progress)
+    })
 }
 
 /// The truth's prefix sums over the wavelengths sorted by `medium`'s
@@ -329,14 +328,10 @@ pub(crate) fn approximation_rows(
     rows: Range<usize>,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Image {
-    let spreads = own_spreads(picture);
-    let at = |px: usize, _| (px as f64 + 0.5, spreads[px]);
-    let view = View {
-        width: picture.width,
-        at: &at,
-    };
     let (runs, coeff) = approximation_runs(picture, observer, frames);
-    render(picture, &runs, &coeff, &view, rows, progress)
+    with_own_view(picture, |view| {
+        render(picture, &runs, &coeff, view, rows, progress)
+    })
 }
 
 /// The approximation's prefix sums of the frame-weighted K_n in offset order,
