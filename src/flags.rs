@@ -1,9 +1,10 @@
-//! How the `specgen` command line names each setting.
+//! How the `specgen` command line names and parses each setting.
 //!
 //! Library errors describe what is wrong with a [`Config`](crate::Config); a front
 //! end that takes command-line flags (the binary, the web playground, whose URL
-//! query uses the same names) points at the flag at fault with [`describe`], so
-//! a refused setting reads the same wherever it is shown.
+//! query uses the same names) points at the flag at fault with [`describe`], and
+//! reads flag values with the `parse_*` functions, so a refused setting reads
+//! the same wherever it is shown.
 
 use crate::colour::working_space::ColourSpace;
 use crate::config::{MAX_FRAMES, MAX_SAMPLES, MAX_WAVELENGTH_NM, MIN_SAMPLES, MIN_WAVELENGTH_NM};
