@@ -2,6 +2,7 @@
 
 use crate::colour::matrix::Mat3;
 use crate::config::Config;
+use crate::optics::dispersion::average_offset_distance;
 use serde::Serialize;
 
 /// One wavelength sample of a table.
@@ -98,6 +99,24 @@ pub struct Table {
 }
 
 impl Table {
+    /// The table of `samples` for `config`, its Σ K_n and Σ W_n given, the
+    /// mean offset distance derived (0 for a single sample).
+    pub(crate) fn assemble(
+        config: &Config,
+        samples: Vec<Sample>,
+        sum: Mat3,
+        xyz_weight_sum: [f64; 3],
+    ) -> Table {
+        let offsets: Vec<f64> = samples.iter().map(|s| s.offset).collect();
+        Table {
+            config: config.clone(),
+            average_offset_distance: average_offset_distance(&offsets).unwrap_or(0.0),
+            samples,
+            sum,
+            xyz_weight_sum,
+        }
+    }
+
     /// Refuse a table holding a number that is not finite or would not fit the
     /// 32-bit floats of the shader formats: every offset, weight and matrix
     /// entry, the sums and the average offset distance.

@@ -13,7 +13,6 @@
 use crate::colour::matrix::Mat3;
 use crate::config::Config;
 use crate::error::Error;
-use crate::optics::dispersion::average_offset_distance;
 use crate::sampling;
 use crate::table::{Sample, Table};
 
@@ -91,16 +90,7 @@ pub fn generate(config: &Config) -> Result<Table, Error> {
             matrix,
         });
     }
-    let offsets: Vec<f64> = samples.iter().map(|s| s.offset).collect();
-    let average_offset_distance =
-        average_offset_distance(&offsets).expect("a validated table has at least three samples");
-    Ok(Table {
-        config: config.clone(),
-        samples,
-        sum,
-        xyz_weight_sum: weight_sum,
-        average_offset_distance,
-    })
+    Ok(Table::assemble(config, samples, sum, weight_sum))
 }
 
 #[cfg(test)]

@@ -7,7 +7,6 @@ use crate::colour::grid::VisibleGrid;
 use crate::colour::matrix::Mat3;
 use crate::config::Config;
 use crate::error::Error;
-use crate::optics::dispersion::average_offset_distance;
 use crate::table::{Sample, Table};
 
 /// How the frames of a temporal sequence are built. `--frames` uses
@@ -468,14 +467,7 @@ impl<'a> Sequence<'a> {
                 matrix: matrices[n],
             });
         }
-        let offsets: Vec<f64> = samples.iter().map(|s| s.offset).collect();
-        Table {
-            config: config.clone(),
-            average_offset_distance: average_offset_distance(&offsets).unwrap_or(0.0),
-            samples,
-            sum,
-            xyz_weight_sum: white_sum,
-        }
+        Table::assemble(config, samples, sum, white_sum)
     }
 
     /// The frame's stratum matrices `raw`, made to sum to I.

@@ -6,7 +6,6 @@ use crate::colour::illuminant;
 use crate::colour::matrix::Mat3;
 use crate::config::Config;
 use crate::error::Error;
-use crate::optics::dispersion::average_offset_distance;
 use crate::table::{Sample, Table};
 
 /// Integration step, nm. Fine enough that bin edges move continuously.
@@ -172,14 +171,7 @@ impl Response {
                 matrix,
             });
         }
-        let offsets: Vec<f64> = samples.iter().map(|s| s.offset).collect();
-        Table {
-            config: config.clone(),
-            average_offset_distance: average_offset_distance(&offsets).unwrap_or(0.0),
-            samples,
-            sum,
-            xyz_weight_sum: white_sum,
-        }
+        Table::assemble(config, samples, sum, white_sum)
     }
 
     /// The wavelength in [lo, hi) below which fraction `q` of the bin's observer
