@@ -6,11 +6,8 @@
 #[allow(dead_code)]
 mod common;
 
-use clap::{CommandFactory, FromArgMatches};
-use common::cli::{Cli, Command};
-use common::{assert_one_line, check_config, refused};
+use common::check_args;
 use proptest::prelude::*;
-use specgen::emit::EmitOptions;
 
 /// Flags and values, valid and not, that the vectors are drawn from.
 const WORDS: &[&str] = &[
@@ -106,41 +103,7 @@ const WORDS: &[&str] = &[
 ];
 
 fn run(args: Vec<String>) {
-    let argv = std::iter::once("specgen".to_string()).chain(args);
-    let matches = match Cli::command().try_get_matches_from(argv) {
-        Ok(m) => m,
-        Err(e) => return assert_one_line(&common::message::one_line(&e)),
-    };
-    let cli = match Cli::from_arg_matches(&matches) {
-        Ok(cli) => cli,
-        Err(e) => return assert_one_line(&common::message::one_line(&e)),
-    };
-    let (generation, sub) = match &cli.command {
-        None => (&cli.generation, &matches),
-        Some(Command::Eval(a)) => (&a.generation, matches.subcommand_matches("eval").unwrap()),
-        Some(Command::Plot(a)) => (&a.generation, matches.subcommand_matches("plot").unwrap()),
-        Some(Command::Preview(a)) => {
-            if let Some(flags) = &a.compare {
-                if let Err(m) = common::cli::compare_config(flags) {
-                    assert_one_line(&m);
-                }
-            }
-            (
-                &a.generation,
-                matches.subcommand_matches("preview").unwrap(),
-            )
-        }
-    };
-    match generation.config(sub) {
-        Ok(config) => check_config(
-            &config,
-            EmitOptions {
-                debug: cli.debug,
-                snippet: cli.snippet,
-            },
-        ),
-        Err(e) => refused(&e),
-    }
+    check_args(std::iter::once("specgen".to_string()).chain(args));
 }
 
 proptest! {

@@ -8,6 +8,8 @@ pub mod cli;
 #[allow(dead_code)]
 pub mod message;
 
+use clap::{CommandFactory, FromArgMatches};
+use cli::{Cli, Command};
 use specgen::emit::{EmitOptions, Format, write_frames};
 use specgen::{Config, Frames, Mat3};
 use std::ffi::OsString;
@@ -26,6 +28,46 @@ pub fn argv(data: &[u8]) -> Vec<OsString> {
                 .map(|a| OsString::from_vec(a.to_vec())),
         )
         .collect()
+}
+
+/// An argument vector (program name first) through the binary's parser, its
+/// configuration, generation and every emitter: refusals are one line, and
+/// what is accepted keeps [`check_config`]'s invariants.
+pub fn check_args<T: Into<OsString> + Clone>(argv: impl IntoIterator<Item = T>) {
+    let matches = match Cli::command().try_get_matches_from(argv) {
+        Ok(m) => m,
+        Err(e) => return assert_one_line(&message::one_line(&e)),
+    };
+    let cli = match Cli::from_arg_matches(&matches) {
+        Ok(cli) => cli,
+        Err(e) => return assert_one_line(&message::one_line(&e)),
+    };
+    let (generation, sub) = match &cli.command {
+        None => (&cli.generation, &matches),
+        Some(Command::Eval(a)) => (&a.generation, matches.subcommand_matches("eval").unwrap()),
+        Some(Command::Plot(a)) => (&a.generation, matches.subcommand_matches("plot").unwrap()),
+        Some(Command::Preview(a)) => {
+            if let Some(flags) = &a.compare {
+                if let Err(m) = cli::compare_config(flags) {
+                    assert_one_line(&m);
+                }
+            }
+            (
+                &a.generation,
+                matches.subcommand_matches("preview").unwrap(),
+            )
+        }
+    };
+    match generation.config(sub) {
+        Ok(config) => check_config(
+            &config,
+            EmitOptions {
+                debug: cli.debug,
+                snippet: cli.snippet,
+            },
+        ),
+        Err(e) => refused(&e),
+    }
 }
 
 /// A message the command line prints must be one line.

@@ -4,6 +4,7 @@
 #![no_main]
 
 #[path = "../common/mod.rs"]
+#[allow(dead_code)]
 mod common;
 
 use clap::{CommandFactory, FromArgMatches};
