@@ -8,10 +8,18 @@
 //! `specgen` binary prints for the same flags, refusals worded as the binary
 //! words them while the last good render stays, and no error on the console.
 //!
+//! Beside that: the phone and desktop layouts (no element wider than a
+//! 390 px window, the pictures side by side above the fold at 1280 × 800), the
+//! page without any GPU interface, addresses with tracking keys and bad first
+//! addresses, tables too large for shader constants and settings that would
+//! freeze a tab, a lost GPU device, Back and Forward, and no Content Security
+//! Policy violation anywhere.
+//!
 //! Needs Chromium and the site's tools (the wasm32 target and wasm-bindgen-cli
 //! at Cargo.lock's version): with `CI` set a missing one fails the test,
 //! otherwise the test says what is missing and passes without running.
-//! `SPECGEN_SCREENSHOT=1` also writes the README's picture, docs/playground.png.
+//! `SPECGEN_SCREENSHOT=1` also writes the pictures of docs/playground.md:
+//! docs/playground.png, docs/playground-390.png and docs/playground-1280.png.
 
 use serde_json::Value;
 use std::path::PathBuf;
@@ -201,6 +209,54 @@ fn status(b: &mut Browser) -> Value {
     b.wait_ready(READY_TIMEOUT).unwrap()
 }
 
+/// Records every Content Security Policy violation of a document in
+/// `window.specgenViolations`, before the page's own scripts run.
+const WATCH_CSP: &str = "window.specgenViolations = []; \
+    document.addEventListener('securitypolicyviolation', (e) => \
+    window.specgenViolations.push(e.violatedDirective + ' ' + e.blockedURI));";
+
+/// A browser for `gpu` that records CSP violations.
+fn browser(site: &Site, gpu: Gpu, size: (u32, u32)) -> Browser {
+    let mut b = Browser::launch(&site.chromium, gpu, size).unwrap();
+    b.before_each_document(WATCH_CSP).unwrap();
+    b
+}
+
+/// The page must have run without a CSP violation and without a console error.
+fn assert_clean(b: &mut Browser, what: &str) {
+    let violations = b.eval("window.specgenViolations").unwrap();
+    assert_eq!(violations, serde_json::json!([]), "{what}: CSP violations");
+    assert!(
+        b.errors.is_empty(),
+        "{what}: the console shows errors: {:#?}",
+        b.errors
+    );
+}
+
+/// Load `query` and wait until the page is ready.
+fn load(b: &mut Browser, site: &Site, query: &str) -> Value {
+    b.navigate(&format!("{}?{query}", site.url)).unwrap();
+    status(b)
+}
+
+/// Wait for the render after the one `before` reported.
+fn next_render(b: &mut Browser, before: &Value) -> Value {
+    let count = before["renders"].as_u64().unwrap();
+    b.wait_status(READY_TIMEOUT, |s| {
+        s["ready"] == true && s["renders"].as_u64().is_some_and(|n| n > count)
+    })
+    .unwrap()
+}
+
+fn visible(b: &mut Browser, id: &str) -> bool {
+    b.eval(&format!(
+        "(() => {{ const e = document.getElementById({}); return !!e && !e.hidden && e.getClientRects().length > 0; }})()",
+        Value::from(id)
+    ))
+    .unwrap()
+        == true
+}
+
 fn set_control(b: &mut Browser, id: &str, value: &str) {
     b.eval(&format!(
         "(() => {{ const e = document.getElementById({id}); e.value = {value}; \
@@ -225,8 +281,22 @@ fn timings(b: &mut Browser) -> (f64, f64) {
 
 fn check_backend(gpu: Gpu) {
     let Some(site) = site() else { return };
-    let mut b = Browser::launch(&site.chromium, gpu, (1400, 1000)).unwrap();
     let backend = gpu.name();
+
+    // Time to ready, cold: a fresh browser's first load of the defaults.
+    let mut b = browser(site, gpu, (1400, 1000));
+    let started = std::time::Instant::now();
+    let s = load(&mut b, site, &format!("backend={backend}"));
+    let polled = started.elapsed().as_secs_f64() * 1e3;
+    assert_eq!(s["error"], Value::Null, "{s}");
+    assert_eq!(s["gpu"], Value::Null, "{s}");
+    let ready_ms = b
+        .eval("Number(document.getElementById('timings').dataset.readyMs)")
+        .unwrap();
+    eprintln!(
+        "{backend} time to ready, cold: {ready_ms} ms after navigation start ({polled:.0} ms from the navigate command)"
+    );
+
     for (query, args) in CASES {
         let url = format!(
             "{}?{query}{}backend={backend}&verify",
@@ -236,6 +306,7 @@ fn check_backend(gpu: Gpu) {
         b.navigate(&url).unwrap();
         let s = status(&mut b);
         assert_eq!(s["error"], Value::Null, "{url}: {s}");
+        assert_eq!(s["gpu"], Value::Null, "{url}: {s}");
         assert_eq!(s["backend"], backend, "{url}");
         let mean = s["mean_delta_e"].as_f64().unwrap_or(f64::NAN);
         assert!(mean.is_finite() && mean > 0.0, "{url}: mean ΔE {mean}");
@@ -281,9 +352,12 @@ fn check_backend(gpu: Gpu) {
             "{backend} change to N = {n} (spectral, 512x512): GPU {gpu_ms:.1} ms, CPU truth + ΔE {cpu_ms:.1} ms"
         );
     }
+    // What spectral does not read is disabled and stays off the command line.
+    assert_eq!(b.eval("document.getElementById('c-mode').disabled").unwrap(), true);
     set_control(&mut b, "c-method", "diagonal");
     let good = status(&mut b);
     assert_eq!(good["error"], Value::Null, "{good}");
+    assert_eq!(b.eval("document.getElementById('c-mode').disabled").unwrap(), false);
     let code = b.text_of("code").unwrap().unwrap();
     assert_eq!(code, cli(&[]), "back to the defaults");
     for (control, value, args) in REFUSALS {
@@ -303,15 +377,19 @@ fn check_backend(gpu: Gpu) {
             b.text_of("error").unwrap().unwrap(),
             format!("specgen: {}", s["error"].as_str().unwrap())
         );
+        assert!(visible(&mut b, "error"));
         // Back to the good value.
         set_control(&mut b, control, if *control == "c-n" { "4" } else { "1" });
         assert_eq!(status(&mut b)["error"], Value::Null);
     }
     // An empty range is refused in every mode, as the binary does.
-    b.navigate(&format!("{}?min=700&max=400&backend={backend}", site.url))
-        .unwrap();
-    let s = status(&mut b);
+    let s = load(&mut b, site, &format!("min=700&max=400&backend={backend}"));
     assert_eq!(s["error"], cli_refusal(&["--min", "700", "--max", "400"]));
+
+    check_addresses(&mut b, site, backend);
+    check_history(&mut b, site, backend);
+    check_large_tables(&mut b, site, backend);
+    check_lost_device(&mut b, site, backend);
 
     if gpu == Gpu::WebGpu {
         b.navigate(&format!(
@@ -320,7 +398,7 @@ fn check_backend(gpu: Gpu) {
         ))
         .unwrap();
         status(&mut b);
-        let png = b.screenshot(1400).unwrap();
+        let png = b.screenshot(4000).unwrap();
         assert_eq!(&png[1..4], b"PNG");
         let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
         std::fs::write(root.join("target").join("playground.png"), &png).unwrap();
@@ -328,14 +406,149 @@ fn check_backend(gpu: Gpu) {
             std::fs::write(root.join("docs").join("playground.png"), &png).unwrap();
         }
     }
-    assert!(
-        b.errors.is_empty(),
-        "the console shows errors: {:#?}",
-        b.errors
-    );
+    assert_clean(&mut b, backend);
     for w in &b.warnings {
         eprintln!("{backend} console warning: {w}");
     }
+}
+
+/// Tracking keys, a bad first address and a very long value.
+fn check_addresses(b: &mut Browser, site: &Site, backend: &str) {
+    let s = load(
+        b,
+        site,
+        &format!("n=8&fbclid=IwAR0abc&utm_source=share&backend={backend}"),
+    );
+    assert_eq!(s["error"], Value::Null, "tracking keys are ignored: {s}");
+    assert_eq!(b.text_of("code").unwrap().unwrap(), cli(&["--n", "8"]));
+    assert!(visible(b, "ignored"));
+    let notice = b.text_of("ignored").unwrap().unwrap();
+    assert!(
+        notice.contains("fbclid") && notice.contains("utm_source"),
+        "{notice}"
+    );
+    // A bad first address: the error above the defaults' render.
+    let s = load(b, site, &format!("n=0&backend={backend}"));
+    assert_eq!(s["error"], cli_refusal(&["--n", "0"]));
+    assert!(
+        s["mean_delta_e"].as_f64().is_some_and(|m| m > 0.0),
+        "the defaults are drawn: {s}"
+    );
+    assert_eq!(s["gpu"], Value::Null, "{s}");
+    assert_eq!(b.text_of("code").unwrap().unwrap(), cli(&[]));
+    assert!(visible(b, "error"));
+    assert!(!b.text_of("caption").unwrap().unwrap().is_empty());
+    // A bad page key is refused before any GPU set-up, the defaults drawn.
+    let s = load(b, site, "backend=foo");
+    assert_eq!(
+        s["error"],
+        "invalid value 'foo' for backend (allowed: auto, webgpu, webgl2)"
+    );
+    assert!(s["mean_delta_e"].as_f64().is_some(), "{s}");
+    // A 100 kB value is cut in the message as the binary cuts it.
+    let long = "7".repeat(100_000);
+    let s = load(b, site, &format!("min={long}&backend={backend}"));
+    assert_eq!(s["error"], cli_refusal(&["--min", &long]));
+    assert!(s["error"].as_str().unwrap().len() < 200, "{s}");
+}
+
+/// Back and Forward move through settings and restore them.
+fn check_history(b: &mut Browser, site: &Site, backend: &str) {
+    let first = load(b, site, &format!("n=8&backend={backend}"));
+    set_control(b, "c-n", "3");
+    let second = next_render(b, &first);
+    assert_eq!(second["error"], Value::Null);
+    set_control(b, "c-format", "wgsl");
+    let third = next_render(b, &second);
+    assert_eq!(b.text_of("code").unwrap().unwrap(), cli(&["--n", "3", "--format", "wgsl"]));
+    b.eval("history.back()").unwrap();
+    let back = next_render(b, &third);
+    assert_eq!(back["error"], Value::Null);
+    assert_eq!(b.text_of("code").unwrap().unwrap(), cli(&["--n", "3"]));
+    assert_eq!(b.eval("document.getElementById('c-format').value").unwrap(), "text");
+    b.eval("history.back()").unwrap();
+    let back = next_render(b, &back);
+    assert_eq!(b.text_of("code").unwrap().unwrap(), cli(&["--n", "8"]));
+    assert_eq!(b.eval("document.getElementById('c-n').value").unwrap(), "8");
+    b.eval("history.forward()").unwrap();
+    next_render(b, &back);
+    assert_eq!(b.text_of("code").unwrap().unwrap(), cli(&["--n", "3"]));
+    assert_eq!(b.eval("location.search").unwrap(), format!("?n=3&backend={backend}"));
+}
+
+/// Tables past the shader compiler's limit, a render that would take minutes
+/// on a software rasteriser, and the largest setting: each is said, the code
+/// is complete (or offered whole as a download), and the next small setting
+/// draws on the GPU again without a reload.
+fn check_large_tables(b: &mut Browser, site: &Site, backend: &str) {
+    // Past the compiler's limit: refused before compiling, the CPU model shown.
+    let args = ["--n", "16", "--frames", "86", "--method", "spectral"];
+    let s = load(b, site, &format!("n=16&frames=86&method=spectral&backend={backend}"));
+    assert_eq!(s["error"], Value::Null, "{s}");
+    let why = s["gpu"].as_str().unwrap_or_default();
+    assert!(why.contains("1376 matrices") && why.contains("1365"), "{s}");
+    assert!(visible(b, "gpu-notice"));
+    assert_eq!(b.text_of("label-live").unwrap().unwrap(), "CPU model");
+    assert_eq!(b.text_of("code").unwrap().unwrap(), cli(&args));
+    // The shader that does not compile is said clearly, not drawn broken.
+    b.eval("for (const l of Object.values(specgenLimits)) { l.matrices = 1e9; l.softwareWork = 1e12; }")
+        .unwrap();
+    set_control(b, "c-n", "17");
+    let s = next_render(b, &s);
+    let why = s["gpu"].as_str().unwrap_or_default();
+    assert!(
+        why.contains("did not compile") && why.contains("1462 matrices"),
+        "{s}"
+    );
+    // N = 16 over 64 frames: compiles, but SwiftShader would take minutes.
+    let started = std::time::Instant::now();
+    let s = load(b, site, &format!("n=16&frames=64&method=spectral&backend={backend}"));
+    let seconds = started.elapsed().as_secs_f64();
+    eprintln!("{backend} n=16&frames=64: {seconds:.1} s to ready; gpu: {}", s["gpu"]);
+    assert_eq!(s["error"], Value::Null, "{s}");
+    assert!(seconds < 20.0, "{seconds} s");
+    if let Some(why) = s["gpu"].as_str() {
+        assert!(why.contains("rasterises on the CPU"), "{why}");
+    }
+    // The largest setting: the tab stays alive, the panel is capped.
+    let started = std::time::Instant::now();
+    let s = load(b, site, &format!("n=1024&frames=1024&method=spectral&backend={backend}"));
+    eprintln!(
+        "{backend} n=1024&frames=1024: {:.1} s to ready; gpu: {}",
+        started.elapsed().as_secs_f64(),
+        s["gpu"]
+    );
+    assert_eq!(s["error"], Value::Null, "{s}");
+    assert!(s["gpu"].as_str().is_some(), "{s}");
+    let shown = b
+        .eval("[document.getElementById('code').textContent.length, Number(document.getElementById('code').dataset.truncated)]")
+        .unwrap();
+    let (shown, total) = (shown[0].as_u64().unwrap(), shown[1].as_u64().unwrap());
+    assert!(shown <= 2 * 1024 * 1024 && total > 100_000_000, "{shown} of {total}");
+    let head = b.eval("document.getElementById('code').textContent.slice(0, 4000)").unwrap();
+    let full = cli(&["--n", "1024", "--frames", "1024", "--method", "spectral"]);
+    assert_eq!(full.len() as u64, total, "the download's size is the binary's output");
+    assert!(full.starts_with(head.as_str().unwrap()));
+    set_control(b, "c-n", "4");
+    set_control(b, "c-frames", "1");
+    let s = b
+        .wait_status(READY_TIMEOUT, |s| {
+            s["ready"] == true && s["gpu"].is_null() && s["error"].is_null()
+        })
+        .unwrap();
+    assert_eq!(s["backend"], backend, "{s}");
+}
+
+/// A lost device or context is set up again and the render drawn again.
+fn check_lost_device(b: &mut Browser, site: &Site, backend: &str) {
+    let before = load(b, site, &format!("n=8&backend={backend}"));
+    assert_eq!(b.eval("specgenLoseGpu()").unwrap(), true);
+    let after = next_render(b, &before);
+    assert_eq!(after["gpu"], Value::Null, "{after}");
+    assert_eq!(after["backend"], backend);
+    assert_eq!(after["mean_delta_e"], before["mean_delta_e"]);
+    let live = b.eval("specgenLiveAgreement()").unwrap();
+    assert_eq!(live["pixels_over"], 0, "{live}");
 }
 
 #[test]
@@ -346,4 +559,108 @@ fn the_page_renders_and_verifies_with_webgpu() {
 #[test]
 fn the_page_renders_and_verifies_with_webgl2() {
     check_backend(Gpu::WebGl2);
+}
+
+/// The elements that stick out of the window (not counting what a scrolling
+/// box clips), as "tag#id: left..right" lines.
+const OVERFLOW: &str = "(() => {
+  const w = document.documentElement.clientWidth;
+  const clipped = (e) => { for (let p = e.parentElement; p; p = p.parentElement) {
+    const o = getComputedStyle(p).overflowX; if (o !== 'visible') return p !== document.documentElement && p !== document.body; } return false; };
+  const out = [];
+  for (const e of document.body.querySelectorAll('*')) {
+    if (clipped(e)) continue;
+    const r = e.getBoundingClientRect();
+    if (r.width > 0 && (r.right > w + 0.5 || r.left < -0.5)) out.push(`${e.tagName.toLowerCase()}#${e.id}.${e.className}: ${r.left}..${r.right}`);
+  }
+  return { width: w, scroll: document.documentElement.scrollWidth, out };
+})()";
+
+#[test]
+fn the_page_fits_a_phone_and_a_desktop() {
+    let Some(site) = site() else { return };
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut b = browser(site, Gpu::WebGpu, (1280, 800));
+    for (width, height) in [(390, 844), (360, 740)] {
+        b.viewport(width, height, true).unwrap();
+        let s = load(&mut b, site, "n=8&method=spectral&backend=webgpu");
+        assert_eq!(s["error"], Value::Null, "{s}");
+        let layout = b.eval(OVERFLOW).unwrap();
+        assert_eq!(layout["width"], width, "{layout}");
+        assert_eq!(layout["scroll"], width, "no horizontal scroll at {width} px: {layout}");
+        assert_eq!(layout["out"], serde_json::json!([]), "at {width} px");
+        if width == 390 {
+            let png = b.screenshot(6000).unwrap();
+            if std::env::var_os("SPECGEN_SCREENSHOT").is_some() {
+                std::fs::write(root.join("docs").join("playground-390.png"), &png).unwrap();
+            }
+        }
+    }
+    b.viewport(1280, 800, false).unwrap();
+    let s = load(&mut b, site, "n=8&method=spectral&backend=webgpu");
+    assert_eq!(s["error"], Value::Null, "{s}");
+    let layout = b.eval(OVERFLOW).unwrap();
+    assert_eq!(layout["out"], serde_json::json!([]), "at 1280 px");
+    // The render (with the truth beside it in the split) and the ΔE map side
+    // by side, above the fold.
+    let boxes = b
+        .eval("['fig-split', 'heat'].map((id) => { const r = document.getElementById(id).getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom]; })")
+        .unwrap();
+    let (split, heat) = (&boxes[0], &boxes[1]);
+    let at = |v: &Value, i: usize| v[i].as_f64().unwrap();
+    assert!(at(heat, 0) >= at(split, 2), "side by side: {boxes}");
+    assert!((at(heat, 1) - at(split, 1)).abs() < 2.0, "{boxes}");
+    assert!(at(split, 3) <= 800.0 && at(heat, 3) <= 800.0, "above the fold: {boxes}");
+    // Nothing in a control is cut off: every control fits its row.
+    let cut = b
+        .eval("[...document.querySelectorAll('.control')].filter((r) => r.scrollWidth > r.clientWidth + 1).map((r) => r.dataset.key)")
+        .unwrap();
+    assert_eq!(cut, serde_json::json!([]));
+    let png = b.screenshot(800).unwrap();
+    if std::env::var_os("SPECGEN_SCREENSHOT").is_some() {
+        std::fs::write(root.join("docs").join("playground-1280.png"), &png).unwrap();
+    }
+    // Copy buttons say what happened, whether or not the browser lets them.
+    b.eval("document.getElementById('copy-command').click()").unwrap();
+    let result = b
+        .wait_status(Duration::from_secs(5), |_| true)
+        .and_then(|_| {
+            std::thread::sleep(Duration::from_millis(300));
+            b.eval("document.getElementById('copy-command-done').dataset.result ?? null")
+        })
+        .unwrap();
+    assert!(result == "copied" || result == "failed", "{result}");
+    assert!(!b.text_of("copy-command-done").unwrap().unwrap().is_empty());
+    assert_clean(&mut b, "layout");
+}
+
+#[test]
+fn without_a_gpu_the_code_plot_and_truth_still_work() {
+    let Some(site) = site() else { return };
+    let mut b = browser(site, Gpu::None, (1280, 800));
+    let args = ["--n", "8", "--method", "spectral", "--format", "wgsl"];
+    let s = load(&mut b, site, "n=8&method=spectral&format=wgsl");
+    assert_eq!(s["error"], Value::Null, "{s}");
+    assert_eq!(s["backend"], Value::Null, "{s}");
+    let why = s["gpu"].as_str().unwrap_or_default();
+    assert!(why.contains("no WebGPU or WebGL2"), "{s}");
+    assert!(visible(&mut b, "gpu-notice"));
+    assert!(s["mean_delta_e"].as_f64().is_some_and(|m| m > 0.0), "{s}");
+    assert_eq!(b.text_of("code").unwrap().unwrap(), cli(&args));
+    assert_eq!(
+        b.text_of("command").unwrap().unwrap(),
+        "specgen --n 8 --method spectral --format wgsl"
+    );
+    assert_eq!(b.eval("document.querySelectorAll('#plot svg').length").unwrap(), 1);
+    assert_eq!(b.text_of("label-live").unwrap().unwrap(), "CPU model");
+    assert_eq!(b.eval("document.getElementById('c-n').value").unwrap(), "8");
+    // Changes still work.
+    set_control(&mut b, "c-n", "4");
+    let s = next_render(&mut b, &s);
+    assert_eq!(s["error"], Value::Null);
+    assert_eq!(
+        b.text_of("code").unwrap().unwrap(),
+        cli(&["--n", "4", "--method", "spectral", "--format", "wgsl"])
+    );
+    assert_clean(&mut b, "no GPU");
 }

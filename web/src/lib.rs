@@ -48,6 +48,12 @@ struct Summary<'a> {
     size: usize,
     bench_size: usize,
     caption: String,
+    /// Keys of the address that are not settings, ignored.
+    ignored: Vec<String>,
+    /// Keys the current method does not read.
+    inactive: Vec<&'static str>,
+    /// Matrices in the table, N × frames: what the shader holds as constants.
+    matrices: usize,
 }
 
 /// The truth is the costly part and depends on the scene alone: kept while
@@ -72,6 +78,7 @@ pub struct Playground {
     approximation: Option<Image>,
     delta_e: Vec<f64>,
     stats: Option<Stats>,
+    code_cache: Option<String>,
 }
 
 impl Default for Playground {
@@ -103,6 +110,7 @@ impl Playground {
             approximation: None,
             delta_e: Vec::new(),
             stats: None,
+            code_cache: None,
         }
     }
 
@@ -110,7 +118,9 @@ impl Playground {
     /// is kept as it was. Returns a JSON summary of what the page shows; `error` is the line the
     /// command line prints after `specgen: `.
     pub fn update(&mut self, query: &str) -> String {
+        self.code_cache = None;
         let result = query::parse(query).and_then(|s| {
+            page_budget(&s)?;
             let frames = specgen::generate_frames(&s.config).map_err(|e| describe(&e))?;
             Ok((s, frames))
         });
@@ -121,7 +131,36 @@ impl Playground {
             }
             Err(e) => Some(e),
         };
-        self.summary(error)
+        let ignored = query::unknown_keys(query);
+        self.summary(error, ignored)
+    }
+
+    /// Every control the page shows, JSON: `[{"key", "flag", "label", "kind",
+    /// "choices", "default", "help", "methods", "doc", "group"}, ...]` in
+    /// `--help` order, then the scene's and the page's.
+    pub fn flags() -> String {
+        query::controls_json()
+    }
+
+    /// Bytes of the code panel's text (UTF-8).
+    pub fn code_len(&mut self) -> usize {
+        self.cached_code().len()
+    }
+
+    /// The code panel's first `max_bytes` bytes, cut at a line end: what the
+    /// page shows of a text too long to lay out (the download has it whole).
+    pub fn code_head(&mut self, max_bytes: usize) -> String {
+        let code = self.cached_code();
+        if code.len() <= max_bytes {
+            return code.clone();
+        }
+        let cut = code[..max_bytes].rfind('\n').map_or(0, |i| i + 1);
+        code[..cut].to_string()
+    }
+
+    /// The code panel's whole text as UTF-8 bytes, for the download.
+    pub fn code_bytes(&mut self) -> Vec<u8> {
+        self.cached_code().as_bytes().to_vec()
     }
 
     /// The names each select of the page offers, JSON: `{"method": [...], ...}`.
@@ -295,6 +334,15 @@ impl Playground {
             .map_or_else(Vec::new, |a| rgba8(&image::to_srgb8(a)))
     }
 
+    /// The heat map's colour bar, `width` texels from 0 (left) to the scale
+    /// [`Playground::render_cpu`] reports (right), RGBA8, one row.
+    pub fn heat_bar_rgba(&self, width: usize) -> Vec<u8> {
+        let scale = self.heat_scale();
+        let last = width.saturating_sub(1).max(1) as f64;
+        let ramp: Vec<f64> = (0..width).map(|i| scale * i as f64 / last).collect();
+        rgba8(&image::heat_map(&ramp, scale))
+    }
+
     /// The ΔE heat map as RGBA8, from 0 to the scale [`Playground::render_cpu`] reports.
     pub fn heat_rgba(&self) -> Vec<u8> {
         rgba8(&image::heat_map(&self.delta_e, self.heat_scale()))
@@ -337,7 +385,14 @@ impl Playground {
         image::nice_ceiling(2.0 * self.stats.map_or(0.0, |s| s.mean))
     }
 
-    fn summary(&self, error: Option<String>) -> String {
+    fn cached_code(&mut self) -> &String {
+        if self.code_cache.is_none() {
+            self.code_cache = Some(self.code());
+        }
+        self.code_cache.as_ref().expect("just filled")
+    }
+
+    fn summary(&self, error: Option<String>, ignored: Vec<String>) -> String {
         let s = &self.settings;
         let summary = Summary {
             ok: error.is_none(),
@@ -359,9 +414,32 @@ impl Playground {
             size: SIZE,
             bench_size: BENCH_SIZE,
             caption: caption::describe(&s.config),
+            ignored,
+            inactive: s.inactive.clone(),
+            matrices: s.config.samples * s.config.frames,
         };
         serde_json::to_string(&summary).expect("plain data serialises")
     }
+}
+
+/// The most matrices (N × frames) the page builds: about a second of
+/// WebAssembly on a laptop core (0.5–0.8 s natively on this project's CI
+/// machine), and a code panel of about 2 MB. Larger tables (the command line
+/// takes up to 1024 × 1024, 25 s and 142 MB there) would hold the tab for a
+/// minute; the page refuses them before any work and names the command.
+pub const PAGE_MAX_MATRICES: usize = 16_384;
+
+/// `settings` within what a browser tab builds without freezing.
+fn page_budget(settings: &Settings) -> Result<(), String> {
+    let (n, m) = (settings.config.samples, settings.config.frames);
+    if n * m <= PAGE_MAX_MATRICES {
+        return Ok(());
+    }
+    Err(format!(
+        "the page builds at most {PAGE_MAX_MATRICES} matrices (N × frames) in a browser tab; {n} × {m} = {} would hold it for too long: run `{}` instead",
+        n * m,
+        settings.command_line()
+    ))
 }
 
 fn rgba8(rgb: &[[u8; 3]]) -> Vec<u8> {

@@ -1,9 +1,14 @@
 // The playground page: reads the address, asks the library (compiled to
 // WebAssembly) for everything numeric, draws the live render with the
 // shader code the library emits, and reports in #status.
+//
+// Every value is checked by the library before any GPU work; the controls
+// are built from the library's own description of them (Playground.flags());
+// what the page cannot draw on the GPU it says in a visible notice and shows
+// the library's CPU model of the shader instead.
 
 import init, { Playground } from './specgen_web.js';
-import { WebGpuRenderer, WebGl2Renderer, ShaderError } from './gpu.js';
+import { WebGpuRenderer, WebGl2Renderer, ShaderError, LIMITS } from './gpu.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -12,8 +17,10 @@ const status = {
   ready: false,
   backend: null,
   error: null,
+  gpu: null,
   mean_delta_e: null,
   gpu_cpu_max_abs_diff: null,
+  renders: 0,
 };
 
 function publish(changes) {
@@ -21,87 +28,242 @@ function publish(changes) {
   $('status').textContent = JSON.stringify(status);
 }
 
-// Every control: address key, default (omitted from the address when equal).
-const CONTROLS = {
-  n: '4', method: 'diagonal', mode: 'fraunhofer', min: '420', max: '680',
-  dispersion: 'cauchy', material: '', cmf: '', basis: 'mallett2019', frames: '1',
-  'reference-line': 'D', 'no-correct': false,
-  background: 'glass', spread: '16', medium: '', ior: '', abbe: '', 'gltf-dispersion': '',
-  format: 'text', snippet: false, debug: false,
+/// The code panel shows at most this many bytes; the download has it all.
+const CODE_PANEL_MAX_BYTES = 2 * 1024 * 1024;
+
+/// Longest part of an address key the page quotes, as the library cuts values.
+const QUOTED_CHARS = 40;
+
+const GROUPS = { constants: 'Constants', output: 'Code panel', scene: 'Scene', page: 'Page' };
+const EMPTY_CHOICE = { cmf: "(the method's)", material: '(none: the model)', medium: '(the material, else N-BK7)' };
+const PLACEHOLDER = {
+  ior: "(the medium's)", abbe: "(the medium's)", 'gltf-dispersion': '(use Abbe)',
+  primaries: 'xr,yr,xg,yg,xb,yb', white: '0.3127,0.3290',
 };
+const EXTENSION = { text: 'txt', glsl: 'glsl', cpp: 'hpp', json: 'json', wgsl: 'wgsl', hlsl: 'hlsl', msl: 'metal', rust: 'rs' };
 
 let playground;
-let renderer;
+let controls = [];          // Playground.flags()
+let renderer = null;
+let rendererFor = null;      // the backend setting the renderer was made for
+let noGpu = null;            // why there is no renderer
 let liveScene = null;
-let generation = 0;   // the change being drawn; a newer one cancels older work
+let generation = 0;          // the change being drawn; a newer one supersedes older work
+let cancelRequested = false;
+let recovering = false;
 
-function cmfDefault(method) {
-  return method === 'spectral' ? 'cie1931' : 'wyman';
+// ------------------------------------------------------------ small helpers
+
+const nextFrame = () => new Promise((resolve) => requestAnimationFrame(() => resolve()));
+
+function cut(text) {
+  const chars = [...text];
+  return chars.length <= QUOTED_CHARS ? text : `${chars.slice(0, QUOTED_CHARS).join('')}…`;
 }
 
-/// The address the controls describe, defaults left out. The page's own
-/// `backend` and `verify` are carried over from the current address.
-function queryFromControls() {
-  const params = new URLSearchParams();
-  for (const [key, fallback] of Object.entries(CONTROLS)) {
-    const el = $(`c-${key}`);
-    if (typeof fallback === 'boolean') {
-      if (el.checked) params.append(key, '');
-    } else {
-      const value = el.value.trim();
-      if (value === '' || value === fallback) continue;
-      if (key === 'cmf' && value === cmfDefault($('c-method').value)) continue;
-      params.append(key, value);
-    }
-  }
-  const current = new URLSearchParams(location.search);
-  for (const key of ['backend', 'verify']) {
-    if (current.has(key)) params.append(key, current.get(key));
-  }
-  // Switches read best bare: `&snippet`, not `&snippet=`.
-  return params.toString().replace(/=(&|$)/g, '$1');
-}
-
-/// Fill the controls from the address (what the library accepted is shown
-/// again after it has read it).
-function controlsFromQuery(summary) {
-  const params = new URLSearchParams(location.search);
-  for (const [key, fallback] of Object.entries(CONTROLS)) {
-    const el = $(`c-${key}`);
-    if (typeof fallback === 'boolean') {
-      el.checked = params.has(key) && !['0', 'false'].includes(params.get(key));
-    } else {
-      el.value = params.has(key) ? params.get(key) : fallback;
-    }
-  }
-  if (summary && summary.ok) {
-    $('c-cmf').value = summary.cmf;
-    $('c-material').value = summary.material ?? '';
-  }
-}
-
-function fillSelect(id, values, labels = values) {
+function show(id, text) {
   const el = $(id);
-  for (let i = 0; i < values.length; i++) {
-    const option = document.createElement('option');
-    option.value = values[i];
-    option.textContent = labels[i];
-    el.append(option);
-  }
+  el.textContent = text ?? '';
+  el.hidden = !text;
 }
 
 function putImage(canvas, rgba, width, height) {
   canvas.width = width;
   canvas.height = height;
-  const ctx = canvas.getContext('2d');
-  ctx.putImageData(new ImageData(new Uint8ClampedArray(rgba), width, height), 0, 0);
+  canvas.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(rgba), width, height), 0, 0);
 }
 
-const nextFrame = () => new Promise((resolve) => requestAnimationFrame(() => resolve()));
+function progress(text) {
+  $('progress').hidden = !text;
+  $('progress-text').textContent = text ?? '';
+}
 
-function optics(summary) {
-  const gltf = summary.gltf_dispersion !== null;
-  return { ior: summary.ior, dispersion: gltf ? summary.gltf_dispersion : summary.abbe, gltf };
+function bytes(n) {
+  return n < 1024 * 1024 ? `${(n / 1024).toFixed(1)} kB` : `${(n / 1024 / 1024).toFixed(1)} MB`;
+}
+
+/// Copy `text` and say so beside the button; a refusal by the browser is
+/// said too, never thrown.
+async function copyText(text, feedbackId) {
+  const fb = $(feedbackId);
+  let ok = false;
+  try {
+    if (!navigator.clipboard) throw new Error('no clipboard');
+    await navigator.clipboard.writeText(text);
+    ok = true;
+  } catch {
+    ok = false;
+  }
+  fb.textContent = ok ? 'copied' : 'copy refused by the browser: select the text and copy it by hand';
+  fb.classList.toggle('failed', !ok);
+  fb.dataset.result = ok ? 'copied' : 'failed';
+  clearTimeout(fb.timer);
+  fb.timer = setTimeout(() => { fb.textContent = ''; }, 4000);
+}
+
+// ------------------------------------------------------------ controls
+
+function buildControls() {
+  const groups = {};
+  for (const [id, title] of Object.entries(GROUPS)) {
+    const fieldset = document.createElement('fieldset');
+    const legend = document.createElement('legend');
+    legend.textContent = title;
+    fieldset.append(legend);
+    groups[id] = fieldset;
+  }
+  for (const c of controls) {
+    const row = document.createElement('div');
+    row.className = `control ${c.kind === 'switch' ? 'switch' : ''}`;
+    row.dataset.key = c.key;
+    const label = document.createElement('label');
+    label.htmlFor = `c-${c.key}`;
+    label.title = c.help;
+    let el;
+    if (c.kind === 'choice') {
+      el = document.createElement('select');
+      const values = c.default === null ? ['', ...c.choices] : c.choices;
+      for (const v of values) {
+        const option = document.createElement('option');
+        option.value = v;
+        option.textContent = v === '' ? (EMPTY_CHOICE[c.key] ?? '(default)') : v;
+        el.append(option);
+      }
+    } else {
+      el = document.createElement('input');
+      el.type = { int: 'number', number: 'number', switch: 'checkbox', text: 'text' }[c.kind] ?? 'text';
+      if (c.kind === 'int') el.step = '1';
+      if (c.kind === 'number') el.step = 'any';
+      if (c.kind !== 'switch') {
+        el.placeholder = PLACEHOLDER[c.key] ?? (c.default ?? '');
+        el.autocomplete = 'off';
+        el.spellcheck = false;
+      }
+    }
+    el.id = `c-${c.key}`;
+    el.name = c.key;
+    el.title = c.help;
+    const doc = document.createElement('a');
+    doc.className = 'doc';
+    doc.href = `docs/${c.doc}`;
+    doc.target = '_blank';
+    doc.rel = 'noopener';
+    doc.textContent = '?';
+    doc.title = `${c.help} (docs/${c.doc.split('#')[0]})`;
+    doc.setAttribute('aria-label', `${c.label}: documentation`);
+    if (c.kind === 'switch') {
+      label.append(el, ` ${c.label}`);
+      row.append(label, doc);
+    } else {
+      label.textContent = c.label;
+      row.append(label, el, doc);
+    }
+    el.addEventListener('change', onControlChange);
+    (groups[c.group] ?? groups.page).append(row);
+  }
+  $('groups').replaceChildren(...Object.values(groups).filter((g) => g.children.length > 1));
+}
+
+function isSwitch(c) { return c.kind === 'switch'; }
+
+/// The address the controls describe: defaults, and controls the method does
+/// not read, left out.
+function queryFromControls() {
+  const params = new URLSearchParams();
+  for (const c of controls) {
+    const el = $(`c-${c.key}`);
+    if (el.disabled) continue;
+    if (isSwitch(c)) {
+      if (el.checked) params.append(c.key, '');
+      continue;
+    }
+    const value = el.value.trim();
+    if (value === '' || value === c.default) continue;
+    params.append(c.key, value);
+  }
+  // Switches read best bare: `&snippet`, not `&snippet=`.
+  return params.toString().replace(/=(&|$)/g, '$1');
+}
+
+/// Fill the controls from the address; what the library read (the observer,
+/// a material's catalogue name) is shown as it read it.
+function controlsFromAddress(summary) {
+  const params = new URLSearchParams(location.search);
+  for (const c of controls) {
+    const el = $(`c-${c.key}`);
+    if (isSwitch(c)) {
+      el.checked = params.has(c.key) && !['0', 'false'].includes(params.get(c.key));
+    } else {
+      el.value = params.has(c.key) ? params.get(c.key) : (c.default ?? '');
+    }
+  }
+  if (summary.ok) {
+    if (['cmf', 'lut', 'analytic'].some((k) => params.has(k))) $('c-cmf').value = summary.cmf;
+    if (params.has('material')) $('c-material').value = summary.material ?? '';
+    if (params.has('samples') && !params.has('n')) $('c-n').value = String(summary.samples);
+  }
+}
+
+function setInactive(inactive) {
+  for (const c of controls) {
+    const el = $(`c-${c.key}`);
+    const off = inactive.includes(c.key);
+    el.disabled = off;
+    el.closest('.control').classList.toggle('disabled', off);
+    el.title = off ? `${c.help} (not read by this method)` : c.help;
+  }
+}
+
+function onControlChange() {
+  const query = queryFromControls();
+  const url = query ? `?${query}` : location.pathname;
+  if (`?${query}` !== location.search && !(query === '' && location.search === '')) {
+    history.pushState(null, '', url);
+  }
+  refresh().catch(fail);
+}
+
+// ------------------------------------------------------------ the GPU
+
+/// Make the renderer the `backend` setting asks for; values were checked
+/// before this is called.
+async function setUpRenderer(backend) {
+  if (renderer && rendererFor === backend) return;
+  if (renderer) renderer.release();
+  renderer = null;
+  liveScene = null;
+  rendererFor = backend;
+  noGpu = null;
+  try {
+    if (backend === 'webgpu' || backend === 'auto') renderer = await WebGpuRenderer.create(onGpuLost);
+    if (!renderer && backend !== 'webgpu') renderer = WebGl2Renderer.create(onGpuLost);
+  } catch (e) {
+    renderer = null;
+    noGpu = `the GPU could not be set up (${e.message})`;
+  }
+  if (!renderer && !noGpu) {
+    noGpu = `this browser offers no ${backend === 'auto' ? 'WebGPU or WebGL2' : backend === 'webgpu' ? 'WebGPU' : 'WebGL2'}`;
+  }
+  publish({ backend: renderer ? renderer.name : null });
+  $('backend').textContent = renderer
+    ? (renderer.name === 'webgpu' ? 'WebGPU (--format wgsl --snippet)' : 'WebGL2 (--format glsl --snippet)')
+    : 'the CPU only (no GPU interface)';
+}
+
+/// A lost device or context: drop it, make a new one, draw again.
+function onGpuLost(which, why) {
+  if (recovering) return;
+  recovering = true;
+  renderer = null;
+  liveScene = null;
+  const wanted = rendererFor;
+  rendererFor = null;
+  show('gpu-notice', `The ${which} device was lost (${why}); setting it up again…`);
+  (async () => {
+    await setUpRenderer(wanted);
+    recovering = false;
+    await refresh();
+  })().catch(fail);
 }
 
 /// Compile the emitted code for the current settings on the current backend.
@@ -110,28 +272,54 @@ async function compile(summary) {
   await renderer.program(constants, summary.samples, summary.frames > 1, optics(summary).gltf);
 }
 
+function optics(summary) {
+  const gltf = summary.gltf_dispersion !== null;
+  return { ior: summary.ior, dispersion: gltf ? summary.gltf_dispersion : summary.abbe, gltf };
+}
+
+/// Why the live render of `summary` is not attempted on this renderer, or null.
+function refusal(summary) {
+  const limit = LIMITS[renderer.name];
+  const table = `${summary.samples} × ${summary.frames} = ${summary.matrices} matrices`;
+  if (summary.matrices > limit.matrices) {
+    return `The live render is not drawn: the table has ${table}, more than ${limit.compiler} takes as shader constants ` +
+      `(${limit.matrices}). The CPU model of the shader is shown instead; the code, plot and truth are complete.`;
+  }
+  // A software rasteriser copies the constant arrays for every pixel it
+  // shades: the time grows with the table's size times the frames drawn.
+  const work = summary.matrices * summary.frames;
+  if (renderer.software && work > limit.softwareWork) {
+    const seconds = Math.round(work * limit.softwareSecondsPerWork);
+    return `The live render is not drawn: ${renderer.adapter} rasterises on the CPU, and ${table} over ${summary.frames} ` +
+      `frames would take about ${seconds} s there. The CPU model of the shader is shown instead; the code, plot and truth are complete.`;
+  }
+  return null;
+}
+
 /// Draw the live render, accumulating the sequence's frames a few per
-/// animation frame so the average is seen converging.
+/// animation frame so the average is seen converging. Returns 'done',
+/// 'cancelled' or 'superseded'.
 async function drawLive(summary, mine) {
-  // The background and the view change with the scene; both are cheap to send.
   renderer.destroy(liveScene);
   liveScene = renderer.scene(playground.background_width(), summary.size,
     playground.background(), summary.size, playground.view());
-  liveScene.latest = 0;
   const m = summary.frames;
   const perTick = Math.max(1, Math.ceil(m / 30));
   for (let first = 0; first < m; first += perTick) {
     const count = Math.min(perTick, m - first);
     renderer.frames(liveScene, optics(summary), first, count, false);
-    await renderer.show(liveScene);
+    await renderer.show(liveScene, $('live'));
+    if (mine !== generation) return 'superseded';
     $('accumulated').textContent = m > 1 ? `${first + count} of ${m} frames accumulated` : '';
+    if (m > 1) progress(`drawing: ${first + count} of ${m} frames`);
     if (first + count < m) {
       await nextFrame();
-      if (mine !== generation) return false;
+      if (mine !== generation) return 'superseded';
+      if (cancelRequested) return 'cancelled';
     }
   }
   await renderer.finish();
-  return mine === generation;
+  return mine === generation ? 'done' : 'superseded';
 }
 
 /// Render the bench on the GPU into a float target and compare it with the
@@ -149,33 +337,107 @@ async function verify(summary) {
   }
 }
 
-/// Apply the current address: rebuild, draw, score, report.
-async function refresh({ runVerify = false } = {}) {
+// ------------------------------------------------------------ one change
+
+function showCode() {
+  const total = playground.code_len();
+  const code = $('code');
+  if (total <= CODE_PANEL_MAX_BYTES) {
+    code.textContent = playground.code_head(total);
+    delete code.dataset.truncated;
+    $('code-size').textContent = '';
+  } else {
+    code.textContent = playground.code_head(CODE_PANEL_MAX_BYTES);
+    code.dataset.truncated = String(total);
+    $('code-size').textContent = `The panel shows the first ${bytes(CODE_PANEL_MAX_BYTES)} of ${bytes(total)}; download has it all.`;
+  }
+}
+
+/// The plot's SVG, parsed as XML and adopted: no markup goes through innerHTML.
+function showPlot() {
+  const doc = new DOMParser().parseFromString(playground.plot_svg(), 'image/svg+xml');
+  const svg = doc.documentElement;
+  if (svg.nodeName !== 'svg' || doc.getElementsByTagName('parsererror').length) {
+    $('plot').replaceChildren();
+    return;
+  }
+  svg.setAttribute('role', 'img');
+  svg.setAttribute('aria-label', 'specgen plot: the samples, their weights and matrices');
+  $('plot').replaceChildren(document.importNode(svg, true));
+}
+
+function showStats(summary, stats) {
+  $('stats').textContent = `CIEDE2000 truth vs approximation: mean ${stats.mean.toFixed(3)}, ` +
+    `p99 ${stats.p99.toFixed(3)}, max ${stats.max.toFixed(3)}` +
+    (stats.first_frame_mean === null ? '' :
+      `; frame 0 alone: mean ${stats.first_frame_mean.toFixed(3)}, the ${summary.frames}-frame average: ${stats.mean.toFixed(3)}`);
+  $('scale').textContent = `0 … ${stats.scale}+`;
+  $('tick-mid').textContent = String(stats.scale / 2);
+  $('tick-max').textContent = `${stats.scale}+`;
+  putImage($('bar'), playground.heat_bar_rgba(256), 256, 1);
+  $('heat').setAttribute('aria-label', `CIEDE2000 heat map: mean ${stats.mean.toFixed(3)}, p99 ${stats.p99.toFixed(3)}, max ${stats.max.toFixed(3)}`);
+  $('truth').setAttribute('aria-label', `the spectral truth: ${summary.caption ? 'a prism' : ''} seen through ${summary.medium}`);
+}
+
+/// Apply the current address: check it, draw, score, report.
+async function refresh({ runVerify = false, fromAddress = false } = {}) {
   const mine = ++generation;
+  cancelRequested = false;
   publish({ ready: false });
+  progress('building the table…');
   const t0 = performance.now();
   const summary = JSON.parse(playground.update(location.search));
+  show('ignored', summary.ignored.length
+    ? `Ignored (not settings of this page): ${summary.ignored.map(cut).join(', ')}`
+    : null);
+  if (fromAddress) controlsFromAddress(summary);
   if (!summary.ok) {
-    $('error').textContent = `specgen: ${summary.error}`;
-    $('error').hidden = false;
-    publish({ ready: true, error: summary.error });
-    return;
+    show('error', `specgen: ${summary.error}`);
+    if (!fromAddress) {
+      progress(null);
+      publish({ ready: true, error: summary.error });
+      return;
+    }
+    // A bad first address: the defaults are drawn under the error.
+  } else {
+    show('error', null);
   }
-  $('error').hidden = true;
-  $('code').textContent = playground.code();
+  setInactive(summary.inactive);
+  await setUpRenderer(summary.backend);
+  if (mine !== generation) return;
+  showCode();
   $('command').textContent = summary.command;
   $('caption').textContent = summary.caption;
-  try {
-    await compile(summary);
-  } catch (e) {
-    if (!(e instanceof ShaderError)) throw e;
-    $('error').textContent = `shader: ${e.message}`;
-    $('error').hidden = false;
-    publish({ ready: true, error: `the ${renderer.name} shader did not compile: ${e.message}` });
-    return;
+
+  let gpuNote = noGpu ? `The live render needs a GPU interface, but ${noGpu}. ` +
+    'The code, command line, plot, truth and the CPU model of the shader below still work.' : null;
+  let drawn = false;
+  if (renderer && !gpuNote) gpuNote = refusal(summary);
+  if (renderer && !gpuNote) {
+    progress('compiling the shader…');
+    try {
+      await compile(summary);
+    } catch (e) {
+      if (!(e instanceof ShaderError)) throw e;
+      const line = (e.message.split('\n').find((l) => l.trim()) ?? e.message).trim().slice(0, 200);
+      gpuNote = `The ${renderer.name} shader for ${summary.samples} × ${summary.frames} = ${summary.matrices} matrices did not compile ` +
+        `(${line}); the table may be too large for shader constants in this browser. ` +
+        'The CPU model of the shader is shown instead; the code, plot and truth are complete.';
+    }
+    if (mine !== generation) return;
+    if (!gpuNote) {
+      progress(summary.frames > 1 ? `drawing: 0 of ${summary.frames} frames` : 'drawing…');
+      const result = await drawLive(summary, mine);
+      if (result === 'superseded') return;
+      if (result === 'cancelled') {
+        gpuNote = `Cancelled after ${$('accumulated').textContent || 'a few frames'}.`;
+      } else {
+        drawn = true;
+      }
+    }
   }
-  if (!(await drawLive(summary, mine))) return;
   const t1 = performance.now();
+  progress('the spectral truth…');
   // Let the live render reach the screen before the CPU's turn.
   await nextFrame();
   if (mine !== generation) return;
@@ -183,90 +445,82 @@ async function refresh({ runVerify = false } = {}) {
   const stats = JSON.parse(playground.render_cpu());
   putImage($('truth'), playground.truth_rgba(), summary.size, summary.size);
   putImage($('heat'), playground.heat_rgba(), summary.size, summary.size);
+  if (!drawn && !(gpuNote && gpuNote.startsWith('Cancelled'))) {
+    putImage($('live'), playground.approximation_rgba(), summary.size, summary.size);
+  }
+  const cpuModel = !drawn && !(gpuNote && gpuNote.startsWith('Cancelled'));
+  $('label-live').textContent = cpuModel ? 'CPU model' : 'GPU render';
+  $('left-is').textContent = cpuModel ? 'the CPU model of the shader' : 'the GPU';
+  $('live').setAttribute('aria-label', `${cpuModel ? 'the CPU model of the shader' : 'the live GPU render'}: ${summary.caption}`);
   const t3 = performance.now();
-  $('stats').textContent = `CIEDE2000 truth vs approximation: mean ${stats.mean.toFixed(3)}, ` +
-    `p99 ${stats.p99.toFixed(3)}, max ${stats.max.toFixed(3)}` +
-    (stats.first_frame_mean === null ? '' :
-      `; frame 0 alone: mean ${stats.first_frame_mean.toFixed(3)}, the ${summary.frames}-frame average: ${stats.mean.toFixed(3)}`);
-  $('scale').textContent = `0 … ${stats.scale}+`;
-  $('plot').innerHTML = playground.plot_svg();
+  showStats(summary, stats);
+  showPlot();
+  show('gpu-notice', gpuNote);
   const t4 = performance.now();
-  $('timings').textContent = `GPU render ${(t1 - t0).toFixed(1)} ms (${renderer.name}), ` +
+  $('timings').textContent = (drawn ? `GPU render ${(t1 - t0).toFixed(1)} ms (${renderer.name}), ` : '') +
     `CPU truth + ΔE ${(t3 - t2).toFixed(1)} ms, plot ${(t4 - t3).toFixed(1)} ms`;
-  $('timings').dataset.gpuMs = (t1 - t0).toFixed(3);
+  $('timings').dataset.gpuMs = drawn ? (t1 - t0).toFixed(3) : '';
   $('timings').dataset.cpuMs = (t3 - t2).toFixed(3);
   let diff = null;
-  if (runVerify || summary.verify) {
+  if (drawn && (runVerify || summary.verify)) {
+    progress('verifying…');
     diff = await verify(summary);
     if (mine !== generation) return;
     $('verified').textContent = `GPU vs CPU model on the bench: largest difference ${diff.toExponential(3)}` +
       (diff <= 1e-3 ? ' (within 1e-3)' : ' (MORE than 1e-3)');
+  } else if (runVerify) {
+    $('verified').textContent = 'Nothing to verify: the live render was not drawn on the GPU.';
   }
-  publish({ ready: true, error: null, mean_delta_e: stats.mean, gpu_cpu_max_abs_diff: diff });
-}
-
-function onControlChange(event) {
-  if (event && event.target.id === 'c-method') {
-    // Keep the observer following the method unless one was chosen.
-    const cmf = $('c-cmf');
-    if (cmf.value === cmfDefault(event.target.value === 'spectral' ? 'diagonal' : 'spectral')) {
-      cmf.value = cmfDefault(event.target.value);
-    }
-  }
-  const query = queryFromControls();
-  history.replaceState(null, '', query ? `?${query}` : location.pathname);
-  refresh().catch(fail);
+  progress(null);
+  if (!$('timings').dataset.readyMs) $('timings').dataset.readyMs = performance.now().toFixed(1);
+  publish({
+    ready: true,
+    error: summary.ok ? null : summary.error,
+    gpu: gpuNote,
+    mean_delta_e: stats.mean,
+    gpu_cpu_max_abs_diff: diff,
+    renders: status.renders + 1,
+  });
 }
 
 function fail(e) {
+  progress(null);
   publish({ ready: true, error: `the page failed: ${e && e.message ? e.message : e}` });
-  if (e && e.stack) $("error").dataset.stack = e.stack;
-  $('error').textContent = status.error;
-  $('error').hidden = false;
+  if (e && e.stack) $('error').dataset.stack = e.stack;
+  show('error', status.error);
 }
 
+// ------------------------------------------------------------ start
+
 async function start() {
+  progress('loading the library…');
   await init();
   playground = new Playground();
-  const lists = JSON.parse(Playground.choices());
-  for (const [id, values] of Object.entries(lists)) {
-    if (id === 'material') fillSelect('c-material', ['', ...values], ['(the dispersion model)', ...values]);
-    else if (id === 'medium') fillSelect('c-medium', ['', ...values], ['(the material, or N-BK7)', ...values]);
-    else if (id === 'cmf') fillSelect('c-cmf', values);
-    else fillSelect(`c-${id}`, values);
-  }
-  const wanted = new URLSearchParams(location.search).get('backend') ?? 'auto';
-  const canvas = $('live');
-  canvas.width = canvas.height = 512;
-  if (wanted === 'webgpu' || wanted === 'auto') renderer = await WebGpuRenderer.create(canvas);
-  if (!renderer && wanted !== 'webgpu') renderer = WebGl2Renderer.create(canvas);
-  if (!renderer) {
-    publish({ ready: true, error: `no ${wanted === 'auto' ? 'WebGPU or WebGL2' : wanted} in this browser` });
-    return;
-  }
-  publish({ backend: renderer.name });
-  $('backend').textContent = renderer.name === 'webgpu' ? 'WebGPU (--format wgsl --snippet)' : 'WebGL2 (--format glsl --snippet)';
-  const summary = JSON.parse(playground.update(location.search));
-  controlsFromQuery(summary);
-  for (const el of document.querySelectorAll('#controls input, #controls select')) {
-    el.addEventListener('change', onControlChange);
-  }
+  controls = JSON.parse(Playground.flags());
+  buildControls();
   $('split').addEventListener('input', () => {
     $('truth').style.clipPath = `inset(0 0 0 ${$('split').value}%)`;
   });
   $('verify').addEventListener('click', () => refresh({ runVerify: true }).catch(fail));
-  $('copy').addEventListener('click', () => navigator.clipboard?.writeText($('code').textContent));
+  $('cancel').addEventListener('click', () => { cancelRequested = true; });
+  $('copy').addEventListener('click', () => copyText(new TextDecoder().decode(playground.code_bytes()), 'copy-done'));
+  $('copy-command').addEventListener('click', () => copyText($('command').textContent, 'copy-command-done'));
+  $('share').addEventListener('click', () => copyText(location.href, 'share-done'));
+  $('reset').addEventListener('click', () => {
+    if (location.search) history.pushState(null, '', location.pathname);
+    refresh({ fromAddress: true }).catch(fail);
+  });
   $('download').addEventListener('click', () => {
-    const ext = { text: 'txt', glsl: 'glsl', cpp: 'hpp', json: 'json', wgsl: 'wgsl', hlsl: 'hlsl', msl: 'metal', rust: 'rs' };
-    const blob = new Blob([$('code').textContent], { type: 'text/plain' });
+    const blob = new Blob([playground.code_bytes()], { type: 'text/plain' });
     const a = document.createElement('a');
     a.href = URL.createObjectURL(blob);
-    a.download = `specgen.${ext[$('c-format').value] ?? 'txt'}`;
+    a.download = `specgen.${EXTENSION[$('c-format').value] ?? 'txt'}`;
     a.click();
-    URL.revokeObjectURL(a.href);
+    setTimeout(() => URL.revokeObjectURL(a.href), 0);
   });
-  $('copy-command').addEventListener('click', () => navigator.clipboard?.writeText($('command').textContent));
-  await refresh();
+  // Back and Forward move through settings.
+  window.addEventListener('popstate', () => refresh({ fromAddress: true }).catch(fail));
+  await refresh({ fromAddress: true });
 }
 
 /// The live render read back and compared with the library's CPU model of
@@ -282,6 +536,17 @@ window.specgenLiveAgreement = async () => {
     if (!(d <= 1e-3)) over++;
   }
   return { max_abs_diff: Playground.max_abs_diff(gpu, cpu), pixels_over: over, pixels: gpu.length / 4 };
+};
+
+/// The limits the page refuses tables by (tests raise them to reach the
+/// compiler's own refusal).
+window.specgenLimits = LIMITS;
+
+/// Lose the GPU device or context, as a driver reset would (for tests).
+window.specgenLoseGpu = () => {
+  if (!renderer) return false;
+  renderer.lose();
+  return true;
 };
 
 start().catch(fail);

@@ -182,26 +182,59 @@ function folded(rowWidth, height) {
 /// A shader that failed to compile, with the compiler's words.
 export class ShaderError extends Error {}
 
+/// What each backend's shader compiler takes, measured in Chromium (see
+/// docs/playground.md, "Limits"): the table's N × frames matrices are one
+/// constant array, and past `matrices` the compile fails. On a software
+/// rasteriser the time of a render grows with matrices × frames (the arrays
+/// are copied for every pixel shaded): past `softwareWork` the page refuses.
+export const LIMITS = {
+  webgpu: {
+    compiler: "Chromium's WebGPU shader compiler (Tint: 65536 bytes per array, 48 per mat3x3<f32>)",
+    matrices: 1365,
+    softwareWork: 8192,
+    softwareSecondsPerWork: 0.0028,
+  },
+  webgl2: {
+    compiler: "Chromium's WebGL2 shader compiler (ANGLE)",
+    matrices: 1365,
+    softwareWork: 8192,
+    softwareSecondsPerWork: 0.0028,
+  },
+};
+
+/// Whether an adapter or renderer string names a CPU rasteriser.
+function isSoftware(text) {
+  return /swiftshader|llvmpipe|softpipe|software|basic render driver|warp/i.test(text ?? '');
+}
+
 // ---------------------------------------------------------------- WebGPU
 
 export class WebGpuRenderer {
-  static async create(canvas) {
+  /// A renderer on the browser's WebGPU, or null without one. `onLost(which,
+  /// why)` is called once if the device is lost later.
+  static async create(onLost) {
     if (!navigator.gpu) return null;
     const adapter = await navigator.gpu.requestAdapter();
     if (!adapter) return null;
     const device = await adapter.requestDevice();
-    return new WebGpuRenderer(canvas, device);
+    const info = adapter.info ?? {};
+    const described = [info.vendor, info.architecture, info.device, info.description].filter(Boolean).join(' ');
+    return new WebGpuRenderer(device, described, onLost);
   }
 
-  constructor(canvas, device) {
+  constructor(device, adapter, onLost) {
     this.name = 'webgpu';
     this.device = device;
+    this.adapter = adapter || 'the WebGPU adapter';
+    this.software = isSoftware(adapter) || (adapter ?? '').includes('swiftshader');
+    this.released = false;
+    device.lost.then((info) => {
+      if (!this.released) onLost('WebGPU', info.message || info.reason || 'no reason given');
+    });
     // The picture is drawn into a texture and copied onto a 2D canvas rather
     // than presented through a WebGPU canvas: headless Chromium on
     // SwiftShader fails every later GPU callback once a WebGPU canvas has
     // presented, and one 1 MB copy per shown frame costs little.
-    this.canvas = canvas;
-    this.context2d = canvas.getContext('2d');
     this.format = 'rgba8unorm';
     const tex = (binding) => ({
       binding,
@@ -321,8 +354,19 @@ export class WebGpuRenderer {
     }
   }
 
-  /// Show the running average on the canvas (sRGB-encoded on the GPU).
-  async show(scene) {
+  /// Drop the device on purpose (another backend was asked for).
+  release() {
+    this.released = true;
+    this.device.destroy();
+  }
+
+  /// Lose the device as a driver reset would.
+  lose() {
+    this.device.destroy();
+  }
+
+  /// Show the running average on `canvas` (sRGB-encoded on the GPU).
+  async show(scene, canvas) {
     const device = this.device;
     const { width, height } = scene;
     if (!this.shown || this.shown.width !== width || this.shown.height !== height) {
@@ -357,9 +401,9 @@ export class WebGpuRenderer {
     }
     buffer.unmap();
     buffer.destroy();
-    this.canvas.width = width;
-    this.canvas.height = height;
-    this.context2d.putImageData(new ImageData(pixels, width, height), 0, 0);
+    canvas.width = width;
+    canvas.height = height;
+    canvas.getContext('2d').putImageData(new ImageData(pixels, width, height), 0, 0);
   }
 
   async finish() {
@@ -391,18 +435,31 @@ export class WebGpuRenderer {
 // ---------------------------------------------------------------- WebGL2
 
 export class WebGl2Renderer {
-  static create(canvas) {
+  /// A renderer on a WebGL2 context of its own canvas (the picture is copied
+  /// onto the page's 2D canvas), or null without WebGL2.
+  static create(onLost) {
+    const canvas = document.createElement('canvas');
+    canvas.width = canvas.height = 512;
     const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true });
     if (!gl) return null;
     if (!gl.getExtension('EXT_color_buffer_float')) {
       throw new Error('this browser\'s WebGL2 cannot draw into float targets (EXT_color_buffer_float)');
     }
-    return new WebGl2Renderer(gl);
+    return new WebGl2Renderer(canvas, gl, onLost);
   }
 
-  constructor(gl) {
+  constructor(canvas, gl, onLost) {
     this.name = 'webgl2';
+    this.canvas = canvas;
     this.gl = gl;
+    this.released = false;
+    const debug = gl.getExtension('WEBGL_debug_renderer_info');
+    this.adapter = gl.getParameter(debug ? debug.UNMASKED_RENDERER_WEBGL : gl.RENDERER) || 'the WebGL2 renderer';
+    this.software = isSoftware(this.adapter);
+    canvas.addEventListener('webglcontextlost', (e) => {
+      e.preventDefault();
+      if (!this.released) onLost('WebGL2', 'context lost');
+    });
     this.vertex = this.compile(gl.VERTEX_SHADER, GLSL_VERTEX);
     this.display = this.link(this.compile(gl.FRAGMENT_SHADER, GLSL_DISPLAY));
     this.vao = gl.createVertexArray();
@@ -516,14 +573,33 @@ export class WebGl2Renderer {
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   }
 
-  show(scene) {
+  /// Drop the context on purpose (another backend was asked for).
+  release() {
+    this.released = true;
+    this.gl.getExtension('WEBGL_lose_context')?.loseContext();
+  }
+
+  /// Lose the context as a driver reset would.
+  lose() {
+    this.gl.getExtension('WEBGL_lose_context')?.loseContext();
+  }
+
+  /// Show the running average on `canvas`.
+  show(scene, canvas) {
     const gl = this.gl;
+    if (this.canvas.width !== scene.width || this.canvas.height !== scene.height) {
+      this.canvas.width = scene.width;
+      this.canvas.height = scene.height;
+    }
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
     gl.useProgram(this.display);
     gl.bindVertexArray(this.vao);
     this.bind(0, scene.targets[scene.latest], this.display, 'uImage');
     gl.drawArrays(gl.TRIANGLES, 0, 3);
+    canvas.width = scene.width;
+    canvas.height = scene.height;
+    canvas.getContext('2d').drawImage(this.canvas, 0, 0);
   }
 
   async finish() {

@@ -18,6 +18,8 @@ pub enum Gpu {
     WebGpu,
     /// WebGL2 (SwiftShader through ANGLE in headless mode).
     WebGl2,
+    /// No GPU interface at all: WebGPU and WebGL disabled.
+    None,
 }
 
 impl Gpu {
@@ -26,6 +28,7 @@ impl Gpu {
         match self {
             Gpu::WebGpu => "webgpu",
             Gpu::WebGl2 => "webgl2",
+            Gpu::None => "auto",
         }
     }
 
@@ -40,6 +43,7 @@ impl Gpu {
             // Headless Chromium has no GPU here: WebGL2 runs on SwiftShader,
             // which it asks to be allowed explicitly.
             Gpu::WebGl2 => &["--enable-unsafe-swiftshader"],
+            Gpu::None => &["--disable-gpu", "--disable-webgl", "--disable-3d-apis"],
         }
     }
 }
@@ -334,6 +338,51 @@ impl Browser {
         Ok(v.as_str().map(str::to_string))
     }
 
+    /// Run `source` in every document before its own scripts.
+    pub fn before_each_document(&mut self, source: &str) -> Result<(), String> {
+        self.call(
+            "Page.addScriptToEvaluateOnNewDocument",
+            json!({ "source": source }),
+        )
+        .map(|_| ())
+    }
+
+    /// Lay the page out as a window of `width` × `height` CSS pixels
+    /// (`mobile`: as a phone does, honouring the viewport `<meta>`).
+    pub fn viewport(&mut self, width: u32, height: u32, mobile: bool) -> Result<(), String> {
+        self.call(
+            "Emulation.setDeviceMetricsOverride",
+            json!({"width": width, "height": height, "deviceScaleFactor": 1, "mobile": mobile}),
+        )
+        .map(|_| ())
+    }
+
+    /// Poll `#status` every 50 ms until `done` holds for it, for at most `timeout`.
+    pub fn wait_status(
+        &mut self,
+        timeout: Duration,
+        done: impl Fn(&Value) -> bool,
+    ) -> Result<Value, String> {
+        let deadline = Instant::now() + timeout;
+        let mut last = None;
+        while Instant::now() < deadline {
+            if let Some(text) = self.text_of("status")? {
+                if let Ok(v) = serde_json::from_str::<Value>(&text) {
+                    if done(&v) {
+                        return Ok(v);
+                    }
+                }
+                last = Some(text);
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        Err(format!(
+            "#status not as awaited after {} s; last: {}",
+            timeout.as_secs(),
+            last.unwrap_or_else(|| "no #status".into())
+        ))
+    }
+
     /// Poll `#status` every 50 ms until it says `ready`, for at most `timeout`.
     pub fn wait_ready(&mut self, timeout: Duration) -> Result<Value, String> {
         let deadline = Instant::now() + timeout;
@@ -356,20 +405,18 @@ impl Browser {
         ))
     }
 
-    /// A PNG of the page, `width` CSS pixels wide and as tall as its content.
-    pub fn screenshot(&mut self, width: u32) -> Result<Vec<u8>, String> {
-        let height = self
-            .eval("document.documentElement.scrollHeight")?
-            .as_u64()
-            .unwrap_or(1200)
-            .min(4000);
-        self.call(
-            "Emulation.setDeviceMetricsOverride",
-            json!({"width": width, "height": height, "deviceScaleFactor": 1, "mobile": false}),
+    /// A PNG of the page as it is laid out now, as tall as its content (at
+    /// most `max_height` CSS pixels).
+    pub fn screenshot(&mut self, max_height: u32) -> Result<Vec<u8>, String> {
+        let size = self.eval(
+            "[document.documentElement.clientWidth, document.documentElement.scrollHeight]",
         )?;
+        let width = size[0].as_f64().unwrap_or(1280.0);
+        let height = size[1].as_f64().unwrap_or(1200.0).min(f64::from(max_height));
         let r = self.call(
             "Page.captureScreenshot",
-            json!({"format": "png", "captureBeyondViewport": true}),
+            json!({"format": "png", "captureBeyondViewport": true,
+                   "clip": {"x": 0, "y": 0, "width": width, "height": height, "scale": 1}}),
         )?;
         decode_base64(r["data"].as_str().unwrap_or(""))
     }

@@ -3,7 +3,9 @@
 //! The library's `specgen-web` crate is compiled for `wasm32-unknown-unknown`,
 //! `wasm-bindgen --target web` writes its JavaScript bindings beside the
 //! `.wasm`, and the page's own files (`web/static/`) are copied next to them.
-//! No bundler: the page loads ES modules.
+//! No bundler: the page loads ES modules. The guides in `docs/` that the
+//! page's controls link to are copied into `docs/`, and every text file gets
+//! a gzip copy beside it (`app.js.gz`) for servers that send those.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -170,13 +172,65 @@ pub fn build(tools: Tools) -> Result<PathBuf, BuildError> {
     let statics = root.join("web").join("static");
     let entries = std::fs::read_dir(&statics)
         .map_err(|e| BuildError::Failed(format!("cannot read {}: {e}", statics.display())))?;
+    copy_files(entries, &dist, |_| true)?;
+    let docs = root.join("docs");
+    let entries = std::fs::read_dir(&docs)
+        .map_err(|e| BuildError::Failed(format!("cannot read {}: {e}", docs.display())))?;
+    let dist_docs = dist.join("docs");
+    std::fs::create_dir_all(&dist_docs)
+        .map_err(|e| BuildError::Failed(format!("cannot create {}: {e}", dist_docs.display())))?;
+    copy_files(entries, &dist_docs, |p| {
+        p.extension().is_some_and(|e| e == "md")
+    })?;
+    for folder in [&dist, &dist_docs] {
+        compress_texts(folder)?;
+    }
+    Ok(dist)
+}
+
+fn copy_files(
+    entries: std::fs::ReadDir,
+    to: &Path,
+    wanted: impl Fn(&Path) -> bool,
+) -> Result<(), BuildError> {
     for entry in entries {
         let path = entry.map_err(|e| BuildError::Failed(e.to_string()))?.path();
-        if path.is_file() {
-            let to = dist.join(path.file_name().expect("a file has a name"));
-            std::fs::copy(&path, &to)
+        if path.is_file() && wanted(&path) {
+            let target = to.join(path.file_name().expect("a file has a name"));
+            std::fs::copy(&path, &target)
                 .map_err(|e| BuildError::Failed(format!("cannot copy {}: {e}", path.display())))?;
         }
     }
-    Ok(dist)
+    Ok(())
+}
+
+/// Extensions of the files that get a gzip copy.
+const COMPRESSED: [&str; 6] = ["html", "js", "css", "wasm", "md", "svg"];
+
+/// Write `NAME.gz` beside every text or wasm file of `folder`.
+fn compress_texts(folder: &Path) -> Result<(), BuildError> {
+    use flate2::{Compression, write::GzEncoder};
+    use std::io::Write;
+    let failed = |what: &Path, e: std::io::Error| {
+        BuildError::Failed(format!("cannot compress {}: {e}", what.display()))
+    };
+    let entries = std::fs::read_dir(folder).map_err(|e| failed(folder, e))?;
+    for entry in entries {
+        let path = entry.map_err(|e| failed(folder, e))?.path();
+        let wanted = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| COMPRESSED.contains(&e));
+        if !path.is_file() || !wanted {
+            continue;
+        }
+        let body = std::fs::read(&path).map_err(|e| failed(&path, e))?;
+        let mut encoder = GzEncoder::new(Vec::new(), Compression::best());
+        encoder.write_all(&body).map_err(|e| failed(&path, e))?;
+        let gz = encoder.finish().map_err(|e| failed(&path, e))?;
+        let mut name = path.file_name().expect("a file has a name").to_os_string();
+        name.push(".gz");
+        std::fs::write(path.with_file_name(name), gz).map_err(|e| failed(&path, e))?;
+    }
+    Ok(())
 }
