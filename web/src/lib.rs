@@ -154,7 +154,11 @@ impl Playground {
         if code.len() <= max_bytes {
             return code.clone();
         }
-        let cut = code[..max_bytes].rfind('\n').map_or(0, |i| i + 1);
+        // A newline is one byte in UTF-8: cutting after one is a char boundary.
+        let cut = code.as_bytes()[..max_bytes]
+            .iter()
+            .rposition(|&b| b == b'\n')
+            .map_or(0, |i| i + 1);
         code[..cut].to_string()
     }
 
@@ -216,9 +220,14 @@ impl Playground {
     /// folded as [`Texture::folded`] says; its texture width is
     /// [`Playground::texture_width`] of [`Playground::background_width`].
     pub fn background(&self) -> Vec<f32> {
-        Texture::of_picture(&self.picture, &self.observer)
-            .folded()
-            .2
+        self.live_texture().folded().2
+    }
+
+    /// The working space → linear sRGB, row by row (9 floats): what the
+    /// display pass applies before encoding (the identity for sRGB).
+    pub fn display_matrix(&self) -> Vec<f32> {
+        let m = self.settings.config.colour_space.to_srgb();
+        m.0.iter().flatten().map(|&v| v as f32).collect()
     }
 
     /// The width of the texture that holds rows `row_width` wide.
@@ -249,7 +258,7 @@ impl Playground {
 
     /// The CPU model of the page's shader on the live scene (texel fetches), RGBA f32.
     pub fn live_model(&self) -> Vec<f32> {
-        let texture = Texture::of_picture(&self.picture, &self.observer);
+        let texture = self.live_texture();
         scene::shader_model(&self.frames, &self.optics, &self.view, &texture, false)
     }
 
@@ -294,15 +303,17 @@ impl Playground {
             &view,
             &quiet,
         );
-        self.delta_e = preview::delta_e(truth, &approx, self.observer.white, &quiet);
+        let space = self.settings.config.colour_space;
+        self.delta_e = preview::delta_e_in(truth, &approx, self.observer.white, &space, &quiet);
         let first_frame_mean = (self.frames.len() > 1).then(|| {
             let one = &self.frames[..1];
             let image =
                 preview::approximation_through(&self.picture, &self.observer, one, &view, &quiet);
-            Stats::of(&preview::delta_e(
+            Stats::of(&preview::delta_e_in(
                 truth,
                 &image,
                 self.observer.white,
+                &space,
                 &quiet,
             ))
             .mean
@@ -329,9 +340,12 @@ impl Playground {
 
     /// The CPU approximation as RGBA8 sRGB (after [`Playground::render_cpu`]).
     pub fn approximation_rgba(&self) -> Vec<u8> {
-        self.approximation
-            .as_ref()
-            .map_or_else(Vec::new, |a| rgba8(&image::to_srgb8(a)))
+        self.approximation.as_ref().map_or_else(Vec::new, |a| {
+            rgba8(&image::space_to_srgb8(
+                a,
+                &self.settings.config.colour_space,
+            ))
+        })
     }
 
     /// The heat map's colour bar, `width` texels from 0 (left) to the scale
@@ -360,6 +374,23 @@ impl Playground {
         self.view = View::prism(SIZE, SIZE, settings.scene.spread_px, &self.optics);
         self.settings = settings;
         self.frames = frames;
+    }
+
+    /// The background's texels in the working space: what the emitted K_n
+    /// act on (an engine brings sRGB textures into its space the same way).
+    fn live_texture(&self) -> Texture {
+        let mut texture = Texture::of_picture(&self.picture, &self.observer);
+        let space = self.settings.config.colour_space;
+        if !space.is_srgb() {
+            let m = space.from_srgb();
+            for texel in texture.rgba.chunks_mut(4) {
+                let c = m.apply([texel[0], texel[1], texel[2]].map(f64::from));
+                for k in 0..3 {
+                    texel[k] = c[k] as f32;
+                }
+            }
+        }
+        texture
     }
 
     fn bench(&self) -> View {
@@ -498,21 +529,27 @@ mod tests {
     #[test]
     fn the_live_model_is_the_library_approximation_where_nothing_is_clamped() {
         // The texel fetches of the page's shader are the library's regions.
-        let mut p = Playground::new();
-        p.update("n=8&method=spectral");
-        p.render_cpu();
-        let model = p.live_model();
-        let approx = p.approximation.as_ref().unwrap();
-        let mut compared = 0;
-        for (i, a) in approx.pixels.iter().enumerate() {
-            if a.iter().all(|&v| v > 1e-6) {
-                for k in 0..3 {
-                    let d = (f64::from(model[4 * i + k]) - a[k]).abs();
-                    assert!(d < 1e-5, "pixel {i}: {d}");
+        // In another working space both read the background in that space.
+        for query in [
+            "n=8&method=spectral",
+            "n=8&method=spectral&colour-space=display-p3",
+        ] {
+            let mut p = Playground::new();
+            p.update(query);
+            p.render_cpu();
+            let model = p.live_model();
+            let approx = p.approximation.as_ref().unwrap();
+            let mut compared = 0;
+            for (i, a) in approx.pixels.iter().enumerate() {
+                if a.iter().all(|&v| v > 1e-6) {
+                    for k in 0..3 {
+                        let d = (f64::from(model[4 * i + k]) - a[k]).abs();
+                        assert!(d < 1e-5, "{query}: pixel {i}: {d}");
+                    }
+                    compared += 1;
                 }
-                compared += 1;
             }
+            assert!(compared > SIZE * SIZE / 2, "{query}: {compared}");
         }
-        assert!(compared > SIZE * SIZE / 2, "{compared}");
     }
 }

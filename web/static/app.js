@@ -35,7 +35,7 @@ const CODE_PANEL_MAX_BYTES = 2 * 1024 * 1024;
 const QUOTED_CHARS = 40;
 
 const GROUPS = { constants: 'Constants', output: 'Code panel', scene: 'Scene', page: 'Page' };
-const EMPTY_CHOICE = { cmf: "(the method's)", material: '(none: the model)', medium: '(the material, else N-BK7)' };
+const EMPTY_CHOICE = { cmf: "(the method's)", material: '(none: the model)', medium: "(the material's)" };
 const PLACEHOLDER = {
   ior: "(the medium's)", abbe: "(the medium's)", 'gltf-dispersion': '(use Abbe)',
   primaries: 'xr,yr,xg,yg,xb,yb', white: '0.3127,0.3290',
@@ -285,13 +285,13 @@ function refusal(summary) {
     return `The live render is not drawn: the table has ${table}, more than ${limit.compiler} takes as shader constants ` +
       `(${limit.matrices}). The CPU model of the shader is shown instead; the code, plot and truth are complete.`;
   }
-  // A software rasteriser copies the constant arrays for every pixel it
-  // shades: the time grows with the table's size times the frames drawn.
-  const work = summary.matrices * summary.frames;
-  if (renderer.software && work > limit.softwareWork) {
-    const seconds = Math.round(work * limit.softwareSecondsPerWork);
+  // On a software rasteriser a frame's time grows with the table's size
+  // (the constant arrays are copied for every pixel shaded).
+  const soft = limit.software;
+  const seconds = summary.frames * (soft.secondsPerFrame + soft.secondsPerMatrix * summary.matrices);
+  if (renderer.software && seconds > soft.budgetSeconds) {
     return `The live render is not drawn: ${renderer.adapter} rasterises on the CPU, and ${table} over ${summary.frames} ` +
-      `frames would take about ${seconds} s there. The CPU model of the shader is shown instead; the code, plot and truth are complete.`;
+      `frames would take about ${Math.round(seconds)} s there. The CPU model of the shader is shown instead; the code, plot and truth are complete.`;
   }
   return null;
 }
@@ -303,6 +303,7 @@ async function drawLive(summary, mine) {
   renderer.destroy(liveScene);
   liveScene = renderer.scene(playground.background_width(), summary.size,
     playground.background(), summary.size, playground.view());
+  liveScene.toSrgb = playground.display_matrix();
   const m = summary.frames;
   const perTick = Math.max(1, Math.ceil(m / 30));
   for (let first = 0; first < m; first += perTick) {
@@ -353,9 +354,29 @@ function showCode() {
   }
 }
 
+/// Run `f` with `setAttribute('style', …)` done through the CSSOM. The
+/// plotting library measures its text in a browser with a hidden element
+/// whose style it sets as an attribute, which the page's policy (no inline
+/// style) refuses; the same declarations set through the CSSOM are allowed.
+function withCssomStyles(f) {
+  const original = Element.prototype.setAttribute;
+  Element.prototype.setAttribute = function setAttribute(name, value) {
+    if (String(name).toLowerCase() === 'style') {
+      this.style.cssText = String(value);
+      return undefined;
+    }
+    return original.call(this, name, value);
+  };
+  try {
+    return f();
+  } finally {
+    Element.prototype.setAttribute = original;
+  }
+}
+
 /// The plot's SVG, parsed as XML and adopted: no markup goes through innerHTML.
 function showPlot() {
-  const doc = new DOMParser().parseFromString(playground.plot_svg(), 'image/svg+xml');
+  const doc = new DOMParser().parseFromString(withCssomStyles(() => playground.plot_svg()), 'image/svg+xml');
   const svg = doc.documentElement;
   if (svg.nodeName !== 'svg' || doc.getElementsByTagName('parsererror').length) {
     $('plot').replaceChildren();
@@ -395,7 +416,7 @@ async function refresh({ runVerify = false, fromAddress = false } = {}) {
     show('error', `specgen: ${summary.error}`);
     if (!fromAddress) {
       progress(null);
-      publish({ ready: true, error: summary.error });
+      publish({ ready: true, error: summary.error, renders: status.renders + 1 });
       return;
     }
     // A bad first address: the defaults are drawn under the error.
@@ -485,7 +506,7 @@ async function refresh({ runVerify = false, fromAddress = false } = {}) {
 
 function fail(e) {
   progress(null);
-  publish({ ready: true, error: `the page failed: ${e && e.message ? e.message : e}` });
+  publish({ ready: true, error: `the page failed: ${e && e.message ? e.message : e}`, renders: status.renders + 1 });
   if (e && e.stack) $('error').dataset.stack = e.stack;
   show('error', status.error);
 }
@@ -537,6 +558,23 @@ window.specgenLiveAgreement = async () => {
   }
   return { max_abs_diff: Playground.max_abs_diff(gpu, cpu), pixels_over: over, pixels: gpu.length / 4 };
 };
+
+/// Compile the current table's shader on this backend without drawing: null
+/// when it compiles, else the compiler's words. For tests and for checking
+/// what a browser takes past the page's limits.
+window.specgenCompileCheck = async () => {
+  const summary = JSON.parse(playground.update(location.search));
+  try {
+    await compile(summary);
+    return null;
+  } catch (e) {
+    if (!(e instanceof ShaderError)) throw e;
+    return e.message;
+  }
+};
+
+/// The library's state, for tests (the download's bytes, for one).
+window.specgenPlayground = () => playground;
 
 /// The limits the page refuses tables by (tests raise them to reach the
 /// compiler's own refusal).

@@ -75,6 +75,8 @@ fn playground_fragment(@builtin(position) position: vec4<f32>) -> @location(0) v
 
 const WGSL_DISPLAY = `
 @group(0) @binding(0) var image: texture_2d<f32>;
+// The working space to linear sRGB.
+@group(0) @binding(1) var<uniform> to_srgb: mat3x3<f32>;
 
 @vertex
 fn display_vertex(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
@@ -89,7 +91,7 @@ fn encode(v: f32) -> f32 {
 
 @fragment
 fn display_fragment(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
-    let c = textureLoad(image, vec2<i32>(position.xy), 0).rgb;
+    let c = to_srgb * textureLoad(image, vec2<i32>(position.xy), 0).rgb;
     return vec4<f32>(encode(c.r), encode(c.g), encode(c.b), 1.0);
 }
 `;
@@ -157,6 +159,7 @@ void main() {
 
 const GLSL_DISPLAY = GLSL_HEAD + `
 uniform sampler2D uImage;
+uniform mat3 uToSrgb;  // the working space to linear sRGB
 out vec4 outColour;
 float encode(float v) {
     float c = clamp(v, 0.0, 1.0);
@@ -165,10 +168,13 @@ float encode(float v) {
 void main() {
     ivec2 size = textureSize(uImage, 0);
     ivec2 xy = ivec2(gl_FragCoord.xy);
-    vec3 c = texelFetch(uImage, ivec2(xy.x, size.y - 1 - xy.y), 0).rgb;
+    vec3 c = uToSrgb * texelFetch(uImage, ivec2(xy.x, size.y - 1 - xy.y), 0).rgb;
     outColour = vec4(encode(c.r), encode(c.g), encode(c.b), 1.0);
 }
 `;
+
+/// A row-major 3 × 3 identity: the display matrix of linear sRGB.
+const IDENTITY = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 
 /// The widest texture made (the library's MAX_TEXTURE_WIDTH).
 const MAX_TEXTURE_WIDTH = 4096;
@@ -182,23 +188,22 @@ function folded(rowWidth, height) {
 /// A shader that failed to compile, with the compiler's words.
 export class ShaderError extends Error {}
 
-/// What each backend's shader compiler takes, measured in Chromium (see
+/// What each backend's shader compiler takes, measured in Chromium 156 (see
 /// docs/playground.md, "Limits"): the table's N × frames matrices are one
 /// constant array, and past `matrices` the compile fails. On a software
-/// rasteriser the time of a render grows with matrices × frames (the arrays
-/// are copied for every pixel shaded): past `softwareWork` the page refuses.
+/// rasteriser a frame takes about `secondsPerFrame` plus `secondsPerMatrix`
+/// for each matrix of the table (measured on SwiftShader, 512 × 512): a live
+/// render estimated past `budgetSeconds` there is refused before any work.
 export const LIMITS = {
   webgpu: {
     compiler: "Chromium's WebGPU shader compiler (Tint: 65536 bytes per array, 48 per mat3x3<f32>)",
     matrices: 1365,
-    softwareWork: 8192,
-    softwareSecondsPerWork: 0.0028,
+    software: { secondsPerFrame: 0.2, secondsPerMatrix: 0.0026, budgetSeconds: 20 },
   },
   webgl2: {
-    compiler: "Chromium's WebGL2 shader compiler (ANGLE)",
-    matrices: 1365,
-    softwareWork: 8192,
-    softwareSecondsPerWork: 0.0028,
+    compiler: "Chromium's WebGL2 shader compiler (ANGLE: 65536 bytes per array, 36 per mat3)",
+    matrices: 1820,
+    software: { secondsPerFrame: 0.2, secondsPerMatrix: 0.0026, budgetSeconds: 20 },
   },
 };
 
@@ -247,7 +252,10 @@ export class WebGpuRenderer {
         tex(1), tex(2), tex(3),
       ],
     });
-    this.displayLayout = device.createBindGroupLayout({ entries: [tex(0)] });
+    this.displayLayout = device.createBindGroupLayout({
+      entries: [tex(0), { binding: 1, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } }],
+    });
+    this.displayUniforms = device.createBuffer({ size: 48, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     const display = device.createShaderModule({ code: WGSL_DISPLAY });
     this.display = device.createRenderPipeline({
       layout: device.createPipelineLayout({ bindGroupLayouts: [this.displayLayout] }),
@@ -377,9 +385,17 @@ export class WebGpuRenderer {
         usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC,
       });
     }
+    // mat3x3<f32> in a uniform buffer: three columns, each padded to four floats.
+    const m = scene.toSrgb ?? IDENTITY;
+    const columns = new Float32Array(12);
+    for (let c = 0; c < 3; c++) for (let r = 0; r < 3; r++) columns[4 * c + r] = m[3 * r + c];
+    device.queue.writeBuffer(this.displayUniforms, 0, columns);
     const group = device.createBindGroup({
       layout: this.displayLayout,
-      entries: [{ binding: 0, resource: scene.targets[scene.latest].createView() }],
+      entries: [
+        { binding: 0, resource: scene.targets[scene.latest].createView() },
+        { binding: 1, resource: { buffer: this.displayUniforms } },
+      ],
     });
     const encoder = device.createCommandEncoder();
     const pass = encoder.beginRenderPass({
@@ -596,6 +612,8 @@ export class WebGl2Renderer {
     gl.useProgram(this.display);
     gl.bindVertexArray(this.vao);
     this.bind(0, scene.targets[scene.latest], this.display, 'uImage');
+    // Row-major in, column-major as GLSL takes it: transposed.
+    gl.uniformMatrix3fv(gl.getUniformLocation(this.display, 'uToSrgb'), true, scene.toSrgb ?? IDENTITY);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     canvas.width = scene.width;
     canvas.height = scene.height;

@@ -412,7 +412,10 @@ impl Browser {
             "[document.documentElement.clientWidth, document.documentElement.scrollHeight]",
         )?;
         let width = size[0].as_f64().unwrap_or(1280.0);
-        let height = size[1].as_f64().unwrap_or(1200.0).min(f64::from(max_height));
+        let height = size[1]
+            .as_f64()
+            .unwrap_or(1200.0)
+            .min(f64::from(max_height));
         let r = self.call(
             "Page.captureScreenshot",
             json!({"format": "png", "captureBeyondViewport": true,

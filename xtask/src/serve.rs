@@ -101,7 +101,8 @@ fn read_headers(reader: &mut impl BufRead) -> std::io::Result<Wants> {
             wants.gzip = value.split(',').any(|coding| {
                 let mut parts = coding.split(';');
                 let name = parts.next().unwrap_or("").trim();
-                let refused = parts.any(|p| matches!(p.trim(), "q=0" | "q=0.0" | "q=0.00" | "q=0.000"));
+                let refused =
+                    parts.any(|p| matches!(p.trim(), "q=0" | "q=0.0" | "q=0.00" | "q=0.000"));
                 name.eq_ignore_ascii_case("gzip") && !refused
             });
         } else if name.eq_ignore_ascii_case("if-none-match") {
@@ -253,7 +254,11 @@ mod tests {
         let split = raw.windows(4).position(|w| w == b"\r\n\r\n").unwrap();
         let head = String::from_utf8(raw[..split].to_vec()).unwrap();
         let (status, headers) = head.split_once("\r\n").unwrap();
-        (status.to_string(), headers.to_string(), raw[split + 4..].to_vec())
+        (
+            status.to_string(),
+            headers.to_string(),
+            raw[split + 4..].to_vec(),
+        )
     }
 
     #[test]
@@ -266,13 +271,20 @@ mod tests {
         let server = Server::start(&dir, 0).unwrap();
         let close = "Connection: close\r\n";
 
-        let (status, headers, got) = exchange(&server, &format!("GET /app.js HTTP/1.1\r\n{close}\r\n"));
+        let (status, headers, got) =
+            exchange(&server, &format!("GET /app.js HTTP/1.1\r\n{close}\r\n"));
         assert_eq!(status, "HTTP/1.1 200 OK");
         assert_eq!(got, body.as_bytes());
-        assert!(headers.contains("X-Content-Type-Options: nosniff"), "{headers}");
+        assert!(
+            headers.contains("X-Content-Type-Options: nosniff"),
+            "{headers}"
+        );
         assert!(headers.contains("Cache-Control: no-cache"), "{headers}");
         assert!(headers.contains("frame-ancestors 'none'"), "{headers}");
-        assert!(headers.contains("Content-Type: text/javascript"), "{headers}");
+        assert!(
+            headers.contains("Content-Type: text/javascript"),
+            "{headers}"
+        );
         assert!(!headers.contains("Content-Encoding"), "{headers}");
         let tag = headers
             .lines()
@@ -298,12 +310,15 @@ mod tests {
         std::fs::write(dir.join("app.js"), "changed").unwrap();
         let (status, _, got) = exchange(
             &server,
-            &format!("GET /app.js HTTP/1.1\r\nIf-None-Match: {tag}\r\nAccept-Encoding: gzip\r\n{close}\r\n"),
+            &format!(
+                "GET /app.js HTTP/1.1\r\nIf-None-Match: {tag}\r\nAccept-Encoding: gzip\r\n{close}\r\n"
+            ),
         );
         assert_eq!(status, "HTTP/1.1 200 OK", "a changed file is sent again");
         assert_eq!(got, b"changed", "and a stale gzip copy is not used");
 
-        let (status, headers, _) = exchange(&server, &format!("GET /nothing HTTP/1.1\r\n{close}\r\n"));
+        let (status, headers, _) =
+            exchange(&server, &format!("GET /nothing HTTP/1.1\r\n{close}\r\n"));
         assert_eq!(status, "HTTP/1.1 404 Not Found");
         assert!(headers.contains("nosniff"));
         std::fs::remove_dir_all(&dir).unwrap();
