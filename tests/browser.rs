@@ -235,6 +235,15 @@ fn browser(site: &Site, gpu: Gpu, size: (u32, u32)) -> Browser {
     b
 }
 
+/// One browser at a time: SwiftShader rasterises on the CPU, and several at
+/// once would only slow each other (and their timings) down.
+fn one_at_a_time() -> std::sync::MutexGuard<'static, ()> {
+    static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    SERIAL
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
 /// The page must have run without a CSP violation and without a console error.
 fn assert_clean(b: &mut Browser, what: &str) {
     let violations = b.eval("window.specgenViolations").unwrap();
@@ -294,6 +303,7 @@ fn timings(b: &mut Browser) -> (f64, f64) {
 
 fn check_backend(gpu: Gpu) {
     let Some(site) = site() else { return };
+    let _serial = one_at_a_time();
     let backend = gpu.name();
 
     // Time to ready, cold: a fresh browser's first load of the defaults.
@@ -531,7 +541,7 @@ fn check_large_tables(b: &mut Browser, site: &Site, backend: &str) {
     assert_eq!(b.text_of("code").unwrap().unwrap(), cli(&args));
     // Past the page's limits, the compiler's own refusal is said clearly, not
     // drawn broken.
-    b.eval("for (const l of Object.values(specgenLimits)) { l.matrices = 1e9; l.software.budgetSeconds = 1e9; }")
+    b.eval("for (const l of Object.values(specgenLimits)) { l.matrices = 1e9; l.software.budgetSeconds = 1e9; l.software.frameSeconds = 1e9; }")
         .unwrap();
     set_control(b, "c-n", "17");
     let s = next_render(b, &s);
@@ -630,8 +640,8 @@ fn check_large_tables(b: &mut Browser, site: &Site, backend: &str) {
         refused["mean_delta_e"], s["mean_delta_e"],
         "the last render stays"
     );
-    set_control(b, "c-frames", "1");
     set_control(b, "c-n", "4");
+    set_control(b, "c-frames", "1");
     let s = b
         .wait_status(READY_TIMEOUT, |s| {
             s["ready"] == true && s["gpu"].is_null() && s["error"].is_null()
@@ -680,6 +690,7 @@ const OVERFLOW: &str = "(() => {
 #[test]
 fn the_page_fits_a_phone_and_a_desktop() {
     let Some(site) = site() else { return };
+    let _serial = one_at_a_time();
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let mut b = browser(site, Gpu::WebGpu, (1280, 800));
     for (width, height) in [(390, 844), (360, 740)] {
@@ -745,6 +756,7 @@ fn the_page_fits_a_phone_and_a_desktop() {
 #[test]
 fn without_a_gpu_the_code_plot_and_truth_still_work() {
     let Some(site) = site() else { return };
+    let _serial = one_at_a_time();
     let mut b = browser(site, Gpu::None, (1280, 800));
     let args = ["--n", "8", "--method", "spectral", "--format", "wgsl"];
     let s = load(&mut b, site, "n=8&method=spectral&format=wgsl");

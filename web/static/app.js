@@ -288,7 +288,13 @@ function refusal(summary) {
   // On a software rasteriser a frame's time grows with the table's size
   // (the constant arrays are copied for every pixel shaded).
   const soft = limit.software;
-  const seconds = summary.frames * (soft.secondsPerFrame + soft.secondsPerMatrix * summary.matrices);
+  const perFrame = soft.secondsPerFrame + soft.secondsPerMatrix * summary.matrices;
+  const seconds = summary.frames * perFrame;
+  if (renderer.software && soft.frameSeconds && perFrame > soft.frameSeconds) {
+    return `The live render is not drawn: ${renderer.adapter} rasterises on the CPU, and one frame of ${table} ` +
+      `would hold the page for about ${perFrame.toFixed(1)} s (${renderer.name} draws on the page's own thread). ` +
+      'The CPU model of the shader is shown instead; the code, plot and truth are complete.';
+  }
   if (renderer.software && seconds > soft.budgetSeconds) {
     return `The live render is not drawn: ${renderer.adapter} rasterises on the CPU, and ${table} over ${summary.frames} ` +
       `frames would take about ${Math.round(seconds)} s there. The CPU model of the shader is shown instead; the code, plot and truth are complete.`;

@@ -193,7 +193,9 @@ export class ShaderError extends Error {}
 /// constant array, and past `matrices` the compile fails. On a software
 /// rasteriser a frame takes about `secondsPerFrame` plus `secondsPerMatrix`
 /// for each matrix of the table (measured on SwiftShader, 512 × 512): a live
-/// render estimated past `budgetSeconds` there is refused before any work.
+/// render estimated past `budgetSeconds` there is refused before any work, and
+/// on WebGL2, which draws on the page's own thread, so is a frame estimated
+/// past `frameSeconds`.
 export const LIMITS = {
   webgpu: {
     compiler: "Chromium's WebGPU shader compiler (Tint: 65536 bytes per array, 48 per mat3x3<f32>)",
@@ -203,7 +205,7 @@ export const LIMITS = {
   webgl2: {
     compiler: "Chromium's WebGL2 shader compiler (ANGLE: 65536 bytes per array, 36 per mat3)",
     matrices: 1820,
-    software: { secondsPerFrame: 0.2, secondsPerMatrix: 0.0026, budgetSeconds: 20 },
+    software: { secondsPerFrame: 0.2, secondsPerMatrix: 0.0026, budgetSeconds: 20, frameSeconds: 2 },
   },
 };
 

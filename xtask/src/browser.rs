@@ -202,13 +202,19 @@ impl Browser {
             .unwrap_or("")
             .to_string();
         let stream = TcpStream::connect(("127.0.0.1", port)).map_err(|e| e.to_string())?;
+        // The handshake may take a while on a busy machine; afterwards reads
+        // wake every 200 ms so that every wait stays bounded.
         stream
-            .set_read_timeout(Some(Duration::from_millis(200)))
+            .set_read_timeout(Some(START_TIMEOUT))
             .map_err(|e| e.to_string())?;
         let socket = match tungstenite::client(ws_url.as_str(), stream) {
             Ok((socket, _)) => socket,
             Err(e) => return Err(fail(&mut child, format!("DevTools handshake failed: {e}"))),
         };
+        socket
+            .get_ref()
+            .set_read_timeout(Some(Duration::from_millis(200)))
+            .map_err(|e| e.to_string())?;
         let mut browser = Browser {
             child,
             profile,
