@@ -391,24 +391,7 @@ impl Browser {
 
     /// Poll `#status` every 50 ms until it says `ready`, for at most `timeout`.
     pub fn wait_ready(&mut self, timeout: Duration) -> Result<Value, String> {
-        let deadline = Instant::now() + timeout;
-        let mut last = None;
-        while Instant::now() < deadline {
-            if let Some(text) = self.text_of("status")? {
-                if let Ok(v) = serde_json::from_str::<Value>(&text) {
-                    if v["ready"] == true {
-                        return Ok(v);
-                    }
-                }
-                last = Some(text);
-            }
-            std::thread::sleep(Duration::from_millis(50));
-        }
-        Err(format!(
-            "#status not ready after {} s; last: {}",
-            timeout.as_secs(),
-            last.unwrap_or_else(|| "no #status".into())
-        ))
+        self.wait_status(timeout, |v| v["ready"] == true)
     }
 
     /// A PNG of the page as it is laid out now, as tall as its content (at
