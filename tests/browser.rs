@@ -18,8 +18,9 @@
 //! Needs Chromium and the site's tools (the wasm32 target and wasm-bindgen-cli
 //! at Cargo.lock's version): with `CI` set a missing one fails the test,
 //! otherwise the test says what is missing and passes without running.
-//! `SPECGEN_SCREENSHOT=1` also writes the pictures of docs/playground.md:
-//! docs/playground.png, docs/playground-390.png and docs/playground-1280.png.
+//! `SPECGEN_SCREENSHOT=1` also writes the pictures of docs/playground.md
+//! (docs/playground.png, the whole page at 1280 px; docs/playground-390.png;
+//! docs/playground-1280.png, the first 800 px).
 
 use serde_json::Value;
 use std::path::PathBuf;
@@ -426,21 +427,6 @@ fn check_backend(gpu: Gpu) {
     check_large_tables(&mut b, site, backend);
     check_lost_device(&mut b, site, backend);
 
-    if gpu == Gpu::WebGpu {
-        b.navigate(&format!(
-            "{}?n=8&method=spectral&format=wgsl&snippet&backend={backend}",
-            site.url
-        ))
-        .unwrap();
-        status(&mut b);
-        let png = b.screenshot(4000).unwrap();
-        assert_eq!(&png[1..4], b"PNG");
-        let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-        std::fs::write(root.join("target").join("playground.png"), &png).unwrap();
-        if std::env::var_os("SPECGEN_SCREENSHOT").is_some() {
-            std::fs::write(root.join("docs").join("playground.png"), &png).unwrap();
-        }
-    }
     assert_clean(&mut b, backend);
     for w in &b.warnings {
         eprintln!("{backend} console warning: {w}");
@@ -735,8 +721,13 @@ fn the_page_fits_a_phone_and_a_desktop() {
         .unwrap();
     assert_eq!(cut, serde_json::json!([]));
     let png = b.screenshot(800).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
     if std::env::var_os("SPECGEN_SCREENSHOT").is_some() {
         std::fs::write(root.join("docs").join("playground-1280.png"), &png).unwrap();
+        let query = "n=8&method=spectral&format=wgsl&snippet&backend=webgpu";
+        assert_eq!(load(&mut b, site, query)["error"], Value::Null);
+        let whole = b.screenshot(4000).unwrap();
+        std::fs::write(root.join("docs").join("playground.png"), &whole).unwrap();
     }
     // Copy buttons say what happened, whether or not the browser lets them.
     b.eval("document.getElementById('copy-command').click()")
