@@ -198,13 +198,19 @@ impl Browser {
             .unwrap_or("")
             .to_string();
         let stream = TcpStream::connect(("127.0.0.1", port)).map_err(|e| e.to_string())?;
+        // The handshake waits as long as Chromium needs on a busy machine; once
+        // it is done, reads time out quickly so events can be polled.
         stream
-            .set_read_timeout(Some(Duration::from_millis(200)))
+            .set_read_timeout(Some(Duration::from_secs(60)))
             .map_err(|e| e.to_string())?;
         let socket = match tungstenite::client(ws_url.as_str(), stream) {
             Ok((socket, _)) => socket,
             Err(e) => return Err(fail(&mut child, format!("DevTools handshake failed: {e}"))),
         };
+        socket
+            .get_ref()
+            .set_read_timeout(Some(Duration::from_millis(200)))
+            .map_err(|e| e.to_string())?;
         let mut browser = Browser {
             child,
             profile,
