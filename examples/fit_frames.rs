@@ -16,10 +16,10 @@
 //! schemes is the mean over N and spreads of log(mean) at 16 and 256 frames.
 //! `FrameScheme::DEFAULT` is the scheme that ranked first.
 
-use specgen::Config;
 use specgen::judge::eval::{self, Observer, SceneSet, Truth};
 use specgen::methods::spectral::{Correction, FrameScheme, Order, Strata, generate_frames_with};
 use specgen::optics::materials;
+use specgen::{Config, Method, Spectral};
 
 const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
 const FRAMES: [usize; 5] = [1, 4, 16, 64, 256];
@@ -108,7 +108,10 @@ fn main() {
             for (k, &m) in FRAMES.iter().enumerate() {
                 let config = Config {
                     samples: n,
-                    frames: m,
+                    method: Method::Spectral(Spectral {
+                        frames: m,
+                        ..Spectral::default()
+                    }),
                     ..base.clone()
                 };
                 let frames = generate_frames_with(&config, *scheme).expect("valid");

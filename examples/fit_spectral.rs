@@ -27,7 +27,7 @@
 use specgen::judge::eval::{self, Observer, SceneSet, Truth};
 use specgen::methods::spectral::{FITTED, FITTED_MAX_SAMPLES, Response};
 use specgen::optics::materials;
-use specgen::{Config, Method, Table};
+use specgen::{Config, Table};
 use std::fmt::Write as _;
 
 const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
@@ -137,7 +137,6 @@ type Placement = (Vec<f64>, Vec<f64>);
 fn main() -> Result<(), specgen::Error> {
     let options = Options::from_args();
     let base = Config {
-        method: Method::Spectral,
         material: materials::lookup("N-BK7"),
         ..Config::spectral(4)
     };

@@ -1,13 +1,12 @@
 //! Everything that determines a table, validated in one place.
 
-use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
 use crate::colour::working_space::ColourSpace;
 use crate::error::{Error, Setting};
-use crate::methods::Method;
+use crate::methods::{Diagonal, Method, MethodKind, Spectral};
 use crate::optics::dispersion::{DispersionModel, LINES_HELIUM_D, LINES_SODIUM_D, ReferenceLines};
 use crate::optics::materials::Material;
-use crate::sampling::Mode;
+use crate::sampling::{Mode, WavelengthRange};
 use serde::Serialize;
 
 /// Fewest samples a table can have.
@@ -57,35 +56,25 @@ impl ReferenceLine {
 
 /// The settings of one table. [`Config::default`] is the reference tool's default.
 ///
-/// It serialises (serde) in the shape of the `config` object of the JSON output.
+/// The settings that belong to one method only (the diagonal method's mode,
+/// range and correction, the spectral method's basis and frames) live in
+/// [`Method`]. It serialises (serde) in the shape of the `config` object of
+/// the JSON output.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Config {
     /// Number of wavelength samples, N.
     pub samples: usize,
-    /// How the samples are placed.
-    pub mode: Mode,
-    /// Lower end of the sampled range in nm (unused by [`Mode::Fraunhofer`]).
-    pub min_nm: f64,
-    /// Upper end of the sampled range in nm (unused by [`Mode::Fraunhofer`]).
-    pub max_nm: f64,
+    /// How the matrices are built, with that method's own settings.
+    pub method: Method,
     /// Model for the IOR offsets.
     pub dispersion: DispersionModel,
     /// Colour matching functions weighting the samples.
     pub cmf: Cmf,
-    /// Normalise the weights so that Σ K_n = I (the reference tool's default).
-    pub correct: bool,
     /// Lines the offsets are normalised to.
     pub reference_line: ReferenceLine,
-    /// How the matrices are built.
-    pub method: Method,
     /// A catalogued material whose measured dispersion replaces [`Config::dispersion`]
     /// for the offsets ([`find`](crate::optics::materials::find) looks one up by name).
     pub material: Option<&'static Material>,
-    /// Number of per-frame sample sets (1 = a single set).
-    pub frames: usize,
-    /// How the spectral method reads a colour as a spectrum (see
-    /// [`Basis::default_for`] for the best one in each space).
-    pub basis: Basis,
     /// The linear RGB the matrices act on: the renderer's working colour space.
     pub colour_space: ColourSpace,
 }
@@ -94,30 +83,37 @@ impl Default for Config {
     fn default() -> Self {
         Config {
             samples: 4,
-            mode: Mode::Fraunhofer,
-            min_nm: 420.0,
-            max_nm: 680.0,
+            method: Method::default(),
             dispersion: DispersionModel::Cauchy,
             cmf: Cmf::Wyman,
-            correct: true,
             reference_line: ReferenceLine::SodiumD,
-            method: Method::Diagonal,
             material: None,
-            frames: 1,
-            basis: Basis::Mallett2019,
             colour_space: ColourSpace::Srgb,
         }
     }
 }
 
 impl Config {
-    /// The spectral method with `samples` bins and its default observer (CIE 1931
-    /// 2° at 1 nm); everything else as [`Config::default`].
+    /// The diagonal method with `samples` samples placed by `mode` over the
+    /// default range, corrected; everything else as [`Config::default`].
+    pub fn diagonal(samples: usize, mode: Mode) -> Config {
+        Config {
+            samples,
+            method: Method::Diagonal(Diagonal {
+                mode,
+                ..Diagonal::default()
+            }),
+            ..Config::default()
+        }
+    }
+
+    /// The spectral method with `samples` bins, one frame and its default
+    /// observer (CIE 1931 2° at 1 nm); everything else as [`Config::default`].
     pub fn spectral(samples: usize) -> Config {
         Config {
             samples,
-            method: Method::Spectral,
-            cmf: Method::Spectral.default_cmf(),
+            method: Method::Spectral(Spectral::default()),
+            cmf: MethodKind::Spectral.default_cmf(),
             ..Config::default()
         }
     }
@@ -132,29 +128,33 @@ impl Config {
                 max: MAX_SAMPLES,
             });
         }
-        if !(1..=MAX_FRAMES).contains(&self.frames) {
+        match &self.method {
+            Method::Spectral(spectral) => self.validate_spectral(spectral),
+            Method::Diagonal(diagonal) => self.validate_diagonal(diagonal),
+        }
+    }
+
+    fn validate_spectral(&self, spectral: &Spectral) -> Result<(), Error> {
+        if !(1..=MAX_FRAMES).contains(&spectral.frames) {
             return Err(Error::FrameCount {
-                got: self.frames,
+                got: spectral.frames,
                 max: MAX_FRAMES,
             });
         }
-        if self.frames > 1 && self.method == Method::Diagonal {
-            return Err(Error::FramesNeedSpectral {
-                frames: self.frames,
-            });
+        // The spectral method places its own bins over 380-780 nm: the
+        // observer must cover those bins.
+        let (lo, hi) = crate::colour::grid::VisibleGrid::RANGE_NM;
+        match self.cmf.table_range() {
+            Some((t_lo, t_hi)) if t_lo > lo || t_hi < hi => Err(Error::ObserverTooNarrow {
+                cmf: self.cmf.name(),
+            }),
+            _ => Ok(()),
         }
-        if self.method == Method::Spectral {
-            // The spectral method places its own bins over 380-780 nm: the mode and
-            // the range do not apply, but the observer must cover those bins.
-            let (lo, hi) = crate::colour::grid::VisibleGrid::RANGE_NM;
-            return match self.cmf.table_range() {
-                Some((t_lo, t_hi)) if t_lo > lo || t_hi < hi => Err(Error::ObserverTooNarrow {
-                    cmf: self.cmf.name(),
-                }),
-                _ => Ok(()),
-            };
-        }
-        for (setting, value) in [(Setting::Min, self.min_nm), (Setting::Max, self.max_nm)] {
+    }
+
+    fn validate_diagonal(&self, diagonal: &Diagonal) -> Result<(), Error> {
+        let WavelengthRange { min_nm, max_nm } = diagonal.range;
+        for (setting, value) in [(Setting::Min, min_nm), (Setting::Max, max_nm)] {
             if !(MIN_WAVELENGTH_NM..=MAX_WAVELENGTH_NM).contains(&value) {
                 return Err(Error::InvalidWavelength {
                     setting,
@@ -166,38 +166,39 @@ impl Config {
         }
         // Checked in every mode, as the reference tool does, so a script's
         // reversed range is caught even where the mode ignores it.
-        if self.min_nm >= self.max_nm {
+        if min_nm >= max_nm {
             return Err(Error::EmptyRange {
-                min: self.min_nm,
-                max: self.max_nm,
+                min: min_nm,
+                max: max_nm,
             });
         }
-        if self.mode == Mode::Fraunhofer && !(3..=4).contains(&self.samples) {
+        if diagonal.mode == Mode::Fraunhofer && !(3..=4).contains(&self.samples) {
             return Err(Error::FraunhoferCount { got: self.samples });
         }
-        if let (true, Some(material)) = (self.mode.uses_range(), self.material) {
+        let uses_range = diagonal.mode.uses_range();
+        if let (true, Some(material)) = (uses_range, self.material) {
             let (valid_min, valid_max) = material_range(material);
-            if self.min_nm < valid_min || self.max_nm > valid_max {
+            if min_nm < valid_min || max_nm > valid_max {
                 return Err(Error::MaterialRange {
                     material: material.name,
                     published: material.valid_nm,
                     valid_min,
                     valid_max,
-                    min: self.min_nm,
-                    max: self.max_nm,
+                    min: min_nm,
+                    max: max_nm,
                 });
             }
         }
-        let table = self.cmf.table_range().filter(|_| self.mode.uses_range());
-        if let Some((table_min, table_max)) = table
-            .filter(|&(table_min, table_max)| self.min_nm < table_min || self.max_nm > table_max)
+        let table = self.cmf.table_range().filter(|_| uses_range);
+        if let Some((table_min, table_max)) =
+            table.filter(|&(table_min, table_max)| min_nm < table_min || max_nm > table_max)
         {
             return Err(Error::RangeOutsideTable {
                 table: self.cmf.name(),
                 table_min,
                 table_max,
-                min: self.min_nm,
-                max: self.max_nm,
+                min: min_nm,
+                max: max_nm,
             });
         }
         Ok(())

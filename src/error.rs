@@ -55,17 +55,17 @@ fn primaries_message(problem: PrimariesProblem) -> &'static str {
 pub enum Setting {
     /// [`Config::samples`](crate::Config::samples).
     Samples,
-    /// [`Config::mode`](crate::Config::mode).
+    /// [`Diagonal::mode`](crate::Diagonal::mode).
     Mode,
-    /// [`Config::min_nm`](crate::Config::min_nm).
+    /// The [`WavelengthRange::min_nm`](crate::WavelengthRange::min_nm) of [`Diagonal::range`](crate::Diagonal::range).
     Min,
-    /// [`Config::max_nm`](crate::Config::max_nm).
+    /// The [`WavelengthRange::max_nm`](crate::WavelengthRange::max_nm) of [`Diagonal::range`](crate::Diagonal::range).
     Max,
     /// [`Config::cmf`](crate::Config::cmf).
     Cmf,
     /// [`Config::material`](crate::Config::material).
     Material,
-    /// [`Config::frames`](crate::Config::frames).
+    /// [`Spectral::frames`](crate::Spectral::frames).
     Frames,
     /// [`Config::colour_space`](crate::Config::colour_space): which named space.
     ColourSpace,
@@ -188,15 +188,6 @@ pub enum Error {
         /// Largest count allowed.
         max: usize,
     },
-    /// Temporal sequences are built from moving bins, which only the spectral
-    /// method has.
-    #[error(
-        "{frames} frames need the spectral method: the diagonal method's error is a bias that per-frame jitter does not average away"
-    )]
-    FramesNeedSpectral {
-        /// The requested count.
-        frames: usize,
-    },
     /// A material's dispersion formula was asked for wavelengths outside the
     /// range it holds over: its published range joined with 380–780 nm, where
     /// every catalogued formula is checked smooth and monotonic.
@@ -264,7 +255,7 @@ impl Error {
             Error::SampleCount { .. } | Error::FraunhoferCount { .. } => Setting::Samples,
             Error::InvalidWavelength { setting, .. } => *setting,
             Error::UnknownMaterial { .. } => Setting::Material,
-            Error::FrameCount { .. } | Error::FramesNeedSpectral { .. } => Setting::Frames,
+            Error::FrameCount { .. } => Setting::Frames,
             Error::ObserverTooNarrow { .. } => Setting::Cmf,
             Error::EmptyRange { .. } | Error::NoResponse { .. } | Error::NotFinite { .. } => {
                 Setting::Min

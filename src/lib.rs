@@ -24,7 +24,7 @@
 //! ```
 //! // build.rs
 //! use specgen::emit::{EmitOptions, Format, emit_frames};
-//! use specgen::{Config, Method, optics::materials};
+//! use specgen::{Config, MethodKind, optics::materials};
 //!
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
 //! // Eight spectral bins, offsets of N-BK7, glTF's helium d line.
@@ -33,7 +33,7 @@
 //!     reference_line: specgen::ReferenceLine::HeliumD,
 //!     ..Config::spectral(8)
 //! };
-//! assert_eq!(config.method, Method::Spectral);
+//! assert_eq!(config.method.kind(), MethodKind::Spectral);
 //! let frames = specgen::generate_frames(&config)?;
 //! let table = frames.first();
 //! assert_eq!(table.samples.len(), 8);
@@ -82,11 +82,12 @@
 //! `default-features = false` leaves generation and emitting, which need only
 //! serde, serde_json and thiserror.
 
+#[cfg(feature = "cli")]
+pub mod cli;
 pub mod colour;
 pub mod config;
 pub mod emit;
 pub mod error;
-pub mod flags;
 #[cfg(feature = "judge")]
 pub mod judge;
 pub mod methods;
@@ -102,10 +103,10 @@ pub use config::{
     ReferenceLine,
 };
 pub use error::{Error, Setting};
-pub use methods::Method;
+pub use methods::{Diagonal, Method, MethodKind, Spectral};
 pub use optics::dispersion::DispersionModel;
 pub use optics::materials::Material;
-pub use sampling::Mode;
+pub use sampling::{Mode, WavelengthRange};
 pub use table::{Frames, Sample, Table};
 
 /// Build the table for `config` (its first frame when it has several),
@@ -117,19 +118,19 @@ pub fn generate(config: &Config) -> Result<Table, Error> {
 /// Build frame `frame` (from 0) of `config`'s temporal sequence.
 pub fn generate_frame(config: &Config, frame: usize) -> Result<Table, Error> {
     let table = match config.method {
-        // Validation admits a single frame only for the diagonal method.
-        Method::Diagonal => methods::diagonal::generate(config),
-        Method::Spectral => methods::spectral::generate_frame(config, frame),
+        // The diagonal method has a single frame.
+        Method::Diagonal(_) => methods::diagonal::generate(config),
+        Method::Spectral(_) => methods::spectral::generate_frame(config, frame),
     }?;
     table.check_finite()?;
     Ok(table)
 }
 
-/// Build every frame of `config`'s temporal sequence ([`Config::frames`] tables).
+/// Build every frame of `config`'s temporal sequence ([`Method::frames`] tables).
 pub fn generate_frames(config: &Config) -> Result<Frames, Error> {
     let tables = match config.method {
-        Method::Diagonal => vec![methods::diagonal::generate(config)?],
-        Method::Spectral => methods::spectral::generate_frames(config)?,
+        Method::Diagonal(_) => vec![methods::diagonal::generate(config)?],
+        Method::Spectral(_) => methods::spectral::generate_frames(config)?,
     };
     for table in &tables {
         table.check_finite()?;

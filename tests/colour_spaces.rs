@@ -9,7 +9,7 @@ use specgen::colour::basis::{Basis, GamutBands};
 use specgen::colour::working_space::{ColourSpace, Primaries};
 use specgen::emit::{EmitOptions, Format, emit_frames};
 use specgen::judge::eval::{self, EvalOptions, SceneSet};
-use specgen::{Config, Mat3, Method, Mode};
+use specgen::{Config, Diagonal, Mat3, Method, Mode, Spectral, WavelengthRange};
 
 const ALL_SPACES: [ColourSpace; 5] = ColourSpace::NAMED;
 
@@ -112,14 +112,22 @@ fn diagonal_configs(space: ColourSpace) -> Vec<Config> {
         },
         Config {
             samples: 8,
-            mode: Mode::Gaussian,
+            method: Method::Diagonal(Diagonal {
+                mode: Mode::Gaussian,
+                ..Diagonal::default()
+            }),
             ..base.clone()
         },
         Config {
             samples: 16,
-            mode: Mode::Linear,
-            min_nm: 400.0,
-            max_nm: 700.0,
+            method: Method::Diagonal(Diagonal {
+                mode: Mode::Linear,
+                range: WavelengthRange {
+                    min_nm: 400.0,
+                    max_nm: 700.0,
+                },
+                correct: true,
+            }),
             ..base
         },
     ]
@@ -159,8 +167,7 @@ fn every_space_sums_to_the_identity_in_every_frame() {
         }
         for basis in Basis::ALL {
             let config = Config {
-                frames: 3,
-                basis,
+                method: Method::Spectral(Spectral { basis, frames: 3 }),
                 colour_space: space,
                 ..Config::spectral(8)
             };
@@ -188,8 +195,7 @@ fn both_methods_conjugate_the_srgb_operator() {
         // Spectral with an sRGB basis: K' = A·K·A⁻¹, frame by frame.
         for basis in [Basis::Mallett2019, Basis::Fitted] {
             let srgb = Config {
-                frames: 2,
-                basis,
+                method: Method::Spectral(Spectral { basis, frames: 2 }),
                 ..Config::spectral(6)
             };
             let there = Config {
@@ -287,7 +293,7 @@ fn spectral_beats_diagonal_on_the_wide_gamut_scene_in_rec2020() {
         for basis in [Basis::Mallett2019, Basis::Gamut] {
             let config = Config {
                 colour_space: ColourSpace::Rec2020,
-                basis,
+                method: Method::Spectral(Spectral { basis, frames: 1 }),
                 ..Config::spectral(n)
             };
             let report = eval::report(&config, &options).unwrap();
@@ -382,7 +388,6 @@ fn outputs_name_the_space() {
 fn the_matrices_written_are_the_spaces() {
     let config = Config {
         colour_space: ColourSpace::DisplayP3,
-        method: Method::Spectral,
         ..Config::spectral(5)
     };
     let frames = specgen::generate_frames(&config).unwrap();
@@ -478,7 +483,7 @@ fn the_library_refuses_degenerate_custom_spaces() {
     assert_eq!(e.setting(), specgen::Setting::Primaries);
     assert!(!e.to_string().contains("--"), "{e}");
     assert_eq!(
-        specgen::flags::describe(&e),
+        specgen::cli::describe(&e),
         "invalid --primaries: every chromaticity coordinate must be a finite number (xr,yr,xg,yg,xb,yb: six finite numbers, three non-collinear points)"
     );
 }

@@ -10,7 +10,7 @@ use specgen::judge::eval::{self, EvalOptions, Observer, SceneSet, Truth, medium_
 use specgen::judge::image;
 use specgen::judge::preview::{self, Picture, PreviewOptions, SceneKind};
 use specgen::optics::materials;
-use specgen::{Config, Method, Mode, ReferenceLine};
+use specgen::{Config, Diagonal, Method, Mode, ReferenceLine, Spectral, WavelengthRange};
 use std::path::Path;
 
 fn bk7(line: ReferenceLine) -> Vec<f64> {
@@ -20,51 +20,45 @@ fn bk7(line: ReferenceLine) -> Vec<f64> {
     )
 }
 
-/// Configurations across both methods, N from 3 to 32 and temporal sequences.
+/// Configurations across both methods, N from 3 to 32 and temporal sequences
+/// (the spectral ones with the diagonal method's observer).
 fn configs() -> Vec<Config> {
     let d = Config::default();
+    let spectral = |samples, frames| Config {
+        samples,
+        method: Method::Spectral(Spectral {
+            frames,
+            ..Spectral::default()
+        }),
+        ..Config::default()
+    };
     vec![
         d.clone(),
         Config {
             samples: 3,
             ..d.clone()
         },
-        Config {
-            samples: 8,
-            mode: Mode::Gaussian,
-            ..d.clone()
-        },
+        Config::diagonal(8, Mode::Gaussian),
         Config {
             samples: 32,
-            mode: Mode::Linear,
-            min_nm: 400.0,
-            max_nm: 700.0,
-            ..d.clone()
-        },
-        Config {
-            samples: 3,
-            method: Method::Spectral,
-            ..d.clone()
-        },
-        Config {
-            samples: 12,
-            method: Method::Spectral,
-            material: materials::lookup("N-BK7"),
-            reference_line: ReferenceLine::HeliumD,
-            ..d.clone()
-        },
-        Config {
-            samples: 6,
-            method: Method::Spectral,
-            frames: 4,
-            ..d.clone()
-        },
-        Config {
-            samples: 32,
-            method: Method::Spectral,
-            frames: 3,
+            method: Method::Diagonal(Diagonal {
+                mode: Mode::Linear,
+                range: WavelengthRange {
+                    min_nm: 400.0,
+                    max_nm: 700.0,
+                },
+                correct: true,
+            }),
             ..d
         },
+        spectral(3, 1),
+        Config {
+            material: materials::lookup("N-BK7"),
+            reference_line: ReferenceLine::HeliumD,
+            ..spectral(12, 1)
+        },
+        spectral(6, 4),
+        spectral(32, 3),
     ]
 }
 
@@ -187,7 +181,10 @@ fn bad_picture_options_are_typed_errors() {
         assert!(matches!(e, PictureError::Size { .. }), "{e:?}");
     }
     let bad = Config {
-        frames: 2,
+        method: Method::Spectral(Spectral {
+            frames: 0,
+            ..Spectral::default()
+        }),
         ..Config::default()
     };
     let e = preview::compute(&[bad], &PreviewOptions::default(), &|_| {}).unwrap_err();
@@ -213,24 +210,13 @@ fn svg_texts(svg: &str) -> Vec<String> {
         .collect()
 }
 
-/// The configuration the command line builds from `flags` (those of [`FLAG_SETS`]).
+/// The configuration the command line builds from `flags`.
 fn configs_by_flags(flags: &str) -> Config {
-    let i = FLAG_SETS.iter().position(|f| *f == flags).unwrap();
-    let mut all = configs();
-    all.push(Config {
-        samples: 5,
-        mode: Mode::Gaussian,
-        cmf: specgen::Cmf::Cie1931Table5nm,
-        dispersion: specgen::DispersionModel::Linear,
-        correct: false,
-        ..Config::default()
-    });
-    let mut config = all.swap_remove(i);
-    // The command line's spectral method takes its own observer.
-    if config.method == Method::Spectral {
-        config.cmf = Method::Spectral.default_cmf();
+    let args = std::iter::once("specgen").chain(flags.split_whitespace());
+    match specgen::cli::parse(args) {
+        Ok(specgen::cli::Request::Table(table)) => table.config,
+        other => panic!("{flags}: {other:?}"),
     }
-    config
 }
 
 fn describe(config: &Config) -> String {
@@ -242,11 +228,11 @@ fn plot_shows_64_of_many_matrices_and_every_frames_samples() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("many.svg");
     let config = Config {
-        samples: 100,
-        method: Method::Spectral,
-        cmf: Method::Spectral.default_cmf(),
-        frames: 3,
-        ..Config::default()
+        method: Method::Spectral(Spectral {
+            frames: 3,
+            ..Spectral::default()
+        }),
+        ..Config::spectral(100)
     };
     succeeds(&[
         "plot",
@@ -441,7 +427,7 @@ fn plot_writes_png_and_svg_for_many_configurations() {
                 assert!(text.contains("wavelength (nm)"), "{args:?}");
                 let config = configs_by_flags(flags);
                 let labels = svg_texts(&text);
-                let title = match config.frames {
+                let title = match config.method.frames() {
                     1 => format!("specgen: {}", describe(&config)),
                     m => format!("specgen: {} (frame 1 of {m})", describe(&config)),
                 };

@@ -3,7 +3,9 @@
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 use specgen::colour::space::{SRGB_TO_XYZ, XYZ_TO_SRGB};
-use specgen::{Cmf, Config, DispersionModel, Mat3, Mode, ReferenceLine};
+use specgen::{
+    Cmf, Config, Diagonal, DispersionModel, Mat3, Method, Mode, ReferenceLine, WavelengthRange,
+};
 
 fn any_config() -> impl Strategy<Value = Config> {
     (
@@ -31,16 +33,39 @@ fn any_config() -> impl Strategy<Value = Config> {
                 } else {
                     n
                 },
-                mode,
-                min_nm,
-                max_nm: (min_nm + width).min(780.0),
+                method: Method::Diagonal(Diagonal {
+                    mode,
+                    range: WavelengthRange {
+                        min_nm,
+                        max_nm: (min_nm + width).min(780.0),
+                    },
+                    correct: true,
+                }),
                 dispersion,
                 cmf,
-                correct: true,
                 reference_line,
                 ..Config::default()
             },
         )
+}
+
+/// The diagonal settings of a configuration of [`any_config`].
+fn diagonal(config: &Config) -> Diagonal {
+    match config.method {
+        Method::Diagonal(d) => d,
+        Method::Spectral(_) => panic!("any_config is diagonal"),
+    }
+}
+
+/// `config` with its raw weights.
+fn uncorrected(config: &Config) -> Config {
+    Config {
+        method: Method::Diagonal(Diagonal {
+            correct: false,
+            ..diagonal(config)
+        }),
+        ..config.clone()
+    }
 }
 
 proptest! {
@@ -76,18 +101,19 @@ proptest! {
 
     #[test]
     fn samples_ascend_and_lie_in_the_range(config in any_config()) {
-        let table = specgen::generate(&Config { correct: false, ..config.clone() }).unwrap();
+        let table = specgen::generate(&uncorrected(&config)).unwrap();
         let l: Vec<f64> = table.samples.iter().map(|s| s.wavelength_nm).collect();
         prop_assert!(l.windows(2).all(|p| p[0] < p[1]));
-        if config.mode != Mode::Fraunhofer {
-            prop_assert!(l[0] >= config.min_nm - 1e-9 && l[l.len() - 1] <= config.max_nm + 1e-9);
+        let d = diagonal(&config);
+        if d.mode != Mode::Fraunhofer {
+            prop_assert!(l[0] >= d.range.min_nm - 1e-9 && l[l.len() - 1] <= d.range.max_nm + 1e-9);
         }
     }
 
     #[test]
     fn offsets_fall_as_wavelength_rises(config in any_config()) {
         // Both models are normal dispersion: shorter wavelengths bend more.
-        let table = specgen::generate(&Config { correct: false, ..config }).unwrap();
+        let table = specgen::generate(&uncorrected(&config)).unwrap();
         let o = table.offsets();
         prop_assert!(o.windows(2).all(|p| p[0] > p[1]), "{:?}", o);
         let mean: f64 = o.windows(2).map(|p| (p[1] - p[0]).abs()).sum::<f64>() / (o.len() - 1) as f64;
@@ -98,7 +124,7 @@ proptest! {
 
     #[test]
     fn uncorrected_weights_are_the_raw_quadrature(config in any_config()) {
-        let raw = specgen::generate(&Config { correct: false, ..config.clone() }).unwrap();
+        let raw = specgen::generate(&uncorrected(&config)).unwrap();
         let normalised = match specgen::generate(&config) {
             Ok(table) => table,
             // Only a range that misses a matching function may not be normalised.

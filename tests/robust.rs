@@ -5,7 +5,7 @@ mod common;
 
 use common::{refused, specgen};
 use specgen::emit::{EmitOptions, Format, write_frames};
-use specgen::{Config, Frames, Mode};
+use specgen::{Config, Frames, Method, Mode, Spectral};
 use std::fs::File;
 use std::process::Stdio;
 
@@ -145,17 +145,14 @@ fn a_table_with_a_non_finite_number_is_refused_by_the_writers() {
 #[test]
 fn the_streaming_writer_matches_emit() {
     let config = Config {
-        samples: 6,
-        frames: 3,
+        method: Method::Spectral(Spectral {
+            frames: 3,
+            ..Spectral::default()
+        }),
         ..Config::spectral(6)
     };
     let frames = specgen::generate_frames(&config).unwrap();
-    let single = specgen::generate(&Config {
-        samples: 5,
-        mode: Mode::Gaussian,
-        ..Config::default()
-    })
-    .unwrap();
+    let single = specgen::generate(&Config::diagonal(5, Mode::Gaussian)).unwrap();
     for format in Format::ALL {
         for options in [
             EmitOptions::default(),

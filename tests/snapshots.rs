@@ -3,7 +3,7 @@
 //! `INSTA_UPDATE=always cargo test --test snapshots` and inspect the diff.
 
 use specgen::emit::{EmitOptions, Format, emit_frames};
-use specgen::{Config, Mode, ReferenceLine};
+use specgen::{Config, Method, Mode, ReferenceLine, Spectral};
 
 /// A temporal sequence: `--frames 3 -n 4 --method spectral`, with the helpers.
 fn frames_case() -> (&'static str, &'static str, Config, EmitOptions) {
@@ -11,7 +11,10 @@ fn frames_case() -> (&'static str, &'static str, Config, EmitOptions) {
         "frames3-n4-spectral",
         "--frames 3 -n 4 --method spectral --snippet",
         Config {
-            frames: 3,
+            method: Method::Spectral(Spectral {
+                frames: 3,
+                ..Spectral::default()
+            }),
             ..Config::spectral(4)
         },
         EmitOptions {
@@ -23,11 +26,7 @@ fn frames_case() -> (&'static str, &'static str, Config, EmitOptions) {
 
 /// (snapshot name, equivalent flags, configuration, options)
 fn cases() -> Vec<(&'static str, &'static str, Config, EmitOptions)> {
-    let gaussian = Config {
-        samples: 8,
-        mode: Mode::Gaussian,
-        ..Config::default()
-    };
+    let gaussian = Config::diagonal(8, Mode::Gaussian);
     let snippet = EmitOptions {
         snippet: true,
         ..EmitOptions::default()

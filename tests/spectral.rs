@@ -3,12 +3,23 @@
 use specgen::judge::eval::{self, EvalOptions, Observer, SceneSet, Truth};
 use specgen::methods::spectral;
 use specgen::optics::materials;
-use specgen::{Config, Mat3, Method, Mode, ReferenceLine, Table};
+use specgen::{Config, Mat3, Method, Mode, ReferenceLine, Spectral, Table};
 
 fn spectral(n: usize) -> Config {
     Config {
         material: materials::lookup("N-BK7"),
         ..Config::spectral(n)
+    }
+}
+
+/// [`spectral`] with `frames` per-frame sets.
+fn with_frames(n: usize, frames: usize) -> Config {
+    Config {
+        method: Method::Spectral(Spectral {
+            frames,
+            ..Spectral::default()
+        }),
+        ..spectral(n)
     }
 }
 
@@ -26,10 +37,7 @@ fn judged(frames: &[Table], spread: f64) -> f64 {
 fn matrices_sum_to_the_identity_in_every_frame() {
     for n in [3, 4, 5, 8, 13, 32, 100] {
         for frames in [1, 3, 8] {
-            let config = Config {
-                frames,
-                ..spectral(n)
-            };
+            let config = with_frames(n, frames);
             let tables = specgen::generate_frames(&config).unwrap();
             assert_eq!(tables.len(), frames);
             for table in &tables {
@@ -138,11 +146,7 @@ fn frame_average_converges_to_the_per_nanometre_limit() {
         let mut previous = f64::INFINITY;
         let mut last = 0.0;
         for frames in [1, 2, 4, 16, 64] {
-            let tables = specgen::generate_frames(&Config {
-                frames,
-                ..spectral(n)
-            })
-            .unwrap();
+            let tables = specgen::generate_frames(&with_frames(n, frames)).unwrap();
             let mean = trained(&tables, 8.0);
             assert!(
                 mean < previous,
@@ -167,11 +171,7 @@ fn frame_matrices_average_to_the_bin_matrices() {
     for n in [4, 8, 16] {
         let single = specgen::generate(&spectral(n)).unwrap();
         for frames in [3, 16] {
-            let tables = specgen::generate_frames(&Config {
-                frames,
-                ..spectral(n)
-            })
-            .unwrap();
+            let tables = specgen::generate_frames(&with_frames(n, frames)).unwrap();
             for (k, bin) in single.samples.iter().enumerate() {
                 let mean = tables.iter().fold(Mat3::ZERO, |a, t| {
                     a + Mat3(t.samples[k].matrix.0.map(|r| r.map(|v| v / frames as f64)))
@@ -219,10 +219,7 @@ fn every_scheme_keeps_the_identity_and_the_single_frame() {
                 };
                 let one = spectral::generate_frames_with(&spectral(5), scheme).unwrap();
                 assert_eq!(one, vec![single.clone()], "{scheme:?}");
-                let config = Config {
-                    frames: 6,
-                    ..spectral(5)
-                };
+                let config = with_frames(5, 6);
                 let tables = spectral::generate_frames_with(&config, scheme).unwrap();
                 for (f, table) in tables.iter().enumerate() {
                     let sum = table.samples.iter().fold(Mat3::ZERO, |a, s| a + s.matrix);
@@ -251,17 +248,10 @@ fn one_frame_is_the_single_set() {
         );
     }
     // Frames differ from one another.
-    let tables = specgen::generate_frames(&Config {
-        frames: 4,
-        ..spectral(4)
-    })
-    .unwrap();
+    let tables = specgen::generate_frames(&with_frames(4, 4)).unwrap();
     assert_ne!(tables[0].offsets(), tables[1].offsets());
     // generate_frame(config, f) is frame f of generate_frames.
-    let config = Config {
-        frames: 5,
-        ..spectral(7)
-    };
+    let config = with_frames(7, 5);
     let all = specgen::generate_frames(&config).unwrap();
     for (f, table) in all.iter().enumerate() {
         assert_eq!(&specgen::generate_frame(&config, f).unwrap(), table);
@@ -270,10 +260,7 @@ fn one_frame_is_the_single_set() {
 
 #[test]
 fn eval_reports_the_curve_the_flicker_and_the_limit() {
-    let config = Config {
-        frames: 8,
-        ..spectral(4)
-    };
+    let config = with_frames(4, 8);
     let options = EvalOptions {
         scene: SceneSet::Training,
         ..EvalOptions::default()
@@ -306,11 +293,7 @@ fn flicker_is_zero_for_identical_frames_and_the_fast_render_is_exact() {
     let flicker = truth.flicker(&scene, &[table.clone(), table.clone()]);
     assert!(flicker.max < 1e-9, "{flicker:?}");
     // The render through running sums against a direct sum over the samples.
-    let frames = specgen::generate_frames(&Config {
-        frames: 3,
-        ..spectral(5)
-    })
-    .unwrap();
+    let frames = specgen::generate_frames(&with_frames(5, 3)).unwrap();
     let fast = truth.render(&scene, &frames);
     for (px, rgb) in fast.iter().enumerate() {
         let x = px as f64 + 0.5;
@@ -334,26 +317,9 @@ fn flicker_is_zero_for_identical_frames_and_the_fast_render_is_exact() {
 }
 
 #[test]
-fn mode_and_range_do_not_restrict_the_spectral_method() {
-    let reference = specgen::generate(&spectral(6)).unwrap();
-    let other = Config {
-        mode: Mode::Linear,
-        min_nm: 500.0,
-        max_nm: 510.0,
-        ..spectral(6)
-    };
-    assert_eq!(
-        specgen::generate(&other).unwrap().samples,
-        reference.samples
-    );
-    // Fraunhofer's 3-or-4 rule is the diagonal method's only.
-    assert!(
-        specgen::generate(&Config {
-            mode: Mode::Fraunhofer,
-            ..spectral(7)
-        })
-        .is_ok()
-    );
+fn the_fraunhofer_count_is_the_diagonal_methods_rule_only() {
+    assert!(specgen::generate(&spectral(7)).is_ok());
+    assert!(specgen::generate(&Config::diagonal(7, Mode::Fraunhofer)).is_err());
 }
 
 #[test]
@@ -409,24 +375,10 @@ fn material_offsets_follow_the_measured_dispersion() {
 }
 
 #[test]
-fn diagonal_frames_are_refused() {
-    let err = specgen::generate_frames(&Config {
-        frames: 2,
-        ..Config::default()
-    })
-    .unwrap_err();
-    assert!(matches!(
-        err,
-        specgen::Error::FramesNeedSpectral { frames: 2 }
-    ));
+fn frame_counts_outside_the_range_are_refused() {
     for frames in [0, specgen::MAX_FRAMES + 1] {
-        let config = Config {
-            frames,
-            method: Method::Spectral,
-            ..Config::default()
-        };
         assert!(matches!(
-            specgen::generate_frames(&config),
+            specgen::generate_frames(&with_frames(4, frames)),
             Err(specgen::Error::FrameCount { .. })
         ));
     }
@@ -436,11 +388,20 @@ fn diagonal_frames_are_refused() {
 fn the_fitted_basis_gives_other_matrices_that_still_sum_to_the_identity() {
     let mallett = specgen::generate(&spectral(6)).unwrap();
     let fitted = specgen::generate(&Config {
-        basis: specgen::Basis::Fitted,
+        method: Method::Spectral(Spectral {
+            basis: specgen::Basis::Fitted,
+            frames: 1,
+        }),
         ..spectral(6)
     })
     .unwrap();
-    assert_eq!(fitted.config.basis, specgen::Basis::Fitted);
+    assert!(matches!(
+        fitted.config.method,
+        Method::Spectral(Spectral {
+            basis: specgen::Basis::Fitted,
+            ..
+        })
+    ));
     assert_eq!(fitted.samples.len(), 6);
     let sum = fitted.samples.iter().fold(Mat3::ZERO, |a, s| a + s.matrix);
     assert!(sum.max_abs_diff(&Mat3::IDENTITY) < 1e-12, "{sum:?}");

@@ -100,16 +100,22 @@ impl Serialize for Config {
 }
 
 fn config_out(c: &Config) -> ConfigOut<'_> {
-    let spectral = c.method == Method::Spectral;
-    let uses_range = c.mode.uses_range() && !spectral;
+    let (mode, range, basis) = match &c.method {
+        Method::Diagonal(d) => (
+            Some(d.mode.name()),
+            d.mode.uses_range().then_some(d.range),
+            None,
+        ),
+        Method::Spectral(s) => (None, None, Some(s.basis.name())),
+    };
     let lines = c.reference_line.lines();
     let material = c.material;
     ConfigOut {
         samples: c.samples,
         method: c.method.name(),
-        mode: (!spectral).then(|| c.mode.name()),
-        min_nm: uses_range.then_some(c.min_nm),
-        max_nm: uses_range.then_some(c.max_nm),
+        mode,
+        min_nm: range.map(|r| r.min_nm),
+        max_nm: range.map(|r| r.max_nm),
         dispersion: material.is_none().then(|| c.dispersion.name()),
         material: material.map(|m| MaterialOut {
             name: m.name,
@@ -119,9 +125,9 @@ fn config_out(c: &Config) -> ConfigOut<'_> {
             source: m.source,
         }),
         cmf: c.cmf.name(),
-        basis: spectral.then(|| c.basis.name()),
-        correct: c.correct,
-        frames: c.frames,
+        basis,
+        correct: c.method.corrected(),
+        frames: c.method.frames(),
         colour_space: (!c.colour_space.is_srgb()).then_some(c.colour_space),
         reference_line: ReferenceOut {
             name: c.reference_line.name(),

@@ -247,22 +247,26 @@ pub(super) fn write_preamble(
     let m = frames.len();
     let c = &table.config;
     let placement = match c.method {
-        Method::Diagonal if c.mode.uses_range() => {
+        Method::Diagonal(d) if d.mode.uses_range() => {
             format!(
                 "{} over {}-{} nm, diagonal method",
-                c.mode.name(),
-                c.min_nm,
-                c.max_nm
+                d.mode.name(),
+                d.range.min_nm,
+                d.range.max_nm
             )
         }
-        Method::Diagonal => format!("{}, diagonal method", c.mode.name()),
-        Method::Spectral => "spectral method".to_string(),
+        Method::Diagonal(d) => format!("{}, diagonal method", d.mode.name()),
+        Method::Spectral(_) => "spectral method".to_string(),
     };
     let offsets = match c.material {
         Some(material) => format!("offsets of {}", material.name),
         None => format!("{} offsets", c.dispersion.name()),
     };
-    let weights = if c.correct { "" } else { ", raw weights" };
+    let weights = if c.method.corrected() {
+        ""
+    } else {
+        ", raw weights"
+    };
     let note = super::common::material_note(c).map_or(String::new(), |n| format!("// {n}\n"));
     let size = if m == 1 {
         format!("{n} samples")

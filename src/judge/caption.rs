@@ -14,26 +14,26 @@ pub(crate) fn trim(v: f64) -> String {
 pub fn describe(config: &Config) -> String {
     let mut parts = vec![format!("N = {}", config.samples)];
     match config.method {
-        Method::Spectral => parts.push("spectral bins".into()),
-        Method::Diagonal => parts.push(match config.mode {
+        Method::Spectral(_) => parts.push("spectral bins".into()),
+        Method::Diagonal(d) => parts.push(match d.mode {
             Mode::Fraunhofer => "diagonal, Fraunhofer lines".to_string(),
             mode => format!(
                 "diagonal, {} {}-{} nm",
                 mode.name(),
-                trim(config.min_nm),
-                trim(config.max_nm)
+                trim(d.range.min_nm),
+                trim(d.range.max_nm)
             ),
         }),
     }
-    if config.frames > 1 {
-        parts.push(format!("{}-frame average", config.frames));
+    if config.method.frames() > 1 {
+        parts.push(format!("{}-frame average", config.method.frames()));
     }
     parts.push(format!("cmf {}", config.cmf.name()));
     parts.push(match config.material {
         Some(m) => format!("offsets of {}", m.name),
         None => format!("{} offsets", config.dispersion.name()),
     });
-    if !config.correct {
+    if !config.method.corrected() {
         parts.push("uncorrected".into());
     }
     if config.reference_line != crate::ReferenceLine::SodiumD {

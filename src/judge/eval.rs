@@ -33,7 +33,7 @@ use crate::colour::working_space::ColourSpace;
 use crate::config::Config;
 use crate::error::Error;
 use crate::judge::difference::{ciede2000, lab};
-use crate::methods::Method;
+use crate::methods::{Diagonal, Method, MethodKind, Spectral};
 use crate::optics::dispersion::ReferenceLines;
 use crate::optics::materials::{self, Material};
 use crate::sampling::Mode;
@@ -546,25 +546,26 @@ pub struct Report {
 /// supports its N, with the reference tool's default range and observer,
 /// otherwise (offsets, reference line) as `config`.
 pub fn diagonal_candidates(config: &Config) -> Vec<Config> {
-    let modes: &[Mode] = if (3..=4).contains(&config.samples) {
-        &[Mode::Fraunhofer, Mode::Gaussian, Mode::Linear]
-    } else {
-        &[Mode::Gaussian, Mode::Linear]
-    };
-    let defaults = Config::default();
-    modes
+    candidate_modes(config)
         .iter()
         .map(|&mode| Config {
-            mode,
-            method: Method::Diagonal,
-            cmf: Method::Diagonal.default_cmf(),
-            frames: 1,
-            min_nm: defaults.min_nm,
-            max_nm: defaults.max_nm,
-            correct: true,
+            method: Method::Diagonal(Diagonal {
+                mode,
+                ..Diagonal::default()
+            }),
+            cmf: MethodKind::Diagonal.default_cmf(),
             ..config.clone()
         })
         .collect()
+}
+
+/// The modes of [`diagonal_candidates`], in its order.
+fn candidate_modes(config: &Config) -> &'static [Mode] {
+    if (3..=4).contains(&config.samples) {
+        &[Mode::Fraunhofer, Mode::Gaussian, Mode::Linear]
+    } else {
+        &[Mode::Gaussian, Mode::Linear]
+    }
 }
 
 /// Score `config` on the scene of `options`, beside the diagonal method's best
@@ -577,7 +578,7 @@ pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
 /// The units of work [`report_with_progress`] reports for `config`: per
 /// spread, one per diagonal candidate and one per frame of `config`.
 pub fn work_units(config: &Config, options: &EvalOptions) -> u64 {
-    let per_spread = diagonal_candidates(config).len() + config.frames;
+    let per_spread = diagonal_candidates(config).len() + config.method.frames();
     (options.spreads_px.len() * per_spread) as u64
 }
 
@@ -590,26 +591,29 @@ pub fn report_with_progress(
 ) -> Result<Report, Error> {
     let frames = crate::generate_frames(config)?;
     let medium = options.medium;
-    let candidates: Vec<(Mode, Table)> = diagonal_candidates(config)
-        .into_iter()
-        .map(|c| crate::generate(&c).map(|t| (c.mode, t)))
+    let candidates: Vec<(Mode, Table)> = candidate_modes(config)
+        .iter()
+        .zip(diagonal_candidates(config))
+        .map(|(&mode, c)| crate::generate(&c).map(|t| (mode, t)))
         .collect::<Result<_, _>>()?;
     let limit = crate::methods::spectral::per_nanometre(&Config {
-        cmf: if config.method == Method::Spectral {
-            config.cmf
-        } else {
-            Method::Spectral.default_cmf()
+        cmf: match config.method {
+            Method::Spectral(_) => config.cmf,
+            Method::Diagonal(_) => MethodKind::Spectral.default_cmf(),
         },
         ..config.clone()
     })?;
     // The shorter sequences of the curve; the requested one is `frames`.
-    let shorter: Vec<Frames> = if config.frames > 1 {
-        curve_frames(config.frames)
+    let shorter: Vec<Frames> = if let Method::Spectral(spectral) = config.method {
+        curve_frames(spectral.frames)
             .into_iter()
-            .filter(|&m| m < config.frames)
+            .filter(|&m| m < spectral.frames)
             .map(|m| {
                 crate::generate_frames(&Config {
-                    frames: m,
+                    method: Method::Spectral(Spectral {
+                        frames: m,
+                        ..spectral
+                    }),
                     ..config.clone()
                 })
             })
@@ -642,7 +646,7 @@ pub fn report_with_progress(
                 .min_by(|a, b| a.1.mean.total_cmp(&b.1.mean))
                 .expect("there is always a candidate mode");
             let stats = truth.score(&scene, &frames);
-            let (convergence, flicker) = if config.frames > 1 {
+            let (convergence, flicker) = if config.method.frames() > 1 {
                 let mut curve: Vec<Point> = shorter
                     .iter()
                     .map(|f| Point {

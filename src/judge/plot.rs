@@ -188,8 +188,8 @@ fn matching_functions<DB: DrawingBackend>(
     let cmf: Vec<Vec<(f64, f64)>> = (0..3)
         .map(|k| curve(range, |l| config.cmf.sample(l)[k]))
         .collect();
-    let basis: Vec<Vec<(f64, f64)>> = if config.method == Method::Spectral {
-        let space_basis = config.basis.in_space(&config.colour_space);
+    let basis: Vec<Vec<(f64, f64)>> = if let Method::Spectral(spectral) = config.method {
+        let space_basis = spectral.basis.in_space(&config.colour_space);
         (0..3)
             .map(|k| curve(range, |l| space_basis.at(l)[k]))
             .collect()
@@ -273,14 +273,14 @@ fn bins<DB: DrawingBackend>(
     range: (f64, f64),
     font: f64,
 ) -> DrawResult<DB> {
-    let spectral = config.method == Method::Spectral;
+    let spectral = matches!(config.method, Method::Spectral(_));
     let top = table.samples.iter().map(|s| s.weight).fold(0.0, f64::max) * 1.15;
     let (caption, y_desc) = if spectral {
         (
             "Samples and their bins (tiling 380-780 nm)",
             "bin width (nm)",
         )
-    } else if config.mode == Mode::Fraunhofer {
+    } else if matches!(config.method, Method::Diagonal(d) if d.mode == Mode::Fraunhofer) {
         ("Samples (Fraunhofer lines, unit weights)", "weight")
     } else {
         ("Samples and quadrature weights", "quadrature weight (nm)")

@@ -13,6 +13,7 @@
 use crate::colour::matrix::Mat3;
 use crate::config::Config;
 use crate::error::Error;
+use crate::methods::{Diagonal, Method};
 use crate::sampling;
 use crate::table::{Sample, Table};
 
@@ -34,10 +35,15 @@ fn visible_integral(cmf: crate::colour::observer::Cmf) -> [f64; 3] {
     total
 }
 
-/// Build the table of `config` (validated first) with the diagonal method.
+/// Build the table of `config` (validated first) with the diagonal method
+/// (its default settings when `config` names another method).
 pub fn generate(config: &Config) -> Result<Table, Error> {
     config.validate()?;
-    let quadrature = sampling::place(config.mode, config.samples, config.min_nm, config.max_nm)?;
+    let settings = match config.method {
+        Method::Diagonal(d) => d,
+        Method::Spectral(_) => Diagonal::default(),
+    };
+    let quadrature = sampling::place(settings.mode, config.samples, settings.range)?;
 
     let mut weights: Vec<[f64; 3]> = Vec::with_capacity(quadrature.len());
     let mut weight_sum = [0.0; 3];
@@ -49,7 +55,7 @@ pub fn generate(config: &Config) -> Result<Table, Error> {
         }
         weights.push(w);
     }
-    if config.correct {
+    if settings.correct {
         let visible = visible_integral(config.cmf);
         if let Some(k) = (0..3)
             .find(|&k| !weight_sum[k].is_finite() || weight_sum[k] <= MIN_RESPONSE * visible[k])
@@ -100,25 +106,32 @@ mod tests {
     use crate::colour::space::{SRGB_TO_XYZ, XYZ_TO_SRGB};
     use crate::emit::{EmitOptions, Format, emit};
     use crate::optics::dispersion::DispersionModel;
-    use crate::sampling::Mode;
+    use crate::sampling::{Mode, WavelengthRange};
+
+    /// `samples` evenly spaced samples over `min_nm..max_nm`.
+    fn linear(samples: usize, min_nm: f64, max_nm: f64, correct: bool) -> Config {
+        Config {
+            samples,
+            method: Method::Diagonal(Diagonal {
+                mode: Mode::Linear,
+                range: WavelengthRange { min_nm, max_nm },
+                correct,
+            }),
+            ..Config::default()
+        }
+    }
 
     /// The reference tool's output (Google Filament's `tools/specgen`), as
     /// `tests/data/reference/index.json` lists it.
     #[test]
     fn reproduces_the_reference_tool_byte_for_byte() {
         let n5_linear = Config {
-            samples: 5,
-            mode: Mode::Linear,
-            min_nm: 400.0,
-            max_nm: 700.0,
             dispersion: DispersionModel::Linear,
-            ..Config::default()
+            ..linear(5, 400.0, 700.0, true)
         };
         let n8_lut = Config {
-            samples: 8,
-            mode: Mode::Gaussian,
             cmf: Cmf::Cie1931Table5nm,
-            ..Config::default()
+            ..Config::diagonal(8, Mode::Gaussian)
         };
         let cases = [
             (
@@ -179,12 +192,7 @@ mod tests {
             (8, Mode::Gaussian),
             (17, Mode::Linear),
         ] {
-            let table = generate(&Config {
-                samples,
-                mode,
-                ..Config::default()
-            })
-            .unwrap();
+            let table = generate(&Config::diagonal(samples, mode)).unwrap();
             for k in 0..3 {
                 assert!((table.xyz_weight_sum[k] - 1.0).abs() < 1e-15);
             }
@@ -201,14 +209,7 @@ mod tests {
 
     #[test]
     fn uncorrected_weights_are_the_observer_times_the_quadrature() {
-        let config = Config {
-            samples: 5,
-            mode: Mode::Linear,
-            min_nm: 400.0,
-            max_nm: 700.0,
-            correct: false,
-            ..Config::default()
-        };
+        let config = linear(5, 400.0, 700.0, false);
         let table = generate(&config).unwrap();
         let mut sum = [0.0; 3];
         for s in &table.samples {
@@ -227,12 +228,8 @@ mod tests {
     #[test]
     fn a_range_without_response_is_refused_when_normalising() {
         let config = Config {
-            samples: 4,
-            mode: Mode::Linear,
-            min_nm: 700.0,
-            max_nm: 780.0,
             cmf: Cmf::Cie1931Table5nm,
-            ..Config::default()
+            ..linear(4, 700.0, 780.0, true)
         };
         assert!(matches!(
             generate(&config),
@@ -243,8 +240,8 @@ mod tests {
             })
         ));
         let raw = generate(&Config {
-            correct: false,
-            ..config
+            cmf: Cmf::Cie1931Table5nm,
+            ..linear(4, 700.0, 780.0, false)
         })
         .unwrap();
         assert_eq!(raw.xyz_weight_sum[2], 0.0);

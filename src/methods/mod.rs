@@ -4,24 +4,114 @@ pub mod diagonal;
 pub mod spectral;
 pub(crate) mod spectral_fit;
 
+use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
-use serde::Serialize;
+use crate::sampling::{Mode, WavelengthRange};
 
-/// How the matrices K_n are built.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "lowercase")]
+/// How the matrices K_n are built, with the settings that method reads and
+/// no others: a setting one method ignores cannot be given to it.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Method {
     /// The specification's K_n = M⁻¹·Diag(W_n)·M: each XYZ component spread in the
     /// shape of its own matching function (the reference tool's method).
-    Diagonal,
+    Diagonal(Diagonal),
     /// Bins that partition the visible range, each integrating the observer's
-    /// response to an sRGB-upsampled spectrum: converges to a spectral render.
-    Spectral,
+    /// response to an upsampled spectrum: converges to a spectral render.
+    Spectral(Spectral),
+}
+
+/// The settings of [`Method::Diagonal`]. [`Diagonal::default`] is the reference tool's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Diagonal {
+    /// How the samples are placed.
+    pub mode: Mode,
+    /// The sampled range ([`Mode::Fraunhofer`] does not read it, but it is
+    /// validated in every mode, as the reference tool does).
+    pub range: WavelengthRange,
+    /// Normalise the weights so that Σ K_n = I (the reference tool's default).
+    pub correct: bool,
+}
+
+impl Default for Diagonal {
+    fn default() -> Self {
+        Diagonal {
+            mode: Mode::Fraunhofer,
+            range: WavelengthRange::default(),
+            correct: true,
+        }
+    }
+}
+
+/// The settings of [`Method::Spectral`]. Its bins always tile 380–780 nm and
+/// its matrices always sum to the identity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Spectral {
+    /// How a colour is read as a spectrum (see [`Basis::default_for`] for the
+    /// best one in each working space).
+    pub basis: Basis,
+    /// Number of per-frame sample sets (1 = a single set).
+    pub frames: usize,
+}
+
+impl Default for Spectral {
+    fn default() -> Self {
+        Spectral {
+            basis: Basis::Mallett2019,
+            frames: 1,
+        }
+    }
+}
+
+impl Default for Method {
+    fn default() -> Self {
+        Method::Diagonal(Diagonal::default())
+    }
 }
 
 impl Method {
+    /// Which method, without its settings.
+    pub fn kind(&self) -> MethodKind {
+        match self {
+            Method::Diagonal(_) => MethodKind::Diagonal,
+            Method::Spectral(_) => MethodKind::Spectral,
+        }
+    }
+
+    /// The name used on the command line and in JSON.
+    pub fn name(&self) -> &'static str {
+        self.kind().name()
+    }
+
+    /// How many per-frame sample sets the method builds (the diagonal method one).
+    pub fn frames(&self) -> usize {
+        match self {
+            Method::Diagonal(_) => 1,
+            Method::Spectral(s) => s.frames,
+        }
+    }
+
+    /// Whether Σ K_n = I: always for the spectral method, unless told
+    /// otherwise for the diagonal one.
+    pub fn corrected(&self) -> bool {
+        match self {
+            Method::Diagonal(d) => d.correct,
+            Method::Spectral(_) => true,
+        }
+    }
+}
+
+/// The methods by name, without their settings: what `--method` chooses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum MethodKind {
+    /// [`Method::Diagonal`].
+    Diagonal,
+    /// [`Method::Spectral`].
+    Spectral,
+}
+
+impl MethodKind {
     /// Every method, in the order `--help` lists them.
-    pub const ALL: [Method; 2] = [Method::Diagonal, Method::Spectral];
+    pub const ALL: [MethodKind; 2] = [MethodKind::Diagonal, MethodKind::Spectral];
 
     /// The observer this method uses unless told otherwise: the reference tool's
     /// Wyman fit for the diagonal method (so its output is unchanged), and the
@@ -30,16 +120,16 @@ impl Method {
     /// exactly rather than through a fit.
     pub fn default_cmf(self) -> Cmf {
         match self {
-            Method::Diagonal => Cmf::Wyman,
-            Method::Spectral => Cmf::Cie1931,
+            MethodKind::Diagonal => Cmf::Wyman,
+            MethodKind::Spectral => Cmf::Cie1931,
         }
     }
 
     /// The name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
         match self {
-            Method::Diagonal => "diagonal",
-            Method::Spectral => "spectral",
+            MethodKind::Diagonal => "diagonal",
+            MethodKind::Spectral => "spectral",
         }
     }
 }

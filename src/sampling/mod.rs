@@ -37,6 +37,25 @@ impl Mode {
     }
 }
 
+/// The wavelengths the gaussian and linear modes sample, nm.
+/// [`WavelengthRange::default`] is the reference tool's, 420–680 nm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WavelengthRange {
+    /// Shortest wavelength, nm.
+    pub min_nm: f64,
+    /// Longest wavelength, nm.
+    pub max_nm: f64,
+}
+
+impl Default for WavelengthRange {
+    fn default() -> Self {
+        WavelengthRange {
+            min_nm: 420.0,
+            max_nm: 680.0,
+        }
+    }
+}
+
 /// One sample wavelength and its quadrature weight (nm).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Quadrature {
@@ -56,12 +75,12 @@ pub const FRAUNHOFER_D: f64 = 589.3;
 /// Fraunhofer C line (hydrogen), nm.
 pub const FRAUNHOFER_C: f64 = 656.3;
 
-/// The samples of `mode` for `n` samples over `[min_nm, max_nm]`.
-pub fn place(mode: Mode, n: usize, min_nm: f64, max_nm: f64) -> Result<Vec<Quadrature>, Error> {
+/// The samples of `mode` for `n` samples over `range`.
+pub fn place(mode: Mode, n: usize, range: WavelengthRange) -> Result<Vec<Quadrature>, Error> {
     match mode {
         Mode::Fraunhofer => fraunhofer(n),
-        Mode::Gaussian => Ok(gaussian(n, min_nm, max_nm)),
-        Mode::Linear => Ok(linear(n, min_nm, max_nm)),
+        Mode::Gaussian => Ok(gaussian(n, range.min_nm, range.max_nm)),
+        Mode::Linear => Ok(linear(n, range.min_nm, range.max_nm)),
     }
 }
 

@@ -4,7 +4,7 @@
 
 use crate::tables::*;
 use specgen::emit::{EmitOptions, Format, emit, emit_frames};
-use specgen::{Config, Mode};
+use specgen::{Config, Method, Mode, Spectral};
 
 #[test]
 fn literals_are_well_formed() {
@@ -194,7 +194,10 @@ fn frames_literals_agree_with_json() {
 #[test]
 fn frames_command_line_writes_what_the_library_does() {
     let config = |frames| Config {
-        frames,
+        method: Method::Spectral(Spectral {
+            frames,
+            ..Spectral::default()
+        }),
         ..Config::spectral(4)
     };
     let three = specgen::generate_frames(&config(3)).unwrap();

@@ -4,18 +4,25 @@
 use specgen::emit::{EmitOptions, Format, emit, emit_frames};
 use specgen::optics::materials;
 use specgen::table::Table;
-use specgen::{Cmf, Config, DispersionModel, Frames, Method, Mode, ReferenceLine};
+use specgen::{
+    Cmf, Config, Diagonal, DispersionModel, Frames, Method, Mode, ReferenceLine, Spectral,
+};
 
 pub fn table(config: Config) -> Table {
     specgen::generate(&config).expect("a valid configuration")
 }
 
 pub fn sized(samples: usize, mode: Mode) -> Table {
-    table(Config {
+    table(Config::diagonal(samples, mode))
+}
+
+/// The spectral method with the diagonal method's observer.
+fn spectral_wyman(samples: usize) -> Config {
+    Config {
         samples,
-        mode,
+        method: Method::Spectral(Spectral::default()),
         ..Config::default()
-    })
+    }
 }
 
 /// Configurations covering N from 3 to 32, both methods, every mode, both
@@ -29,7 +36,10 @@ pub fn configs() -> Vec<Config> {
         },
         Config {
             reference_line: ReferenceLine::HeliumD,
-            correct: false,
+            method: Method::Diagonal(Diagonal {
+                correct: false,
+                ..Diagonal::default()
+            }),
             ..Config::default()
         },
     ];
@@ -37,8 +47,6 @@ pub fn configs() -> Vec<Config> {
         for (i, mode) in [Mode::Gaussian, Mode::Linear].into_iter().enumerate() {
             let odd = (samples + i) % 2 == 1;
             out.push(Config {
-                samples,
-                mode,
                 dispersion: if odd {
                     DispersionModel::Linear
                 } else {
@@ -49,15 +57,10 @@ pub fn configs() -> Vec<Config> {
                 } else {
                     Cmf::Wyman
                 },
-                ..Config::default()
+                ..Config::diagonal(samples, mode)
             });
         }
-        out.push(Config {
-            samples,
-            mode: Mode::Gaussian,
-            method: Method::Spectral,
-            ..Config::default()
-        });
+        out.push(spectral_wyman(samples));
     }
     out
 }
@@ -69,19 +72,12 @@ pub fn probe_tables() -> Vec<Table> {
         sized(4, Mode::Fraunhofer),
         sized(8, Mode::Gaussian),
         sized(17, Mode::Linear),
-        table(Config {
-            samples: 6,
-            mode: Mode::Gaussian,
-            method: Method::Spectral,
-            ..Config::default()
-        }),
+        table(spectral_wyman(6)),
         // glTF's line: the helpers' `iorGltf` is exact there.
         table(Config {
-            samples: 5,
-            mode: Mode::Gaussian,
             material: materials::lookup("N-BK7"),
             reference_line: ReferenceLine::HeliumD,
-            ..Config::default()
+            ..Config::diagonal(5, Mode::Gaussian)
         }),
     ]
 }
@@ -261,7 +257,10 @@ pub fn sequences() -> Vec<Frames> {
     for frames in [2, 5] {
         for samples in [3, 4, 8] {
             let config = Config {
-                frames,
+                method: Method::Spectral(Spectral {
+                    frames,
+                    ..Spectral::default()
+                }),
                 ..Config::spectral(samples)
             };
             out.push(specgen::generate_frames(&config).expect("a valid configuration"));

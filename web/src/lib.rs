@@ -15,8 +15,8 @@ pub mod scene;
 use query::Settings;
 use scene::{BENCH_SIZE, Optics, SIZE, Texture, View};
 use serde::Serialize;
+use specgen::cli::describe;
 use specgen::emit::{EmitOptions, Format, emit_frames};
-use specgen::flags::describe;
 use specgen::judge::caption;
 use specgen::judge::eval::{self, Observer, Stats};
 use specgen::judge::image;
@@ -31,6 +31,8 @@ use wasm_bindgen::prelude::*;
 struct Summary<'a> {
     ok: bool,
     error: Option<String>,
+    ignored: Vec<String>,
+    inactive: Vec<&'static str>,
     command: String,
     format: &'static str,
     samples: usize,
@@ -107,8 +109,10 @@ impl Playground {
     }
 
     /// Read an address query. On success the state is rebuilt; on a refusal it
-    /// is kept as it was. Returns a JSON summary of what the page shows; `error` is the line the
-    /// command line prints after `specgen: `.
+    /// is kept as it was. Returns a JSON summary of what the page shows;
+    /// `error` is the line the command line prints after `specgen: `,
+    /// `ignored` the query's keys that are neither a flag nor the page's, and
+    /// `inactive` the keys of the settings the method shown does not read.
     pub fn update(&mut self, query: &str) -> String {
         let result = query::parse(query).and_then(|s| {
             let frames = specgen::generate_frames(&s.config).map_err(|e| describe(&e))?;
@@ -121,28 +125,36 @@ impl Playground {
             }
             Err(e) => Some(e),
         };
-        self.summary(error)
+        self.summary(error, query::ignored(query))
     }
 
-    /// The names each select of the page offers, JSON: `{"method": [...], ...}`.
+    /// Every control the page shows, JSON: an array in `specgen --help` order,
+    /// then the scene's keys, then the page's (see [`query::Control`]).
+    pub fn flags() -> String {
+        serde_json::to_string(&query::controls()).expect("plain data serialises")
+    }
+
+    /// The names each select of the page offers, JSON: `{"method": [...], ...}`
+    /// (the choices of [`Playground::flags`], for the selects the page has).
     pub fn choices() -> String {
-        use specgen::Basis;
-        use specgen::{Cmf, DispersionModel, Method, Mode, ReferenceLine};
-        let names = |v: Vec<&'static str>| serde_json::Value::from(v);
-        let catalogue: Vec<&str> = materials::all().iter().map(|m| m.name).collect();
-        serde_json::json!({
-            "method": names(Method::ALL.iter().map(|v| v.name()).collect()),
-            "mode": names(Mode::ALL.iter().map(|v| v.name()).collect()),
-            "dispersion": names(DispersionModel::ALL.iter().map(|v| v.name()).collect()),
-            "cmf": names(Cmf::ALL.iter().map(|v| v.name()).collect()),
-            "basis": names(Basis::ALL.iter().map(|v| v.name()).collect()),
-            "reference-line": names(vec![ReferenceLine::SodiumD.name(), ReferenceLine::HeliumD.name()]),
-            "format": names(Format::ALL.iter().map(|v| v.name()).collect()),
-            "background": names(query::Background::ALL.iter().map(|v| v.name()).collect()),
-            "material": catalogue.clone(),
-            "medium": catalogue,
-        })
-        .to_string()
+        const SELECTS: [&str; 10] = [
+            "method",
+            "mode",
+            "dispersion",
+            "cmf",
+            "basis",
+            "reference-line",
+            "format",
+            "background",
+            "material",
+            "medium",
+        ];
+        let lists: serde_json::Map<String, serde_json::Value> = query::controls()
+            .into_iter()
+            .filter(|c| SELECTS.contains(&c.key))
+            .filter_map(|c| Some((c.key.to_string(), c.choices?.into())))
+            .collect();
+        serde_json::Value::Object(lists).to_string()
     }
 
     /// The code panel: what `specgen` prints for the current flags.
@@ -337,15 +349,17 @@ impl Playground {
         image::nice_ceiling(2.0 * self.stats.map_or(0.0, |s| s.mean))
     }
 
-    fn summary(&self, error: Option<String>) -> String {
+    fn summary(&self, error: Option<String>, ignored: Vec<String>) -> String {
         let s = &self.settings;
         let summary = Summary {
             ok: error.is_none(),
             error,
+            ignored,
+            inactive: query::inactive(s.config.method.kind()),
             command: s.command_line(),
             format: s.format.name(),
             samples: s.config.samples,
-            frames: s.config.frames,
+            frames: s.config.method.frames(),
             cmf: s.config.cmf.name(),
             material: s.config.material.map(|m| m.name),
             ior: self.optics.ior,

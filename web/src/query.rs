@@ -1,15 +1,20 @@
 //! The page's address: settings in the query, named as the command line's long
 //! flags without their dashes (`?n=8&method=spectral&format=wgsl&snippet`).
 //!
-//! A value the command line would refuse is refused here with the line
-//! `specgen` prints after `specgen: `; a library error is described by the same
-//! function the command line uses. The scene's own settings (`background`,
-//! `spread`, `medium`, `ior`, `abbe`, `gltf-dispersion`) and the page's
-//! (`backend`, `verify`) are read here too.
+//! The flags are an options object read by the command line's own parser
+//! (`specgen::cli::options`), so a value the command line would refuse is
+//! refused here with the line `specgen` prints after `specgen: `. The scene's
+//! own settings (`background`, `spread`, `medium`, `ior`, `abbe`,
+//! `gltf-dispersion`) and the page's (`backend`, `verify`) are read here, and
+//! [`controls`] describes every key for the page's controls. Any other key
+//! is ignored ([`ignored`]).
 
+use serde::Serialize;
+use specgen::cli::{self, Kind, Scope};
 use specgen::emit::{EmitOptions, Format};
-use specgen::flags::{parse_count, parse_frames, parse_material, parse_spread, parse_wavelength};
-use specgen::{Basis, Cmf, Config, DispersionModel, Method, Mode, ReferenceLine};
+use specgen::judge::preview::MAX_SPREAD_PX;
+use specgen::optics::materials;
+use specgen::{Config, MethodKind};
 
 /// Which background the glass stands in front of.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -125,146 +130,244 @@ impl Settings {
     }
 }
 
-/// The generation and output flags, in the order `specgen --help` lists them:
-/// (address key, flag, value name; `None` for a switch).
-const FLAGS: [(&str, &str, Option<&str>); 17] = [
-    ("n", "--n", Some("INT")),
-    ("mode", "--mode", Some("MODE")),
-    ("min", "--min", Some("NM")),
-    ("max", "--max", Some("NM")),
-    ("dispersion", "--dispersion", Some("MODEL")),
-    ("cmf", "--cmf", Some("NAME")),
-    ("lut", "--lut", None),
-    ("analytic", "--analytic", None),
-    ("method", "--method", Some("METHOD")),
-    ("material", "--material", Some("NAME")),
-    ("basis", "--basis", Some("BASIS")),
-    ("frames", "--frames", Some("M")),
-    ("no-correct", "--no-correct", None),
-    ("reference-line", "--reference-line", Some("LINE")),
-    ("format", "--format", Some("FORMAT")),
-    ("debug", "--debug", None),
-    ("snippet", "--snippet", None),
+/// One of the scene's or the page's own keys: what [`controls`] describes
+/// and [`parse`] reads besides the command line's flags.
+struct PageKey {
+    key: &'static str,
+    label: &'static str,
+    kind: Kind,
+    choices: fn() -> Option<Vec<String>>,
+    default: Option<&'static str>,
+    help: &'static str,
+    group: &'static str,
+}
+
+/// The scene's keys, then the page's.
+const PAGE_KEYS: [PageKey; 8] = [
+    PageKey {
+        key: "background",
+        label: "Background",
+        kind: Kind::Choice,
+        choices: || Some(names(&Background::ALL, Background::name)),
+        default: Some("glass"),
+        help: "What the glass stands in front of: glass (specgen preview's scene), judging or \
+               training (the strips specgen eval scores).",
+        group: "scene",
+    },
+    PageKey {
+        key: "spread",
+        label: "F-C spread (px)",
+        kind: Kind::Number,
+        choices: || None,
+        default: Some("16"),
+        help: "How far apart the F and C lines land inside the prism, pixels (0 to 4096).",
+        group: "scene",
+    },
+    PageKey {
+        key: "medium",
+        label: "Medium",
+        kind: Kind::Choice,
+        choices: || {
+            Some(
+                materials::all()
+                    .iter()
+                    .map(|m| m.name.to_string())
+                    .collect(),
+            )
+        },
+        default: None,
+        help: "The catalogued material the spectral truth refracts through (default: the \
+               material, else N-BK7).",
+        group: "scene",
+    },
+    PageKey {
+        key: "ior",
+        label: "IOR",
+        kind: Kind::Number,
+        choices: || None,
+        default: None,
+        help: "The base IOR the shader is given (1 to 4; default the medium's at the reference \
+               line).",
+        group: "scene",
+    },
+    PageKey {
+        key: "abbe",
+        label: "Abbe number",
+        kind: Kind::Number,
+        choices: || None,
+        default: None,
+        help: "The Abbe number the shader is given (1 to 1000; default the medium's).",
+        group: "scene",
+    },
+    PageKey {
+        key: "gltf-dispersion",
+        label: "glTF dispersion",
+        kind: Kind::Number,
+        choices: || None,
+        default: None,
+        help: "glTF's dispersion (20/V, 0.001 to 20) instead of the Abbe number: the shader then \
+               calls the glTF helper.",
+        group: "scene",
+    },
+    PageKey {
+        key: "backend",
+        label: "Graphics",
+        kind: Kind::Choice,
+        choices: || Some(names(&Backend::ALL, Backend::name)),
+        default: Some("auto"),
+        help: "Which interface draws: auto (WebGPU where the browser has it, WebGL2 otherwise), \
+               webgpu or webgl2.",
+        group: "page",
+    },
+    PageKey {
+        key: "verify",
+        label: "Verify",
+        kind: Kind::Switch,
+        choices: || None,
+        default: None,
+        help: "Check the GPU against the library's CPU model of the shader after each render.",
+        group: "page",
+    },
 ];
 
-/// The scene's and the page's keys.
-const PAGE_KEYS: [&str; 8] = [
-    "background",
-    "spread",
-    "medium",
-    "ior",
-    "abbe",
-    "gltf-dispersion",
-    "backend",
-    "verify",
-];
+fn names<T: Copy>(all: &[T], name: fn(T) -> &'static str) -> Vec<String> {
+    all.iter().map(|&v| name(v).to_string()).collect()
+}
 
-/// Read a query string (with or without its leading `?`). The error is one
-/// line: the command line's message for a flag, or a like one for the page's
-/// own settings.
+/// What a control of the page is: `Playground.flags()`'s entries.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Control {
+    /// The key in the address.
+    pub key: &'static str,
+    /// The command line's flag (`--n`); `None` for the scene's and the page's keys.
+    pub flag: Option<String>,
+    /// A few words naming it.
+    pub label: &'static str,
+    /// `int`, `number`, `choice`, `switch` or `text`.
+    pub kind: &'static str,
+    /// The names a choice takes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub choices: Option<Vec<String>>,
+    /// Its value when left out of the address, if it has one of its own.
+    pub default: Option<&'static str>,
+    /// One or two sentences.
+    pub help: &'static str,
+    /// The methods that read it; `None`: every method.
+    pub methods: Option<Vec<&'static str>>,
+    /// Where docs/ explains it.
+    pub doc: &'static str,
+    /// `constants`, `output`, `scene` or `page`.
+    pub group: &'static str,
+}
+
+/// Every control, in `specgen --help` order, then the scene's keys, then the page's.
+pub fn controls() -> Vec<Control> {
+    let flags = cli::flags(Scope::Options).map(|f| Control {
+        key: f.key,
+        flag: Some(f.long()),
+        label: f.label,
+        kind: f.kind.name(),
+        choices: f.choices(),
+        default: f.default,
+        help: f.help,
+        methods: f.only.map(|only| vec![only.method.name()]),
+        doc: f.doc,
+        group: f.group.name(),
+    });
+    let page = PAGE_KEYS.iter().map(|k| Control {
+        key: k.key,
+        flag: None,
+        label: k.label,
+        kind: k.kind.name(),
+        choices: (k.choices)(),
+        default: k.default,
+        help: k.help,
+        methods: None,
+        doc: if k.group == "scene" {
+            "playground.md#the-scene"
+        } else {
+            "playground.md#contract-links-and-automation"
+        },
+        group: k.group,
+    });
+    flags.chain(page).collect()
+}
+
+/// The keys of the settings that `method` does not read: its controls are
+/// off, and the address and the command line leave them out.
+pub fn inactive(method: MethodKind) -> Vec<&'static str> {
+    cli::flags(Scope::Options)
+        .filter(|f| !f.applies_to(method))
+        .map(|f| f.key)
+        .collect()
+}
+
+/// The keys of `query` that are neither a flag nor one of the page's (a
+/// tracker's `fbclid`, `utm_source`): ignored, each listed once in the order
+/// they appear. A malformed query has none.
+pub fn ignored(query: &str) -> Vec<String> {
+    let mut ignored: Vec<String> = Vec::new();
+    for (key, _) in pairs(query).unwrap_or_default() {
+        if known(&key).is_none() && !ignored.contains(&key) {
+            ignored.push(key);
+        }
+    }
+    ignored
+}
+
+/// Whether `key` is a flag (`Some(true)`) or one of the page's keys (`Some(false)`).
+fn known(key: &str) -> Option<bool> {
+    if cli::flag(Scope::Options, key).is_some() {
+        Some(true)
+    } else {
+        PAGE_KEYS.iter().any(|k| k.key == key).then_some(false)
+    }
+}
+
+/// Read a query string (with or without its leading `?`). The flags are read
+/// by the command line's own parser; the error is one line: the command
+/// line's message for a flag, or a like one for the page's own settings.
+/// Keys that are neither are ignored ([`ignored`]).
 pub fn parse(query: &str) -> Result<Settings, String> {
     let pairs = pairs(query)?;
-    // The last occurrence of a key wins, as on the command line; the observer
-    // flags --cmf, --lut and --analytic also compete by position.
-    let mut values: Vec<(&str, String)> = Vec::new();
-    let mut cmf_order: Vec<&str> = Vec::new();
+    let mut flags = Vec::new();
+    // The last occurrence of a page key wins, as a flag's does.
+    let mut page: Vec<(&str, &str)> = Vec::new();
     for (key, value) in &pairs {
-        let key = match key.as_str() {
-            "samples" => "n",
-            k => k,
-        };
-        let known = FLAGS
-            .iter()
-            .map(|f| f.0)
-            .chain(PAGE_KEYS)
-            .find(|&k| k == key)
-            .ok_or_else(|| format!("unknown setting '{key}' in the address"))?;
-        if matches!(known, "cmf" | "lut" | "analytic") {
-            cmf_order.retain(|&k| k != known);
-            cmf_order.push(known);
+        match known(key) {
+            Some(true) => flags.push((key.as_str(), value.as_str())),
+            Some(false) => {
+                page.retain(|(k, _)| k != key);
+                page.push((key.as_str(), value.as_str()));
+            }
+            None => {}
         }
-        values.retain(|(k, _)| *k != known);
-        values.push((known, value.clone()));
     }
-    let get = |key: &str| {
-        values
-            .iter()
-            .find(|(k, _)| *k == key)
-            .map(|(_, v)| v.as_str())
-    };
-
-    let mut config = Config::default();
-    if let Some(v) = get("n") {
-        config.samples = parse_count(v).map_err(|e| invalid("n", v, &e))?;
-    }
-    if let Some(v) = get("mode") {
-        config.mode = named(&Mode::ALL, Mode::name, "mode", v)?;
-    }
-    if let Some(v) = get("min") {
-        config.min_nm = parse_wavelength(v).map_err(|e| invalid("min", v, &e))?;
-    }
-    if let Some(v) = get("max") {
-        config.max_nm = parse_wavelength(v).map_err(|e| invalid("max", v, &e))?;
-    }
-    if let Some(v) = get("dispersion") {
-        config.dispersion = named(
-            &DispersionModel::ALL,
-            DispersionModel::name,
-            "dispersion",
-            v,
-        )?;
-    }
-    let cmf = match get("cmf") {
-        Some(v) => Some(named(&Cmf::ALL, Cmf::name, "cmf", v)?),
-        None => None,
-    };
-    let lut = switch("lut", get("lut"))?;
-    let analytic = switch("analytic", get("analytic"))?;
-    if let Some(v) = get("method") {
-        config.method = named(&Method::ALL, Method::name, "method", v)?;
-    }
-    if let Some(v) = get("material") {
-        config.material = Some(parse_material(v).map_err(|e| invalid("material", v, &e))?);
-    }
-    if let Some(v) = get("basis") {
-        config.basis = named(&Basis::ALL, Basis::name, "basis", v)?;
-    }
-    if let Some(v) = get("frames") {
-        config.frames = parse_frames(v).map_err(|e| invalid("frames", v, &e))?;
-    }
-    config.correct = !switch("no-correct", get("no-correct"))?;
-    if let Some(v) = get("reference-line") {
-        let lines = [ReferenceLine::SodiumD, ReferenceLine::HeliumD];
-        config.reference_line = named(&lines, ReferenceLine::name, "reference-line", v)?;
-    }
-    let format = match get("format") {
-        Some(v) => named(&Format::ALL, Format::name, "format", v)?,
-        None => Format::Text,
-    };
-    let options = EmitOptions {
-        debug: switch("debug", get("debug"))?,
-        snippet: switch("snippet", get("snippet"))?,
-    };
-    // The last of --lut, --analytic and --cmf that was switched on wins.
-    let chosen = cmf_order.iter().rev().find_map(|&k| match k {
-        "cmf" => cmf,
-        "lut" if lut => Some(Cmf::Cie1931Table5nm),
-        "analytic" if analytic => Some(Cmf::Wyman),
-        _ => None,
-    });
-    config.cmf = chosen.unwrap_or(config.method.default_cmf());
+    let get = |key: &str| page.iter().find(|(k, _)| *k == key).map(|(_, v)| *v);
+    let request = cli::options(flags)?;
+    let config = request.config;
 
     let mut scene = Scene::default();
     if let Some(v) = get("background") {
         scene.background = named_page(&Background::ALL, Background::name, "background", v)?;
     }
     if let Some(v) = get("spread") {
-        scene.spread_px = parse_spread(v).map_err(|e| invalid("spread", v, &e))?;
+        let allowed = format!("a number of pixels from 0 to {MAX_SPREAD_PX}");
+        let spread = number(Some(v), "spread", &allowed, |x| {
+            (0.0..=MAX_SPREAD_PX).contains(&x)
+        })?;
+        scene.spread_px = spread.expect("a value was given");
     }
     scene.medium = match (get("medium"), config.material) {
         (Some(v), _) => {
-            parse_material(v)
-                .map_err(|e| invalid("medium", v, &e))?
+            materials::lookup(v)
+                .ok_or_else(|| {
+                    format!(
+                        "invalid value '{}' for medium: unknown material (allowed: {})",
+                        cli::quoted(v),
+                        names_of_materials()
+                    )
+                })?
                 .name
         }
         (None, Some(m)) => m.name,
@@ -286,46 +389,30 @@ pub fn parse(query: &str) -> Result<Settings, String> {
         Some(v) => named_page(&Backend::ALL, Backend::name, "backend", v)?,
         None => Backend::Auto,
     };
-    let verify = switch("verify", get("verify"))?;
-
-    let mut flags = Vec::new();
-    for (key, flag, value_name) in FLAGS {
-        match (key, value_name) {
-            ("cmf" | "lut" | "analytic", _) => {
-                // One flag says which observer won.
-                if key == "cmf" && chosen.is_some() {
-                    flags.push("--cmf".to_string());
-                    flags.push(config.cmf.name().to_string());
-                }
-            }
-            ("material", _) => {
-                if let Some(m) = config.material {
-                    flags.push(flag.to_string());
-                    flags.push(m.name.to_string());
-                }
-            }
-            (_, Some(_)) => {
-                if let Some(v) = get(key) {
-                    flags.push(flag.to_string());
-                    flags.push(v.to_string());
-                }
-            }
-            (_, None) => {
-                if switch(key, get(key))? {
-                    flags.push(flag.to_string());
-                }
-            }
+    let verify = match get("verify") {
+        None | Some("0" | "false") => false,
+        Some("" | "1" | "true") => true,
+        Some(v) => {
+            return Err(format!(
+                "unexpected value '{}' for verify; it takes none",
+                cli::quoted(v)
+            ));
         }
-    }
+    };
     Ok(Settings {
         config,
-        format,
-        options,
+        format: request.format,
+        options: request.options,
         scene,
         backend,
         verify,
-        flags,
+        flags: request.args,
     })
+}
+
+fn names_of_materials() -> String {
+    let names: Vec<&str> = materials::all().iter().map(|m| m.name).collect();
+    names.join(", ")
 }
 
 /// `key=value` pairs, percent-decoded, `+` read as a space.
@@ -352,7 +439,9 @@ fn decode(s: &str) -> Result<String, String> {
                 let hex = s
                     .get(i + 1..i + 3)
                     .and_then(|h| u8::from_str_radix(h, 16).ok())
-                    .ok_or_else(|| format!("the address has a malformed escape in '{s}'"))?;
+                    .ok_or_else(|| {
+                        format!("the address has a malformed escape in '{}'", cli::quoted(s))
+                    })?;
                 out.push(hex);
                 i += 2;
             }
@@ -360,41 +449,7 @@ fn decode(s: &str) -> Result<String, String> {
         }
         i += 1;
     }
-    String::from_utf8(out).map_err(|_| format!("the address is not UTF-8 in '{s}'"))
-}
-
-/// The value name of a flag, as clap writes it in `'--flag <NAME>'`.
-fn value_name(key: &str) -> &'static str {
-    FLAGS
-        .iter()
-        .find(|f| f.0 == key)
-        .and_then(|f| f.2)
-        .unwrap_or(match key {
-            "spread" => "PX",
-            "medium" => "NAME",
-            _ => "VALUE",
-        })
-}
-
-/// clap's refusal of a value its parser rejected.
-fn invalid(key: &str, value: &str, why: &str) -> String {
-    format!(
-        "invalid value '{value}' for '--{key} <{}>': {why}",
-        value_name(key)
-    )
-}
-
-/// One of `all` by its command-line name, refused as clap refuses a value
-/// outside its possible values.
-fn named<T: Copy>(all: &[T], name: fn(T) -> &'static str, key: &str, v: &str) -> Result<T, String> {
-    all.iter().copied().find(|&t| name(t) == v).ok_or_else(|| {
-        let allowed: Vec<&str> = all.iter().map(|&t| name(t)).collect();
-        format!(
-            "invalid value '{v}' for '--{key} <{}>' (allowed: {})",
-            value_name(key),
-            allowed.join(", ")
-        )
-    })
+    String::from_utf8(out).map_err(|_| format!("the address is not UTF-8 in '{}'", cli::quoted(s)))
 }
 
 /// One of `all` by name, for the page's own settings.
@@ -407,21 +462,11 @@ fn named_page<T: Copy>(
     all.iter().copied().find(|&t| name(t) == v).ok_or_else(|| {
         let allowed: Vec<&str> = all.iter().map(|&t| name(t)).collect();
         format!(
-            "invalid value '{v}' for {key} (allowed: {})",
+            "invalid value '{}' for {key} (allowed: {})",
+            cli::quoted(v),
             allowed.join(", ")
         )
     })
-}
-
-/// A switch: present (with no value, `1` or `true`) or not (`0`, `false`).
-fn switch(key: &str, value: Option<&str>) -> Result<bool, String> {
-    match value {
-        None | Some("0" | "false") => Ok(false),
-        Some("" | "1" | "true") => Ok(true),
-        Some(v) => Err(format!(
-            "unexpected value '{v}' for '--{key}' found; no more were expected"
-        )),
-    }
 }
 
 /// An optional page number within `ok`.
@@ -435,7 +480,10 @@ fn number(
         None => Ok(None),
         Some(v) => match v.parse::<f64>() {
             Ok(x) if x.is_finite() && ok(x) => Ok(Some(x)),
-            _ => Err(format!("invalid value '{v}' for {key}: expected {allowed}")),
+            _ => Err(format!(
+                "invalid value '{}' for {key}: expected {allowed}",
+                cli::quoted(v)
+            )),
         },
     }
 }
@@ -455,6 +503,7 @@ fn shell_quote(s: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use specgen::{Cmf, Method};
 
     #[test]
     fn defaults_are_the_command_lines() {
@@ -470,14 +519,16 @@ mod tests {
     fn a_shared_link_reads_as_its_flags() {
         let s = parse("?n=8&method=spectral&material=bk7&frames=4&format=wgsl&snippet").unwrap();
         assert_eq!(s.config.samples, 8);
-        assert_eq!(s.config.method, Method::Spectral);
+        let Method::Spectral(spectral) = s.config.method else {
+            panic!("{:?}", s.config.method)
+        };
+        assert_eq!(spectral.frames, 4);
         assert_eq!(
             s.config.cmf,
             Cmf::Cie1931,
             "the spectral method's default observer"
         );
         assert_eq!(s.config.material.map(|m| m.name), Some("N-BK7"));
-        assert_eq!(s.config.frames, 4);
         assert_eq!(s.format, Format::Wgsl);
         assert!(s.options.snippet && !s.options.debug);
         assert_eq!(
@@ -512,7 +563,7 @@ mod tests {
             "invalid value 'prism' for '--method <METHOD>' (allowed: diagonal, spectral)"
         );
         assert_eq!(
-            parse("frames=0").unwrap_err(),
+            parse("method=spectral&frames=0").unwrap_err(),
             "invalid value '0' for '--frames <M>': expected an integer from 1 to 1024"
         );
         assert!(parse("material=unobtainium").unwrap_err().starts_with(
@@ -523,10 +574,6 @@ mod tests {
             "unexpected value 'yes' for '--snippet' found; no more were expected"
         );
         assert_eq!(
-            parse("bogus=1").unwrap_err(),
-            "unknown setting 'bogus' in the address"
-        );
-        assert_eq!(
             parse("backend=vulkan").unwrap_err(),
             "invalid value 'vulkan' for backend (allowed: auto, webgpu, webgl2)"
         );
@@ -534,14 +581,161 @@ mod tests {
             parse("ior=0.5").unwrap_err(),
             "invalid value '0.5' for ior: expected a number from 1 to 4"
         );
+        // What the command line refuses for the method, the address does too.
+        assert_eq!(
+            parse("method=spectral&no-correct").unwrap_err(),
+            "invalid --no-correct for --method spectral: the spectral method's matrices always \
+             sum to the identity (--no-correct applies to --method diagonal only)"
+        );
+        assert!(
+            parse("basis=fitted")
+                .unwrap_err()
+                .starts_with("invalid --basis for --method diagonal: ")
+        );
+    }
+
+    #[test]
+    fn echoed_values_are_cut_as_the_command_line_cuts_them() {
+        let long = "9".repeat(60);
+        let e = parse(&format!("n={long}")).unwrap_err();
+        assert_eq!(
+            e,
+            format!(
+                "invalid value '{}…' for '--n <INT>': expected an integer from 3 to 1024",
+                "9".repeat(40)
+            )
+        );
+        let e = parse(&format!("backend=%0A{long}")).unwrap_err();
+        assert!(e.starts_with("invalid value '\\n999"), "{e}");
+        assert!(!e.contains('\n') && e.contains('…'), "{e}");
+    }
+
+    #[test]
+    fn unknown_keys_are_ignored_and_listed_once() {
+        let s = parse("fbclid=abc&n=8&utm_source=x&fbclid=def").unwrap();
+        assert_eq!(s.config.samples, 8);
+        assert_eq!(
+            ignored("fbclid=abc&n=8&utm_source=x&fbclid=def"),
+            ["fbclid", "utm_source"]
+        );
+        assert!(ignored("n=8&spread=4&verify").is_empty());
+        // The command line's other flags are not the page's.
+        assert_eq!(
+            ignored("output=x.txt&list-materials"),
+            ["output", "list-materials"]
+        );
+    }
+
+    #[test]
+    fn the_working_space_flags_are_read() {
+        let s = parse("colour-space=display-p3&method=spectral").unwrap();
+        assert_eq!(s.config.colour_space.name(), "display-p3");
+        assert_eq!(
+            s.command_line(),
+            "specgen --method spectral --colour-space display-p3"
+        );
+        let s = parse("primaries=0.68,0.32,0.265,0.69,0.15,0.06&white=0.3127,0.329").unwrap();
+        assert!(!s.config.colour_space.is_srgb());
+        assert_eq!(
+            parse("white=0.3,0.3").unwrap_err(),
+            "the following required arguments were not provided: --primaries <xr,yr,xg,yg,xb,yb>"
+        );
+    }
+
+    #[test]
+    fn inactive_keys_are_the_other_methods() {
+        assert_eq!(inactive(MethodKind::Diagonal), ["basis", "frames"]);
+        assert_eq!(
+            inactive(MethodKind::Spectral),
+            ["mode", "min", "max", "no-correct"]
+        );
+    }
+
+    #[test]
+    fn controls_describe_every_key_in_help_order() {
+        let controls = controls();
+        let keys: Vec<&str> = controls.iter().map(|c| c.key).collect();
+        assert_eq!(
+            keys,
+            [
+                "n",
+                "mode",
+                "min",
+                "max",
+                "dispersion",
+                "cmf",
+                "lut",
+                "analytic",
+                "method",
+                "material",
+                "basis",
+                "colour-space",
+                "primaries",
+                "white",
+                "frames",
+                "no-correct",
+                "reference-line",
+                "format",
+                "debug",
+                "snippet",
+                "background",
+                "spread",
+                "medium",
+                "ior",
+                "abbe",
+                "gltf-dispersion",
+                "backend",
+                "verify",
+            ]
+        );
+        let json = serde_json::to_value(&controls).unwrap();
+        assert_eq!(
+            json[0],
+            serde_json::json!({
+                "key": "n", "flag": "--n", "label": "N", "kind": "int", "default": "4",
+                "help": "Number of wavelength samples N (an integer from 3 to 1024; fraunhofer takes 3 or 4).",
+                "methods": null, "doc": "cli.md#generation-flags", "group": "constants",
+            })
+        );
+        let mode = &json[1];
+        assert_eq!(
+            mode["choices"],
+            serde_json::json!(["fraunhofer", "gaussian", "linear"])
+        );
+        assert_eq!(mode["methods"], serde_json::json!(["diagonal"]));
+        let material = controls.iter().find(|c| c.key == "material").unwrap();
+        assert!(
+            material
+                .choices
+                .as_ref()
+                .unwrap()
+                .contains(&"N-BK7".to_string())
+        );
+        let space = controls.iter().find(|c| c.key == "colour-space").unwrap();
+        assert_eq!(space.choices.as_ref().unwrap()[0], "srgb");
+        for c in &controls {
+            assert_eq!(c.choices.is_some(), c.kind == "choice", "{}", c.key);
+            assert!(!c.label.is_empty() && !c.help.is_empty(), "{}", c.key);
+            let page = matches!(c.group, "scene" | "page");
+            assert_eq!(c.flag.is_none(), page, "{}", c.key);
+            // Every default is a value the key accepts.
+            if let Some(default) = c.default {
+                let method = c.methods.as_ref().map_or("diagonal", |m| m[0]);
+                let query = format!("method={method}&{}={default}", c.key);
+                assert!(parse(&query).is_ok(), "{query}");
+            }
+        }
     }
 
     #[test]
     fn values_are_decoded_and_quoted_back() {
-        let s = parse("material=fused%20quartz&medium=water&min=400.5").unwrap();
+        let s = parse("material=fused%20quartz&medium=water&mode=linear&min=400.5").unwrap();
         assert_eq!(s.config.material.map(|m| m.name), Some("fused-silica"));
         assert_eq!(s.scene.medium, "water");
-        assert_eq!(s.config.min_nm, 400.5);
+        let Method::Diagonal(diagonal) = s.config.method else {
+            panic!("{:?}", s.config.method)
+        };
+        assert_eq!(diagonal.range.min_nm, 400.5);
         assert_eq!(shell_quote("fused quartz"), "'fused quartz'");
         assert_eq!(shell_quote("it's"), r"'it'\''s'");
         assert!(parse("n=%zz").is_err());

@@ -1,18 +1,13 @@
 //! The `specgen` command: parse flags, build the table, write it out.
 
-mod cli;
 mod interrupt;
-mod message;
 mod output;
 mod pictures;
 mod report;
 
-use clap::error::ErrorKind;
-use clap::{CommandFactory, FromArgMatches};
-use cli::Cli;
-use message::{describe, one_line};
 use output::Output;
-use specgen::emit::{EmitOptions, Format, write_frames};
+use specgen::cli::{Request, Stop, describe};
+use specgen::emit::{Format, write_frames};
 use std::io::{IsTerminal, Write};
 use std::process::ExitCode;
 
@@ -31,61 +26,45 @@ fn main() -> ExitCode {
 }
 
 fn run() -> Result<(), String> {
-    let matches = match Cli::command().try_get_matches() {
-        Ok(m) => m,
-        Err(e) if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) => {
-            // Help and version go to stdout with status 0, unless they cannot.
-            return print_help(&e);
+    let request = match specgen::cli::parse(std::env::args_os()) {
+        Ok(request) => request,
+        // Help and version go to stdout with status 0, unless they cannot.
+        Err(Stop::Help { text, styled }) => {
+            return print_help(if std::io::stdout().is_terminal() {
+                &styled
+            } else {
+                &text
+            });
         }
-        Err(e) => return Err(one_line(&e)),
+        Err(Stop::Refused(message)) => return Err(message),
     };
-    let cli = Cli::from_arg_matches(&matches).map_err(|e| one_line(&e))?;
-    if let Some(cli::Command::Eval(args)) = &cli.command {
-        let sub = matches
-            .subcommand_matches("eval")
-            .expect("the eval subcommand matched");
-        let output = Output::open(args.output.as_deref())?;
-        let config = args.generation.config(sub).map_err(|e| describe(&e))?;
-        let text = report::eval(&config, args).map_err(|e| describe(&e))?;
-        return output.write_bytes(text.as_bytes());
+    match request {
+        Request::Table(r) => {
+            let output = Output::open(r.output.as_deref())?;
+            let frames = specgen::generate_frames(&r.config).map_err(|e| describe(&e))?;
+            output.write(|w| write_frames(&frames, r.format, r.options, w))
+        }
+        Request::ListMaterials { format, output } => {
+            let output = Output::open(output.as_deref())?;
+            let text = match format {
+                Format::Json => report::materials_json(),
+                _ => report::materials(),
+            };
+            output.write_bytes(text.as_bytes())
+        }
+        Request::Eval(r) => {
+            let output = Output::open(r.output.as_deref())?;
+            let text = report::eval(&r).map_err(|e| describe(&e))?;
+            output.write_bytes(text.as_bytes())
+        }
+        Request::Plot(r) => pictures::plot(&r),
+        Request::Preview(r) => pictures::preview(&r),
     }
-    match &cli.command {
-        Some(cli::Command::Plot(args)) => return pictures::plot(args, &matches),
-        Some(cli::Command::Preview(args)) => return pictures::preview(args, &matches),
-        _ => {}
-    }
-    let output = Output::open(cli.output.as_deref())?;
-    if cli.list_materials {
-        let text = match cli.format {
-            Format::Text => report::materials(),
-            Format::Json => report::materials_json(),
-            other => {
-                return Err(format!(
-                    "invalid --format for --list-materials: '{}' (allowed: text, json)",
-                    other.name()
-                ));
-            }
-        };
-        return output.write_bytes(text.as_bytes());
-    }
-    let config = cli.generation.config(&matches).map_err(|e| describe(&e))?;
-    let frames = specgen::generate_frames(&config).map_err(|e| describe(&e))?;
-    let options = EmitOptions {
-        debug: cli.debug,
-        snippet: cli.snippet,
-    };
-    output.write(|w| write_frames(&frames, cli.format, options, w))
 }
 
 /// `--help` or `--version` on standard output; a failed write is an error.
-fn print_help(e: &clap::Error) -> Result<(), String> {
-    let stdout = std::io::stdout();
-    let text = if stdout.is_terminal() {
-        e.render().ansi().to_string()
-    } else {
-        e.render().to_string()
-    };
-    let mut stdout = stdout.lock();
+fn print_help(text: &str) -> Result<(), String> {
+    let mut stdout = std::io::stdout().lock();
     match stdout
         .write_all(text.as_bytes())
         .and_then(|()| stdout.flush())

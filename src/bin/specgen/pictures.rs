@@ -1,12 +1,11 @@
 //! `specgen plot` and `specgen preview`: check the flags, draw, write the file.
 
-use crate::cli::{PlotArgs, PreviewArgs, compare_config};
 use crate::output::Output;
-use clap::ArgMatches;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use specgen::cli::{PlotRequest, PreviewRequest};
 use specgen::error::PictureError;
 use specgen::judge::plot::{self, PlotFormat};
-use specgen::judge::preview::{self, PreviewOptions, SceneKind};
+use specgen::judge::preview;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
@@ -14,10 +13,9 @@ use std::time::{Duration, Instant};
 /// A bar appears only once the work has taken this long.
 const PROGRESS_AFTER: Duration = Duration::from_millis(400);
 
-/// `specgen plot`; `matches` are the whole command line's.
-pub fn plot(args: &PlotArgs, matches: &ArgMatches) -> Result<(), String> {
-    let matches = own(matches, "plot");
-    let output = required_output(args.output.as_deref(), "a .png or .svg")?;
+/// `specgen plot`.
+pub fn plot(request: &PlotRequest) -> Result<(), String> {
+    let output = required_output(request.output.as_deref(), "a .png or .svg")?;
     let format = PlotFormat::of_path(output).ok_or_else(|| {
         format!(
             "invalid --output '{}': unknown extension (allowed: .png, .svg)",
@@ -25,12 +23,7 @@ pub fn plot(args: &PlotArgs, matches: &ArgMatches) -> Result<(), String> {
         )
     })?;
     let destination = Output::open(Some(output))?;
-    let config = args
-        .generation
-        .config(matches)
-        .map_err(|e| crate::message::describe(&e))?;
-    let size = (args.size.0 as u32, args.size.1 as u32);
-    let bytes = plot::plot(&config, format, size).map_err(|e| describe(&e, ""))?;
+    let bytes = plot::plot(&request.config, format, request.size).map_err(|e| describe(&e, ""))?;
     destination.write_bytes(&bytes)
 }
 
@@ -77,10 +70,9 @@ impl Progress {
     }
 }
 
-/// `specgen preview`; `matches` are the whole command line's.
-pub fn preview(args: &PreviewArgs, matches: &ArgMatches) -> Result<(), String> {
-    let matches = own(matches, "preview");
-    let output = required_output(args.output.as_deref(), "a .png")?;
+/// `specgen preview`.
+pub fn preview(request: &PreviewRequest) -> Result<(), String> {
+    let output = required_output(request.output.as_deref(), "a .png")?;
     if PlotFormat::of_path(output) != Some(PlotFormat::Png) {
         return Err(format!(
             "invalid --output '{}': unknown extension (allowed: .png)",
@@ -88,24 +80,11 @@ pub fn preview(args: &PreviewArgs, matches: &ArgMatches) -> Result<(), String> {
         ));
     }
     let destination = Output::open(Some(output))?;
-    let mut configs = vec![
-        args.generation
-            .config(matches)
-            .map_err(|e| crate::message::describe(&e))?,
-    ];
-    if let Some(flags) = &args.compare {
-        configs.push(compare_config(flags)?);
-    }
-    let default_size = match args.scene {
-        SceneKind::Glass => preview::DEFAULT_SIZE,
-        SceneKind::Eval => (preview::DEFAULT_SIZE.0, preview::EVAL_HEIGHT_PX),
-    };
-    let options = PreviewOptions {
-        scene: args.scene,
-        size: args.size.unwrap_or(default_size),
-        spread_px: args.spread,
-        medium: args.medium,
-    };
+    let configs: Vec<_> = std::iter::once(&request.config)
+        .chain(&request.compare)
+        .cloned()
+        .collect();
+    let options = &request.options;
     // Validate every configuration before the costly part.
     for (i, config) in configs.iter().enumerate() {
         specgen::generate_frames(config)
@@ -114,7 +93,7 @@ pub fn preview(args: &PreviewArgs, matches: &ArgMatches) -> Result<(), String> {
     let picture = preview::Picture::of_kind(options.scene, options.size, options.spread_px)
         .map_err(|e| describe(&e, ""))?;
     let bar = Progress::new("specgen preview", preview::work_rows(&picture, &configs));
-    let result = preview::compute(&configs, &options, &|rows| bar.inc(rows));
+    let result = preview::compute(&configs, options, &|rows| bar.inc(rows));
     bar.finish();
     let result = result.map_err(|e| describe(&e, ""))?;
     let png = result.png().map_err(|e| describe(&e, ""))?;
@@ -146,17 +125,10 @@ fn required_output<'a>(output: Option<&'a Path>, what: &str) -> Result<&'a Path,
     output.ok_or_else(|| format!("missing --output FILE ({what})"))
 }
 
-/// The subcommand's own matches, which the observer flags' order is read from.
-fn own<'a>(matches: &'a ArgMatches, name: &str) -> &'a ArgMatches {
-    matches
-        .subcommand_matches(name)
-        .expect("dispatched on this subcommand")
-}
-
 /// A picture error as one line naming the flag at fault.
 fn describe(e: &PictureError, prefix: &str) -> String {
     match e {
-        PictureError::Config(e) => format!("{prefix}{}", crate::message::describe(e)),
+        PictureError::Config(e) => format!("{prefix}{}", specgen::cli::describe(e)),
         PictureError::Spread { .. } => format!("invalid --spread: {e}"),
         PictureError::Size { .. } => format!("invalid --size: {e}"),
         PictureError::Drawing(_) => format!("cannot draw: {e}"),

@@ -1,25 +1,20 @@
 //! Text the command line prints besides the constants: the eval report and the
 //! material catalogue.
 
-use crate::cli::{EvalArgs, ReportFormat};
-use specgen::judge::eval::{self, EvalOptions, Report};
+use specgen::cli::{EvalRequest, ReportFormat};
+use specgen::judge::eval::{self, Report};
+use specgen::methods::spectral;
 use specgen::optics::materials;
-use specgen::{Config, Error};
+use specgen::{Config, Error, Method};
 
-/// Run `specgen eval` for `config` and render the report in the requested format.
-pub fn eval(config: &Config, args: &EvalArgs) -> Result<String, Error> {
-    let options = EvalOptions {
-        medium: args.medium,
-        scene: args.scene,
-        patch_px: args.patch,
-        phase: args.phase,
-        ..EvalOptions::default()
-    };
-    let bar = crate::pictures::Progress::new("specgen eval", eval::work_units(config, &options));
-    let report = eval::report_with_progress(config, &options, &|units| bar.inc(units));
+/// Run `specgen eval` and render the report in the requested format.
+pub fn eval(request: &EvalRequest) -> Result<String, Error> {
+    let (config, options) = (&request.config, &request.options);
+    let bar = crate::pictures::Progress::new("specgen eval", eval::work_units(config, options));
+    let report = eval::report_with_progress(config, options, &|units| bar.inc(units));
     bar.finish();
     let report = report?;
-    Ok(if args.format == ReportFormat::Json {
+    Ok(if request.format == ReportFormat::Json {
         let value = serde_json::json!({ "config": config, "report": report });
         let mut text = serde_json::to_string_pretty(&value).expect("a report always serialises");
         text.push('\n');
@@ -38,13 +33,12 @@ fn render(config: &Config, report: &Report) -> String {
         report.medium,
         config.samples,
         config.method.name(),
-        if config.method == specgen::Method::Spectral {
-            format!(", basis: {}", config.basis.name())
-        } else {
-            String::new()
+        match config.method {
+            Method::Spectral(spectral) => format!(", basis: {}", spectral.basis.name()),
+            Method::Diagonal(_) => String::new(),
         },
-        if config.frames > 1 {
-            format!(", {}-frame average", config.frames)
+        if config.method.frames() > 1 {
+            format!(", {}-frame average", config.method.frames())
         } else {
             String::new()
         },
@@ -61,7 +55,7 @@ fn render(config: &Config, report: &Report) -> String {
     }
     out.push_str(&format!(
         "per-nanometre limit of the {} basis (one matrix per nm: what N or M tends to)\n",
-        config.basis.name()
+        spectral::basis_of(config).name()
     ));
     stats_block(&mut out, report, |row| Some(row.limit));
     if let Some(first) = report.rows.first().filter(|r| !r.convergence.is_empty()) {
@@ -80,7 +74,7 @@ fn render(config: &Config, report: &Report) -> String {
         }
         out.push_str(&format!(
             "flicker: each of the {} frames against their average, mean over the frames\n",
-            config.frames
+            config.method.frames()
         ));
         stats_block(&mut out, report, |row| row.flicker);
     }

@@ -1,12 +1,14 @@
 //! Temporal sequences of the spectral method: each frame samples one stratum of
 //! every bin, and the frame average tends to the per-nanometre limit.
 
+use super::basis_of;
 use super::placement::{Placement, exponents_for};
 use super::response::{Response, STEP_NM};
 use crate::colour::grid::VisibleGrid;
 use crate::colour::matrix::Mat3;
 use crate::config::Config;
 use crate::error::Error;
+use crate::methods::{Method, Spectral};
 use crate::table::{Sample, Table};
 
 /// How the frames of a temporal sequence are built. `--frames` uses
@@ -97,14 +99,16 @@ impl FrameScheme {
     };
 }
 
-/// The per-nanometre limit of `config`'s basis and observer: one bin, with its
-/// own matrix and offset, per nanometre of 380–780 nm (what the method tends to
-/// as N grows).
+/// The per-nanometre limit of `config`'s basis ([`basis_of`]) and observer:
+/// one bin, with its own matrix and offset, per nanometre of 380–780 nm (what
+/// the method tends to as N grows).
 pub fn per_nanometre(config: &Config) -> Result<Table, Error> {
     let config = Config {
-        method: crate::Method::Spectral,
+        method: Method::Spectral(Spectral {
+            basis: basis_of(config),
+            frames: 1,
+        }),
         samples: 400,
-        frames: 1,
         ..config.clone()
     };
     let response = Response::new(&config)?;
@@ -117,7 +121,7 @@ pub fn per_nanometre(config: &Config) -> Result<Table, Error> {
 /// Build the table of `config` (validated first) with the spectral method and
 /// the default placement.
 ///
-/// (The first frame of its temporal sequence when [`Config::frames`] > 1.)
+/// (The first frame of its temporal sequence when it has several frames.)
 pub fn generate_frame(config: &Config, frame: usize) -> Result<Table, Error> {
     generate_frame_with(config, frame, FrameScheme::DEFAULT)
 }
@@ -132,17 +136,18 @@ pub fn generate_frame_with(
     config.validate()?;
     let response = Response::new(config)?;
     let placement = Placement::default_for(&response, config.samples);
-    if config.frames <= 1 {
+    let frames = config.method.frames();
+    if frames <= 1 {
         return Ok(response.table_at(config, &placement.edges, placement.wavelengths.as_deref()));
     }
-    let sequence = Sequence::new(&response, &placement.edges, config.frames, scheme);
+    let sequence = Sequence::new(&response, &placement.edges, frames, scheme);
     let slots: Vec<usize> = (0..config.samples)
-        .map(|n| sequence.slot(n, frame % config.frames))
+        .map(|n| sequence.slot(n, frame % frames))
         .collect();
     Ok(sequence.frame(config, &slots))
 }
 
-/// Every frame of `config`'s temporal sequence ([`Config::frames`] tables).
+/// Every frame of `config`'s temporal sequence ([`Method::frames`] tables).
 pub fn generate_frames(config: &Config) -> Result<Vec<Table>, Error> {
     generate_frames_with(config, FrameScheme::DEFAULT)
 }
@@ -152,16 +157,17 @@ pub fn generate_frames_with(config: &Config, scheme: FrameScheme) -> Result<Vec<
     config.validate()?;
     let response = Response::new(config)?;
     let placement = Placement::default_for(&response, config.samples);
-    if config.frames <= 1 {
+    let frames = config.method.frames();
+    if frames <= 1 {
         return Ok(vec![response.table_at(
             config,
             &placement.edges,
             placement.wavelengths.as_deref(),
         )]);
     }
-    let sequence = Sequence::new(&response, &placement.edges, config.frames, scheme);
+    let sequence = Sequence::new(&response, &placement.edges, frames, scheme);
     let slots = sequence.all_slots();
-    Ok((0..config.frames)
+    Ok((0..frames)
         .map(|f| {
             let frame: Vec<usize> = slots.iter().map(|bin| bin[f]).collect();
             sequence.frame(config, &frame)

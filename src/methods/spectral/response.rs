@@ -36,7 +36,7 @@ impl Response {
             .collect();
         // The working space's RGB, and the basis reading that RGB as a spectrum.
         let to_rgb = config.colour_space.from_xyz();
-        let basis = config.basis.in_space(&config.colour_space);
+        let basis = super::basis_of(config).in_space(&config.colour_space);
         let mut y_norm = 0.0;
         let mut raw = Vec::with_capacity(cells);
         for &l in &lambda {

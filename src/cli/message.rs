@@ -1,7 +1,9 @@
-//! Every refusal as one line: clap's errors and the library's.
+//! Every refusal as one line: the library's errors, named by the flag at
+//! fault, and clap's.
 
-use clap::error::{ContextKind, ContextValue};
-pub use specgen::flags::describe;
+use super::values::space_names;
+use crate::error::{Error, Setting};
+use clap::error::{ContextKind, ContextValue, ErrorKind};
 
 /// Longest part of a value a message quotes, in characters.
 const QUOTED_CHARS: usize = 40;
@@ -17,9 +19,52 @@ pub fn quoted(value: &str) -> String {
     format!("{head}…")
 }
 
+/// The long flag that sets `setting`.
+fn flag(setting: Setting) -> &'static str {
+    match setting {
+        Setting::Samples => "--n",
+        Setting::Mode => "--mode",
+        Setting::Min => "--min",
+        Setting::Max => "--max",
+        Setting::Cmf => "--cmf",
+        Setting::Material => "--material",
+        Setting::Frames => "--frames",
+        Setting::ColourSpace => "--colour-space",
+        Setting::Primaries => "--primaries",
+        Setting::White => "--white",
+    }
+}
+
+/// `e` as one line naming the flags at fault and, where a flag is the way out,
+/// which one.
+pub fn describe(e: &Error) -> String {
+    let flags = match e {
+        Error::EmptyRange { .. } | Error::NoResponse { .. } | Error::NotFinite { .. } => {
+            "--min/--max".to_string()
+        }
+        Error::MaterialRange { material, .. } => format!("--min/--max for --material {material}"),
+        Error::RangeOutsideTable { table, .. } => format!("--min/--max for --cmf {table}"),
+        Error::FraunhoferCount { .. } => "--n for --mode fraunhofer".to_string(),
+        _ => flag(e.setting()).to_string(),
+    };
+    let hint: &str = match e {
+        Error::UnknownMaterial { .. } => " (see --list-materials)",
+        Error::NoResponse { .. } => " (--no-correct)",
+        Error::UnknownColourSpace { .. } => &space_names(),
+        Error::InvalidPrimaries {
+            setting: Setting::White,
+            ..
+        } => " (x,y inside the primaries' triangle, e.g. 0.3127,0.3290 for D65)",
+        Error::InvalidPrimaries { .. } => {
+            " (xr,yr,xg,yg,xb,yb: six finite numbers, three non-collinear points)"
+        }
+        _ => "",
+    };
+    format!("invalid {flags}: {e}{hint}")
+}
+
 /// A clap error as one line: its headline, plus the allowed values or a suggestion.
 pub fn one_line(e: &clap::Error) -> String {
-    use clap::error::ErrorKind;
     let context = |kind| match e.get(kind) {
         Some(ContextValue::String(s)) => Some(s.as_str()),
         _ => None,
@@ -53,7 +98,7 @@ pub fn one_line(e: &clap::Error) -> String {
         }
     };
     // A missing argument is named on the lines below the headline.
-    if e.kind() == clap::error::ErrorKind::MissingRequiredArgument {
+    if e.kind() == ErrorKind::MissingRequiredArgument {
         if let Some(ContextValue::Strings(missing)) = e.get(ContextKind::InvalidArg) {
             line.push_str(&format!(" {}", missing.join(", ")));
         }
@@ -82,4 +127,32 @@ pub fn one_line(e: &clap::Error) -> String {
             escaped
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_the_flag_and_the_way_out() {
+        let e = Error::UnknownMaterial {
+            name: "glas".into(),
+        };
+        assert_eq!(
+            describe(&e),
+            "invalid --material: unknown material 'glas' (see --list-materials)"
+        );
+        let e = Error::FraunhoferCount { got: 5 };
+        assert_eq!(
+            describe(&e),
+            "invalid --n for --mode fraunhofer: the Fraunhofer lines come in sets of 3 (F, D, C) or 4 (F, e, D, C), got 5"
+        );
+    }
+
+    #[test]
+    fn quoted_values_stay_on_one_short_line() {
+        assert_eq!(quoted("a\nb"), "a\\nb");
+        let long = "x".repeat(100);
+        assert_eq!(quoted(&long), format!("{}…", "x".repeat(40)));
+    }
 }

@@ -1,0 +1,136 @@
+//! The clap commands, built from [`FLAGS`](super::FLAGS).
+
+use super::vocabulary::{Flag, Kind, Scope, flags};
+use clap::{Arg, ArgAction, Command};
+
+/// The section `--mode`'s help points at, in every command's `--help`.
+macro_rules! choosing_a_mode {
+    () => {
+        "\
+Choosing a mode:
+  fraunhofer  (default) F, e, D, C lines (n = 4) or F, D, C (n = 3), unit weights.
+              A wide, reliable colour spread: the strongest visible 'rainbow' for
+              artistic control. --min/--max do not apply.
+  gaussian    Gauss-Legendre quadrature over --min..--max: the most accurate
+              integration of smooth spectra, so colours stay right when the
+              dispersion is subtle. Any n from 3.
+  linear      Evenly spaced samples from --min to --max, both ends included.
+
+The modes and --min/--max are the diagonal method's: --method spectral places its
+own bins and refuses them. Wavelengths (--min, --max) are accepted from 1 to
+100000 nm; a material's formula only over its published range joined with
+380-780 nm (see --list-materials -f json).
+"
+    };
+}
+
+/// After the flags of `specgen eval`, `plot` and `preview`.
+const SUBCOMMAND_LONG_HELP: &str = concat!(
+    choosing_a_mode!(),
+    "
+Errors exit with status 2 and one line on stderr; nothing is written to stdout
+or to --output."
+);
+
+const AFTER_LONG_HELP: &str = concat!(
+    choosing_a_mode!(),
+    "
+The shader consumes the output as:
+  ior_n  = ior + ((ior - 1) / V) * offsets[n]      (glTF: (ior - 1) * dispersion / 20)
+  colour = max(K0 * s0 + K1 * s1 + ... , 0)         s_n: background through ior_n
+
+Errors exit with status 2 and one line on stderr; nothing is written to stdout
+or to --output."
+);
+
+/// The `specgen` command: the table's flags and the subcommands.
+pub fn specgen() -> Command {
+    with_flags(Command::new("specgen"), Scope::Table)
+        .version(env!("CARGO_PKG_VERSION"))
+        .about(
+            "Generates the per-wavelength matrices K_n and IOR offsets a real-time shader \
+             needs to render dispersion in an RGB pipeline",
+        )
+        .after_long_help(AFTER_LONG_HELP)
+        .args_conflicts_with_subcommands(true)
+        .propagate_version(true)
+        .subcommand(subcommand(
+            "eval",
+            Scope::Eval,
+            "Score a configuration against a dense spectral render of measured reflectance \
+             spectra seen through glass (mean, p99 and max CIEDE2000 at F-C spreads of 2, 8 \
+             and 32 px), beside the diagonal method's best mode at the same N",
+        ))
+        .subcommand(subcommand(
+            "plot",
+            Scope::Plot,
+            "Draw one figure of a configuration: the matching functions (and the spectral \
+             method's upsampling basis), the sample wavelengths with their bins or weights, \
+             the IOR offsets against wavelength and every K_n as a 3x3 heat-map",
+        ))
+        .subcommand(subcommand(
+            "preview",
+            Scope::Preview,
+            "Render a dispersive scene through glass three ways: the dense spectral truth (1 \
+             nm), this configuration's N-sample approximation and their per-pixel CIEDE2000, \
+             with its mean in the caption and on standard output",
+        ))
+}
+
+fn subcommand(name: &'static str, scope: Scope, about: &'static str) -> Command {
+    with_flags(Command::new(name), scope)
+        .about(about)
+        .after_long_help(SUBCOMMAND_LONG_HELP)
+}
+
+/// The flags of `scope` without a program name, help or version: an options
+/// object's, or `--compare`'s.
+pub fn bare(name: &'static str, scope: Scope) -> Command {
+    with_flags(Command::new(name), scope)
+        .no_binary_name(true)
+        .disable_help_flag(true)
+        .disable_version_flag(true)
+}
+
+/// `cmd` with the flags of `scope`; a flag given twice takes its last value,
+/// as getopt does.
+fn with_flags(cmd: Command, scope: Scope) -> Command {
+    cmd.args_override_self(true).args(flags(scope).map(arg))
+}
+
+fn arg(flag: &'static Flag) -> Arg {
+    // As clap's derive writes a one-sentence doc comment: no final full stop.
+    let help = flag.help.strip_suffix('.').unwrap_or(flag.help);
+    let mut arg = Arg::new(flag.key).long(flag.key).help(help);
+    if let Some(short) = flag.short {
+        arg = arg.short(short);
+    }
+    if let Some(alias) = flag.alias {
+        arg = arg.visible_alias(alias);
+    }
+    if let Some(default) = flag.default {
+        arg = arg.default_value(default);
+    }
+    if let Some(other) = flag.conflicts_with {
+        arg = arg.conflicts_with(other);
+    }
+    if let Some(other) = flag.requires {
+        arg = arg.requires(other);
+    }
+    match (flag.kind, flag.parser) {
+        (Kind::Switch, _) | (_, None) => arg.action(ArgAction::SetTrue),
+        (kind, Some(parser)) => arg
+            .action(ArgAction::Set)
+            .value_name(flag.value_name)
+            // A lookup's names are for controls; its text says what it takes.
+            .hide_possible_values(
+                parser()
+                    .possible_values()
+                    .is_some_and(|mut names| names.all(|name| name.is_hide_set())),
+            )
+            .value_parser(parser())
+            // A number or a list may start with a minus sign; a value that
+            // looks like a flag is then refused by its parser, naming it.
+            .allow_hyphen_values(matches!(kind, Kind::Int | Kind::Number | Kind::Text)),
+    }
+}

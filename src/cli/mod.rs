@@ -1,0 +1,151 @@
+//! The command line's vocabulary and parser (feature `cli`): every flag is
+//! described once, in [`FLAGS`], and [`parse`] reads a `specgen` command line
+//! into a [`Request`], refusing what the command line refuses with the one
+//! line it prints after `specgen: `.
+//!
+//! It is built for every front end that takes these flags: the binary, the
+//! playground (whose address is an options object, compiled to WebAssembly)
+//! and any other that reads options keyed by the long flags, through
+//! [`options`]:
+//!
+//! ```
+//! use specgen::cli::options;
+//! use specgen::MethodKind;
+//!
+//! let request = options([("n", "8"), ("method", "spectral"), ("material", "N-BK7"),
+//!                        ("frames", "16"), ("snippet", "true")])?;
+//! assert_eq!(request.config.samples, 8);
+//! assert_eq!(request.config.method.kind(), MethodKind::Spectral);
+//! assert!(request.options.snippet);
+//! assert_eq!(request.args.join(" "),
+//!            "--n 8 --method spectral --material N-BK7 --frames 16 --snippet");
+//!
+//! // A setting the spectral method does not read is refused, naming it.
+//! assert_eq!(
+//!     options([("method", "spectral"), ("mode", "gaussian")]).unwrap_err(),
+//!     "invalid --mode for --method spectral: the spectral method places its own bins \
+//!      over 380-780 nm (--mode applies to --method diagonal only)"
+//! );
+//! # Ok::<(), String>(())
+//! ```
+//!
+//! Library errors describe what is wrong with a [`Config`](crate::Config);
+//! [`describe`] names the flag at fault, so that a refused setting reads the
+//! same wherever it is shown.
+
+mod command;
+mod message;
+mod request;
+mod values;
+mod vocabulary;
+
+pub use message::{describe, one_line, quoted};
+pub use request::{EvalRequest, PlotRequest, PreviewRequest, Request, TableRequest};
+pub use vocabulary::{FLAGS, Flag, Group, Kind, Only, ReportFormat, Scope, flag, flags};
+
+use std::ffi::OsString;
+
+/// Why a command line stops before any work.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Stop {
+    /// `--help` or `--version`: print this on standard output and succeed.
+    Help {
+        /// Plain text.
+        text: String,
+        /// The same with ANSI styles, for a terminal.
+        styled: String,
+    },
+    /// A refusal: the one line to print after `specgen: `.
+    Refused(String),
+}
+
+/// The `specgen` command, as clap describes it (`--help`, completions).
+pub fn command() -> clap::Command {
+    command::specgen()
+}
+
+/// Read a `specgen` command line (the program name first).
+pub fn parse<I, T>(args: I) -> Result<Request, Stop>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    use clap::error::ErrorKind;
+    let matches = command::specgen()
+        .try_get_matches_from(args)
+        .map_err(|e| match e.kind() {
+            ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => Stop::Help {
+                text: e.render().to_string(),
+                styled: e.render().ansi().to_string(),
+            },
+            _ => Stop::Refused(one_line(&e)),
+        })?;
+    request::request(&matches).map_err(Stop::Refused)
+}
+
+/// Read an options object: `(key, value)` pairs whose keys are the table
+/// command's long flags without their dashes ([`Scope::Options`]). A switch
+/// is on for `""`, `"true"` or `"1"` and off for `"false"` or `"0"`; a key
+/// given twice takes its last value, and the last of `lut`, `analytic` and
+/// `cmf` wins, as on the command line. A refusal is the line the command line
+/// prints after `specgen: ` for the same flags.
+pub fn options<K, V>(pairs: impl IntoIterator<Item = (K, V)>) -> Result<TableRequest, String>
+where
+    K: AsRef<str>,
+    V: AsRef<str>,
+{
+    let mut args = Vec::new();
+    for (key, value) in pairs {
+        let (key, value) = (key.as_ref(), value.as_ref());
+        let is_switch = flag(Scope::Options, key).is_some_and(|f| f.kind == Kind::Switch);
+        match (is_switch, value) {
+            (true, "" | "true" | "1") => args.push(format!("--{key}")),
+            (true, "false" | "0") => {}
+            // The parser refuses a value for a switch, or an unknown key.
+            _ => args.push(format!("--{key}={value}")),
+        }
+    }
+    let matches = command::bare("specgen", Scope::Options)
+        .try_get_matches_from(args)
+        .map_err(|e| one_line(&e))?;
+    request::table(&matches)
+}
+
+/// The configuration `--compare FLAGS` describes.
+fn compare(flags: &str) -> Result<crate::Config, String> {
+    let words =
+        split_words(flags).ok_or_else(|| "invalid --compare: a quote is not closed".to_string())?;
+    let matches = command::bare("--compare", Scope::Compare)
+        .try_get_matches_from(words)
+        .map_err(|e| format!("invalid --compare: {}", one_line(&e)))?;
+    request::applicable(&matches).map_err(|e| format!("invalid --compare: {e}"))?;
+    request::resolve(&matches).map_err(|e| describe(&e))
+}
+
+/// Words separated by white space, with '…' and "…" quoting (for material
+/// names such as 'fused quartz'); `None` when a quote is left open.
+fn split_words(s: &str) -> Option<Vec<String>> {
+    let mut words = Vec::new();
+    let mut word: Option<String> = None;
+    let mut quote: Option<char> = None;
+    for c in s.chars() {
+        match (quote, c) {
+            (Some(q), c) if c == q => quote = None,
+            (Some(_), c) => word.get_or_insert_with(String::new).push(c),
+            (None, '\'' | '"') => {
+                quote = Some(c);
+                word.get_or_insert_with(String::new);
+            }
+            (None, c) if c.is_whitespace() => words.extend(word.take()),
+            (None, c) => word.get_or_insert_with(String::new).push(c),
+        }
+    }
+    if quote.is_some() {
+        return None;
+    }
+    words.extend(word);
+    Some(words)
+}
+
+#[cfg(test)]
+mod tests;

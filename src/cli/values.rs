@@ -1,0 +1,186 @@
+//! The value parsers of the command line, with its wording: `Err` is what
+//! follows "invalid value 'V' for 'FLAG': ".
+
+use crate::colour::working_space::ColourSpace;
+use crate::config::{MAX_FRAMES, MAX_SAMPLES, MAX_WAVELENGTH_NM, MIN_SAMPLES, MIN_WAVELENGTH_NM};
+use crate::judge::preview::MAX_SPREAD_PX;
+use crate::optics::materials::{self, Material};
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+use std::ffi::OsStr;
+
+/// `--n`: an integer from [`MIN_SAMPLES`] to [`MAX_SAMPLES`].
+pub fn count(s: &str) -> Result<usize, String> {
+    integer(s, MIN_SAMPLES, MAX_SAMPLES)
+}
+
+/// `--frames`: an integer from 1 to [`MAX_FRAMES`].
+pub fn frames(s: &str) -> Result<usize, String> {
+    integer(s, 1, MAX_FRAMES)
+}
+
+/// `--patch`: an integer from 4 to 4096 pixels.
+pub fn patch(s: &str) -> Result<usize, String> {
+    integer(s, 4, 4096)
+}
+
+fn integer(s: &str, min: usize, max: usize) -> Result<usize, String> {
+    match s.parse::<i64>() {
+        Ok(n) if (min as i64..=max as i64).contains(&n) => Ok(n as usize),
+        _ => Err(format!("expected an integer from {min} to {max}")),
+    }
+}
+
+/// `--material`, `--medium`: a catalogued material, by name or alias.
+pub fn material(s: &str) -> Result<&'static Material, String> {
+    materials::lookup(s).ok_or_else(|| {
+        let names: Vec<&str> = materials::all().iter().map(|m| m.name).collect();
+        format!("unknown material (allowed: {})", names.join(", "))
+    })
+}
+
+/// `--min`, `--max`: nanometres from [`MIN_WAVELENGTH_NM`] to [`MAX_WAVELENGTH_NM`].
+pub fn wavelength(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if (MIN_WAVELENGTH_NM..=MAX_WAVELENGTH_NM).contains(&v) => Ok(v),
+        _ => Err(format!(
+            "expected a number of nanometres from {MIN_WAVELENGTH_NM} to {MAX_WAVELENGTH_NM}"
+        )),
+    }
+}
+
+/// `--colour-space`: a named working space or an alias.
+pub fn colour_space(s: &str) -> Result<ColourSpace, String> {
+    ColourSpace::from_name(s).map_err(|_| format!("unknown colour space{}", space_names()))
+}
+
+/// ` (allowed: …)` listing every name `--colour-space` takes.
+pub(super) fn space_names() -> String {
+    let names: Vec<&str> = ColourSpace::NAMED
+        .iter()
+        .map(|s| s.name())
+        .chain(ColourSpace::ALIASES.iter().map(|a| a.0))
+        .collect();
+    format!(
+        " (allowed: {}; or --primaries for others)",
+        names.join(", ")
+    )
+}
+
+/// `--spread`: pixels from 0 to the preview's largest spread.
+pub fn spread(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if (0.0..=MAX_SPREAD_PX).contains(&v) => Ok(v),
+        _ => Err(format!(
+            "expected a number of pixels from 0 to {MAX_SPREAD_PX}"
+        )),
+    }
+}
+
+/// `--phase`: a fraction of a pixel in [0, 1).
+pub fn phase(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if (0.0..1.0).contains(&v) => Ok(v),
+        _ => Err("expected a fraction of a pixel from 0 up to (not including) 1".to_string()),
+    }
+}
+
+/// `--primaries`: xr,yr,xg,yg,xb,yb.
+pub fn primaries(s: &str) -> Result<[[f64; 2]; 3], String> {
+    let v = numbers(s, 6, "xr,yr,xg,yg,xb,yb")?;
+    Ok([[v[0], v[1]], [v[2], v[3]], [v[4], v[5]]])
+}
+
+/// `--white`: x,y.
+pub fn white(s: &str) -> Result<[f64; 2], String> {
+    let v = numbers(s, 2, "x,y")?;
+    Ok([v[0], v[1]])
+}
+
+/// `count` comma-separated finite numbers.
+fn numbers(s: &str, count: usize, what: &str) -> Result<Vec<f64>, String> {
+    let values: Option<Vec<f64>> = s
+        .split(',')
+        .map(|v| v.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
+        .collect();
+    match values {
+        Some(v) if v.len() == count => Ok(v),
+        _ => Err(format!(
+            "expected {what}: {count} finite numbers separated by commas"
+        )),
+    }
+}
+
+/// `preview --size`: WIDTHxHEIGHT within the preview's sides.
+pub fn preview_size(s: &str) -> Result<(usize, usize), String> {
+    use crate::judge::preview::{MAX_SIDE, MIN_SIDE};
+    sides(s, MIN_SIDE, MAX_SIDE)
+}
+
+/// `plot --size`: WIDTHxHEIGHT within the figure's sides.
+pub fn plot_size(s: &str) -> Result<(u32, u32), String> {
+    use crate::judge::plot::{MAX_SIDE, MIN_SIDE};
+    let (w, h) = sides(s, MIN_SIDE as usize, MAX_SIDE as usize)?;
+    Ok((w as u32, h as u32))
+}
+
+fn sides(s: &str, min: usize, max: usize) -> Result<(usize, usize), String> {
+    let side = |v: &str| v.parse::<usize>().ok().filter(|v| (min..=max).contains(v));
+    s.split_once(['x', 'X'])
+        .and_then(|(w, h)| Some((side(w)?, side(h)?)))
+        .ok_or_else(|| format!("expected WIDTHxHEIGHT, each an integer from {min} to {max}"))
+}
+
+/// A parser accepting exactly the names of `all`.
+pub(super) fn named<T>(
+    all: &'static [T],
+    name: fn(T) -> &'static str,
+) -> impl TypedValueParser<Value = T>
+where
+    T: Copy + Send + Sync + 'static,
+{
+    PossibleValuesParser::new(all.iter().map(|&v| name(v))).map(move |s| {
+        *all.iter()
+            .find(|&&v| name(v) == s)
+            .expect("the parser admitted only known names")
+    })
+}
+
+/// A parser that looks a value up with `parse` (which may accept aliases or
+/// any case) and offers `names` as hidden possible values: the choices a
+/// control shows, which `--help` leaves to the flag's own text (the
+/// catalogue is long; `--list-materials` prints it).
+#[derive(Clone)]
+pub(super) struct Lookup<T> {
+    pub parse: fn(&str) -> Result<T, String>,
+    pub names: fn() -> Vec<&'static str>,
+}
+
+impl<T: Clone + Send + Sync + 'static> TypedValueParser for Lookup<T> {
+    type Value = T;
+
+    fn parse_ref(
+        &self,
+        cmd: &clap::Command,
+        arg: Option<&clap::Arg>,
+        value: &OsStr,
+    ) -> Result<T, clap::Error> {
+        self.parse.parse_ref(cmd, arg, value)
+    }
+
+    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = PossibleValue> + '_>> {
+        let names = (self.names)().into_iter();
+        Some(Box::new(
+            names.map(|name| PossibleValue::new(name).hide(true)),
+        ))
+    }
+}
+
+/// The catalogue's names, for [`Lookup`].
+pub(super) fn material_names() -> Vec<&'static str> {
+    materials::all().iter().map(|m| m.name).collect()
+}
+
+/// The named working spaces, for [`Lookup`].
+pub(super) fn space_list() -> Vec<&'static str> {
+    ColourSpace::NAMED.iter().map(|s| s.name()).collect()
+}

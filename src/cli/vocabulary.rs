@@ -1,0 +1,721 @@
+//! Every flag of the command line, described once: [`FLAGS`].
+//!
+//! The parser (`specgen --help` included), an options object's keys (the
+//! playground's address, a JavaScript package), the playground's controls,
+//! the fuzz targets' words and the flag tables of docs/cli.md are all read
+//! from this table.
+
+use super::values::{self, Lookup, named};
+use crate::colour::basis::Basis;
+use crate::colour::observer::Cmf;
+use crate::config::ReferenceLine;
+use crate::emit::Format;
+use crate::judge::eval::SceneSet;
+use crate::judge::preview::SceneKind;
+use crate::methods::MethodKind;
+use crate::optics::dispersion::DispersionModel;
+use crate::sampling::Mode;
+use clap::builder::ValueParser;
+
+/// Where a flag is read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Scope {
+    /// `specgen` without a subcommand: the table.
+    Table,
+    /// An options object ([`options`](super::options)): the table's flags
+    /// that describe the constants and how they are written, without a file
+    /// to write or the catalogue to list.
+    Options,
+    /// `specgen eval`.
+    Eval,
+    /// `specgen plot`.
+    Plot,
+    /// `specgen preview`.
+    Preview,
+    /// The flags inside `specgen preview --compare '…'`.
+    Compare,
+}
+
+/// What a flag is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Group {
+    /// The settings that determine the numbers (every command takes them).
+    Constants,
+    /// How and where the table command writes them.
+    Output,
+    /// The scene, picture and report of `eval`, `plot` and `preview`.
+    Judge,
+}
+
+impl Group {
+    /// The name in the playground's description of its controls.
+    pub fn name(self) -> &'static str {
+        match self {
+            Group::Constants => "constants",
+            Group::Output => "output",
+            Group::Judge => "judge",
+        }
+    }
+}
+
+/// What a flag's value is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Kind {
+    /// No value: present or not.
+    Switch,
+    /// An integer.
+    Int,
+    /// A number.
+    Number,
+    /// One of a list of names ([`Flag::choices`]).
+    Choice,
+    /// Free text with its own syntax (a list of numbers, a size, flags).
+    Text,
+    /// A file to write.
+    File,
+}
+
+impl Kind {
+    /// The name in the playground's description of its controls.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Switch => "switch",
+            Kind::Int => "int",
+            Kind::Number => "number",
+            Kind::Choice => "choice",
+            Kind::Text => "text",
+            Kind::File => "file",
+        }
+    }
+}
+
+/// A flag one method reads and the other refuses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Only {
+    /// The method that reads it.
+    pub method: MethodKind,
+    /// Why the other method does not.
+    pub otherwise: &'static str,
+}
+
+/// One flag: everything the parser, `--help`, an options object, the
+/// playground and the docs know of it.
+#[derive(Debug, Clone, Copy)]
+pub struct Flag {
+    /// The long flag without its dashes (`n`, `colour-space`): also the key of
+    /// an options object and of the playground's address.
+    pub key: &'static str,
+    /// The one-letter flag, if any.
+    pub short: Option<char>,
+    /// Another long name, listed in `--help`.
+    pub alias: Option<&'static str>,
+    /// What its value is.
+    pub kind: Kind,
+    /// The value's name in `--help` (`INT`, `NM`); empty for a switch.
+    pub value_name: &'static str,
+    /// The value it takes when not given; `None` where it has none or where
+    /// it depends on other flags (the observer on the method, the basis on
+    /// the working space).
+    pub default: Option<&'static str>,
+    /// A few words naming it on a control.
+    pub label: &'static str,
+    /// One or two sentences: `--help`'s text, a control's and the docs'.
+    pub help: &'static str,
+    /// What it is about.
+    pub group: Group,
+    /// Where it is read.
+    pub scopes: &'static [Scope],
+    /// The method it belongs to, if only one reads it.
+    pub only: Option<Only>,
+    /// Where docs/ explains it: a file and an anchor (`cli.md#choosing-a-mode`).
+    pub doc: &'static str,
+    /// The value parser (none for a switch).
+    pub(super) parser: Option<fn() -> ValueParser>,
+    /// A flag it cannot be given with.
+    pub(super) conflicts_with: Option<&'static str>,
+    /// A flag it needs.
+    pub(super) requires: Option<&'static str>,
+}
+
+impl Flag {
+    /// `--key`.
+    pub fn long(&self) -> String {
+        format!("--{}", self.key)
+    }
+
+    /// The names a [`Kind::Choice`] takes, as `--help` and a control list them.
+    pub fn choices(&self) -> Option<Vec<String>> {
+        let parser = (self.parser?)();
+        let values = parser.possible_values()?;
+        Some(values.map(|v| v.get_name().to_string()).collect())
+    }
+
+    /// Whether the method `method` reads it.
+    pub fn applies_to(&self, method: MethodKind) -> bool {
+        self.only.is_none_or(|only| only.method == method)
+    }
+
+    /// Whether it is read in `scope`.
+    pub fn in_scope(&self, scope: Scope) -> bool {
+        self.scopes.contains(&scope)
+    }
+}
+
+/// Every command reads the constants' flags.
+const EVERY: &[Scope] = &[
+    Scope::Table,
+    Scope::Options,
+    Scope::Eval,
+    Scope::Plot,
+    Scope::Preview,
+    Scope::Compare,
+];
+
+/// The table's output flags that an options object takes too.
+const TABLE_OUTPUT: &[Scope] = &[Scope::Table, Scope::Options];
+
+/// What the rows below have unless they say otherwise.
+const BASE: Flag = Flag {
+    key: "",
+    short: None,
+    alias: None,
+    kind: Kind::Switch,
+    value_name: "",
+    default: None,
+    label: "",
+    help: "",
+    group: Group::Constants,
+    scopes: EVERY,
+    only: None,
+    doc: "cli.md#generation-flags",
+    parser: None,
+    conflicts_with: None,
+    requires: None,
+};
+
+const DIAGONAL_PLACEMENT: Option<Only> = Some(Only {
+    method: MethodKind::Diagonal,
+    otherwise: "the spectral method places its own bins over 380-780 nm",
+});
+
+/// Every flag, in the order `--help` lists them: the constants' flags, then
+/// the table's, then each subcommand's own.
+pub static FLAGS: &[Flag] = &[
+    Flag {
+        key: "n",
+        short: Some('n'),
+        alias: Some("samples"),
+        kind: Kind::Int,
+        value_name: "INT",
+        default: Some("4"),
+        label: "N",
+        help: "Number of wavelength samples N (an integer from 3 to 1024; fraunhofer takes 3 or 4).",
+        parser: Some(|| ValueParser::new(values::count)),
+        ..BASE
+    },
+    Flag {
+        key: "mode",
+        short: Some('m'),
+        kind: Kind::Choice,
+        value_name: "MODE",
+        default: Some("fraunhofer"),
+        label: "Mode",
+        help: "Sample placement: fraunhofer, gaussian or linear (see \"Choosing a mode\" in \
+               --help).",
+        only: DIAGONAL_PLACEMENT,
+        doc: "cli.md#choosing-a-mode",
+        parser: Some(|| ValueParser::new(named(&Mode::ALL, Mode::name))),
+        ..BASE
+    },
+    Flag {
+        key: "min",
+        short: Some('s'),
+        kind: Kind::Number,
+        value_name: "NM",
+        default: Some("420"),
+        label: "Shortest (nm)",
+        help: "Shortest wavelength in nm (gaussian and linear).",
+        only: DIAGONAL_PLACEMENT,
+        doc: "cli.md#choosing-a-mode",
+        parser: Some(|| ValueParser::new(values::wavelength)),
+        ..BASE
+    },
+    Flag {
+        key: "max",
+        short: Some('e'),
+        kind: Kind::Number,
+        value_name: "NM",
+        default: Some("680"),
+        label: "Longest (nm)",
+        help: "Longest wavelength in nm (gaussian and linear).",
+        only: DIAGONAL_PLACEMENT,
+        doc: "cli.md#choosing-a-mode",
+        parser: Some(|| ValueParser::new(values::wavelength)),
+        ..BASE
+    },
+    Flag {
+        key: "dispersion",
+        short: Some('p'),
+        kind: Kind::Choice,
+        value_name: "MODEL",
+        default: Some("cauchy"),
+        label: "IOR model",
+        help: "IOR offset model: cauchy (n = A + B/λ², closest to real glass) or linear \
+               (n = A + Bλ).",
+        parser: Some(|| ValueParser::new(named(&DispersionModel::ALL, DispersionModel::name))),
+        ..BASE
+    },
+    Flag {
+        key: "cmf",
+        kind: Kind::Choice,
+        value_name: "NAME",
+        label: "Observer",
+        help: "Colour matching functions: wyman (the analytic fit of CIE 1931; the default for \
+               --method diagonal, as the reference tool), cie1931-5nm (the CIE 1931 2° table at \
+               5 nm, 380-780 nm), or the CIE's 1 nm tables cie1931 (the default for --method \
+               spectral: sRGB and the evaluation are defined on it), cie1964 (10°), cie2015-2 \
+               and cie2015-10 (CIE 170-2 cone-fundamental observers).",
+        parser: Some(|| ValueParser::new(named(&Cmf::ALL, Cmf::name))),
+        ..BASE
+    },
+    Flag {
+        key: "lut",
+        short: Some('l'),
+        label: "CIE 1931 at 5 nm",
+        help: "Same as --cmf cie1931-5nm: the tabulated CIE 1931 observer (range must lie within \
+               380-780 nm).",
+        ..BASE
+    },
+    Flag {
+        key: "analytic",
+        short: Some('a'),
+        label: "Wyman fit",
+        help: "Same as --cmf wyman: the analytic fit (default). The last of --lut, --analytic and \
+               --cmf wins.",
+        ..BASE
+    },
+    Flag {
+        key: "method",
+        kind: Kind::Choice,
+        value_name: "METHOD",
+        default: Some("diagonal"),
+        label: "Method",
+        help: "How the matrices are built: diagonal (the specification's, as the reference tool \
+               does) or spectral (bins that partition 380-780 nm, each integrating the \
+               observer's response to an sRGB-upsampled spectrum: converges to a spectral \
+               render as N grows). --mode, --min, --max and --no-correct belong to the diagonal \
+               method, --basis and --frames to the spectral method; the other method refuses \
+               them.",
+        doc: "spectral.md",
+        parser: Some(|| ValueParser::new(named(&MethodKind::ALL, MethodKind::name))),
+        ..BASE
+    },
+    Flag {
+        key: "material",
+        kind: Kind::Choice,
+        value_name: "NAME",
+        label: "Material",
+        help: "Take the offsets from a catalogued material's measured dispersion instead of \
+               --dispersion (case-insensitive; see --list-materials).",
+        doc: "cli.md#reference-lines-and-materials",
+        parser: Some(|| {
+            ValueParser::new(Lookup {
+                parse: values::material,
+                names: values::material_names,
+            })
+        }),
+        ..BASE
+    },
+    Flag {
+        key: "basis",
+        kind: Kind::Choice,
+        value_name: "BASIS",
+        label: "Basis",
+        help: "Spectral-upsampling basis of the spectral method: mallett2019 (Mallett & Yuksel \
+               2019, smooth and within [0, 1]; built for sRGB and converted into other spaces), \
+               fitted (least squares on the training reflectances; about as accurate, less \
+               physical) or gamut (three smooth bands fitted to the working space's primaries). \
+               Default: the most accurate in the space (see docs/colour-spaces.md).",
+        only: Some(Only {
+            method: MethodKind::Spectral,
+            otherwise: "the diagonal method reads no colour as a spectrum",
+        }),
+        doc: "spectral.md#the-spectral-method---method-spectral",
+        parser: Some(|| ValueParser::new(named(&Basis::ALL, Basis::name))),
+        ..BASE
+    },
+    Flag {
+        key: "colour-space",
+        kind: Kind::Choice,
+        value_name: "NAME",
+        default: Some("srgb"),
+        label: "Colour space",
+        help: "The linear working colour space the matrices act on: srgb (alias rec709), \
+               display-p3 (alias p3-d65), rec2020, acescg (alias ap1) or aces2065-1. The ACES \
+               spaces take D65 content through a Bradford adaptation. See \
+               docs/colour-spaces.md for which engine renders in which.",
+        doc: "colour-spaces.md#picking-the-flag",
+        parser: Some(|| {
+            ValueParser::new(Lookup {
+                parse: values::colour_space,
+                names: values::space_list,
+            })
+        }),
+        conflicts_with: Some("primaries"),
+        ..BASE
+    },
+    Flag {
+        key: "primaries",
+        kind: Kind::Text,
+        value_name: "xr,yr,xg,yg,xb,yb",
+        label: "Primaries",
+        help: "A custom working space instead of --colour-space: the red, green and blue \
+               primaries as CIE 1931 xy chromaticities, xr,yr,xg,yg,xb,yb.",
+        doc: "colour-spaces.md#picking-the-flag",
+        parser: Some(|| ValueParser::new(values::primaries)),
+        ..BASE
+    },
+    Flag {
+        key: "white",
+        kind: Kind::Text,
+        value_name: "x,y",
+        label: "White point",
+        help: "The white point of --primaries, x,y (default D65, 0.3127,0.3290); a white other \
+               than D65 takes D65 content through a Bradford adaptation.",
+        doc: "colour-spaces.md#picking-the-flag",
+        parser: Some(|| ValueParser::new(values::white)),
+        requires: Some("primaries"),
+        ..BASE
+    },
+    Flag {
+        key: "frames",
+        kind: Kind::Int,
+        value_name: "M",
+        default: Some("1"),
+        label: "Frames",
+        help: "Number of per-frame sample sets M of the spectral method, for temporal \
+               accumulation (1 to 1024). Index the arrays with frame % M.",
+        only: Some(Only {
+            method: MethodKind::Spectral,
+            otherwise: "the diagonal method's error is a bias that per-frame jitter does not \
+                        average away",
+        }),
+        doc: "spectral.md#temporal-sample-sets---frames-m",
+        parser: Some(|| ValueParser::new(values::frames)),
+        ..BASE
+    },
+    Flag {
+        key: "no-correct",
+        short: Some('c'),
+        label: "Raw weights",
+        help: "Keep the diagonal method's raw weights instead of normalising Σ K_n to the \
+               identity.",
+        only: Some(Only {
+            method: MethodKind::Diagonal,
+            otherwise: "the spectral method's matrices always sum to the identity",
+        }),
+        ..BASE
+    },
+    Flag {
+        key: "reference-line",
+        kind: Kind::Choice,
+        value_name: "LINE",
+        default: Some("D"),
+        label: "Reference line",
+        help: "Reference lines for the base IOR and Abbe number: D (sodium 589.3 nm with F \
+               486.1, C 656.3; the reference tool's) or d (helium 587.56 nm with F 486.13, C \
+               656.27; glTF KHR_materials_dispersion's).",
+        doc: "cli.md#reference-lines-and-materials",
+        parser: Some(|| {
+            ValueParser::new(named(
+                &[ReferenceLine::SodiumD, ReferenceLine::HeliumD],
+                ReferenceLine::name,
+            ))
+        }),
+        ..BASE
+    },
+    // The table's own.
+    Flag {
+        key: "list-materials",
+        label: "List the materials",
+        help: "List the catalogued materials (for --material) with their n_d, V_d and sources, \
+               then exit.",
+        group: Group::Output,
+        scopes: &[Scope::Table],
+        doc: "cli.md#reference-lines-and-materials",
+        ..BASE
+    },
+    Flag {
+        key: "format",
+        short: Some('f'),
+        kind: Kind::Choice,
+        value_name: "FORMAT",
+        default: Some("text"),
+        label: "Format",
+        help: "Output format: text (rows, human-readable), glsl or cpp (constants to paste, \
+               matrices listed by columns as GLSL's mat3 constructor takes them), json (every \
+               setting and full-precision numbers, for tools), wgsl, hlsl (matrices by rows, \
+               apply with mul(K[n], s)), msl (Metal) or rust (K[n][row][column]): f32 constants \
+               to paste, with the sample wavelengths and usage in comments.",
+        group: Group::Output,
+        scopes: TABLE_OUTPUT,
+        doc: "shaders.md",
+        parser: Some(|| ValueParser::new(named(&Format::ALL, Format::name))),
+        ..BASE
+    },
+    Flag {
+        key: "output",
+        short: Some('o'),
+        kind: Kind::File,
+        value_name: "FILE",
+        label: "Output file",
+        help: "Write the output to FILE instead of standard output (atomically: the file is \
+               replaced only once everything succeeded).",
+        group: Group::Output,
+        scopes: &[Scope::Table],
+        doc: "cli.md#output--o",
+        parser: Some(|| clap::value_parser!(std::path::PathBuf).into()),
+        ..BASE
+    },
+    Flag {
+        key: "debug",
+        short: Some('d'),
+        label: "Sums",
+        help: "Also print Σ W_n and Σ K_n before the constants (as comments in glsl/cpp; json \
+               always carries both).",
+        group: Group::Output,
+        scopes: TABLE_OUTPUT,
+        doc: "shaders.md",
+        ..BASE
+    },
+    Flag {
+        key: "snippet",
+        label: "Helper functions",
+        help: "Also write helper functions beside the constants (glsl, wgsl, hlsl, msl, rust, \
+               cpp): the IOR of sample n from a base IOR and an Abbe number or glTF's \
+               dispersion, and the combination of the N fetched samples, clamped at 0.",
+        group: Group::Output,
+        scopes: TABLE_OUTPUT,
+        doc: "shaders.md#helper-functions---snippet",
+        ..BASE
+    },
+    // specgen eval.
+    Flag {
+        key: "format",
+        short: Some('f'),
+        kind: Kind::Choice,
+        value_name: "FORMAT",
+        default: Some("text"),
+        label: "Report format",
+        help: "Report format: text (a table) or json.",
+        group: Group::Judge,
+        scopes: &[Scope::Eval],
+        doc: "eval.md#specgen-eval",
+        parser: Some(|| ValueParser::new(named(&ReportFormat::ALL, ReportFormat::name))),
+        ..BASE
+    },
+    Flag {
+        key: "medium",
+        kind: Kind::Choice,
+        value_name: "NAME",
+        default: Some("N-BK7"),
+        label: "Medium",
+        help: "The medium the scene is seen through (a catalogued material).",
+        group: Group::Judge,
+        scopes: &[Scope::Eval, Scope::Preview],
+        doc: "eval.md#the-judging-scene",
+        parser: Some(|| {
+            ValueParser::new(Lookup {
+                parse: values::material,
+                names: values::material_names,
+            })
+        }),
+        ..BASE
+    },
+    Flag {
+        key: "scene",
+        kind: Kind::Choice,
+        value_name: "SET",
+        default: Some("judging"),
+        label: "Spectra",
+        help: "Which spectra the scene shows: judging (Ohta's ColorChecker and Luo's memory \
+               colours, held out from fitting), training (CIE 224 CES and CIE 13.3 TCS, what \
+               the spectral method's placement was fitted on) or wide-gamut (Gaussian LEDs and \
+               laser lines clipped into Rec.2020, mostly outside sRGB; held out from fitting).",
+        group: Group::Judge,
+        scopes: &[Scope::Eval],
+        doc: "eval.md#the-judging-scene",
+        parser: Some(|| ValueParser::new(named(&SceneSet::ALL, SceneSet::name))),
+        ..BASE
+    },
+    Flag {
+        key: "patch",
+        kind: Kind::Int,
+        value_name: "PX",
+        default: Some("32"),
+        label: "Patch width (px)",
+        help: "Width of each patch of the scene in pixels (4 to 4096).",
+        group: Group::Judge,
+        scopes: &[Scope::Eval],
+        doc: "eval.md#the-judging-scene",
+        parser: Some(|| ValueParser::new(values::patch)),
+        ..BASE
+    },
+    Flag {
+        key: "phase",
+        kind: Kind::Number,
+        value_name: "FRACTION",
+        default: Some("0.5"),
+        label: "Phase",
+        help: "Where in each pixel the scene is sampled, a fraction from 0 up to (not \
+               including) 1 (0.5: the pixel centre, as the benchmark defines it); other values \
+               show how much a score owes to where edges fall between pixel centres.",
+        group: Group::Judge,
+        scopes: &[Scope::Eval],
+        doc: "eval.md#the-judging-scene",
+        parser: Some(|| ValueParser::new(values::phase)),
+        ..BASE
+    },
+    Flag {
+        key: "output",
+        short: Some('o'),
+        kind: Kind::File,
+        value_name: "FILE",
+        label: "Report file",
+        help: "Write the report to FILE instead of standard output.",
+        group: Group::Judge,
+        scopes: &[Scope::Eval],
+        doc: "cli.md#output--o",
+        parser: Some(|| clap::value_parser!(std::path::PathBuf).into()),
+        ..BASE
+    },
+    // specgen plot.
+    Flag {
+        key: "output",
+        short: Some('o'),
+        kind: Kind::File,
+        value_name: "FILE",
+        label: "Figure file",
+        help: "Write the figure to FILE, a .png or .svg (atomically; required).",
+        group: Group::Judge,
+        scopes: &[Scope::Plot],
+        doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
+        parser: Some(|| clap::value_parser!(std::path::PathBuf).into()),
+        ..BASE
+    },
+    Flag {
+        key: "size",
+        kind: Kind::Text,
+        value_name: "WxH",
+        default: Some("1600x1200"),
+        label: "Figure size",
+        help: "Figure size in pixels, WIDTHxHEIGHT (each 64 to 8192).",
+        group: Group::Judge,
+        scopes: &[Scope::Plot],
+        doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
+        parser: Some(|| ValueParser::new(values::plot_size)),
+        ..BASE
+    },
+    // specgen preview.
+    Flag {
+        key: "output",
+        short: Some('o'),
+        kind: Kind::File,
+        value_name: "FILE",
+        label: "Picture file",
+        help: "Write the picture to FILE, a .png (atomically; required).",
+        group: Group::Judge,
+        scopes: &[Scope::Preview],
+        doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
+        parser: Some(|| clap::value_parser!(std::path::PathBuf).into()),
+        ..BASE
+    },
+    Flag {
+        key: "spread",
+        kind: Kind::Number,
+        value_name: "PX",
+        default: Some("32"),
+        label: "F-C spread (px)",
+        help: "F-C spread in pixels, 0 to 4096: how far apart the F and C lines land. The glass \
+               scene grows it from 0 at the left edge to this at the right; the eval scene uses \
+               it throughout.",
+        group: Group::Judge,
+        scopes: &[Scope::Preview],
+        doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
+        parser: Some(|| ValueParser::new(values::spread)),
+        ..BASE
+    },
+    Flag {
+        key: "size",
+        kind: Kind::Text,
+        value_name: "WxH",
+        label: "Panel size",
+        help: "Size of each panel in pixels, WIDTHxHEIGHT (each 16 to 8192; default 1920x1080). \
+               The eval scene is one pixel per column of its strip, so it takes only the height \
+               (default 64).",
+        group: Group::Judge,
+        scopes: &[Scope::Preview],
+        doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
+        parser: Some(|| ValueParser::new(values::preview_size)),
+        ..BASE
+    },
+    Flag {
+        key: "scene",
+        kind: Kind::Choice,
+        value_name: "NAME",
+        default: Some("glass"),
+        label: "Scene",
+        help: "What the scene shows: glass (measured reflectances, white bars on black and a \
+               checkerboard) or eval (exactly the strip specgen eval scores).",
+        group: Group::Judge,
+        scopes: &[Scope::Preview],
+        doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
+        parser: Some(|| ValueParser::new(named(&SceneKind::ALL, SceneKind::name))),
+        ..BASE
+    },
+    Flag {
+        key: "compare",
+        kind: Kind::Text,
+        value_name: "FLAGS",
+        label: "Compare with",
+        help: "Also render a second configuration, given as generation flags in one \
+               argument (e.g. --compare '-n 8 --method spectral'), with its own ΔE panel.",
+        group: Group::Judge,
+        scopes: &[Scope::Preview],
+        doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
+        parser: Some(|| ValueParser::new(clap::builder::StringValueParser::new())),
+        ..BASE
+    },
+];
+
+/// How `eval` writes its report.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ReportFormat {
+    /// A table for people.
+    Text,
+    /// One JSON object with the configuration and every figure.
+    Json,
+}
+
+impl ReportFormat {
+    /// Every report format, in the order `--help` lists them.
+    pub const ALL: [ReportFormat; 2] = [ReportFormat::Text, ReportFormat::Json];
+
+    /// The name used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            ReportFormat::Text => "text",
+            ReportFormat::Json => "json",
+        }
+    }
+}
+
+/// The flags read in `scope`, in `--help` order.
+pub fn flags(scope: Scope) -> impl Iterator<Item = &'static Flag> {
+    FLAGS.iter().filter(move |f| f.in_scope(scope))
+}
+
+/// The flag of `scope` named `key` (its long name or alias, without dashes).
+pub fn flag(scope: Scope, key: &str) -> Option<&'static Flag> {
+    flags(scope).find(|f| f.key == key || f.alias == Some(key))
+}
