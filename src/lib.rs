@@ -70,14 +70,18 @@
 //! - [`methods`]: the ways of building K_n (diagonal, spectral),
 //! - [`table`]: the result, one set of samples per frame,
 //! - [`emit`]: output formats and shader languages,
-//! - `judge` (feature `judge`): colour difference, `eval`, `preview`, `plot`.
+//! - `judge` (feature `judge`): colour difference, `eval`, `preview`, `plot`,
+//! - `cli` (feature `cli`): every flag of the command line, its parser and messages.
 //!
 //! # Features
 //! - `judge`: scoring and pictures (the `judge` module); pulls in palette, plotters, png
 //!   and the DejaVu font.
 //! - `parallel`: renders previews on every core with rayon.
-//! - `cli` (default): the `specgen` binary; implies `judge` and `parallel` and pulls
-//!   in clap, indicatif and tempfile.
+//! - `cli`: the command line's flag vocabulary and parser (`specgen::cli`), for any front
+//!   end that takes the same flags (it builds for wasm32); implies `judge` and pulls
+//!   in clap.
+//! - `binary` (default): the `specgen` binary; implies `cli` and `parallel` and pulls
+//!   in indicatif, tempfile, rustix and signal-hook.
 //!
 //! `default-features = false` leaves generation and emitting, which need only
 //! serde, serde_json and thiserror.

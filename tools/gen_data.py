@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Regenerate the published data tables in src/data/ from colour-science.
+"""Regenerate the published data tables in src/colour/data/ from colour-science.
 
 Usage (any machine with Python 3):
     python3 -m venv /tmp/venv && /tmp/venv/bin/pip install colour-science==0.4.7
@@ -17,7 +17,7 @@ from colour.characterisation import SDS_COLOURCHECKERS
 from colour.quality.datasets.tcs import SDS_TCS
 from colour.recovery import MSDS_BASIS_FUNCTIONS_sRGB_MALLETT2019
 
-OUT = pathlib.Path(__file__).resolve().parent.parent / "src" / "data"
+OUT = pathlib.Path(__file__).resolve().parent.parent / "src/colour/data"
 VERSION = colour.__version__
 
 

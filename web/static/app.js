@@ -21,14 +21,17 @@ function publish(changes) {
   $('status').textContent = JSON.stringify(status);
 }
 
-// Every control: address key, default (omitted from the address when equal).
-const CONTROLS = {
-  n: '4', method: 'diagonal', mode: 'fraunhofer', min: '420', max: '680',
-  dispersion: 'cauchy', material: '', cmf: '', basis: 'mallett2019', frames: '1',
-  'reference-line': 'D', 'no-correct': false,
-  background: 'glass', spread: '16', medium: '', ior: '', abbe: '', 'gltf-dispersion': '',
-  format: 'text', snippet: false, debug: false,
-};
+// The page's controls (element `c-KEY`), by address key.
+const CONTROL_KEYS = [
+  'n', 'method', 'mode', 'min', 'max', 'dispersion', 'material', 'cmf', 'basis', 'frames',
+  'reference-line', 'no-correct', 'background', 'spread', 'medium', 'ior', 'abbe',
+  'gltf-dispersion', 'format', 'snippet', 'debug',
+];
+// Each control's default, omitted from the address when equal ('' where the
+// library chooses), and the methods it applies to (null: every method): both
+// from Playground.flags(), the library's description of every key.
+let CONTROLS = {};
+let methodsOf = {};
 
 let playground;
 let renderer;
@@ -39,12 +42,16 @@ function cmfDefault(method) {
   return method === 'spectral' ? 'cie1931' : 'wyman';
 }
 
-/// The address the controls describe, defaults left out. The page's own
-/// `backend` and `verify` are carried over from the current address.
-function queryFromControls() {
+/// The address the controls describe, defaults left out, and the settings
+/// the chosen method does not read (unless `changed` is one: the library
+/// refuses it, as the command line does). The page's own `backend` and
+/// `verify` are carried over from the current address.
+function queryFromControls(changed) {
   const params = new URLSearchParams();
+  const method = $('c-method').value;
   for (const [key, fallback] of Object.entries(CONTROLS)) {
     const el = $(`c-${key}`);
+    if (methodsOf[key] && !methodsOf[key].includes(method) && key !== changed) continue;
     if (typeof fallback === 'boolean') {
       if (el.checked) params.append(key, '');
     } else {
@@ -213,7 +220,7 @@ function onControlChange(event) {
       cmf.value = cmfDefault(event.target.value);
     }
   }
-  const query = queryFromControls();
+  const query = queryFromControls(event ? event.target.id.replace(/^c-/, '') : null);
   history.replaceState(null, '', query ? `?${query}` : location.pathname);
   refresh().catch(fail);
 }
@@ -228,11 +235,18 @@ function fail(e) {
 async function start() {
   await init();
   playground = new Playground();
+  const described = Object.fromEntries(JSON.parse(Playground.flags()).map((f) => [f.key, f]));
+  for (const key of CONTROL_KEYS) {
+    const f = described[key];
+    CONTROLS[key] = f.kind === 'switch' ? false : (f.default ?? '');
+    methodsOf[key] = f.methods;
+  }
   const lists = JSON.parse(Playground.choices());
   for (const [id, values] of Object.entries(lists)) {
     if (id === 'material') fillSelect('c-material', ['', ...values], ['(the dispersion model)', ...values]);
     else if (id === 'medium') fillSelect('c-medium', ['', ...values], ['(the material, or N-BK7)', ...values]);
     else if (id === 'cmf') fillSelect('c-cmf', values);
+    else if (id === 'basis') fillSelect('c-basis', ['', ...values], ['(the best in the space)', ...values]);
     else fillSelect(`c-${id}`, values);
   }
   const wanted = new URLSearchParams(location.search).get('backend') ?? 'auto';
