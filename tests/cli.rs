@@ -291,6 +291,84 @@ fn spectral_flags_refuse_bad_values() {
 }
 
 #[test]
+fn a_flag_of_the_other_method_is_refused() {
+    let spectral = "for --method spectral: the spectral method";
+    for (args, start) in [
+        (
+            &["--method", "spectral", "--no-correct"][..],
+            "invalid --no-correct",
+        ),
+        (
+            &["--method", "spectral", "--mode", "gaussian"],
+            "invalid --mode",
+        ),
+        (&["--method", "spectral", "--min", "400"], "invalid --min"),
+        (&["--max", "700", "--method", "spectral"], "invalid --max"),
+    ] {
+        refused(args, &format!("{start} {spectral}"));
+    }
+    refused(
+        &["--basis", "fitted"],
+        "invalid --basis for --method diagonal: the diagonal method reads no colour as a spectrum (--basis applies to --method spectral only)",
+    );
+    refused(
+        &["--method", "diagonal", "--frames", "1"],
+        "invalid --frames for --method diagonal",
+    );
+    // In every command, and with nothing written to -o.
+    let dir = tempfile::tempdir().unwrap();
+    for (command, file) in [
+        ("eval", "r.txt"),
+        ("plot", "p.png"),
+        ("preview", "v.png"),
+        ("", "t.txt"),
+    ] {
+        let path = dir.path().join(file);
+        std::fs::write(&path, "keep me").unwrap();
+        let mut args: Vec<&str> = vec![
+            command,
+            "-o",
+            path.to_str().unwrap(),
+            "--method",
+            "spectral",
+            "-c",
+        ];
+        args.retain(|a| !a.is_empty());
+        refused(&args, "invalid --no-correct for --method spectral");
+        assert_eq!(
+            std::fs::read_to_string(&path).unwrap(),
+            "keep me",
+            "{command}"
+        );
+    }
+    let out = dir.path().join("c.png");
+    refused(
+        &[
+            "preview",
+            "-o",
+            out.to_str().unwrap(),
+            "--compare",
+            "-n 8 --method spectral -m linear",
+        ],
+        "invalid --compare: invalid --mode for --method spectral",
+    );
+    assert!(!out.exists());
+}
+
+#[test]
+fn the_spectral_json_says_what_its_matrices_do() {
+    let json = json_of(&["--method", "spectral", "-n", "5"]);
+    assert_eq!(json["config"]["correct"], true);
+    for key in ["mode", "min_nm", "max_nm"] {
+        assert_eq!(json["config"][key], Value::Null, "{key}");
+    }
+    assert_eq!(json["config"]["basis"], "mallett2019");
+    let json = json_of(&["-c", "-m", "linear", "-s", "400", "-e", "700"]);
+    assert_eq!(json["config"]["correct"], false);
+    assert_eq!(json["config"]["basis"], Value::Null);
+}
+
+#[test]
 fn materials_are_case_insensitive_and_listed() {
     let upper = specgen()
         .args(["--material", "N-BK7", "-f", "json"])

@@ -64,7 +64,7 @@ pub fn describe(e: &Error) -> String {
 }
 
 /// A clap error as one line: its headline, plus the allowed values or a suggestion.
-pub fn one_line(e: &clap::Error) -> String {
+pub(super) fn one_line(e: &clap::Error) -> String {
     let context = |kind| match e.get(kind) {
         Some(ContextValue::String(s)) => Some(s.as_str()),
         _ => None,

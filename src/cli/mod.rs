@@ -39,10 +39,11 @@ mod request;
 mod values;
 mod vocabulary;
 
-pub use message::{describe, one_line, quoted};
+pub use message::{describe, quoted};
 pub use request::{EvalRequest, PlotRequest, PreviewRequest, Request, TableRequest};
 pub use vocabulary::{FLAGS, Flag, Group, Kind, Only, ReportFormat, Scope, flag, flags};
 
+use message::one_line;
 use std::ffi::OsString;
 
 /// Why a command line stops before any work.
@@ -57,11 +58,6 @@ pub enum Stop {
     },
     /// A refusal: the one line to print after `specgen: `.
     Refused(String),
-}
-
-/// The `specgen` command, as clap describes it (`--help`, completions).
-pub fn command() -> clap::Command {
-    command::specgen()
 }
 
 /// Read a `specgen` command line (the program name first).
@@ -109,42 +105,6 @@ where
         .try_get_matches_from(args)
         .map_err(|e| one_line(&e))?;
     request::table(&matches)
-}
-
-/// The configuration `--compare FLAGS` describes.
-fn compare(flags: &str) -> Result<crate::Config, String> {
-    let words =
-        split_words(flags).ok_or_else(|| "invalid --compare: a quote is not closed".to_string())?;
-    let matches = command::bare("--compare", Scope::Compare)
-        .try_get_matches_from(words)
-        .map_err(|e| format!("invalid --compare: {}", one_line(&e)))?;
-    request::applicable(&matches).map_err(|e| format!("invalid --compare: {e}"))?;
-    request::resolve(&matches).map_err(|e| describe(&e))
-}
-
-/// Words separated by white space, with '…' and "…" quoting (for material
-/// names such as 'fused quartz'); `None` when a quote is left open.
-fn split_words(s: &str) -> Option<Vec<String>> {
-    let mut words = Vec::new();
-    let mut word: Option<String> = None;
-    let mut quote: Option<char> = None;
-    for c in s.chars() {
-        match (quote, c) {
-            (Some(q), c) if c == q => quote = None,
-            (Some(_), c) => word.get_or_insert_with(String::new).push(c),
-            (None, '\'' | '"') => {
-                quote = Some(c);
-                word.get_or_insert_with(String::new);
-            }
-            (None, c) if c.is_whitespace() => words.extend(word.take()),
-            (None, c) => word.get_or_insert_with(String::new).push(c),
-        }
-    }
-    if quote.is_some() {
-        return None;
-    }
-    words.extend(word);
-    Some(words)
 }
 
 #[cfg(test)]

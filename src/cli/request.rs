@@ -1,7 +1,7 @@
 //! What a matched command line asks for: the configuration, resolved once,
 //! and each command's own options.
 
-use super::message::describe;
+use super::message::{describe, one_line};
 use super::vocabulary::{Kind, ReportFormat, Scope, flags};
 use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
@@ -115,7 +115,7 @@ pub(super) fn request(matches: &ArgMatches) -> Result<Request, String> {
         Some(("preview", m)) => {
             let config = config(m)?;
             let compare = match m.get_one::<String>("compare") {
-                Some(flags) => Some(super::compare(flags)?),
+                Some(flags) => Some(compare(flags)?),
                 None => None,
             };
             let scene: SceneKind = value(m, "scene");
@@ -297,4 +297,40 @@ fn value<T: Clone + Send + Sync + 'static>(m: &ArgMatches, key: &str) -> T {
     m.get_one::<T>(key)
         .cloned()
         .unwrap_or_else(|| panic!("--{key} has a default value"))
+}
+
+/// The configuration `--compare FLAGS` describes.
+fn compare(flags: &str) -> Result<Config, String> {
+    let words =
+        split_words(flags).ok_or_else(|| "invalid --compare: a quote is not closed".to_string())?;
+    let matches = super::command::bare("--compare", Scope::Compare)
+        .try_get_matches_from(words)
+        .map_err(|e| format!("invalid --compare: {}", one_line(&e)))?;
+    applicable(&matches).map_err(|e| format!("invalid --compare: {e}"))?;
+    resolve(&matches).map_err(|e| describe(&e))
+}
+
+/// Words separated by white space, with '…' and "…" quoting (for material
+/// names such as 'fused quartz'); `None` when a quote is left open.
+pub(super) fn split_words(s: &str) -> Option<Vec<String>> {
+    let mut words = Vec::new();
+    let mut word: Option<String> = None;
+    let mut quote: Option<char> = None;
+    for c in s.chars() {
+        match (quote, c) {
+            (Some(q), c) if c == q => quote = None,
+            (Some(_), c) => word.get_or_insert_with(String::new).push(c),
+            (None, '\'' | '"') => {
+                quote = Some(c);
+                word.get_or_insert_with(String::new);
+            }
+            (None, c) if c.is_whitespace() => words.extend(word.take()),
+            (None, c) => word.get_or_insert_with(String::new).push(c),
+        }
+    }
+    if quote.is_some() {
+        return None;
+    }
+    words.extend(word);
+    Some(words)
 }

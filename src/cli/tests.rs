@@ -5,15 +5,6 @@ use crate::judge::plot;
 use crate::judge::preview::PreviewOptions;
 use crate::{Cmf, Config, Method, MethodKind};
 
-const SCOPES: [Scope; 6] = [
-    Scope::Table,
-    Scope::Options,
-    Scope::Eval,
-    Scope::Plot,
-    Scope::Preview,
-    Scope::Compare,
-];
-
 fn request(args: &[&str]) -> Result<Request, Stop> {
     parse(std::iter::once("specgen").chain(args.iter().copied()))
 }
@@ -59,7 +50,7 @@ fn the_defaults_are_the_librarys() {
 
 #[test]
 fn each_scope_has_each_name_once() {
-    for scope in SCOPES {
+    for &scope in vocabulary::EVERY {
         let mut longs = Vec::new();
         let mut shorts = Vec::new();
         for f in flags(scope) {
@@ -76,7 +67,7 @@ fn each_scope_has_each_name_once() {
         assert_eq!(shorts.len(), count, "{scope:?}: {shorts:?}");
     }
     // clap's own checks of every command.
-    command().debug_assert();
+    command::specgen().debug_assert();
 }
 
 #[test]
@@ -93,7 +84,7 @@ fn every_flag_is_described() {
         assert_eq!(f.kind == Kind::Switch, f.value_name.is_empty(), "{}", f.key);
         assert_eq!(f.kind == Kind::Choice, f.choices().is_some(), "{}", f.key);
         if f.group == Group::Constants {
-            assert_eq!(f.scopes, SCOPES, "{}", f.key);
+            assert_eq!(f.scopes, vocabulary::EVERY, "{}", f.key);
         }
         if let (Some(choices), Some(default)) = (f.choices(), f.default) {
             assert!(choices.iter().any(|c| c == default), "{}", f.key);
@@ -308,9 +299,9 @@ fn help_and_version_stop_before_any_work() {
 #[test]
 fn words_split_on_space_and_keep_quoted_names() {
     assert_eq!(
-        split_words(" -n 8  --material 'fused quartz' --x \"\"").unwrap(),
+        request::split_words(" -n 8  --material 'fused quartz' --x \"\"").unwrap(),
         ["-n", "8", "--material", "fused quartz", "--x", ""]
     );
-    assert_eq!(split_words("-n 'open"), None);
-    assert!(split_words("   ").unwrap().is_empty());
+    assert_eq!(request::split_words("-n 'open"), None);
+    assert!(request::split_words("   ").unwrap().is_empty());
 }

@@ -5,7 +5,7 @@ use crate::colour::working_space::ColourSpace;
 use crate::config::{MAX_FRAMES, MAX_SAMPLES, MAX_WAVELENGTH_NM, MIN_SAMPLES, MIN_WAVELENGTH_NM};
 use crate::judge::preview::MAX_SPREAD_PX;
 use crate::optics::materials::{self, Material};
-use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser, ValueParser};
 use std::ffi::OsStr;
 
 /// `--n`: an integer from [`MIN_SAMPLES`] to [`MAX_SAMPLES`].
@@ -36,6 +36,19 @@ pub fn material(s: &str) -> Result<&'static Material, String> {
         let names: Vec<&str> = materials::all().iter().map(|m| m.name).collect();
         format!("unknown material (allowed: {})", names.join(", "))
     })
+}
+
+/// [`material`], offering the catalogue's names to a control.
+pub(super) fn catalogued() -> ValueParser {
+    ValueParser::new(Lookup {
+        parse: material,
+        names: material_names,
+    })
+}
+
+/// `--output`: a path.
+pub(super) fn file() -> ValueParser {
+    clap::value_parser!(std::path::PathBuf)
 }
 
 /// `--min`, `--max`: nanometres from [`MIN_WAVELENGTH_NM`] to [`MAX_WAVELENGTH_NM`].
@@ -176,7 +189,7 @@ impl<T: Clone + Send + Sync + 'static> TypedValueParser for Lookup<T> {
 }
 
 /// The catalogue's names, for [`Lookup`].
-pub(super) fn material_names() -> Vec<&'static str> {
+fn material_names() -> Vec<&'static str> {
     materials::all().iter().map(|m| m.name).collect()
 }
 

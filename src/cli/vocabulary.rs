@@ -161,8 +161,8 @@ impl Flag {
     }
 }
 
-/// Every command reads the constants' flags.
-const EVERY: &[Scope] = &[
+/// Every scope: the constants' flags are read in each.
+pub(super) const EVERY: &[Scope] = &[
     Scope::Table,
     Scope::Options,
     Scope::Eval,
@@ -318,12 +318,7 @@ pub static FLAGS: &[Flag] = &[
         help: "Take the offsets from a catalogued material's measured dispersion instead of \
                --dispersion (case-insensitive; see --list-materials).",
         doc: "cli.md#reference-lines-and-materials",
-        parser: Some(|| {
-            ValueParser::new(Lookup {
-                parse: values::material,
-                names: values::material_names,
-            })
-        }),
+        parser: Some(values::catalogued),
         ..BASE
     },
     Flag {
@@ -474,7 +469,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: &[Scope::Table],
         doc: "cli.md#output--o",
-        parser: Some(|| clap::value_parser!(std::path::PathBuf).into()),
+        parser: Some(values::file),
         ..BASE
     },
     Flag {
@@ -524,12 +519,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval, Scope::Preview],
         doc: "eval.md#the-judging-scene",
-        parser: Some(|| {
-            ValueParser::new(Lookup {
-                parse: values::material,
-                names: values::material_names,
-            })
-        }),
+        parser: Some(values::catalogued),
         ..BASE
     },
     Flag {
@@ -586,7 +576,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "cli.md#output--o",
-        parser: Some(|| clap::value_parser!(std::path::PathBuf).into()),
+        parser: Some(values::file),
         ..BASE
     },
     // specgen plot.
@@ -600,7 +590,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Plot],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
-        parser: Some(|| clap::value_parser!(std::path::PathBuf).into()),
+        parser: Some(values::file),
         ..BASE
     },
     Flag {
@@ -627,7 +617,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Preview],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
-        parser: Some(|| clap::value_parser!(std::path::PathBuf).into()),
+        parser: Some(values::file),
         ..BASE
     },
     Flag {
