@@ -51,23 +51,11 @@ pub use frames::{
     generate_frames_with, per_nanometre,
 };
 pub use placement::{FITTED_MAX_SAMPLES, Placement, exponents_for};
-pub use response::Response;
+pub use response::{Response, basis_of};
 
-use crate::colour::basis::Basis;
 use crate::config::Config;
 use crate::error::Error;
-use crate::methods::Method;
 use crate::table::Table;
-
-/// The basis that reads `config`'s colours as spectra: the spectral method's
-/// own; for the diagonal method, which reads none, the best one in its working
-/// space ([`Basis::default_for`]), as its per-nanometre limit uses.
-pub fn basis_of(config: &Config) -> Basis {
-    match config.method {
-        Method::Spectral(spectral) => spectral.basis,
-        Method::Diagonal(_) => Basis::default_for(&config.colour_space),
-    }
-}
 
 /// Build the table of `config` (validated first) with the spectral method and
 /// the default placement.

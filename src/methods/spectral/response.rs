@@ -1,12 +1,24 @@
 //! The spectral method's integrand on a fine wavelength grid: each cell's
 //! contribution to K, its response to white, its sensitivity and its offset.
 
+use crate::colour::basis::Basis;
 use crate::colour::grid::VisibleGrid;
 use crate::colour::illuminant;
 use crate::colour::matrix::Mat3;
 use crate::config::Config;
 use crate::error::Error;
+use crate::methods::Method;
 use crate::table::{Sample, Table};
+
+/// The basis that reads `config`'s colours as spectra: the spectral method's
+/// own; for the diagonal method, which reads none, the best one in its working
+/// space ([`Basis::default_for`]), as its per-nanometre limit uses.
+pub fn basis_of(config: &Config) -> Basis {
+    match config.method {
+        Method::Spectral(spectral) => spectral.basis,
+        Method::Diagonal(_) => Basis::default_for(&config.colour_space),
+    }
+}
 
 /// Integration step, nm. Fine enough that bin edges move continuously.
 pub(crate) const STEP_NM: f64 = 0.1;
@@ -36,7 +48,7 @@ impl Response {
             .collect();
         // The working space's RGB, and the basis reading that RGB as a spectrum.
         let to_rgb = config.colour_space.from_xyz();
-        let basis = super::basis_of(config).in_space(&config.colour_space);
+        let basis = basis_of(config).in_space(&config.colour_space);
         let mut y_norm = 0.0;
         let mut raw = Vec::with_capacity(cells);
         for &l in &lambda {
