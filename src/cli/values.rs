@@ -9,17 +9,17 @@ use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser, Value
 use std::ffi::OsStr;
 
 /// `--n`: an integer from [`MIN_SAMPLES`] to [`MAX_SAMPLES`].
-pub fn count(s: &str) -> Result<usize, String> {
+pub(super) fn count(s: &str) -> Result<usize, String> {
     integer(s, MIN_SAMPLES, MAX_SAMPLES)
 }
 
 /// `--frames`: an integer from 1 to [`MAX_FRAMES`].
-pub fn frames(s: &str) -> Result<usize, String> {
+pub(super) fn frames(s: &str) -> Result<usize, String> {
     integer(s, 1, MAX_FRAMES)
 }
 
 /// `--patch`: an integer from 4 to 4096 pixels.
-pub fn patch(s: &str) -> Result<usize, String> {
+pub(super) fn patch(s: &str) -> Result<usize, String> {
     integer(s, 4, 4096)
 }
 
@@ -31,7 +31,7 @@ fn integer(s: &str, min: usize, max: usize) -> Result<usize, String> {
 }
 
 /// `--material`, `--medium`: a catalogued material, by name or alias.
-pub fn material(s: &str) -> Result<&'static Material, String> {
+pub(super) fn material(s: &str) -> Result<&'static Material, String> {
     materials::lookup(s).ok_or_else(|| {
         let names: Vec<&str> = materials::all().iter().map(|m| m.name).collect();
         format!("unknown material (allowed: {})", names.join(", "))
@@ -52,7 +52,7 @@ pub(super) fn file() -> ValueParser {
 }
 
 /// `--min`, `--max`: nanometres from [`MIN_WAVELENGTH_NM`] to [`MAX_WAVELENGTH_NM`].
-pub fn wavelength(s: &str) -> Result<f64, String> {
+pub(super) fn wavelength(s: &str) -> Result<f64, String> {
     match s.parse::<f64>() {
         Ok(v) if (MIN_WAVELENGTH_NM..=MAX_WAVELENGTH_NM).contains(&v) => Ok(v),
         _ => Err(format!(
@@ -62,7 +62,7 @@ pub fn wavelength(s: &str) -> Result<f64, String> {
 }
 
 /// `--colour-space`: a named working space or an alias.
-pub fn colour_space(s: &str) -> Result<ColourSpace, String> {
+pub(super) fn colour_space(s: &str) -> Result<ColourSpace, String> {
     ColourSpace::from_name(s).map_err(|_| format!("unknown colour space{}", space_names()))
 }
 
@@ -80,7 +80,7 @@ pub(super) fn space_names() -> String {
 }
 
 /// `--spread`: pixels from 0 to the preview's largest spread.
-pub fn spread(s: &str) -> Result<f64, String> {
+pub(super) fn spread(s: &str) -> Result<f64, String> {
     match s.parse::<f64>() {
         Ok(v) if (0.0..=MAX_SPREAD_PX).contains(&v) => Ok(v),
         _ => Err(format!(
@@ -90,7 +90,7 @@ pub fn spread(s: &str) -> Result<f64, String> {
 }
 
 /// `--phase`: a fraction of a pixel in [0, 1).
-pub fn phase(s: &str) -> Result<f64, String> {
+pub(super) fn phase(s: &str) -> Result<f64, String> {
     match s.parse::<f64>() {
         Ok(v) if (0.0..1.0).contains(&v) => Ok(v),
         _ => Err("expected a fraction of a pixel from 0 up to (not including) 1".to_string()),
@@ -98,13 +98,13 @@ pub fn phase(s: &str) -> Result<f64, String> {
 }
 
 /// `--primaries`: xr,yr,xg,yg,xb,yb.
-pub fn primaries(s: &str) -> Result<[[f64; 2]; 3], String> {
+pub(super) fn primaries(s: &str) -> Result<[[f64; 2]; 3], String> {
     let v = numbers(s, 6, "xr,yr,xg,yg,xb,yb")?;
     Ok([[v[0], v[1]], [v[2], v[3]], [v[4], v[5]]])
 }
 
 /// `--white`: x,y.
-pub fn white(s: &str) -> Result<[f64; 2], String> {
+pub(super) fn white(s: &str) -> Result<[f64; 2], String> {
     let v = numbers(s, 2, "x,y")?;
     Ok([v[0], v[1]])
 }
@@ -124,13 +124,13 @@ fn numbers(s: &str, count: usize, what: &str) -> Result<Vec<f64>, String> {
 }
 
 /// `preview --size`: WIDTHxHEIGHT within the preview's sides.
-pub fn preview_size(s: &str) -> Result<(usize, usize), String> {
+pub(super) fn preview_size(s: &str) -> Result<(usize, usize), String> {
     use crate::judge::preview::{MAX_SIDE, MIN_SIDE};
     sides(s, MIN_SIDE, MAX_SIDE)
 }
 
 /// `plot --size`: WIDTHxHEIGHT within the figure's sides.
-pub fn plot_size(s: &str) -> Result<(u32, u32), String> {
+pub(super) fn plot_size(s: &str) -> Result<(u32, u32), String> {
     use crate::judge::plot::{MAX_SIDE, MIN_SIDE};
     let (w, h) = sides(s, MIN_SIDE as usize, MAX_SIDE as usize)?;
     Ok((w as u32, h as u32))
