@@ -404,6 +404,45 @@ mod tests {
     }
 
     #[test]
+    fn the_summary_lists_ignored_and_inactive_keys() {
+        let mut p = Playground::new();
+        let s: serde_json::Value =
+            serde_json::from_str(&p.update("fbclid=x&method=spectral&utm_source=y&fbclid=z"))
+                .unwrap();
+        assert_eq!(s["ok"], true);
+        assert_eq!(s["ignored"], serde_json::json!(["fbclid", "utm_source"]));
+        assert_eq!(
+            s["inactive"],
+            serde_json::json!(["mode", "min", "max", "no-correct"])
+        );
+        let bad: serde_json::Value =
+            serde_json::from_str(&p.update("method=spectral&min=400")).unwrap();
+        assert_eq!(bad["ok"], false);
+        assert_eq!(
+            bad["error"],
+            "invalid --min for --method spectral: the spectral method places its own bins \
+             over 380-780 nm (--min applies to --method diagonal only)"
+        );
+        assert_eq!(bad["ignored"], serde_json::json!([]));
+        let flags: serde_json::Value = serde_json::from_str(&Playground::flags()).unwrap();
+        let keys: Vec<&str> = flags
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|f| f["key"].as_str().unwrap())
+            .collect();
+        for key in ["colour-space", "primaries", "white", "background", "verify"] {
+            assert!(keys.contains(&key), "{key}");
+        }
+        let choices: serde_json::Value = serde_json::from_str(&Playground::choices()).unwrap();
+        assert_eq!(
+            choices["method"],
+            serde_json::json!(["diagonal", "spectral"])
+        );
+        assert!(choices["medium"].as_array().unwrap().len() > 5);
+    }
+
+    #[test]
     fn the_cpu_render_scores_the_prism() {
         let mut p = Playground::new();
         p.update("n=4");
