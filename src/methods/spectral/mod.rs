@@ -32,7 +32,8 @@
 //! Over the M frames every stratum is visited once, so the frame average tends
 //! to the per-nanometre limit ([`per_nanometre`]) as M grows.
 //!
-//! `--mode`, `--min` and `--max` do not apply: the bins always cover 380–780 nm.
+//! The method has no mode, range or correction to set ([`crate::Spectral`]): the bins
+//! always cover 380–780 nm and the matrices always sum to the identity.
 //!
 //! In a working space other than sRGB ([`crate::colour::working_space`]),
 //! M_XYZ→sRGB becomes the space's conversion from D65-relative XYZ and b the
