@@ -288,7 +288,9 @@ fn flicker_is_zero_for_identical_frames_and_the_fast_render_is_exact() {
     let scene = eval::scene(SceneSet::Judging, eval::DEFAULT_PATCH_PX);
     let medium = materials::lookup("N-BK7").unwrap();
     let offsets = eval::medium_offsets(medium, &ReferenceLine::SodiumD.lines());
-    let truth = Truth::new(&scene, &Observer::default(), &offsets, 8.0);
+    // One observer for the whole test: building it integrates the CMF table.
+    let observer = Observer::default();
+    let truth = Truth::new(&scene, &observer, &offsets, 8.0);
     let table = specgen::generate(&spectral(4)).unwrap();
     let flicker = truth.flicker(&scene, &[table.clone(), table.clone()]);
     assert!(flicker.max < 1e-9, "{flicker:?}");
@@ -302,8 +304,7 @@ fn flicker_is_zero_for_identical_frames_and_the_fast_render_is_exact() {
             for s in &t.samples {
                 let p = (x + 8.0 * s.offset).rem_euclid(scene.width() as f64);
                 let patch = &scene.patches[(p / scene.patch_px as f64) as usize];
-                let c = specgen::colour::space::XYZ_TO_SRGB
-                    .apply(Observer::default().xyz(&patch.reflectance));
+                let c = specgen::colour::space::XYZ_TO_SRGB.apply(observer.xyz(&patch.reflectance));
                 let part = s.matrix.apply(c);
                 for k in 0..3 {
                     direct[k] += part[k] / 3.0;
