@@ -2,7 +2,7 @@
 //! `cargo bench --bench preview`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use specgen::colour::grid::VisibleGrid;
+use specgen::experimental::colour::VisibleGrid;
 use specgen::judge::eval::{Observer, medium_offsets};
 use specgen::judge::preview::{self, Picture};
 use std::hint::black_box;
@@ -10,7 +10,7 @@ use std::time::Duration;
 
 fn truth(c: &mut Criterion) {
     let observer = Observer::default();
-    let medium = specgen::optics::materials::lookup("N-BK7").expect("N-BK7 is catalogued");
+    let medium = specgen::Material::find("N-BK7").expect("N-BK7 is catalogued");
     let u = medium_offsets(medium, &specgen::ReferenceLine::SodiumD.lines());
     let mut group = c.benchmark_group("truth");
     group

@@ -16,9 +16,11 @@
 //! schemes is the mean over N and spreads of log(mean) at 16 and 256 frames.
 //! `FrameScheme::DEFAULT` is the scheme that ranked first.
 
+use specgen::Material;
+use specgen::experimental::spectral::{
+    Correction, FrameScheme, Order, Strata, generate_frames_with,
+};
 use specgen::judge::eval::{self, Observer, SceneSet, Truth};
-use specgen::methods::spectral::{Correction, FrameScheme, Order, Strata, generate_frames_with};
-use specgen::optics::materials;
 use specgen::{Config, Method, Spectral};
 
 const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
@@ -31,11 +33,11 @@ fn main() {
         None => vec![4, 8, 16],
     };
     let base = Config {
-        material: materials::lookup("N-BK7"),
+        material: Material::find("N-BK7").ok(),
         ..Config::spectral(4)
     };
     let observer = Observer::default();
-    let medium = materials::lookup("N-BK7").expect("N-BK7 is catalogued");
+    let medium = Material::find("N-BK7").expect("N-BK7 is catalogued");
     let offsets = eval::medium_offsets(medium, &base.reference_line.lines());
     let scene = eval::scene(
         if std::env::var("JUDGE").is_ok() {
@@ -50,7 +52,7 @@ fn main() {
         .map(|&s| Truth::new(&scene, &observer, &offsets, s))
         .collect();
     for &n in &sizes {
-        let limit = specgen::methods::spectral::per_nanometre(&Config {
+        let limit = specgen::experimental::spectral::per_nanometre(&Config {
             samples: n,
             ..base.clone()
         })

@@ -24,9 +24,9 @@
 //! refits one size and keeps the others; `--exponents-only` refits only the
 //! exponents.
 
+use specgen::Material;
+use specgen::experimental::spectral::{FITTED, FITTED_MAX_SAMPLES, Response};
 use specgen::judge::eval::{self, Observer, SceneSet, Truth};
-use specgen::methods::spectral::{FITTED, FITTED_MAX_SAMPLES, Response};
-use specgen::optics::materials;
 use specgen::{Config, Table};
 use std::fmt::Write as _;
 
@@ -43,7 +43,7 @@ struct Bench {
 impl Bench {
     fn new(config: &Config) -> Bench {
         let observer = Observer::default();
-        let medium = materials::lookup("N-BK7").expect("N-BK7 is catalogued");
+        let medium = Material::find("N-BK7").expect("N-BK7 is catalogued");
         let offsets = eval::medium_offsets(medium, &config.reference_line.lines());
         let scene = eval::scene(SceneSet::Training, eval::DEFAULT_PATCH_PX);
         let truths = SPREADS
@@ -137,7 +137,7 @@ type Placement = (Vec<f64>, Vec<f64>);
 fn main() -> Result<(), specgen::Error> {
     let options = Options::from_args();
     let base = Config {
-        material: materials::lookup("N-BK7"),
+        material: Material::find("N-BK7").ok(),
         ..Config::spectral(4)
     };
     let bench = Bench::new(&base);

@@ -22,7 +22,7 @@ pub const MIN_WAVELENGTH_NM: f64 = 1.0;
 pub const MAX_WAVELENGTH_NM: f64 = 100_000.0;
 /// Every catalogued formula is checked smooth and monotonic over this range,
 /// so a material holds over it as well as over its published range.
-pub const MATERIAL_CHECKED_NM: (f64, f64) = (380.0, 780.0);
+pub(crate) const MATERIAL_CHECKED_NM: (f64, f64) = (380.0, 780.0);
 
 /// Which spectral lines the base IOR and the Abbe number refer to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -73,7 +73,7 @@ pub struct Config {
     /// Lines the offsets are normalised to.
     pub reference_line: ReferenceLine,
     /// A catalogued material whose measured dispersion replaces [`Config::dispersion`]
-    /// for the offsets ([`find`](crate::optics::materials::find) looks one up by name).
+    /// for the offsets ([`Material::find`] looks one up by name).
     pub material: Option<&'static Material>,
     /// The linear RGB the matrices act on: the renderer's working colour space.
     pub colour_space: ColourSpace,
@@ -216,7 +216,7 @@ impl Config {
 }
 
 /// The wavelengths over which `material`'s formula is used: its published
-/// range joined with [`MATERIAL_CHECKED_NM`].
+/// range joined with `MATERIAL_CHECKED_NM`.
 pub fn material_range(material: &Material) -> (f64, f64) {
     (
         material.valid_nm.0.min(MATERIAL_CHECKED_NM.0),

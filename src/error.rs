@@ -9,7 +9,7 @@ use thiserror::Error;
 /// exponent form (`1e308`, `5e-324`) otherwise, so no message echoes hundreds
 /// of digits.
 #[derive(Debug, Clone, Copy)]
-pub struct Num(pub f64);
+pub(crate) struct Num(pub f64);
 
 impl std::fmt::Display for Num {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -24,7 +24,7 @@ impl std::fmt::Display for Num {
 
 /// A wavelength to one decimal, as [`Num`] beyond everyday magnitudes.
 #[derive(Debug, Clone, Copy)]
-pub struct Num1(pub f64);
+pub(crate) struct Num1(pub f64);
 
 impl std::fmt::Display for Num1 {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -159,7 +159,7 @@ pub enum Error {
         max: f64,
     },
     /// Normalisation would divide by (nearly) zero: the samples see less than
-    /// [`MIN_RESPONSE`](crate::methods::diagonal::MIN_RESPONSE) of this matching
+    /// `MIN_RESPONSE` of this matching
     /// function's integral over 380–780 nm.
     #[error(
         "the samples ({}-{} nm) see essentially none of {component}, so Σ K_n = I cannot be reached; widen the range, choose another observer or leave the weights uncorrected",

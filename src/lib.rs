@@ -24,12 +24,12 @@
 //! ```
 //! // build.rs
 //! use specgen::emit::{EmitOptions, Format, emit_frames};
-//! use specgen::{Config, MethodKind, optics::materials};
+//! use specgen::{Config, Material, MethodKind};
 //!
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
 //! // Eight spectral bins, offsets of N-BK7, glTF's helium d line.
 //! let config = Config {
-//!     material: Some(materials::find("N-BK7")?),
+//!     material: Some(Material::find("N-BK7")?),
 //!     reference_line: specgen::ReferenceLine::HeliumD,
 //!     ..Config::spectral(8)
 //! };
@@ -61,17 +61,24 @@
 //! # Ok::<(), specgen::Error>(())
 //! ```
 //!
-//! Where each formula lives, stage by stage:
-//! - [`colour`]: the visible grid, colour matching functions, D65, colorimetry,
-//!   sRGB ⇄ XYZ, the Mallett–Yuksel spectral-upsampling basis and measured
-//!   reflectance sets (published tables in `colour/data/`),
-//! - [`optics`]: IOR offset models, reference lines, catalogued materials,
-//! - [`sampling`]: sample wavelengths and quadrature weights (Gauss–Legendre),
-//! - [`methods`]: the ways of building K_n (diagonal, spectral),
-//! - [`table`]: the result, one set of samples per frame,
-//! - [`emit`]: output formats and shader languages,
-//! - `judge` (feature `judge`): colour difference, `eval`, `preview`, `plot`,
-//! - `cli` (feature `cli`): every flag of the command line, its parser and messages.
+//! The public API is what a configuration holds and what generation returns,
+//! re-exported here, plus [`emit`] and, behind features, `judge` and `cli`.
+//! Where each formula lives in the source, stage by stage:
+//! - `src/colour/`: the visible grid, colour matching functions, D65, colorimetry,
+//!   working colour spaces and chromatic adaptation, the Mallett–Yuksel
+//!   spectral-upsampling basis and measured reflectance sets (published tables in
+//!   `src/colour/data/`),
+//! - `src/optics/`: IOR offset models, reference lines, catalogued materials,
+//! - `src/sampling/`: sample wavelengths and quadrature weights (Gauss–Legendre),
+//! - `src/methods/`: the ways of building K_n (diagonal, spectral),
+//! - `src/table.rs`: the result, one set of samples per frame,
+//! - `src/emit/`: output formats and shader languages,
+//! - `src/judge/` (feature `judge`): colour difference, `eval`, `preview`, `plot`,
+//! - `src/cli/` (feature `cli`): every flag of the command line, its parser and messages.
+//!
+//! The tuning knobs behind the spectral method's defaults (strata, frame order,
+//! fitted placements), for the examples that fit them, are in the hidden module
+//! `specgen::experimental`, which makes no promise of stability.
 //!
 //! # Features
 //! - `judge`: scoring and pictures (the `judge` module); pulls in palette, plotters, png
@@ -86,29 +93,35 @@
 //! `default-features = false` leaves generation and emitting, which need only
 //! serde, serde_json and thiserror.
 
+// Every `pub` item is reachable from the crate root: the rest say `pub(crate)`.
+#![warn(unreachable_pub)]
+
 #[cfg(feature = "cli")]
 pub mod cli;
-pub mod colour;
-pub mod config;
+mod colour;
+mod config;
 pub mod emit;
-pub mod error;
+mod error;
+#[doc(hidden)]
+pub mod experimental;
 #[cfg(feature = "judge")]
 pub mod judge;
-pub mod methods;
-pub mod optics;
-pub mod sampling;
-pub mod table;
+mod methods;
+mod optics;
+mod sampling;
+mod table;
 
 pub use colour::basis::Basis;
 pub use colour::matrix::Mat3;
 pub use colour::observer::Cmf;
+pub use colour::working_space::{ColourSpace, Primaries};
 pub use config::{
     Config, MAX_FRAMES, MAX_SAMPLES, MAX_WAVELENGTH_NM, MIN_SAMPLES, MIN_WAVELENGTH_NM,
     ReferenceLine,
 };
-pub use error::{Error, Setting};
+pub use error::{Error, PictureError, PrimariesProblem, Setting};
 pub use methods::{Diagonal, Method, MethodKind, Spectral};
-pub use optics::dispersion::DispersionModel;
+pub use optics::dispersion::{DispersionModel, ReferenceLines};
 pub use optics::materials::Material;
 pub use sampling::{Mode, WavelengthRange};
 pub use table::{Frames, Sample, Table};

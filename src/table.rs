@@ -49,11 +49,6 @@ impl Frames {
         &self.0[0].config
     }
 
-    /// Samples per frame, N.
-    pub fn samples_per_frame(&self) -> usize {
-        self.0[0].samples.len()
-    }
-
     /// The tables, frame 0 first.
     pub fn into_tables(self) -> Vec<Table> {
         self.0

@@ -213,7 +213,8 @@ fn json_carries_the_same_numbers_as_text() {
     }
     // Σ W_n = (1, 1, 1), so Σ K_n is the product of the two published sRGB
     // matrices, which misses the identity by their rounding (about 1.9e-7).
-    let product = specgen::colour::space::XYZ_TO_SRGB * specgen::colour::space::SRGB_TO_XYZ;
+    let product =
+        specgen::experimental::colour::XYZ_TO_SRGB * specgen::experimental::colour::SRGB_TO_XYZ;
     let sum = &json["sum"];
     for r in 0..3 {
         for c in 0..3 {
@@ -433,7 +434,8 @@ fn a_material_replaces_the_offset_model_and_says_so() {
         assert!((gltf - 20.0 / 64.17).abs() < 2e-5, "{args:?}: {gltf}");
         assert_eq!(
             gltf,
-            specgen::optics::materials::lookup("N-BK7")
+            specgen::Material::find("N-BK7")
+                .ok()
                 .unwrap()
                 .gltf_dispersion()
         );

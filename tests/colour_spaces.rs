@@ -4,11 +4,11 @@
 mod common;
 
 use common::{refused, specgen};
-use specgen::colour::adaptation::{bradford, xy_to_xyz};
-use specgen::colour::basis::{Basis, GamutBands};
-use specgen::colour::working_space::{ColourSpace, Primaries};
 use specgen::emit::{EmitOptions, Format, emit_frames};
+use specgen::experimental::colour::{bradford, xy_to_xyz};
 use specgen::judge::eval::{self, EvalOptions, SceneSet};
+use specgen::{Basis, experimental::colour::GamutBands};
+use specgen::{ColourSpace, Primaries};
 use specgen::{Config, Diagonal, Mat3, Method, Mode, Spectral, WavelengthRange};
 
 const ALL_SPACES: [ColourSpace; 5] = ColourSpace::NAMED;
@@ -248,7 +248,7 @@ fn gamut_bands_are_a_smooth_non_negative_partition_of_unity() {
     // sRGB fit's bands do there.
     let miss = |fit_for: ColourSpace| {
         let bands = GamutBands::fit(&fit_for);
-        let observer = specgen::colour::colorimetry::Colorimetry::new(specgen::Cmf::Cie1931);
+        let observer = specgen::experimental::colour::Colorimetry::new(specgen::Cmf::Cie1931);
         let to_rgb = ColourSpace::Rec2020.from_xyz();
         (0..3)
             .map(|k| {

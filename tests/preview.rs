@@ -6,18 +6,15 @@ mod common;
 
 use common::{refused, specgen};
 use serde_json::Value;
+use specgen::Material;
 use specgen::judge::eval::{self, EvalOptions, Observer, SceneSet, Truth, medium_offsets};
 use specgen::judge::image;
 use specgen::judge::preview::{self, Picture, PreviewOptions, SceneKind};
-use specgen::optics::materials;
 use specgen::{Config, Diagonal, Method, Mode, ReferenceLine, Spectral, WavelengthRange};
 use std::path::Path;
 
 fn bk7(line: ReferenceLine) -> Vec<f64> {
-    medium_offsets(
-        specgen::optics::materials::lookup("N-BK7").unwrap(),
-        &line.lines(),
-    )
+    medium_offsets(specgen::Material::find("N-BK7").unwrap(), &line.lines())
 }
 
 /// Configurations across both methods, N from 3 to 32 and temporal sequences
@@ -53,7 +50,7 @@ fn configs() -> Vec<Config> {
         },
         spectral(3, 1),
         Config {
-            material: materials::lookup("N-BK7"),
+            material: Material::find("N-BK7").ok(),
             reference_line: ReferenceLine::HeliumD,
             ..spectral(12, 1)
         },
@@ -163,7 +160,7 @@ fn compute_scores_each_configuration_against_its_own_truth() {
 
 #[test]
 fn bad_picture_options_are_typed_errors() {
-    use specgen::error::PictureError;
+    use specgen::PictureError;
     for spread in [-1.0, f64::NAN, f64::INFINITY, 1e6] {
         let options = PreviewOptions {
             spread_px: spread,

@@ -2,7 +2,7 @@
 
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
-use specgen::colour::space::{SRGB_TO_XYZ, XYZ_TO_SRGB};
+use specgen::experimental::colour::{SRGB_TO_XYZ, XYZ_TO_SRGB};
 use specgen::{
     Cmf, Config, Diagonal, DispersionModel, Mat3, Method, Mode, ReferenceLine, WavelengthRange,
 };

@@ -123,7 +123,7 @@ fn wgsl_material_at_the_helium_d_line() {
             "material-bk7-line-d",
             "--material N-BK7 --reference-line d --snippet",
             Config {
-                material: specgen::optics::materials::lookup("N-BK7"),
+                material: specgen::Material::find("N-BK7").ok(),
                 reference_line: ReferenceLine::HeliumD,
                 ..Config::default()
             },

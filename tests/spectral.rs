@@ -1,13 +1,13 @@
 //! The spectral method, materials and temporal sequences against their promises.
 
+use specgen::Material;
+use specgen::experimental::spectral;
 use specgen::judge::eval::{self, EvalOptions, Observer, SceneSet, Truth};
-use specgen::methods::spectral;
-use specgen::optics::materials;
 use specgen::{Config, Mat3, Method, Mode, ReferenceLine, Spectral, Table};
 
 fn spectral(n: usize) -> Config {
     Config {
-        material: materials::lookup("N-BK7"),
+        material: Material::find("N-BK7").ok(),
         ..Config::spectral(n)
     }
 }
@@ -26,7 +26,7 @@ fn with_frames(n: usize, frames: usize) -> Config {
 /// Mean CIEDE2000 of the frame average of `frames` on the judging scene at `spread`.
 fn judged(frames: &[Table], spread: f64) -> f64 {
     let scene = eval::scene(SceneSet::Judging, eval::DEFAULT_PATCH_PX);
-    let medium = materials::lookup("N-BK7").unwrap();
+    let medium = Material::find("N-BK7").unwrap();
     let offsets = eval::medium_offsets(medium, &ReferenceLine::SodiumD.lines());
     Truth::new(&scene, &Observer::default(), &offsets, spread)
         .score(&scene, frames)
@@ -65,7 +65,7 @@ fn pure_red_stays_in_the_long_wavelengths() {
     // Split at 575 nm: the bins' red below and above it (the bin that straddles
     // 575 nm split there too), from the method's own integrand.
     let config = spectral(4);
-    let response = specgen::methods::spectral::Response::new(&config).unwrap();
+    let response = specgen::experimental::spectral::Response::new(&config).unwrap();
     let red = |above: bool| -> f64 {
         response
             .lambda
@@ -132,7 +132,7 @@ fn error_falls_as_n_grows_and_beats_the_diagonal_method() {
 /// Mean CIEDE2000 of the frame average of `frames` on the training scene at `spread`.
 fn trained(frames: &[Table], spread: f64) -> f64 {
     let scene = eval::scene(SceneSet::Training, eval::DEFAULT_PATCH_PX);
-    let medium = materials::lookup("N-BK7").unwrap();
+    let medium = Material::find("N-BK7").unwrap();
     let offsets = eval::medium_offsets(medium, &ReferenceLine::SodiumD.lines());
     Truth::new(&scene, &Observer::default(), &offsets, spread)
         .score(&scene, frames)
@@ -286,7 +286,7 @@ fn eval_reports_the_curve_the_flicker_and_the_limit() {
 #[test]
 fn flicker_is_zero_for_identical_frames_and_the_fast_render_is_exact() {
     let scene = eval::scene(SceneSet::Judging, eval::DEFAULT_PATCH_PX);
-    let medium = materials::lookup("N-BK7").unwrap();
+    let medium = Material::find("N-BK7").unwrap();
     let offsets = eval::medium_offsets(medium, &ReferenceLine::SodiumD.lines());
     // One observer for the whole test: building it integrates the CMF table.
     let observer = Observer::default();
@@ -304,7 +304,8 @@ fn flicker_is_zero_for_identical_frames_and_the_fast_render_is_exact() {
             for s in &t.samples {
                 let p = (x + 8.0 * s.offset).rem_euclid(scene.width() as f64);
                 let patch = &scene.patches[(p / scene.patch_px as f64) as usize];
-                let c = specgen::colour::space::XYZ_TO_SRGB.apply(observer.xyz(&patch.reflectance));
+                let c = specgen::experimental::colour::XYZ_TO_SRGB
+                    .apply(observer.xyz(&patch.reflectance));
                 let part = s.matrix.apply(c);
                 for k in 0..3 {
                     direct[k] += part[k] / 3.0;
@@ -358,17 +359,17 @@ fn material_offsets_follow_the_measured_dispersion() {
     assert_ne!(with.offsets(), without.offsets());
     // Diagonal too: the material replaces the Cauchy model at the same wavelengths.
     let config = Config {
-        material: materials::lookup("diamond"),
+        material: Material::find("diamond").ok(),
         ..Config::default()
     };
     let table = specgen::generate(&config).unwrap();
-    let diamond = materials::lookup("diamond").unwrap();
+    let diamond = Material::find("diamond").unwrap();
     for s in &table.samples {
         let expected = diamond.normalised_offset(s.wavelength_nm, &ReferenceLine::SodiumD.lines());
         assert_eq!(s.offset, expected);
     }
     assert_eq!(
-        materials::find("unobtainium"),
+        Material::find("unobtainium"),
         Err(specgen::Error::UnknownMaterial {
             name: "unobtainium".into()
         })

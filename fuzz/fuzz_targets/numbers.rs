@@ -5,7 +5,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use specgen::emit::number::{f32_literal, f64_literal, fixed, fixed_signed, general};
+use specgen::experimental::number::{f32_literal, f64_literal, fixed, fixed_signed, general};
 
 fuzz_target!(|data: [u8; 8]| {
     let v = f64::from_le_bytes(data);

@@ -44,7 +44,7 @@ or to --output."
 );
 
 /// The `specgen` command: the table's flags and the subcommands.
-pub fn specgen() -> Command {
+pub(super) fn specgen() -> Command {
     with_flags(Command::new("specgen"), Scope::Table)
         .version(env!("CARGO_PKG_VERSION"))
         .about(
@@ -85,7 +85,7 @@ fn subcommand(name: &'static str, scope: Scope, about: &'static str) -> Command 
 
 /// The flags of `scope` without a program name, help or version: an options
 /// object's, or `--compare`'s.
-pub fn bare(name: &'static str, scope: Scope) -> Command {
+pub(super) fn bare(name: &'static str, scope: Scope) -> Command {
     with_flags(Command::new(name), scope)
         .no_binary_name(true)
         .disable_help_flag(true)

@@ -4,7 +4,7 @@
 use crate::colour::working_space::ColourSpace;
 use crate::config::{MAX_FRAMES, MAX_SAMPLES, MAX_WAVELENGTH_NM, MIN_SAMPLES, MIN_WAVELENGTH_NM};
 use crate::judge::preview::MAX_SPREAD_PX;
-use crate::optics::materials::{self, Material};
+use crate::optics::materials::Material;
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser, ValueParser};
 use std::ffi::OsStr;
 
@@ -32,8 +32,8 @@ fn integer(s: &str, min: usize, max: usize) -> Result<usize, String> {
 
 /// `--material`, `--medium`: a catalogued material, by name or alias.
 pub(super) fn material(s: &str) -> Result<&'static Material, String> {
-    materials::lookup(s).ok_or_else(|| {
-        let names: Vec<&str> = materials::all().iter().map(|m| m.name).collect();
+    Material::find(s).ok().ok_or_else(|| {
+        let names: Vec<&str> = Material::all().iter().map(|m| m.name).collect();
         format!("unknown material (allowed: {})", names.join(", "))
     })
 }
@@ -190,7 +190,7 @@ impl<T: Clone + Send + Sync + 'static> TypedValueParser for Lookup<T> {
 
 /// The catalogue's names, for [`Lookup`].
 fn material_names() -> Vec<&'static str> {
-    materials::all().iter().map(|m| m.name).collect()
+    Material::all().iter().map(|m| m.name).collect()
 }
 
 /// The named working spaces, for [`Lookup`].

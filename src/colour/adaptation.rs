@@ -9,7 +9,7 @@
 use crate::colour::matrix::Mat3;
 
 /// The Bradford cone-response matrix, XYZ → ρ, γ, β (ICC.1:2022 Annex E).
-pub const BRADFORD: Mat3 = Mat3([
+pub(crate) const BRADFORD: Mat3 = Mat3([
     [0.8951, 0.2664, -0.1614],
     [-0.7502, 1.7135, 0.0367],
     [0.0389, -0.0685, 1.0296],

@@ -28,7 +28,7 @@ pub enum Basis {
     /// working space a colour is first converted to linear sRGB (the conjugated
     /// basis), so a colour outside sRGB becomes a spectrum with negative parts.
     Mallett2019,
-    /// The least-squares basis fitted to the training reflectances ([`fitted`]):
+    /// The least-squares basis fitted to the training reflectances (`fitted`):
     /// the best linear estimate of measured spectra, not confined to [0, 1].
     /// Built for sRGB, conjugated into other spaces like [`Basis::Mallett2019`].
     Fitted,
@@ -54,7 +54,7 @@ impl Basis {
     /// The spectral method's most accurate basis in `space`, as measured with
     /// `specgen eval` (docs/colour-spaces.md gives the figures): the Mallett–Yuksel
     /// basis, read through the space's conversion from sRGB, in every space so far.
-    pub fn default_for(_space: &ColourSpace) -> Basis {
+    pub(crate) fn default_for(_space: &ColourSpace) -> Basis {
         Basis::Mallett2019
     }
 
@@ -121,7 +121,7 @@ impl SpaceBasis {
 ///
 /// with σ the logistic function. Each is in [0, 1], they sum to 1 (white is the
 /// perfect reflector, grey stays flat), and every transition takes the same
-/// width [`GamutBands::WIDTH_NM`] (10-90 % over 4.4·w), so the spectra are as
+/// width `GamutBands::WIDTH_NM` (10-90 % over 4.4·w), so the spectra are as
 /// smooth as measured LED and filter edges. The two edges λ_bg < λ_gr are
 /// fitted per space: they minimise Σ_k ‖RGB(b_k) − e_k‖², each band's colour
 /// (lit by D65, CIE 1931 2°, converted into the space) against that primary's
@@ -140,7 +140,7 @@ pub struct GamutBands {
 
 impl GamutBands {
     /// The logistic width w of both edges, nm.
-    pub const WIDTH_NM: f64 = 10.0;
+    pub(crate) const WIDTH_NM: f64 = 10.0;
 
     /// (b_r, b_g, b_b) at `lambda_nm`; zero outside 380–780 nm and for NaN.
     pub fn at(&self, lambda_nm: f64) -> [f64; 3] {
@@ -211,17 +211,19 @@ impl GamutBands {
 }
 
 /// The wavelengths the basis is tabulated over, nm.
-pub const MALLETT2019_RANGE_NM: (f64, f64) = (380.0, 780.0);
+#[cfg(test)]
+const MALLETT2019_RANGE_NM: (f64, f64) = (380.0, 780.0);
 
 /// (b_r, b_g, b_b) at `lambda_nm`: the published 5 nm table, linearly
-/// interpolated, zero outside [`MALLETT2019_RANGE_NM`] and for NaN.
-pub fn mallett2019(lambda_nm: f64) -> [f64; 3] {
+/// interpolated, zero outside 380–780 nm and for NaN.
+pub(crate) fn mallett2019(lambda_nm: f64) -> [f64; 3] {
     interpolate_row(&MALLETT2019_SRGB, lambda_nm).map_or([0.0; 3], |r| [r[1], r[2], r[3]])
 }
 
 /// The reflectance at `lambda_nm` of the linear-sRGB colour `rgb` under the
 /// Mallett–Yuksel basis.
-pub fn mallett2019_reflectance(rgb: [f64; 3], lambda_nm: f64) -> f64 {
+#[cfg(test)]
+fn mallett2019_reflectance(rgb: [f64; 3], lambda_nm: f64) -> f64 {
     let b = mallett2019(lambda_nm);
     rgb[0] * b[0] + rgb[1] * b[1] + rgb[2] * b[2]
 }
@@ -236,13 +238,13 @@ pub fn mallett2019_reflectance(rgb: [f64; 3], lambda_nm: f64) -> f64 {
 /// colour on average, and the partial integrals over any band, which are what
 /// a dispersed edge shows, are the least-squares best that any linear map from
 /// RGB can give. Not confined to [0, 1]: it is an estimator, not a reflectance.
-pub fn fitted() -> &'static [[f64; 3]] {
+pub(crate) fn fitted() -> &'static [[f64; 3]] {
     static BASIS: OnceLock<Vec<[f64; 3]>> = OnceLock::new();
     BASIS.get_or_init(fit_basis)
 }
 
 /// [`fitted`] at `lambda_nm`, linearly interpolated, zero outside 380–780 nm.
-pub fn fitted_at(lambda_nm: f64) -> [f64; 3] {
+pub(crate) fn fitted_at(lambda_nm: f64) -> [f64; 3] {
     let table = fitted();
     let x = lambda_nm - VisibleGrid::FIRST_NM as f64;
     if !(0.0..=(table.len() - 1) as f64).contains(&x) {

@@ -29,10 +29,10 @@ use crate::colour::observer::Cmf;
 use crate::colour::working_space::ColourSpace;
 
 /// The smallest Rec.2020 channel of a clipped source, as a fraction of its largest.
-pub const MARGIN: f64 = 0.005;
+pub(crate) const MARGIN: f64 = 0.005;
 
 /// (name, peak nm, FWHM nm) of every source, in the order of the scene.
-pub fn sources() -> Vec<(String, f64, f64)> {
+pub(crate) fn sources() -> Vec<(String, f64, f64)> {
     let mut out = Vec::new();
     for peak in (450..=650).step_by(10) {
         out.push((format!("LED {peak} nm / 20 nm"), peak as f64, 20.0));
@@ -48,7 +48,7 @@ pub fn sources() -> Vec<(String, f64, f64)> {
 
 /// Every source as (name, radiance relative to D65 at 380, 381, …, 780 nm),
 /// clipped into Rec.2020 and scaled as the module describes.
-pub fn wide_gamut() -> Vec<(String, Vec<f64>)> {
+pub(crate) fn wide_gamut() -> Vec<(String, Vec<f64>)> {
     let colorimetry = Colorimetry::new(Cmf::Cie1931);
     let to_rgb = ColourSpace::Rec2020.from_xyz();
     let rgb = |r: &[f64]| to_rgb.apply(colorimetry.xyz(r));

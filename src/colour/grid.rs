@@ -11,13 +11,13 @@ pub struct VisibleGrid;
 
 impl VisibleGrid {
     /// First wavelength, nm.
-    pub const FIRST_NM: usize = 380;
+    pub(crate) const FIRST_NM: usize = 380;
     /// Last wavelength, nm.
-    pub const LAST_NM: usize = 780;
+    pub(crate) const LAST_NM: usize = 780;
     /// Number of wavelengths (1 nm apart).
     pub const LEN: usize = Self::LAST_NM - Self::FIRST_NM + 1;
     /// The range as (first, last) in nm.
-    pub const RANGE_NM: (f64, f64) = (Self::FIRST_NM as f64, Self::LAST_NM as f64);
+    pub(crate) const RANGE_NM: (f64, f64) = (Self::FIRST_NM as f64, Self::LAST_NM as f64);
 
     /// The wavelength of grid point `i`, nm.
     pub fn wavelength(i: usize) -> f64 {

@@ -5,15 +5,16 @@ use crate::colour::interpolate::interpolate_row;
 
 /// The wavelengths D65 is tabulated over, nm (colour-science's copy of the CIE
 /// table stops at 780 nm rather than the CIE's 830 nm).
-pub const D65_RANGE_NM: (f64, f64) = (300.0, 780.0);
+#[cfg(test)]
+const D65_RANGE_NM: (f64, f64) = (300.0, 780.0);
 
 /// CIE standard illuminant D65's relative spectral power at `lambda_nm` (100 at
 /// 560 nm): the CIE's 5 nm table, linearly interpolated, zero outside
-/// [`D65_RANGE_NM`] and for NaN.
+/// its 300–780 nm and for NaN.
 ///
 /// Zero rather than a held end value so that an integral against an observer
 /// that extends to 830 nm adds nothing that was not published.
-pub fn d65(lambda_nm: f64) -> f64 {
+pub(crate) fn d65(lambda_nm: f64) -> f64 {
     interpolate_row(&D65, lambda_nm).map_or(0.0, |row| row[1])
 }
 

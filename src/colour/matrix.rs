@@ -29,7 +29,7 @@ impl Mat3 {
 
     /// `self · diag(d) · rhs`, summed in the order the reference tool's
     /// column-major product uses, so results match it to the last bit.
-    pub fn sandwich_diagonal(&self, d: [f64; 3], rhs: &Mat3) -> Mat3 {
+    pub(crate) fn sandwich_diagonal(&self, d: [f64; 3], rhs: &Mat3) -> Mat3 {
         let mut out = [[0.0; 3]; 3];
         for (r, row) in out.iter_mut().enumerate() {
             for (c, value) in row.iter_mut().enumerate() {

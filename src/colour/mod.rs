@@ -4,17 +4,17 @@
 //! Every published table sits in `data/`, one file per dataset with its source
 //! named at the top.
 
-pub mod adaptation;
-pub mod basis;
-pub mod colorimetry;
+pub(crate) mod adaptation;
+pub(crate) mod basis;
+pub(crate) mod colorimetry;
 mod data;
-pub mod emitters;
-pub mod grid;
-pub mod illuminant;
+pub(crate) mod emitters;
+pub(crate) mod grid;
+pub(crate) mod illuminant;
 pub(crate) mod interpolate;
-pub mod matrix;
-pub mod observer;
-pub mod reflectance;
-pub mod space;
-pub mod spectra;
-pub mod working_space;
+pub(crate) mod matrix;
+pub(crate) mod observer;
+pub(crate) mod reflectance;
+pub(crate) mod space;
+pub(crate) mod spectra;
+pub(crate) mod working_space;

@@ -60,7 +60,7 @@ impl Cmf {
     }
 
     /// The wavelength range a tabulated observer covers; `None` for analytic fits.
-    pub fn table_range(self) -> Option<(f64, f64)> {
+    pub(crate) fn table_range(self) -> Option<(f64, f64)> {
         self.table().map(|t| (t[0][0], t[t.len() - 1][0]))
     }
 

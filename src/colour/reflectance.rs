@@ -3,7 +3,7 @@
 
 /// A published set of reflectance spectra sharing one evenly spaced wavelength grid.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SpectrumSet {
+pub(crate) struct SpectrumSet {
     /// Short name of the set.
     pub name: &'static str,
     /// Where the numbers come from.
@@ -19,17 +19,13 @@ pub struct SpectrumSet {
 
 impl SpectrumSet {
     /// Number of spectra in the set.
-    pub fn len(&self) -> usize {
+    #[cfg(test)]
+    pub(crate) fn len(&self) -> usize {
         self.spectra.len()
     }
 
-    /// Whether the set has no spectra.
-    pub fn is_empty(&self) -> bool {
-        self.spectra.is_empty()
-    }
-
     /// Every spectrum, in the published order.
-    pub fn iter(&self) -> impl Iterator<Item = Reflectance> + '_ {
+    pub(crate) fn iter(&self) -> impl Iterator<Item = Reflectance> + '_ {
         self.spectra.iter().map(|&(name, values)| Reflectance {
             name,
             start_nm: self.start_nm,
@@ -39,12 +35,14 @@ impl SpectrumSet {
     }
 
     /// The spectrum called `name` (exact match).
-    pub fn get(&self, name: &str) -> Option<Reflectance> {
+    #[cfg(test)]
+    pub(crate) fn get(&self, name: &str) -> Option<Reflectance> {
         self.iter().find(|r| r.name == name)
     }
 
     /// The first and last measured wavelengths, nm.
-    pub fn range_nm(&self) -> (f64, f64) {
+    #[cfg(test)]
+    pub(crate) fn range_nm(&self) -> (f64, f64) {
         self.iter()
             .next()
             .map_or((self.start_nm, self.start_nm), |r| r.range_nm())
@@ -53,7 +51,7 @@ impl SpectrumSet {
 
 /// One measured reflectance spectrum on an evenly spaced grid.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Reflectance {
+pub(crate) struct Reflectance {
     /// The sample's name in its set.
     pub name: &'static str,
     /// Wavelength of `values[0]`, nm.
@@ -66,7 +64,8 @@ pub struct Reflectance {
 
 impl Reflectance {
     /// The first and last measured wavelengths, nm.
-    pub fn range_nm(&self) -> (f64, f64) {
+    #[cfg(test)]
+    pub(crate) fn range_nm(&self) -> (f64, f64) {
         let last = self.values.len().saturating_sub(1) as f64;
         (self.start_nm, self.start_nm + last * self.step_nm)
     }
@@ -78,7 +77,7 @@ impl Reflectance {
     /// extension): a surface does not turn black just past where the instrument
     /// stopped, and CIE 015 recommends the nearest measured value for data missing
     /// at the ends of a range. NaN gives NaN.
-    pub fn at(&self, lambda_nm: f64) -> f64 {
+    pub(crate) fn at(&self, lambda_nm: f64) -> f64 {
         let Some(&last) = self.values.last() else {
             return f64::NAN;
         };
@@ -99,7 +98,7 @@ impl Reflectance {
 
     /// The reflectance at `first_nm`, `first_nm + step_nm`, … up to and including
     /// `last_nm` (for example 380–780 nm at 1 nm), through [`Reflectance::at`].
-    pub fn resample(&self, first_nm: f64, last_nm: f64, step_nm: f64) -> Vec<f64> {
+    pub(crate) fn resample(&self, first_nm: f64, last_nm: f64, step_nm: f64) -> Vec<f64> {
         let count = ((last_nm - first_nm) / step_nm + 1e-9).floor() as usize + 1;
         (0..count)
             .map(|i| self.at(first_nm + i as f64 * step_nm))

@@ -24,7 +24,7 @@ pub const XYZ_TO_SRGB: Mat3 = Mat3([
 
 /// Linear sRGB → XYZ as the exact inverse of [`XYZ_TO_SRGB`], for round trips that
 /// must return what they were given (evaluation, previews).
-pub fn srgb_to_xyz_exact() -> Mat3 {
+pub(crate) fn srgb_to_xyz_exact() -> Mat3 {
     XYZ_TO_SRGB
         .inverse()
         .expect("the sRGB matrix is invertible")

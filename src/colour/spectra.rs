@@ -4,16 +4,16 @@
 //! [`training_sets`] are the samples a method may be fitted to; [`judging_sets`]
 //! are held out for scoring, so that a score measures how a method does on
 //! surfaces it has not seen. Each set keeps the spacing it was published at;
-//! [`Reflectance::at`] interpolates.
+//! [`Reflectance::at`](crate::colour::reflectance::Reflectance::at) interpolates.
 
 use crate::colour::data::reflectances::{
     CES_CIE224, COLORCHECKER_N_OHTA, PMC_LUO2024, TCS_CIE1995,
 };
-pub use crate::colour::reflectance::{Reflectance, SpectrumSet};
+pub(crate) use crate::colour::reflectance::SpectrumSet;
 
 /// Spectra a method may be fitted to: the 99 CES of CIE 224:2017 and the 14
 /// test colour samples of CIE 13.3-1995.
-pub fn training_sets() -> &'static [SpectrumSet] {
+pub(crate) fn training_sets() -> &'static [SpectrumSet] {
     static SETS: [SpectrumSet; 2] = [CES_CIE224, TCS_CIE1995];
     &SETS
 }
@@ -21,13 +21,14 @@ pub fn training_sets() -> &'static [SpectrumSet] {
 /// Spectra held out for judging, never for fitting: the ColorChecker Classic as
 /// Ohta measured it (the spectra ISO 17321-1 tabulates) and Luo's
 /// preferred-memory-colour chart. No sample in them is in [`training_sets`].
-pub fn judging_sets() -> &'static [SpectrumSet] {
+pub(crate) fn judging_sets() -> &'static [SpectrumSet] {
     static SETS: [SpectrumSet; 2] = [COLORCHECKER_N_OHTA, PMC_LUO2024];
     &SETS
 }
 
 /// The set called `name` among the training and judging sets (exact match).
-pub fn set(name: &str) -> Option<&'static SpectrumSet> {
+#[cfg(test)]
+fn set(name: &str) -> Option<&'static SpectrumSet> {
     training_sets()
         .iter()
         .chain(judging_sets())

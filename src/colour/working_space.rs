@@ -21,15 +21,15 @@
 use crate::colour::adaptation::{bradford, xy_to_xyz};
 use crate::colour::matrix::Mat3;
 use crate::colour::space::{SRGB_TO_XYZ, XYZ_TO_SRGB, srgb_to_xyz_exact};
-pub use crate::error::PrimariesProblem;
+pub(crate) use crate::error::PrimariesProblem;
 use crate::error::{Error, Setting};
 use serde::Serialize;
 use serde::ser::{SerializeStruct, Serializer};
 
 /// CIE D65 as ITU-R BT.709, BT.2020 and SMPTE EG 432-1 (Display P3) give it.
-pub const D65_XY: [f64; 2] = [0.3127, 0.3290];
+pub(crate) const D65_XY: [f64; 2] = [0.3127, 0.3290];
 /// The ACES white point (SMPTE ST 2065-1:2012, near D60).
-pub const ACES_WHITE_XY: [f64; 2] = [0.32168, 0.33767];
+pub(crate) const ACES_WHITE_XY: [f64; 2] = [0.32168, 0.33767];
 
 /// Three primaries and a white point, CIE 1931 xy.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -91,7 +91,7 @@ impl Primaries {
     }
 
     /// Whether the white point is D65 ([`D65_XY`]) exactly.
-    pub fn is_d65(&self) -> bool {
+    pub(crate) fn is_d65(&self) -> bool {
         self.white == D65_XY
     }
 }
@@ -126,7 +126,7 @@ impl ColourSpace {
     ];
 
     /// Other spellings [`ColourSpace::from_name`] accepts, with what they mean.
-    pub const ALIASES: [(&'static str, ColourSpace); 3] = [
+    pub(crate) const ALIASES: [(&'static str, ColourSpace); 3] = [
         ("rec709", ColourSpace::Srgb),
         ("p3-d65", ColourSpace::DisplayP3),
         ("ap1", ColourSpace::AcesCg),
@@ -145,7 +145,7 @@ impl ColourSpace {
     }
 
     /// The named space called `name` (case-insensitive, aliases included).
-    pub fn from_name(name: &str) -> Result<ColourSpace, Error> {
+    pub(crate) fn from_name(name: &str) -> Result<ColourSpace, Error> {
         let lower = name.to_ascii_lowercase();
         ColourSpace::NAMED
             .iter()
@@ -237,7 +237,7 @@ impl ColourSpace {
     /// scoring read colours with: for sRGB the reference tool's rounded
     /// [`SRGB_TO_XYZ`] (whose product with [`XYZ_TO_SRGB`] is the identity to
     /// about 1e-7), otherwise the exact inverse of [`ColourSpace::from_xyz`].
-    pub fn to_xyz(&self) -> Mat3 {
+    pub(crate) fn to_xyz(self) -> Mat3 {
         match self {
             ColourSpace::Srgb => SRGB_TO_XYZ,
             _ => self.to_xyz_exact(),
@@ -246,7 +246,7 @@ impl ColourSpace {
 
     /// The exact inverse of [`ColourSpace::from_xyz`], for round trips that must
     /// return what they were given (evaluation, previews).
-    pub fn to_xyz_exact(&self) -> Mat3 {
+    pub(crate) fn to_xyz_exact(self) -> Mat3 {
         match self {
             ColourSpace::Srgb => srgb_to_xyz_exact(),
             _ => self

@@ -11,7 +11,7 @@ mod glsl;
 mod hlsl;
 mod json;
 mod msl;
-pub mod number;
+pub(crate) mod number;
 mod options;
 mod reference;
 mod rust;

@@ -35,7 +35,7 @@ use crate::error::Error;
 use crate::judge::difference::{ciede2000, lab};
 use crate::methods::{Diagonal, Method, MethodKind, Spectral};
 use crate::optics::dispersion::ReferenceLines;
-use crate::optics::materials::{self, Material};
+use crate::optics::materials::Material;
 use crate::sampling::Mode;
 use crate::table::{Frames, Table};
 use serde::Serialize;
@@ -405,11 +405,11 @@ impl Pooled {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum SceneSet {
-    /// [`spectra::judging_sets`]: held out from every fit.
+    /// `spectra::judging_sets`: held out from every fit.
     Judging,
-    /// [`spectra::training_sets`]: what the spectral method's placement was fitted on.
+    /// `spectra::training_sets`: what the spectral method's placement was fitted on.
     Training,
-    /// [`emitters::wide_gamut`](crate::colour::emitters::wide_gamut): LEDs and
+    /// `emitters::wide_gamut`: LEDs and
     /// lasers clipped into Rec.2020, mostly outside sRGB; held out from every fit.
     #[serde(rename = "wide-gamut")]
     WideGamut,
@@ -475,7 +475,7 @@ pub struct EvalOptions {
 impl Default for EvalOptions {
     fn default() -> Self {
         EvalOptions {
-            medium: materials::lookup("N-BK7").expect("N-BK7 is catalogued"),
+            medium: Material::find("N-BK7").expect("N-BK7 is catalogued"),
             scene: SceneSet::Judging,
             patch_px: DEFAULT_PATCH_PX,
             spreads_px: SPREADS_PX.to_vec(),

@@ -20,7 +20,7 @@ use crate::table::{Sample, Table};
 /// The least share of a matching function's integral over 380–780 nm the
 /// samples must see for its weights to be normalised: below it Σ K_n = I would
 /// come from dividing by next to nothing, amplifying the rounding of the tail.
-pub const MIN_RESPONSE: f64 = 1e-6;
+pub(crate) const MIN_RESPONSE: f64 = 1e-6;
 
 /// ∫ x̄, ȳ, z̄ over the visible grid (1 nm steps), nm.
 fn visible_integral(cmf: crate::colour::observer::Cmf) -> [f64; 3] {
@@ -37,7 +37,7 @@ fn visible_integral(cmf: crate::colour::observer::Cmf) -> [f64; 3] {
 
 /// Build the table of `config` (validated first) with the diagonal method
 /// (its default settings when `config` names another method).
-pub fn generate(config: &Config) -> Result<Table, Error> {
+pub(crate) fn generate(config: &Config) -> Result<Table, Error> {
     config.validate()?;
     let settings = match config.method {
         Method::Diagonal(d) => d,

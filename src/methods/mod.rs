@@ -1,7 +1,7 @@
 //! Ways of turning wavelength samples into the matrices K_n.
 
-pub mod diagonal;
-pub mod spectral;
+pub(crate) mod diagonal;
+pub(crate) mod spectral;
 pub(crate) mod spectral_fit;
 
 use crate::colour::basis::Basis;
@@ -46,7 +46,7 @@ impl Default for Diagonal {
 /// its matrices always sum to the identity.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Spectral {
-    /// How a colour is read as a spectrum (see [`Basis::default_for`] for the
+    /// How a colour is read as a spectrum (see `Basis::default_for` for the
     /// best one in each working space).
     pub basis: Basis,
     /// Number of per-frame sample sets (1 = a single set).
@@ -118,7 +118,7 @@ impl MethodKind {
     /// CIE 1931 2° 1 nm table for the spectral method, because sRGB and the
     /// evaluation's truth are defined on that observer and the bins integrate it
     /// exactly rather than through a fit.
-    pub fn default_cmf(self) -> Cmf {
+    pub(crate) fn default_cmf(self) -> Cmf {
         match self {
             MethodKind::Diagonal => Cmf::Wyman,
             MethodKind::Spectral => Cmf::Cie1931,

@@ -60,7 +60,7 @@ pub struct ReferenceLines {
 
 /// The reference tool's lines: sodium D 589.3 nm, hydrogen F 486.1 and C 656.3 nm
 /// (Abbe number V_D).
-pub const LINES_SODIUM_D: ReferenceLines = ReferenceLines {
+pub(crate) const LINES_SODIUM_D: ReferenceLines = ReferenceLines {
     reference: FRAUNHOFER_D,
     f: FRAUNHOFER_F,
     c: FRAUNHOFER_C,
@@ -68,7 +68,7 @@ pub const LINES_SODIUM_D: ReferenceLines = ReferenceLines {
 
 /// glTF `KHR_materials_dispersion`'s lines: helium d 587.56 nm, F 486.13 and
 /// C 656.27 nm (Abbe number V_d; glTF's `dispersion` = 20/V_d).
-pub const LINES_HELIUM_D: ReferenceLines = ReferenceLines {
+pub(crate) const LINES_HELIUM_D: ReferenceLines = ReferenceLines {
     reference: 587.56,
     f: 486.13,
     c: 656.27,
@@ -76,7 +76,7 @@ pub const LINES_HELIUM_D: ReferenceLines = ReferenceLines {
 
 /// The mean distance between consecutive offsets, mean |o_{n+1} − o_n|.
 /// `None` for fewer than two offsets.
-pub fn average_offset_distance(offsets: &[f64]) -> Option<f64> {
+pub(crate) fn average_offset_distance(offsets: &[f64]) -> Option<f64> {
     if offsets.len() < 2 {
         return None;
     }

@@ -38,9 +38,9 @@ impl Formula {
 /// A catalogued material.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Material {
-    /// Canonical name (what [`lookup`] answers to first).
+    /// Canonical name (what `lookup` answers to first).
     pub name: &'static str,
-    /// Other names [`lookup`] accepts.
+    /// Other names `lookup` accepts.
     pub aliases: &'static [&'static str],
     /// Where the formula and its coefficients are published.
     pub source: &'static str,
@@ -53,17 +53,17 @@ pub struct Material {
 
 impl Material {
     /// The refractive index at `lambda_nm`.
-    pub fn refractive_index(&self, lambda_nm: f64) -> f64 {
+    pub(crate) fn refractive_index(&self, lambda_nm: f64) -> f64 {
         self.formula.evaluate(lambda_nm)
     }
 
-    /// The index at the reference line of `lines` (n_d for [`LINES_HELIUM_D`]).
+    /// The index at the reference line of `lines` (n_d for `LINES_HELIUM_D`).
     pub fn reference_index(&self, lines: &ReferenceLines) -> f64 {
         self.refractive_index(lines.reference)
     }
 
     /// n_F − n_C, the principal dispersion for `lines`.
-    pub fn principal_dispersion(&self, lines: &ReferenceLines) -> f64 {
+    pub(crate) fn principal_dispersion(&self, lines: &ReferenceLines) -> f64 {
         self.refractive_index(lines.f) - self.refractive_index(lines.c)
     }
 
@@ -84,8 +84,8 @@ impl Material {
             / self.principal_dispersion(lines)
     }
 
-    /// Whether `query` names this material (see [`lookup`]).
-    pub fn answers_to(&self, query: &str) -> bool {
+    /// Whether `query` names this material (see [`Material::find`]).
+    fn answers_to(&self, query: &str) -> bool {
         let key = normalise(query);
         std::iter::once(self.name)
             .chain(self.aliases.iter().copied())
@@ -110,8 +110,8 @@ const fn squared(lambda_um: f64) -> f64 {
 const SCHOTT: &str = "SCHOTT AG, optical glass data sheet (Sellmeier B1–B3, C1–C3 in µm²; \
     indices relative to air)";
 
-/// Every catalogued material, in the order `all` lists them.
-pub static CATALOGUE: &[Material] = &[
+/// Every catalogued material, in the order [`Material::all`] lists them.
+static CATALOGUE: &[Material] = &[
     Material {
         name: "N-BK7",
         aliases: &["BK7"],
@@ -221,23 +221,23 @@ pub static CATALOGUE: &[Material] = &[
     },
 ];
 
-/// Every catalogued material.
-pub fn all() -> &'static [Material] {
-    CATALOGUE
-}
+impl Material {
+    /// Every catalogued material.
+    pub fn all() -> &'static [Material] {
+        CATALOGUE
+    }
 
-/// The material called `name` or one of its aliases, ignoring case, hyphens,
-/// underscores and spaces (`"n-bk7"`, `"N BK7"`, `"nbk7"` and `"BK7"` all find N-BK7).
-pub fn lookup(name: &str) -> Option<&'static Material> {
-    CATALOGUE.iter().find(|m| m.answers_to(name))
-}
-
-/// The catalogued material called `name`, as [`lookup`] finds it, or the error
-/// that names what was asked for.
-pub fn find(name: &str) -> Result<&'static Material, Error> {
-    lookup(name).ok_or_else(|| Error::UnknownMaterial {
-        name: name.to_string(),
-    })
+    /// The catalogued material called `name` or one of its aliases, ignoring case,
+    /// hyphens, underscores and spaces (`"n-bk7"`, `"N BK7"`, `"nbk7"` and `"BK7"`
+    /// all find N-BK7), or the error that names what was asked for.
+    pub fn find(name: &str) -> Result<&'static Material, Error> {
+        CATALOGUE
+            .iter()
+            .find(|m| m.answers_to(name))
+            .ok_or_else(|| Error::UnknownMaterial {
+                name: name.to_string(),
+            })
+    }
 }
 
 #[cfg(test)]
@@ -246,7 +246,7 @@ mod tests {
     use crate::optics::dispersion::LINES_SODIUM_D;
 
     fn get(name: &str) -> &'static Material {
-        lookup(name).unwrap_or_else(|| panic!("{name} not catalogued"))
+        Material::find(name).unwrap_or_else(|_| panic!("{name} not catalogued"))
     }
 
     #[test]
@@ -289,7 +289,7 @@ mod tests {
 
     #[test]
     fn offsets_are_normalised_to_the_lines() {
-        for m in all() {
+        for m in Material::all() {
             for lines in [LINES_SODIUM_D, LINES_HELIUM_D] {
                 assert_eq!(m.normalised_offset(lines.reference, &lines), 0.0);
                 let span =
@@ -307,7 +307,7 @@ mod tests {
 
     #[test]
     fn index_falls_with_wavelength_over_the_visible() {
-        for m in all() {
+        for m in Material::all() {
             let mut previous = f64::INFINITY;
             for lambda in (380..=780).map(f64::from) {
                 let n = m.refractive_index(lambda);
@@ -322,21 +322,37 @@ mod tests {
     #[test]
     fn lookup_ignores_case_and_separators() {
         for query in ["N-BK7", "n-bk7", "N BK7", "n_bk7", "NBK7", "bk7"] {
-            assert_eq!(lookup(query).map(|m| m.name), Some("N-BK7"), "{query}");
+            assert_eq!(
+                Material::find(query).ok().map(|m| m.name),
+                Some("N-BK7"),
+                "{query}"
+            );
         }
-        assert_eq!(lookup("Fused Silica").map(|m| m.name), Some("fused-silica"));
-        assert_eq!(lookup("fused_silica").map(|m| m.name), Some("fused-silica"));
-        assert_eq!(lookup("sio2").map(|m| m.name), Some("fused-silica"));
-        assert_eq!(lookup("n-sf11").map(|m| m.name), Some("N-SF11"));
-        assert_eq!(lookup("h2o").map(|m| m.name), Some("water"));
-        assert_eq!(lookup("acrylic").map(|m| m.name), Some("PMMA"));
-        assert!(lookup("unobtainium").is_none());
-        assert!(lookup("").is_none());
+        assert_eq!(
+            Material::find("Fused Silica").ok().map(|m| m.name),
+            Some("fused-silica")
+        );
+        assert_eq!(
+            Material::find("fused_silica").ok().map(|m| m.name),
+            Some("fused-silica")
+        );
+        assert_eq!(
+            Material::find("sio2").ok().map(|m| m.name),
+            Some("fused-silica")
+        );
+        assert_eq!(
+            Material::find("n-sf11").ok().map(|m| m.name),
+            Some("N-SF11")
+        );
+        assert_eq!(Material::find("h2o").ok().map(|m| m.name), Some("water"));
+        assert_eq!(Material::find("acrylic").ok().map(|m| m.name), Some("PMMA"));
+        assert!(Material::find("unobtainium").is_err());
+        assert!(Material::find("").is_err());
     }
 
     #[test]
     fn names_are_unambiguous() {
-        let mut keys: Vec<String> = all()
+        let mut keys: Vec<String> = Material::all()
             .iter()
             .flat_map(|m| std::iter::once(m.name).chain(m.aliases.iter().copied()))
             .map(normalise)
@@ -345,7 +361,7 @@ mod tests {
         keys.sort();
         keys.dedup();
         assert_eq!(keys.len(), count, "two materials share a name");
-        for m in all() {
+        for m in Material::all() {
             assert!(
                 !m.source.is_empty() && m.valid_nm.0 < m.valid_nm.1,
                 "{}",

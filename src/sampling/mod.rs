@@ -1,6 +1,6 @@
 //! Where the wavelength samples go and what quadrature weight each carries.
 
-pub mod quadrature;
+pub(crate) mod quadrature;
 
 use crate::error::Error;
 use quadrature::gauss_legendre;
@@ -32,7 +32,7 @@ impl Mode {
     }
 
     /// Whether the mode reads the wavelength range.
-    pub fn uses_range(self) -> bool {
+    pub(crate) fn uses_range(self) -> bool {
         !matches!(self, Mode::Fraunhofer)
     }
 }
@@ -58,7 +58,7 @@ impl Default for WavelengthRange {
 
 /// One sample wavelength and its quadrature weight (nm).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Quadrature {
+pub(crate) struct Quadrature {
     /// Sample wavelength in nanometres.
     pub wavelength_nm: f64,
     /// Quadrature weight in nanometres (1 for the Fraunhofer lines).
@@ -67,16 +67,20 @@ pub struct Quadrature {
 
 /// Fraunhofer F (hydrogen, 486.1 nm), e (mercury, 546.1 nm), D (sodium, 589.3 nm)
 /// and C (hydrogen, 656.3 nm), as the reference tool rounds them.
-pub const FRAUNHOFER_F: f64 = 486.1;
+pub(crate) const FRAUNHOFER_F: f64 = 486.1;
 /// Fraunhofer e line (mercury), nm.
-pub const FRAUNHOFER_E: f64 = 546.1;
+pub(crate) const FRAUNHOFER_E: f64 = 546.1;
 /// Fraunhofer D line (sodium doublet centre), nm.
-pub const FRAUNHOFER_D: f64 = 589.3;
+pub(crate) const FRAUNHOFER_D: f64 = 589.3;
 /// Fraunhofer C line (hydrogen), nm.
-pub const FRAUNHOFER_C: f64 = 656.3;
+pub(crate) const FRAUNHOFER_C: f64 = 656.3;
 
 /// The samples of `mode` for `n` samples over `range`.
-pub fn place(mode: Mode, n: usize, range: WavelengthRange) -> Result<Vec<Quadrature>, Error> {
+pub(crate) fn place(
+    mode: Mode,
+    n: usize,
+    range: WavelengthRange,
+) -> Result<Vec<Quadrature>, Error> {
     match mode {
         Mode::Fraunhofer => fraunhofer(n),
         Mode::Gaussian => Ok(gaussian(n, range.min_nm, range.max_nm)),
@@ -85,7 +89,7 @@ pub fn place(mode: Mode, n: usize, range: WavelengthRange) -> Result<Vec<Quadrat
 }
 
 /// F, D, C for three samples; F, e, D, C for four; unit weights.
-pub fn fraunhofer(n: usize) -> Result<Vec<Quadrature>, Error> {
+pub(crate) fn fraunhofer(n: usize) -> Result<Vec<Quadrature>, Error> {
     let lines: &[f64] = match n {
         3 => &[FRAUNHOFER_F, FRAUNHOFER_D, FRAUNHOFER_C],
         4 => &[FRAUNHOFER_F, FRAUNHOFER_E, FRAUNHOFER_D, FRAUNHOFER_C],
@@ -101,7 +105,7 @@ pub fn fraunhofer(n: usize) -> Result<Vec<Quadrature>, Error> {
 }
 
 /// Gauss–Legendre: λ = ½(max − min)·x + ½(max + min), w = ½(max − min)·g.
-pub fn gaussian(n: usize, min_nm: f64, max_nm: f64) -> Vec<Quadrature> {
+pub(crate) fn gaussian(n: usize, min_nm: f64, max_nm: f64) -> Vec<Quadrature> {
     let (x, g) = gauss_legendre(n);
     let half_width = 0.5 * (max_nm - min_nm);
     let centre = 0.5 * (max_nm + min_nm);
@@ -115,7 +119,7 @@ pub fn gaussian(n: usize, min_nm: f64, max_nm: f64) -> Vec<Quadrature> {
 }
 
 /// λ_i = min + i·(max − min)/(n − 1), each weighted by the spacing.
-pub fn linear(n: usize, min_nm: f64, max_nm: f64) -> Vec<Quadrature> {
+pub(crate) fn linear(n: usize, min_nm: f64, max_nm: f64) -> Vec<Quadrature> {
     let spacing = (max_nm - min_nm) / (n as f64 - 1.0);
     (0..n)
         .map(|i| Quadrature {

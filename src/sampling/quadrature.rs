@@ -8,7 +8,7 @@
 /// weights are reproduced to the last bit.
 ///
 /// ```
-/// let (x, w) = specgen::sampling::quadrature::gauss_legendre(2);
+/// let (x, w) = specgen::experimental::gauss_legendre(2);
 /// assert!((x[1] - 1.0 / 3f64.sqrt()).abs() < 1e-15);
 /// assert!((w[0] - 1.0).abs() < 1e-15);
 /// ```

@@ -3,12 +3,12 @@
 use assert_cmd::Command;
 
 /// The binary under test.
-pub fn specgen() -> Command {
+pub(crate) fn specgen() -> Command {
     Command::cargo_bin("specgen").unwrap()
 }
 
 /// Run with `args`, expect a refusal whose single stderr line mentions `needle`.
-pub fn refused(args: &[&str], needle: &str) {
+pub(crate) fn refused(args: &[&str], needle: &str) {
     let out = specgen().args(args).output().unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");

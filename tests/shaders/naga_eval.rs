@@ -1,7 +1,7 @@
 //! naga as a checker: parse and validate WGSL and GLSL, and read back the
 //! module-scope constants it evaluates.
 
-pub fn validate(module: &naga::Module, what: &str) -> naga::valid::ModuleInfo {
+pub(crate) fn validate(module: &naga::Module, what: &str) -> naga::valid::ModuleInfo {
     naga::valid::Validator::new(
         naga::valid::ValidationFlags::all(),
         naga::valid::Capabilities::default(),
@@ -10,12 +10,12 @@ pub fn validate(module: &naga::Module, what: &str) -> naga::valid::ModuleInfo {
     .unwrap_or_else(|e| panic!("{what} does not validate: {e:?}"))
 }
 
-pub fn parse_wgsl(source: &str) -> naga::Module {
+pub(crate) fn parse_wgsl(source: &str) -> naga::Module {
     naga::front::wgsl::parse_str(source)
         .unwrap_or_else(|e| panic!("{}\n{source}", e.emit_to_string(source)))
 }
 
-pub fn parse_glsl(source: &str) -> naga::Module {
+pub(crate) fn parse_glsl(source: &str) -> naga::Module {
     naga::front::glsl::Frontend::default()
         .parse(
             &naga::front::glsl::Options::from(naga::ShaderStage::Fragment),
@@ -26,7 +26,7 @@ pub fn parse_glsl(source: &str) -> naga::Module {
 
 /// A module-scope constant, fully evaluated, as a flat list of scalars in the
 /// order naga stores them (matrices by columns).
-pub fn constant_values(module: &naga::Module, name: &str) -> Vec<f64> {
+pub(crate) fn constant_values(module: &naga::Module, name: &str) -> Vec<f64> {
     let (_, constant) = module
         .constants
         .iter()
@@ -37,7 +37,11 @@ pub fn constant_values(module: &naga::Module, name: &str) -> Vec<f64> {
     out
 }
 
-pub fn flatten(module: &naga::Module, handle: naga::Handle<naga::Expression>, out: &mut Vec<f64>) {
+pub(crate) fn flatten(
+    module: &naga::Module,
+    handle: naga::Handle<naga::Expression>,
+    out: &mut Vec<f64>,
+) {
     use naga::{Expression, Literal};
     match &module.global_expressions[handle] {
         Expression::Literal(Literal::F32(v)) => out.push(f64::from(*v)),

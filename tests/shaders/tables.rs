@@ -1,18 +1,18 @@
 //! What the language checks share: the tables they run on, the probe every
 //! compiled shader evaluates, and the numbers the emitted constants must hold.
 
+use specgen::Material;
+use specgen::Table;
 use specgen::emit::{EmitOptions, Format, emit, emit_frames};
-use specgen::optics::materials;
-use specgen::table::Table;
 use specgen::{
     Cmf, Config, Diagonal, DispersionModel, Frames, Method, Mode, ReferenceLine, Spectral,
 };
 
-pub fn table(config: Config) -> Table {
+pub(crate) fn table(config: Config) -> Table {
     specgen::generate(&config).expect("a valid configuration")
 }
 
-pub fn sized(samples: usize, mode: Mode) -> Table {
+pub(crate) fn sized(samples: usize, mode: Mode) -> Table {
     table(Config::diagonal(samples, mode))
 }
 
@@ -27,7 +27,7 @@ fn spectral_wyman(samples: usize) -> Config {
 
 /// Configurations covering N from 3 to 32, both methods, every mode, both
 /// offset models and both observers.
-pub fn configs() -> Vec<Config> {
+pub(crate) fn configs() -> Vec<Config> {
     let mut out = vec![
         Config::default(),
         Config {
@@ -66,7 +66,7 @@ pub fn configs() -> Vec<Config> {
 }
 
 /// The tables the compiled probes run on: small, the default, and large.
-pub fn probe_tables() -> Vec<Table> {
+pub(crate) fn probe_tables() -> Vec<Table> {
     vec![
         sized(3, Mode::Fraunhofer),
         sized(4, Mode::Fraunhofer),
@@ -75,14 +75,14 @@ pub fn probe_tables() -> Vec<Table> {
         table(spectral_wyman(6)),
         // glTF's line: the helpers' `iorGltf` is exact there.
         table(Config {
-            material: materials::lookup("N-BK7"),
+            material: Material::find("N-BK7").ok(),
             reference_line: ReferenceLine::HeliumD,
             ..Config::diagonal(5, Mode::Gaussian)
         }),
     ]
 }
 
-pub fn code(table: &Table, format: Format, snippet: bool) -> String {
+pub(crate) fn code(table: &Table, format: Format, snippet: bool) -> String {
     emit(
         table,
         format,
@@ -96,7 +96,7 @@ pub fn code(table: &Table, format: Format, snippet: bool) -> String {
 /// The colours a probe shader "fetched" for each sample: positive, different per
 /// sample and per channel, so a transposed matrix or a shifted index changes the
 /// result.
-pub fn probe_inputs(n: usize) -> Vec<[f64; 3]> {
+pub(crate) fn probe_inputs(n: usize) -> Vec<[f64; 3]> {
     (0..n)
         .map(|i| {
             let t = i as f64;
@@ -109,7 +109,7 @@ pub fn probe_inputs(n: usize) -> Vec<[f64; 3]> {
 
 /// What every probe computes: the clamped combination, then
 /// `ior(1.5, V = 40, n = 1) + iorGltf(1.6, dispersion = 0.5, n = N - 1)`.
-pub fn probe_expected(table: &Table) -> [f64; 4] {
+pub(crate) fn probe_expected(table: &Table) -> [f64; 4] {
     let n = table.samples.len();
     let c = table.combine(&probe_inputs(n));
     let o = table.offsets();
@@ -117,7 +117,7 @@ pub fn probe_expected(table: &Table) -> [f64; 4] {
     [c[0].max(0.0), c[1].max(0.0), c[2].max(0.0), ior]
 }
 
-pub fn assert_probe(language: &str, table: &Table, got: &[f64]) {
+pub(crate) fn assert_probe(language: &str, table: &Table, got: &[f64]) {
     let want = probe_expected(table);
     assert_eq!(got.len(), 4, "{language}: {got:?}");
     for k in 0..4 {
@@ -137,7 +137,7 @@ pub fn assert_probe(language: &str, table: &Table, got: &[f64]) {
     );
 }
 
-pub fn vec3_list(inputs: &[[f64; 3]], constructor: &str, suffix: &str) -> String {
+pub(crate) fn vec3_list(inputs: &[[f64; 3]], constructor: &str, suffix: &str) -> String {
     inputs
         .iter()
         .map(|s| {
@@ -152,7 +152,7 @@ pub fn vec3_list(inputs: &[[f64; 3]], constructor: &str, suffix: &str) -> String
 
 /// The float literals of emitted constants, in order (comments removed;
 /// integers such as array sizes and indices skipped).
-pub fn literals(text: &str) -> Vec<f64> {
+pub(crate) fn literals(text: &str) -> Vec<f64> {
     let mut out = Vec::new();
     for line in text.lines() {
         let line = line.split("//").next().unwrap();
@@ -192,7 +192,7 @@ pub fn literals(text: &str) -> Vec<f64> {
 
 /// What the emitted constants must hold, from the JSON output: the matrices
 /// (by columns or by rows) and then the offsets.
-pub fn expected_numbers(table: &Table, by_columns: bool) -> Vec<f64> {
+pub(crate) fn expected_numbers(table: &Table, by_columns: bool) -> Vec<f64> {
     let json: serde_json::Value =
         serde_json::from_str(&emit(table, Format::Json, EmitOptions::default())).unwrap();
     let samples = json["samples"].as_array().unwrap();
@@ -210,7 +210,7 @@ pub fn expected_numbers(table: &Table, by_columns: bool) -> Vec<f64> {
     out
 }
 
-pub fn assert_numbers(format: Format, by_columns: bool) {
+pub(crate) fn assert_numbers(format: Format, by_columns: bool) {
     for config in configs() {
         let table = table(config);
         let got = literals(&code(&table, format, false));
@@ -236,7 +236,7 @@ pub fn assert_numbers(format: Format, by_columns: bool) {
     }
 }
 
-pub fn column_major(table: &Table) -> Vec<f64> {
+pub(crate) fn column_major(table: &Table) -> Vec<f64> {
     table
         .samples
         .iter()
@@ -244,7 +244,7 @@ pub fn column_major(table: &Table) -> Vec<f64> {
         .collect()
 }
 
-pub fn assert_f32_equal(got: &[f64], want: &[f64], what: &str) {
+pub(crate) fn assert_f32_equal(got: &[f64], want: &[f64], what: &str) {
     assert_eq!(got.len(), want.len(), "{what}");
     for (i, (g, w)) in got.iter().zip(want).enumerate() {
         assert_eq!(*g as f32, *w as f32, "{what}: value {i}");
@@ -252,7 +252,7 @@ pub fn assert_f32_equal(got: &[f64], want: &[f64], what: &str) {
 }
 
 /// Temporal sequences: M in {2, 5} frames of N in {3, 4, 8} spectral samples.
-pub fn sequences() -> Vec<Frames> {
+pub(crate) fn sequences() -> Vec<Frames> {
     let mut out = Vec::new();
     for frames in [2, 5] {
         for samples in [3, 4, 8] {
@@ -269,7 +269,7 @@ pub fn sequences() -> Vec<Frames> {
     out
 }
 
-pub fn frames_code(frames: &Frames, format: Format, snippet: bool) -> String {
+pub(crate) fn frames_code(frames: &Frames, format: Format, snippet: bool) -> String {
     emit_frames(
         frames,
         format,
@@ -282,26 +282,26 @@ pub fn frames_code(frames: &Frames, format: Format, snippet: bool) -> String {
 
 /// What a probe passes as the frame counter to draw frame `f` of `m`: past the
 /// first cycle, so that the helpers' `frame % M` is exercised.
-pub fn counter(f: usize, m: usize) -> usize {
+pub(crate) fn counter(f: usize, m: usize) -> usize {
     f + 2 * m
 }
 
-pub fn describe(frames: &[Table]) -> String {
+pub(crate) fn describe(frames: &[Table]) -> String {
     format!("M = {}, N = {}", frames.len(), frames[0].samples.len())
 }
 
 /// Every frame's matrices, by columns, in the order of the flattened arrays.
-pub fn frames_column_major(frames: &[Table]) -> Vec<f64> {
+pub(crate) fn frames_column_major(frames: &[Table]) -> Vec<f64> {
     frames.iter().flat_map(column_major).collect()
 }
 
-pub fn frames_offsets(frames: &[Table]) -> Vec<f64> {
+pub(crate) fn frames_offsets(frames: &[Table]) -> Vec<f64> {
     frames.iter().flat_map(Table::offsets).collect()
 }
 
 /// The probe results printed one frame per line, four numbers each, checked
 /// against the library's frames.
-pub fn assert_frame_probes(language: &str, frames: &[Table], got: &[f64]) {
+pub(crate) fn assert_frame_probes(language: &str, frames: &[Table], got: &[f64]) {
     assert_eq!(
         got.len(),
         4 * frames.len(),
@@ -318,7 +318,7 @@ pub fn assert_frame_probes(language: &str, frames: &[Table], got: &[f64]) {
 /// The numbers are read from the JSON text with `str::parse`, which rounds
 /// correctly (serde_json's own parser, without its `float_roundtrip` feature,
 /// may be an ulp off), so that doubles can be compared exactly.
-pub fn expected_frame_numbers(frames: &Frames, by_columns: bool) -> Vec<f64> {
+pub(crate) fn expected_frame_numbers(frames: &Frames, by_columns: bool) -> Vec<f64> {
     let json = emit_frames(frames, Format::Json, EmitOptions::default());
     let mut matrices = Vec::new();
     let mut offsets = Vec::new();

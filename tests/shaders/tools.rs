@@ -20,12 +20,12 @@ thread_local! {
         .unwrap();
 }
 
-pub fn scratch(name: &str) -> PathBuf {
+pub(crate) fn scratch(name: &str) -> PathBuf {
     SCRATCH.with(|dir| dir.path().join(name))
 }
 
 /// Whether the tests run on CI: `CI` set to anything but empty, `0` or `false`.
-pub fn on_ci() -> bool {
+pub(crate) fn on_ci() -> bool {
     std::env::var("CI").is_ok_and(|v| !matches!(v.as_str(), "" | "0" | "false"))
 }
 
@@ -64,7 +64,7 @@ fn a_missing_tool_fails_on_ci_and_is_reported_elsewhere() {
 }
 
 /// Whether `tool` runs (`tool --version` starts); see [`missing`] when not.
-pub fn require(tool: &str, install: &str) -> bool {
+pub(crate) fn require(tool: &str, install: &str) -> bool {
     let found = Command::new(tool).arg("--version").output().is_ok();
     if !found {
         missing(tool, install);
@@ -73,7 +73,7 @@ pub fn require(tool: &str, install: &str) -> bool {
 }
 
 /// glslangValidator, spirv-opt and spirv-dis, all three.
-pub fn require_glslang() -> bool {
+pub(crate) fn require_glslang() -> bool {
     let install = "apt-get install glslang-tools";
     require("glslangValidator", install)
         && require("spirv-opt", install)
@@ -81,7 +81,7 @@ pub fn require_glslang() -> bool {
 }
 
 /// A C++17 compiler: `$CXX`, else the first of c++, g++ and clang++ that runs.
-pub fn require_cxx() -> Option<String> {
+pub(crate) fn require_cxx() -> Option<String> {
     let candidates: Vec<String> = std::env::var("CXX")
         .into_iter()
         .filter(|c| !c.is_empty())
@@ -101,11 +101,11 @@ pub fn require_cxx() -> Option<String> {
 
 /// rustc: `$RUSTC` (cargo sets it for build scripts, not tests) or the one on
 /// the path. The toolchain running the tests has it, so it is never skipped.
-pub fn rustc() -> String {
+pub(crate) fn rustc() -> String {
     std::env::var("RUSTC").unwrap_or_else(|_| "rustc".to_string())
 }
 
-pub fn run(command: &mut Command, what: &str) -> String {
+pub(crate) fn run(command: &mut Command, what: &str) -> String {
     let out = command.output().unwrap_or_else(|e| panic!("{what}: {e}"));
     assert!(
         out.status.success(),
@@ -118,7 +118,7 @@ pub fn run(command: &mut Command, what: &str) -> String {
 
 /// Compile `source` with rustc (warnings are errors) into scratch file `name`, run
 /// it and return what it printed.
-pub fn run_rust_program(rustc: &str, name: &str, source: &str) -> String {
+pub(crate) fn run_rust_program(rustc: &str, name: &str, source: &str) -> String {
     let path = scratch(&format!("{name}.rs"));
     std::fs::write(&path, source).unwrap();
     let exe = scratch(name);
@@ -133,7 +133,7 @@ pub fn run_rust_program(rustc: &str, name: &str, source: &str) -> String {
 }
 
 /// Compile `code` with rustc as a library crate, warnings being errors.
-pub fn check_rust_library(rustc: &str, name: &str, code: &str) {
+pub(crate) fn check_rust_library(rustc: &str, name: &str, code: &str) {
     let lib = scratch(&format!("{name}.rs"));
     std::fs::write(&lib, code).unwrap();
     run(
@@ -154,7 +154,7 @@ pub fn check_rust_library(rustc: &str, name: &str, code: &str) {
 }
 
 /// Compile a fragment shader with glslangValidator, `extra` naming the language.
-pub fn glslang(source: &str, file: &str, extra: &[&str]) -> PathBuf {
+pub(crate) fn glslang(source: &str, file: &str, extra: &[&str]) -> PathBuf {
     let path = scratch(file);
     std::fs::write(&path, source).unwrap();
     let spv = path.with_extension("spv");
@@ -173,7 +173,7 @@ pub fn glslang(source: &str, file: &str, extra: &[&str]) -> PathBuf {
 /// read the value it stores: the shader's arithmetic done by the compiler. What
 /// spirv-opt leaves unfolded (a fused multiply-add, a last addition) is a
 /// straight line of scalar operations, evaluated here.
-pub fn folded_output(spv: &Path) -> Vec<f64> {
+pub(crate) fn folded_output(spv: &Path) -> Vec<f64> {
     let opt = spv.with_extension("opt.spv");
     run(
         Command::new("spirv-opt")
@@ -231,7 +231,7 @@ pub fn folded_output(spv: &Path) -> Vec<f64> {
     stored.unwrap_or_else(|| panic!("the shader stores nothing:\n{text}"))
 }
 
-pub fn compile_and_run_cxx(compiler: &str, source: &str, name: &str) -> Vec<f64> {
+pub(crate) fn compile_and_run_cxx(compiler: &str, source: &str, name: &str) -> Vec<f64> {
     let path = scratch(&format!("{name}.cpp"));
     std::fs::write(&path, source).unwrap();
     let exe = scratch(name);

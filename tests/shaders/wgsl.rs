@@ -41,7 +41,7 @@ fn matrices_are_stored_by_columns_as_naga_evaluates_them() {
 }
 
 /// The WGSL spelling of the probe's fetched colours.
-pub fn inputs(n: usize) -> String {
+pub(crate) fn inputs(n: usize) -> String {
     format!(
         "array<vec3<f32>, {n}>({})",
         vec3_list(&probe_inputs(n), "vec3<f32>", "")
@@ -69,7 +69,7 @@ fn combination_evaluated_by_naga_matches_the_library() {
 }
 
 /// A fragment shader calling the WGSL helpers on the probe inputs.
-pub fn probe(table: &Table) -> String {
+pub(crate) fn probe(table: &Table) -> String {
     let n = table.samples.len();
     format!(
         "{}@fragment\nfn fs_main() -> @location(0) vec4<f32> {{\n    \

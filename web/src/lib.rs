@@ -15,6 +15,8 @@ pub mod scene;
 use query::Settings;
 use scene::{BENCH_SIZE, Optics, SIZE, Texture, View};
 use serde::Serialize;
+use specgen::Frames;
+use specgen::Material;
 use specgen::cli::describe;
 use specgen::emit::{EmitOptions, Format, emit_frames};
 use specgen::judge::caption;
@@ -22,8 +24,6 @@ use specgen::judge::eval::{self, Observer, Stats};
 use specgen::judge::image;
 use specgen::judge::plot::{self, PlotFormat};
 use specgen::judge::preview::{self, Image, Picture};
-use specgen::optics::materials;
-use specgen::table::Frames;
 use wasm_bindgen::prelude::*;
 
 /// What the page needs to know after an address was read.
@@ -92,7 +92,7 @@ impl Playground {
     pub fn new() -> Playground {
         let settings = query::parse("").expect("the defaults parse");
         let frames = specgen::generate_frames(&settings.config).expect("the defaults build");
-        let medium = materials::lookup(settings.scene.medium).expect("catalogued");
+        let medium = Material::find(settings.scene.medium).expect("catalogued");
         let optics = Optics::of(&settings.scene, medium, settings.config.reference_line);
         let picture = scene::background(settings.scene.background, SIZE);
         let view = View::prism(SIZE, SIZE, settings.scene.spread_px, &optics);
@@ -290,7 +290,7 @@ impl Playground {
             at: &at,
         };
         if self.truth.as_ref().map(|t| &t.0) != Some(&key) {
-            let medium = materials::lookup(key.scene.medium).expect("catalogued");
+            let medium = Material::find(key.scene.medium).expect("catalogued");
             let u = eval::medium_offsets(medium, &key.line.lines());
             let image = preview::truth_through(&self.picture, &self.observer, &u, &view, &quiet);
             self.truth = Some((key, image));
@@ -365,7 +365,7 @@ impl Playground {
 
 impl Playground {
     fn apply(&mut self, settings: Settings, frames: Frames) {
-        let medium = materials::lookup(settings.scene.medium).expect("catalogued");
+        let medium = Material::find(settings.scene.medium).expect("catalogued");
         self.optics = Optics::of(&settings.scene, medium, settings.config.reference_line);
         if self.background_key != Some(settings.scene.background) {
             self.picture = scene::background(settings.scene.background, SIZE);

@@ -10,10 +10,10 @@
 //! is ignored ([`ignored`]).
 
 use serde::Serialize;
+use specgen::Material;
 use specgen::cli::{self, Kind, Scope};
 use specgen::emit::{EmitOptions, Format};
 use specgen::judge::preview::MAX_SPREAD_PX;
-use specgen::optics::materials;
 use specgen::{Config, MethodKind};
 
 /// Which background the glass stands in front of.
@@ -167,14 +167,7 @@ const PAGE_KEYS: [PageKey; 8] = [
         key: "medium",
         label: "Medium",
         kind: Kind::Choice,
-        choices: || {
-            Some(
-                materials::all()
-                    .iter()
-                    .map(|m| m.name.to_string())
-                    .collect(),
-            )
-        },
+        choices: || Some(Material::all().iter().map(|m| m.name.to_string()).collect()),
         default: None,
         help: "The catalogued material the spectral truth refracts through (default: the \
                material, else N-BK7).",
@@ -360,7 +353,8 @@ pub fn parse(query: &str) -> Result<Settings, String> {
     }
     scene.medium = match (get("medium"), config.material) {
         (Some(v), _) => {
-            materials::lookup(v)
+            Material::find(v)
+                .ok()
                 .ok_or_else(|| {
                     format!(
                         "invalid value '{}' for medium: unknown material (allowed: {})",
@@ -411,7 +405,7 @@ pub fn parse(query: &str) -> Result<Settings, String> {
 }
 
 fn names_of_materials() -> String {
-    let names: Vec<&str> = materials::all().iter().map(|m| m.name).collect();
+    let names: Vec<&str> = Material::all().iter().map(|m| m.name).collect();
     names.join(", ")
 }
 

@@ -19,9 +19,9 @@
 
 use crate::query::{Background, Scene};
 use specgen::Material;
+use specgen::Table;
 use specgen::judge::eval::{self, Observer, SceneSet};
 use specgen::judge::preview::{self, Picture};
-use specgen::table::Table;
 
 /// Side of the live render, pixels.
 pub const SIZE: usize = 512;
@@ -286,11 +286,11 @@ pub fn shader_model(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use specgen::optics::materials;
+    use specgen::Material;
     use specgen::{Config, ReferenceLine};
 
     fn optics() -> Optics {
-        let bk7 = materials::lookup("N-BK7").unwrap();
+        let bk7 = Material::find("N-BK7").unwrap();
         Optics::of(&Scene::default(), bk7, ReferenceLine::SodiumD)
     }
 

@@ -19,7 +19,7 @@ fn pending() -> MutexGuard<'static, Option<PathBuf>> {
 
 /// Start the thread that handles SIGINT and SIGTERM. Without it (if the
 /// handlers cannot be installed) the signals keep their default action.
-pub fn install() {
+pub(crate) fn install() {
     let Ok(mut signals) = Signals::new([SIGINT, SIGTERM]) else {
         return;
     };
@@ -38,17 +38,21 @@ pub fn install() {
 
 /// A temporary file registered for removal on a signal, until persisted or
 /// dropped.
-pub struct Pending(());
+pub(crate) struct Pending(());
 
 impl Pending {
     /// Register `path` (one temporary file at a time).
-    pub fn register(path: &Path) -> Pending {
+    pub(crate) fn register(path: &Path) -> Pending {
         *pending() = Some(path.to_path_buf());
         Pending(())
     }
 
     /// Rename `file` over `target`, with signals held off meanwhile.
-    pub fn persist(self, file: tempfile::NamedTempFile, target: &Path) -> std::io::Result<()> {
+    pub(crate) fn persist(
+        self,
+        file: tempfile::NamedTempFile,
+        target: &Path,
+    ) -> std::io::Result<()> {
         std::mem::forget(self);
         let mut pending = pending();
         let result = file.persist(target).map(drop).map_err(|e| e.error);

@@ -28,7 +28,7 @@ const MAX_LINKS: usize = 40;
 
 /// A checked destination.
 #[derive(Debug)]
-pub struct Output {
+pub(crate) struct Output {
     dest: Dest,
     /// The path as the user wrote it, for messages.
     shown: Option<PathBuf>,
@@ -52,7 +52,7 @@ fn fail(path: &Path, why: impl std::fmt::Display) -> String {
 
 /// An I/O error as a message that never shows a path (tempfile's errors
 /// carry the temporary file's).
-pub fn plain(e: &io::Error) -> String {
+pub(crate) fn plain(e: &io::Error) -> String {
     if let Some(code) = e.raw_os_error() {
         // "Permission denied (os error 13)" as "permission denied".
         let text = io::Error::from_raw_os_error(code).to_string();
@@ -108,7 +108,7 @@ fn follow(path: &Path) -> Result<PathBuf, String> {
 impl Output {
     /// Decide where `path` (`None` or `-`: standard output) is written and
     /// check that it can be, before any work is done.
-    pub fn open(path: Option<&Path>) -> Result<Output, String> {
+    pub(crate) fn open(path: Option<&Path>) -> Result<Output, String> {
         let Some(path) = path.filter(|p| p.as_os_str() != "-") else {
             return Ok(Output {
                 dest: Dest::Stdout,
@@ -168,7 +168,7 @@ impl Output {
 
     /// Write what `produce` writes to the destination. A closed pipe on
     /// standard output is not an error (the reader has what it wanted).
-    pub fn write(
+    pub(crate) fn write(
         &self,
         produce: impl FnOnce(&mut dyn Write) -> io::Result<()>,
     ) -> Result<(), String> {
@@ -198,7 +198,7 @@ impl Output {
     }
 
     /// Write `bytes` (see [`Output::write`]).
-    pub fn write_bytes(&self, bytes: &[u8]) -> Result<(), String> {
+    pub(crate) fn write_bytes(&self, bytes: &[u8]) -> Result<(), String> {
         self.write(|w| w.write_all(bytes))
     }
 }

@@ -2,8 +2,8 @@
 
 use crate::output::Output;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use specgen::PictureError;
 use specgen::cli::{PlotRequest, PreviewRequest};
-use specgen::error::PictureError;
 use specgen::judge::plot::{self, PlotFormat};
 use specgen::judge::preview;
 use std::path::Path;
@@ -14,7 +14,7 @@ use std::time::{Duration, Instant};
 const PROGRESS_AFTER: Duration = Duration::from_millis(400);
 
 /// `specgen plot`.
-pub fn plot(request: &PlotRequest) -> Result<(), String> {
+pub(crate) fn plot(request: &PlotRequest) -> Result<(), String> {
     let output = required_output(request.output.as_deref(), "a .png or .svg")?;
     let format = PlotFormat::of_path(output).ok_or_else(|| {
         format!(
@@ -29,7 +29,7 @@ pub fn plot(request: &PlotRequest) -> Result<(), String> {
 
 /// A progress bar on stderr, drawn only where stderr is a terminal and only
 /// once the work has taken [`PROGRESS_AFTER`].
-pub struct Progress {
+pub(crate) struct Progress {
     bar: ProgressBar,
     start: Instant,
     shown: AtomicBool,
@@ -37,7 +37,7 @@ pub struct Progress {
 
 impl Progress {
     /// A hidden bar for `total` units of work, labelled `label`.
-    pub fn new(label: &str, total: u64) -> Progress {
+    pub(crate) fn new(label: &str, total: u64) -> Progress {
         let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::hidden());
         bar.set_style(
             ProgressStyle::with_template(&format!(
@@ -53,7 +53,7 @@ impl Progress {
     }
 
     /// `units` more done.
-    pub fn inc(&self, units: u64) {
+    pub(crate) fn inc(&self, units: u64) {
         self.bar.inc(units);
         if !self.shown.load(Ordering::Relaxed)
             && self.start.elapsed() > PROGRESS_AFTER
@@ -65,13 +65,13 @@ impl Progress {
     }
 
     /// Remove the bar.
-    pub fn finish(&self) {
+    pub(crate) fn finish(&self) {
         self.bar.finish_and_clear();
     }
 }
 
 /// `specgen preview`.
-pub fn preview(request: &PreviewRequest) -> Result<(), String> {
+pub(crate) fn preview(request: &PreviewRequest) -> Result<(), String> {
     let output = required_output(request.output.as_deref(), "a .png")?;
     if PlotFormat::of_path(output) != Some(PlotFormat::Png) {
         return Err(format!(

@@ -1,14 +1,14 @@
 //! Text the command line prints besides the constants: the eval report and the
 //! material catalogue.
 
+use specgen::Material;
 use specgen::cli::{EvalRequest, ReportFormat};
+use specgen::experimental::spectral;
 use specgen::judge::eval::{self, Report};
-use specgen::methods::spectral;
-use specgen::optics::materials;
 use specgen::{Config, Error, Method};
 
 /// Run `specgen eval` and render the report in the requested format.
-pub fn eval(request: &EvalRequest) -> Result<String, Error> {
+pub(crate) fn eval(request: &EvalRequest) -> Result<String, Error> {
     let (config, options) = (&request.config, &request.options);
     let bar = crate::pictures::Progress::new("specgen eval", eval::work_units(config, options));
     let report = eval::report_with_progress(config, options, &|units| bar.inc(units));
@@ -84,12 +84,12 @@ fn render(config: &Config, report: &Report) -> String {
 /// The catalogue as JSON: an array of every material with what a renderer
 /// needs of it (helium d lines, as glTF defines them) and where the formula
 /// holds.
-pub fn materials_json() -> String {
+pub(crate) fn materials_json() -> String {
     let d = specgen::ReferenceLine::HeliumD.lines();
-    let list: Vec<serde_json::Value> = materials::all()
+    let list: Vec<serde_json::Value> = Material::all()
         .iter()
         .map(|m| {
-            let (lo, hi) = specgen::config::material_range(m);
+            let (lo, hi) = specgen::experimental::material_range(m);
             serde_json::json!({
                 "name": m.name,
                 "aliases": m.aliases,
@@ -125,10 +125,10 @@ fn stats_block(
 }
 
 /// The catalogue, one material a line.
-pub fn materials() -> String {
+pub(crate) fn materials() -> String {
     let d = specgen::ReferenceLine::HeliumD.lines();
     let mut out = String::from("name            n_d      V_d    aliases / source\n");
-    for m in materials::all() {
+    for m in Material::all() {
         out.push_str(&format!(
             "{:<14} {:.5} {:>6.2}  {}{}\n",
             m.name,

@@ -3,11 +3,11 @@
 // Measured values that happen to lie near 1/π or e are data, not approximations of them.
 #![allow(clippy::approx_constant)]
 
-pub mod cie1931_1nm;
-pub mod cie1931_5nm;
-pub mod cie1964_1nm;
-pub mod cie2015_10deg_1nm;
-pub mod cie2015_2deg_1nm;
-pub mod d65;
-pub mod mallett2019;
-pub mod reflectances;
+pub(super) mod cie1931_1nm;
+pub(super) mod cie1931_5nm;
+pub(super) mod cie1964_1nm;
+pub(super) mod cie2015_10deg_1nm;
+pub(super) mod cie2015_2deg_1nm;
+pub(super) mod d65;
+pub(super) mod mallett2019;
+pub(super) mod reflectances;

@@ -24,7 +24,7 @@ use crate::colour::reflectance::SpectrumSet;
 
 /// The 99 colour evaluation samples of CIE 224:2017 (CFI 2017, also IES TM-30), 5 nm.
 #[rustfmt::skip]
-pub const CES_CIE224: SpectrumSet = SpectrumSet {
+pub(crate) const CES_CIE224: SpectrumSet = SpectrumSet {
     name: "CIE 224:2017 CES",
     source: "CIE 224:2017, colour evaluation samples CES01–CES99 (5 nm table)",
     start_nm: 380.0,
@@ -134,7 +134,7 @@ pub const CES_CIE224: SpectrumSet = SpectrumSet {
 
 /// The 14 test colour samples of CIE 13.3-1995 (colour rendering index), 5 nm.
 #[rustfmt::skip]
-pub const TCS_CIE1995: SpectrumSet = SpectrumSet {
+pub(crate) const TCS_CIE1995: SpectrumSet = SpectrumSet {
     name: "CIE 13.3-1995 TCS",
     source: "CIE 13.3-1995, test colour samples TCS01–TCS14, via NIST CQS 7.4 (Ohno & Davis 2008)",
     start_nm: 360.0,
@@ -160,7 +160,7 @@ pub const TCS_CIE1995: SpectrumSet = SpectrumSet {
 /// The ColorChecker's 24 patches as measured by N. Ohta (= ISO 17321-1), 5 nm.
 /// Reserved for judging: held out from any fitting or training.
 #[rustfmt::skip]
-pub const COLORCHECKER_N_OHTA: SpectrumSet = SpectrumSet {
+pub(crate) const COLORCHECKER_N_OHTA: SpectrumSet = SpectrumSet {
     name: "ColorChecker N Ohta",
     source: "N. Ohta, The Basis of Color Reproduction Engineering (1997); ISO 17321-1:2012",
     start_nm: 380.0,
@@ -196,7 +196,7 @@ pub const COLORCHECKER_N_OHTA: SpectrumSet = SpectrumSet {
 /// The 30 patches of Luo's preferred memory colour chart, 10 nm.
 /// Reserved for judging: held out from any fitting or training.
 #[rustfmt::skip]
-pub const PMC_LUO2024: SpectrumSet = SpectrumSet {
+pub(crate) const PMC_LUO2024: SpectrumSet = SpectrumSet {
     name: "PMC",
     source: "M. R. Luo, The new preferred memory color (PMC) chart, Color Res. Appl. (2024), doi:10.1002/col.22940",
     start_nm: 400.0,

@@ -38,7 +38,7 @@ use crate::error::PictureError;
 use crate::judge::caption::{describe, trim};
 use crate::judge::eval::{self, Observer, Stats};
 use crate::judge::image::{heat_map, nice_ceiling, space_to_srgb8, xyz_to_srgb8};
-use crate::optics::materials::{self, Material};
+use crate::optics::materials::Material;
 use crate::table::Frames;
 use std::borrow::Cow;
 
@@ -61,7 +61,7 @@ impl Default for PreviewOptions {
             scene: SceneKind::Glass,
             size: DEFAULT_SIZE,
             spread_px: DEFAULT_SPREAD_PX,
-            medium: materials::lookup("N-BK7").expect("N-BK7 is catalogued"),
+            medium: Material::find("N-BK7").expect("N-BK7 is catalogued"),
         }
     }
 }

@@ -122,7 +122,7 @@ pub fn per_nanometre(config: &Config) -> Result<Table, Error> {
 /// the default placement.
 ///
 /// (The first frame of its temporal sequence when it has several frames.)
-pub fn generate_frame(config: &Config, frame: usize) -> Result<Table, Error> {
+pub(crate) fn generate_frame(config: &Config, frame: usize) -> Result<Table, Error> {
     generate_frame_with(config, frame, FrameScheme::DEFAULT)
 }
 
@@ -148,7 +148,7 @@ pub fn generate_frame_with(
 }
 
 /// Every frame of `config`'s temporal sequence ([`Method::frames`] tables).
-pub fn generate_frames(config: &Config) -> Result<Vec<Table>, Error> {
+pub(crate) fn generate_frames(config: &Config) -> Result<Vec<Table>, Error> {
     generate_frames_with(config, FrameScheme::DEFAULT)
 }
 

@@ -48,18 +48,9 @@ mod response;
 
 pub use super::spectral_fit::{EXPONENTS, FITTED};
 pub use frames::{
-    Correction, FrameScheme, Order, Strata, generate_frame, generate_frame_with, generate_frames,
-    generate_frames_with, per_nanometre,
+    Correction, FrameScheme, Order, Strata, generate_frame_with, generate_frames_with,
+    per_nanometre,
 };
+pub(crate) use frames::{generate_frame, generate_frames};
 pub use placement::{FITTED_MAX_SAMPLES, Placement, exponents_for};
 pub use response::{Response, basis_of};
-
-use crate::config::Config;
-use crate::error::Error;
-use crate::table::Table;
-
-/// Build the table of `config` (validated first) with the spectral method and
-/// the default placement.
-pub fn generate(config: &Config) -> Result<Table, Error> {
-    generate_frame(config, 0)
-}

@@ -20,7 +20,7 @@ pub struct Placement {
 impl Placement {
     /// The default placement for `n` bins: the fitted one for small N
     /// ([`FITTED`]), otherwise equal quantiles of the placement density.
-    pub fn default_for(response: &Response, n: usize) -> Placement {
+    pub(crate) fn default_for(response: &Response, n: usize) -> Placement {
         match FITTED.iter().find(|(size, _, _)| *size == n) {
             Some((_, edges, wavelengths)) => Placement {
                 edges: edges.to_vec(),

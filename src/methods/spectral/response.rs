@@ -12,7 +12,7 @@ use crate::table::{Sample, Table};
 
 /// The basis that reads `config`'s colours as spectra: the spectral method's
 /// own; for the diagonal method, which reads none, the best one in its working
-/// space ([`Basis::default_for`]), as its per-nanometre limit uses.
+/// space (`Basis::default_for`), as its per-nanometre limit uses.
 pub fn basis_of(config: &Config) -> Basis {
     match config.method {
         Method::Spectral(spectral) => spectral.basis,
@@ -188,7 +188,7 @@ impl Response {
 
     /// The wavelength in [lo, hi) below which fraction `q` of the bin's observer
     /// sensitivity lies.
-    pub fn sensitivity_quantile(&self, lo: f64, hi: f64, q: f64) -> f64 {
+    pub(crate) fn sensitivity_quantile(&self, lo: f64, hi: f64, q: f64) -> f64 {
         let cells: Vec<(f64, f64)> = self
             .lambda
             .iter()
