@@ -35,6 +35,12 @@ fn visible_integral(cmf: crate::colour::observer::Cmf) -> [f64; 3] {
     total
 }
 
+/// The first component whose samples see at most [`MIN_RESPONSE`] of its
+/// matching function's visible integral (or a non-finite sum), if any.
+fn unresponsive(weight_sum: [f64; 3], visible: [f64; 3]) -> Option<usize> {
+    (0..3).find(|&k| !weight_sum[k].is_finite() || weight_sum[k] <= MIN_RESPONSE * visible[k])
+}
+
 /// Build the table of `config` (validated first) with the diagonal method
 /// (its default settings when `config` names another method).
 pub(crate) fn generate(config: &Config) -> Result<Table, Error> {
@@ -56,10 +62,7 @@ pub(crate) fn generate(config: &Config) -> Result<Table, Error> {
         weights.push(w);
     }
     if settings.correct {
-        let visible = visible_integral(config.cmf);
-        if let Some(k) = (0..3)
-            .find(|&k| !weight_sum[k].is_finite() || weight_sum[k] <= MIN_RESPONSE * visible[k])
-        {
+        if let Some(k) = unresponsive(weight_sum, visible_integral(config.cmf)) {
             return Err(Error::NoResponse {
                 component: ["x̄", "ȳ", "z̄"][k],
                 min: quadrature[0].wavelength_nm,
@@ -223,6 +226,31 @@ mod tests {
         assert_eq!(table.xyz_weight_sum, sum);
         // The Wyman fit integrates to about 106.9 (ȳ) over 400-700 nm at 75 nm steps.
         assert!(sum.iter().all(|&s| s > 50.0 && s < 150.0), "{sum:?}");
+    }
+
+    #[test]
+    fn the_visible_integrals_are_equal_energy_white() {
+        // CIE 1931 scales x̄, ȳ and z̄ so that the equal-energy illuminant E has
+        // X = Y = Z, and Σ ȳ over the 1 nm table's 360–830 nm is 106.857 (CIE
+        // 015:2018); 380–780 nm leaves out under 0.01 of it.
+        let [x, y, z] = visible_integral(Cmf::Cie1931);
+        assert!((y - 106.857).abs() < 0.01, "∫ȳ = {y}");
+        assert!(
+            (x / y - 1.0).abs() < 1e-3 && (z / y - 1.0).abs() < 1e-3,
+            "{x} {y} {z}"
+        );
+    }
+
+    #[test]
+    fn the_response_threshold_is_a_millionth_of_the_visible_integral() {
+        let visible = [100.0, 200.0, 300.0];
+        let just_over = [1.01e-4, 2.02e-4, 3.03e-4];
+        assert_eq!(unresponsive(just_over, visible), None);
+        assert_eq!(unresponsive([0.99e-4, 2.02e-4, 3.03e-4], visible), Some(0));
+        assert_eq!(unresponsive([1.01e-4, 2.02e-4, 2.97e-4], visible), Some(2));
+        assert_eq!(unresponsive([1.01e-4, 1.98e-4, 3.03e-4], visible), Some(1));
+        assert_eq!(unresponsive([f64::NAN, 1.0, 1.0], visible), Some(0));
+        assert_eq!(unresponsive([1.0, f64::INFINITY, 1.0], visible), Some(1));
     }
 
     #[test]
