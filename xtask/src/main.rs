@@ -1,12 +1,18 @@
 //! `cargo xtask web [--serve] [--port PORT]`: build the playground into
 //! `web/dist/` (installing the wasm32 target and a wasm-bindgen-cli matching
 //! Cargo.lock when missing), and with `--serve` serve it on 127.0.0.1.
+//!
+//! `cargo xtask js`: build the `specgen` JavaScript package
+//! (`packages/specgen/wasm/`). `cargo xtask three [--port PORT]`: that, plus
+//! `npm ci` for specgen-three's pinned three.js, then serve the three.js
+//! example page.
 
 use std::process::ExitCode;
+use xtask::packages;
 use xtask::serve::Server;
 use xtask::site::{self, Tools};
 
-const USAGE: &str = "usage: cargo xtask web [--serve] [--port PORT]";
+const USAGE: &str = "usage: cargo xtask web [--serve] [--port PORT] | js | three [--port PORT]";
 
 fn main() -> ExitCode {
     match run(std::env::args().skip(1).collect()) {
@@ -20,15 +26,15 @@ fn main() -> ExitCode {
 
 fn run(args: Vec<String>) -> Result<(), String> {
     let mut args = args.into_iter();
-    match args.next().as_deref() {
-        Some("web") => {}
-        _ => return Err(USAGE.into()),
+    let task = args.next().unwrap_or_default();
+    if !["web", "js", "three"].contains(&task.as_str()) {
+        return Err(USAGE.into());
     }
-    let (mut serve, mut port) = (false, 8000u16);
+    let (mut serve, mut port) = (task == "three", 8000u16);
     while let Some(arg) = args.next() {
         match arg.as_str() {
-            "--serve" => serve = true,
-            "--port" => {
+            "--serve" if task == "web" => serve = true,
+            "--port" if task != "js" => {
                 port = args
                     .next()
                     .and_then(|p| p.parse().ok())
@@ -36,6 +42,24 @@ fn run(args: Vec<String>) -> Result<(), String> {
             }
             other => return Err(format!("unexpected argument '{other}'; {USAGE}")),
         }
+    }
+    if task != "web" {
+        let package = packages::build_js(Tools::Install).map_err(|e| e.to_string())?;
+        println!("built {}", package.display());
+        if task == "three" {
+            packages::ensure_three(Tools::Install).map_err(|e| e.to_string())?;
+            let server =
+                Server::start_with(&packages::dir(), port, packages::CONTENT_SECURITY_POLICY)
+                    .map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;
+            println!(
+                "the three.js example: {}specgen-three/example/ (Ctrl-C stops)",
+                server.url()
+            );
+            loop {
+                std::thread::park();
+            }
+        }
+        return Ok(());
     }
     let dist = site::build(Tools::Install).map_err(|e| e.to_string())?;
     println!("built {}", dist.display());

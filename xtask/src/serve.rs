@@ -24,8 +24,14 @@ pub struct Server {
 }
 
 impl Server {
-    /// Serve `dir` on 127.0.0.1:`port` (0: any free port).
+    /// Serve `dir` on 127.0.0.1:`port` (0: any free port) under the
+    /// playground's [`CONTENT_SECURITY_POLICY`].
     pub fn start(dir: &Path, port: u16) -> std::io::Result<Server> {
+        Server::start_with(dir, port, CONTENT_SECURITY_POLICY)
+    }
+
+    /// [`Server::start`] with another Content-Security-Policy.
+    pub fn start_with(dir: &Path, port: u16, policy: &'static str) -> std::io::Result<Server> {
         let listener = TcpListener::bind(("127.0.0.1", port))?;
         let addr = listener.local_addr()?;
         let dir = dir.to_path_buf();
@@ -33,7 +39,7 @@ impl Server {
             for stream in listener.incoming().flatten() {
                 let dir = dir.clone();
                 std::thread::spawn(move || {
-                    let _ = answer(stream, &dir);
+                    let _ = answer(stream, &dir, policy);
                 });
             }
         });
@@ -141,7 +147,7 @@ fn gzip_copy(path: &Path) -> Option<Vec<u8>> {
     }
 }
 
-fn answer(mut stream: TcpStream, dir: &Path) -> std::io::Result<()> {
+fn answer(mut stream: TcpStream, dir: &Path, policy: &str) -> std::io::Result<()> {
     stream.set_read_timeout(Some(Duration::from_secs(10)))?;
     let mut reader = BufReader::new(stream.try_clone()?);
     loop {
@@ -154,7 +160,7 @@ fn answer(mut stream: TcpStream, dir: &Path) -> std::io::Result<()> {
         let (method, target) = (words.next().unwrap_or(""), words.next().unwrap_or("/"));
         let file = resolve(dir, target).filter(|p| p.is_file());
         let common = format!(
-            "X-Content-Type-Options: nosniff\r\nContent-Security-Policy: {CONTENT_SECURITY_POLICY}\r\nReferrer-Policy: no-referrer\r\n"
+            "X-Content-Type-Options: nosniff\r\nContent-Security-Policy: {policy}\r\nReferrer-Policy: no-referrer\r\n"
         );
         match (method, file) {
             ("GET" | "HEAD", Some(path)) => {

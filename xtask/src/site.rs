@@ -144,31 +144,8 @@ pub fn ensure_tools(tools: Tools) -> Result<(), BuildError> {
 pub fn build(tools: Tools) -> Result<PathBuf, BuildError> {
     ensure_tools(tools)?;
     let root = root();
-    run(cargo().current_dir(&root).args([
-        "build",
-        "--quiet",
-        "--locked",
-        "--release",
-        "--package",
-        "specgen-web",
-        "--lib",
-        "--target",
-        TARGET,
-    ]))?;
-    let target_dir = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root.join("target"));
-    let wasm = target_dir
-        .join(TARGET)
-        .join("release")
-        .join("specgen_web.wasm");
     let dist = dist();
-    std::fs::create_dir_all(&dist)
-        .map_err(|e| BuildError::Failed(format!("cannot create {}: {e}", dist.display())))?;
-    run(Command::new("wasm-bindgen")
-        .arg(&wasm)
-        .args(["--target", "web", "--no-typescript", "--out-dir"])
-        .arg(&dist))?;
+    bindgen("specgen-web", &dist, false)?;
     let statics = root.join("web").join("static");
     let entries = std::fs::read_dir(&statics)
         .map_err(|e| BuildError::Failed(format!("cannot read {}: {e}", statics.display())))?;
@@ -186,6 +163,41 @@ pub fn build(tools: Tools) -> Result<PathBuf, BuildError> {
         compress_texts(folder)?;
     }
     Ok(dist)
+}
+
+/// Compile `package`'s library for [`TARGET`] (release) and write its
+/// `--target web` bindings into `out` (with `.d.ts` files if `typescript`).
+pub fn bindgen(package: &str, out: &Path, typescript: bool) -> Result<(), BuildError> {
+    let root = root();
+    run(cargo().current_dir(&root).args([
+        "build",
+        "--quiet",
+        "--locked",
+        "--release",
+        "--package",
+        package,
+        "--lib",
+        "--target",
+        TARGET,
+    ]))?;
+    let target_dir = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
+    let wasm = target_dir
+        .join(TARGET)
+        .join("release")
+        .join(format!("{}.wasm", package.replace('-', "_")));
+    std::fs::create_dir_all(out)
+        .map_err(|e| BuildError::Failed(format!("cannot create {}: {e}", out.display())))?;
+    let mut command = Command::new("wasm-bindgen");
+    command
+        .arg(&wasm)
+        .args(["--target", "web", "--out-dir"])
+        .arg(out);
+    if !typescript {
+        command.arg("--no-typescript");
+    }
+    run(&mut command)
 }
 
 fn copy_files(

@@ -1,0 +1,95 @@
+//! The JavaScript packages under `packages/`: `specgen` (the library compiled
+//! to WebAssembly behind an ES module, built by `cargo xtask js`) and
+//! `specgen-three` (plain JavaScript; its three.js comes from `npm ci`).
+//!
+//! The example page and the browser tests are served from `packages/` itself,
+//! so that the pages import the very files a user installs.
+
+use crate::site::{self, BuildError, Tools};
+use std::path::PathBuf;
+use std::process::Command;
+
+/// Policy for the pages under `packages/`: the playground's, plus the inline
+/// import map that resolves `three` (allowed only from this loopback server).
+pub const CONTENT_SECURITY_POLICY: &str = "default-src 'none'; \
+    script-src 'self' 'unsafe-inline' 'wasm-unsafe-eval'; connect-src 'self'; style-src 'self'; \
+    img-src 'self' data: blob:; object-src 'none'; base-uri 'none'; form-action 'none'; \
+    frame-ancestors 'none'";
+
+/// `packages/`.
+pub fn dir() -> PathBuf {
+    site::root().join("packages")
+}
+
+/// Build the `specgen` package's WebAssembly and bindings into
+/// `packages/specgen/wasm/`; returns the package's folder.
+pub fn build_js(tools: Tools) -> Result<PathBuf, BuildError> {
+    site::ensure_tools(tools)?;
+    let package = dir().join("specgen");
+    site::bindgen("specgen-js", &package.join("wasm"), true)?;
+    Ok(package)
+}
+
+/// The three.js version `packages/specgen-three/package.json` pins under
+/// `alias` (`three`, or `three-oldest` for the oldest supported).
+pub fn pinned_three(alias: &str) -> Result<String, BuildError> {
+    let path = dir().join("specgen-three").join("package.json");
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| BuildError::Failed(format!("cannot read {}: {e}", path.display())))?;
+    let json: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| BuildError::Failed(format!("{}: {e}", path.display())))?;
+    let spec = json["devDependencies"][alias]
+        .as_str()
+        .ok_or_else(|| BuildError::Failed(format!("{} pins no {alias}", path.display())))?;
+    Ok(spec.rsplit('@').next().unwrap_or(spec).to_string())
+}
+
+/// The version installed under `packages/specgen-three/node_modules/ALIAS`.
+pub fn installed_three(alias: &str) -> Option<String> {
+    let path = dir()
+        .join("specgen-three")
+        .join("node_modules")
+        .join(alias)
+        .join("package.json");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()?;
+    json["version"].as_str().map(str::to_string)
+}
+
+/// Check (and with [`Tools::Install`] run `npm ci` for) the pinned three.js
+/// versions in `packages/specgen-three/node_modules/`.
+pub fn ensure_three(tools: Tools) -> Result<(), BuildError> {
+    let ready = || -> Result<bool, BuildError> {
+        for alias in ["three", "three-oldest"] {
+            if installed_three(alias) != Some(pinned_three(alias)?) {
+                return Ok(false);
+            }
+        }
+        Ok(true)
+    };
+    if ready()? {
+        return Ok(());
+    }
+    let folder = dir().join("specgen-three");
+    match tools {
+        Tools::Require => Err(BuildError::Missing(format!(
+            "three.js is not installed as pinned (cd {} && npm ci)",
+            folder.display()
+        ))),
+        Tools::Install => {
+            let status = Command::new("npm")
+                .args(["ci", "--no-audit", "--no-fund"])
+                .current_dir(&folder)
+                .status()
+                .map_err(|e| BuildError::Missing(format!("cannot run npm: {e}")))?;
+            if status.success() && ready()? {
+                Ok(())
+            } else {
+                Err(BuildError::Failed(format!(
+                    "npm ci in {} failed ({status})",
+                    folder.display()
+                )))
+            }
+        }
+    }
+}
