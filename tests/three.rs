@@ -11,6 +11,10 @@
 //!   tile compile, render finite values and change the picture, with no
 //!   shader error and nothing on the console.
 //!
+//! The measurements of docs/engines.md (example/measure.html): ΔE2000 of
+//! each configuration against a dense 401-sample render in the same
+//! pipeline, pinned, and the issue's targets at dispersion 1 and 5.
+//!
 //! And in Node: on a three.js whose chunk differs (the dispersion branch or
 //! how the light is combined), `applySpecgen` throws an Error naming the
 //! versions it expects.
@@ -45,27 +49,38 @@ fn ready<T>(what: Result<T, String>) -> Option<T> {
     }
 }
 
-fn checks(three: &str) {
+/// A browser on the page at `path` (under packages/), with the server and
+/// the lock that keeps one browser at a time; `None` when a tool is missing
+/// outside CI.
+fn open(path: &str) -> Option<(Browser, Server, std::sync::MutexGuard<'static, ()>)> {
     // One browser at a time: SwiftShader rasterises on the CPU.
     static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
-    let _one = SERIAL.lock().unwrap_or_else(|p| p.into_inner());
+    let one = SERIAL.lock().unwrap_or_else(|p| p.into_inner());
     let chromium = find_chromium()
         .ok_or_else(|| "no Chromium on the PATH (Debian: apt-get install chromium)".to_string());
-    let Some(chromium) = ready(chromium) else {
-        return;
-    };
+    let chromium = ready(chromium)?;
     let server =
         Server::start_with(&packages::dir(), 0, packages::CONTENT_SECURITY_POLICY).unwrap();
-    let mut b = Browser::launch(&chromium, Gpu::WebGl2, (200, 200)).unwrap();
-    b.navigate(&format!(
-        "{}specgen-three/test/index.html?three={three}",
-        server.url()
-    ))
-    .unwrap();
+    let mut b = Browser::launch(&chromium, Gpu::WebGl2, (800, 700)).unwrap();
+    b.navigate(&format!("{}{path}", server.url())).unwrap();
+    Some((b, server, one))
+}
+
+/// What the page at `path` puts in `#status` once it says `done`, and the
+/// browser (for its console).
+fn page(path: &str) -> Option<(Value, Browser)> {
+    let (mut b, _server, _one) = open(path)?;
     let r = b
-        .wait_status(Duration::from_secs(300), |v| v["done"] == true)
+        .wait_status(Duration::from_secs(600), |v| v["done"] == true)
         .unwrap();
     assert!(r.get("error").is_none(), "{r}");
+    Some((r, b))
+}
+
+fn checks(three: &str) {
+    let Some((r, b)) = page(&format!("specgen-three/test/index.html?three={three}")) else {
+        return;
+    };
     eprintln!("three.js r{}: {r}", r["three"]);
     let pinned = packages::pinned_three(three).unwrap();
     assert_eq!(
@@ -127,4 +142,144 @@ fn another_three_is_refused_by_name() {
             "{edit}: {message}"
         );
     }
+}
+
+/// Mean ΔE over the prisms, as docs/engines.md reports them (three.js
+/// 0.187.0, 256 px, SwiftShader), held to 10 % + 0.002.
+const PINNED_MEAN: [(&str, f64); 6] = [
+    ("three.js (stock)", 0.949),
+    ("specgen default (Filament constants)", 1.110),
+    ("spectral N=4", 0.060),
+    ("spectral N=8", 0.041),
+    ("spectral N=16", 0.007),
+    ("spectral N=4, 16 frames, TAA", 0.024),
+];
+
+/// The figures of docs/engines.md: every configuration against the dense
+/// render, the issue's targets, and (`SPECGEN_SCREENSHOT=1`) docs/three.png.
+#[test]
+fn measured_figures() {
+    let Some((r, b)) = page("specgen-three/example/measure.html") else {
+        return;
+    };
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+    let results = r["results"].as_array().unwrap();
+    let mut table = String::from(
+        "| configuration | mean ΔE d=0.5 | d=1 | d=2 | d=5 | all: mean | p99 | max | GPU time vs stock |\n|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for c in results {
+        let col = |d: &str| c["byColumn"][d]["mean"].as_f64().unwrap();
+        table += &format!(
+            "| {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.2}x |\n",
+            c["name"].as_str().unwrap(),
+            col("0.5"),
+            col("1"),
+            col("2"),
+            col("5"),
+            c["all"]["mean"].as_f64().unwrap(),
+            c["all"]["p99"].as_f64().unwrap(),
+            c["all"]["max"].as_f64().unwrap(),
+            c["gpuRatio"].as_f64().unwrap(),
+        );
+    }
+    eprintln!("three.js r{} at {} px:\n{table}", r["three"], r["size"]);
+    let mean = |name: &str, column: &str| {
+        let c = results.iter().find(|c| c["name"] == name).unwrap();
+        let stats = if column == "all" {
+            &c["all"]
+        } else {
+            &c["byColumn"][column]
+        };
+        stats["mean"].as_f64().unwrap()
+    };
+    for (name, pinned) in PINNED_MEAN {
+        let got = mean(name, "all");
+        assert!(
+            (got - pinned).abs() <= 0.1 * pinned + 0.002,
+            "{name}: mean ΔE {got}, pinned {pinned}"
+        );
+    }
+    // The targets, at dispersion 1 and 5.
+    for d in ["1", "5"] {
+        let stock = mean("three.js (stock)", d);
+        assert!(mean("spectral N=4", d) <= 0.15 * stock, "N=4 at {d}");
+        assert!(mean("spectral N=8", d) <= 0.08 * stock, "N=8 at {d}");
+    }
+    if std::env::var_os("SPECGEN_SCREENSHOT").is_some() {
+        let png = r["picture"].as_str().unwrap();
+        let bytes = base64_decode(png.strip_prefix("data:image/png;base64,").unwrap());
+        std::fs::write(
+            concat!(env!("CARGO_MANIFEST_DIR"), "/docs/three.png"),
+            bytes,
+        )
+        .unwrap();
+    }
+}
+
+fn base64_decode(text: &str) -> Vec<u8> {
+    let value = |c: u8| match c {
+        b'A'..=b'Z' => c - b'A',
+        b'a'..=b'z' => c - b'a' + 26,
+        b'0'..=b'9' => c - b'0' + 52,
+        b'+' => 62,
+        b'/' => 63,
+        _ => panic!("not base64: {c}"),
+    };
+    let digits: Vec<u8> = text.bytes().filter(|&c| c != b'=').map(value).collect();
+    digits
+        .chunks(4)
+        .flat_map(|c| {
+            let n = c.iter().fold(0u32, |n, &d| n << 6 | u32::from(d)) << (6 * (4 - c.len()));
+            n.to_be_bytes()[1..c.len()].to_vec()
+        })
+        .collect()
+}
+
+/// `#readout` of the example page once it contains `text` (at most 300 s).
+fn readout_with(b: &mut Browser, text: &str) -> String {
+    let deadline = std::time::Instant::now() + Duration::from_secs(300);
+    loop {
+        let now = b.text_of("readout").unwrap().unwrap_or_default();
+        if now.contains(text) {
+            return now;
+        }
+        assert!(std::time::Instant::now() < deadline, "#readout: {now}");
+        std::thread::sleep(Duration::from_millis(200));
+    }
+}
+
+/// The example page draws both halves, measures ΔE on demand, shows a
+/// refused setting with the command line's words, and logs no error.
+#[test]
+fn example_page() {
+    let Some((mut b, _server, _one)) = open("specgen-three/example/index.html") else {
+        return;
+    };
+    readout_with(&mut b, "frame time");
+    b.eval("document.getElementById('measure').click()")
+        .unwrap();
+    let text = readout_with(&mut b, "right: ΔE2000 mean");
+    let mean = |side: &str| -> f64 {
+        let line = text
+            .lines()
+            .find(|l| l.starts_with(&format!("{side}: ΔE")))
+            .unwrap();
+        line.split("mean ")
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    // Left is stock three.js, right specgen spectral N=8.
+    assert!(mean("right") < 0.2 * mean("left"), "{text}");
+    b.eval(
+        "(() => { const n = document.querySelector('[data-side=right] [name=n]'); n.value = '0'; \
+         n.dispatchEvent(new Event('change', { bubbles: true })); })()",
+    )
+    .unwrap();
+    readout_with(&mut b, "right: invalid value '0' for '--n");
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
 }

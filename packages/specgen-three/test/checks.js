@@ -5,17 +5,17 @@
 import * as THREE from 'three';
 import { generate } from 'specgen';
 import { applySpecgen } from '../index.js';
+import { makeRenderer, read } from '../example/measure.js';
 
 const SIZE = 96;
 const status = document.getElementById('status');
 const report = (r) => (status.textContent = JSON.stringify(r));
 
-const renderer = new THREE.WebGLRenderer({ antialias: false });
-renderer.setSize(SIZE, SIZE);
-renderer.toneMapping = THREE.NoToneMapping;
+// A float target without tone mapping: linear values as the shader wrote them.
+const ctx = makeRenderer(SIZE);
+const { renderer } = ctx;
 const shaderErrors = [];
 renderer.debug.onShaderError = (gl, program) => shaderErrors.push(gl.getProgramInfoLog(program) || 'shader error');
-const target = new THREE.WebGLRenderTarget(SIZE, SIZE, { type: THREE.FloatType });
 
 // A backdrop of coloured bars and thin white lines behind a thin prism.
 function backdrop() {
@@ -52,14 +52,7 @@ const prism = new THREE.Mesh(new THREE.CylinderGeometry(0.6, 0.6, 1.6, 3), mater
 prism.rotation.set(Math.PI / 2, 0, 0.3);
 scene.add(prism);
 
-function render() {
-  renderer.setRenderTarget(target);
-  renderer.render(scene, camera);
-  const px = new Float32Array(SIZE * SIZE * 4);
-  renderer.readRenderTargetPixels(target, 0, 0, SIZE, SIZE, px);
-  renderer.setRenderTarget(null);
-  return px;
-}
+const render = () => read(ctx, scene, camera);
 
 function maxDiff(a, b) {
   let m = 0;
