@@ -3,6 +3,7 @@
 //! last bit of every number, the object `specgen -f json` prints for the same
 //! flags; `emit(options, format)` is byte for byte what `specgen -f FORMAT`
 //! prints; a refusal throws an Error whose message is the binary's line.
+//! The judging helpers (`deltaE2000`, `patches`) are the library's, to f32.
 //!
 //! The settings are ordinary ones (N up to 32, up to 16 frames). Tables from
 //! a tabulated observer must be identical; those from the analytic observer
@@ -196,4 +197,67 @@ fn generate_and_emit_are_the_command_lines() {
         .map(|(c, r)| format!("specgen {}: {}", c["args"], r["why"]))
         .collect();
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// `deltaE2000` is the library's CIEDE2000 of linear sRGB against the default
+/// observer's white, and `patches` the judging strip's colours, to f32.
+#[test]
+fn judging_helpers_are_the_librarys() {
+    use specgen::colour::space::srgb_to_xyz_exact;
+    use specgen::judge::difference::{ciede2000, lab};
+    use specgen::judge::eval::{Observer, SceneSet};
+    use specgen::judge::preview::{Picture, input};
+    if !ready() {
+        return;
+    }
+    let truth = [
+        0.5, 0.5, 0.5, 1.0, 0.2, 0.1, 0.05, 1.0, 0.9, 0.02, 0.4, 1.0, 0.0, 0.0, 0.0, 1.0,
+    ];
+    let approx = [
+        0.5, 0.5, 0.5, 0.0, 0.21, 0.1, 0.05, 1.0, 0.7, 0.1, 0.5, 1.0, 0.01, 0.0, 0.02, 1.0,
+    ];
+    let mut node = Command::new("node")
+        .arg(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/js/judge.mjs"))
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let input_json = json!({ "truth": truth, "approx": approx }).to_string();
+    node.stdin
+        .take()
+        .unwrap()
+        .write_all(input_json.as_bytes())
+        .unwrap();
+    let out = node.wait_with_output().unwrap();
+    assert!(out.status.success());
+    let got: Value = serde_json::from_slice(&out.stdout).unwrap();
+
+    let observer = Observer::default();
+    let to_xyz = srgb_to_xyz_exact();
+    let lab_of = |p: &[f64]| lab(to_xyz.apply([p[0], p[1], p[2]]), observer.white);
+    let expected: Vec<f64> = truth
+        .chunks(4)
+        .zip(approx.chunks(4))
+        .map(|(t, a)| {
+            // The package takes f32 pixels.
+            let f = |p: &[f64]| p.iter().map(|&v| f64::from(v as f32)).collect::<Vec<_>>();
+            ciede2000(lab_of(&f(t)), lab_of(&f(a)))
+        })
+        .collect();
+    let de = got["deltaE"].as_array().unwrap();
+    assert_eq!(de.len(), expected.len());
+    assert_eq!(de[0].as_f64(), Some(0.0), "identical colours, alpha apart");
+    for (g, e) in de.iter().zip(&expected) {
+        let g = g.as_f64().unwrap();
+        assert!((g - e).abs() <= 1e-5 * e.max(1.0), "{g} vs {e}");
+    }
+    assert!(expected[2] > 5.0, "a pair far apart must score far apart");
+
+    let strip = input(&Picture::eval(SceneSet::Judging, 1, 1, 0.0), &observer);
+    let patches = got["patches"].as_array().unwrap();
+    assert_eq!(patches.len(), 3 * strip.pixels.len());
+    for (g, e) in patches.iter().zip(strip.pixels.iter().flatten()) {
+        // As f32: serde_json's default float parsing may miss the double by an ulp.
+        assert_eq!(g.as_f64().unwrap() as f32, *e as f32);
+    }
 }

@@ -1,0 +1,13 @@
+// Prints, as one JSON object, what the specgen package's judging helpers give
+// for the images on stdin ({ truth, approx }: arrays of RGBA floats):
+// { deltaE: deltaE2000(truth, approx), patches: patches() }.
+import { readFileSync } from 'node:fs';
+
+const { deltaE2000, patches } = await import(new URL('../../packages/specgen/index.js', import.meta.url));
+const { truth, approx } = JSON.parse(readFileSync(0, 'utf8'));
+console.log(
+  JSON.stringify({
+    deltaE: Array.from(deltaE2000(Float32Array.from(truth), Float32Array.from(approx))),
+    patches: Array.from(patches()),
+  }),
+);
