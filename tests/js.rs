@@ -1,6 +1,6 @@
 //! The `specgen` JavaScript package (packages/specgen/, built by
-//! `cargo xtask js`) in Node: `generate(options)` is, structurally and to the
-//! last bit of every number, the object `specgen -f json` prints for the same
+//! `cargo xtask js`) in Node: `generate(options)` is, structurally and
+//! number for number, the object `specgen -f json` prints for the same
 //! flags; `emit(options, format)` is byte for byte what `specgen -f FORMAT`
 //! prints; a refusal throws an Error whose message is the binary's line.
 //! The judging helpers (`deltaE2000`, `patches`) are the library's, to f32.
