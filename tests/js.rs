@@ -203,7 +203,7 @@ fn generate_and_emit_are_the_command_lines() {
 /// observer's white, and `patches` the judging strip's colours, to f32.
 #[test]
 fn judging_helpers_are_the_librarys() {
-    use specgen::colour::space::srgb_to_xyz_exact;
+    use specgen::ColourSpace;
     use specgen::judge::difference::{ciede2000, lab};
     use specgen::judge::eval::{Observer, SceneSet};
     use specgen::judge::preview::{Picture, input};
@@ -233,7 +233,7 @@ fn judging_helpers_are_the_librarys() {
     let got: Value = serde_json::from_slice(&out.stdout).unwrap();
 
     let observer = Observer::default();
-    let to_xyz = srgb_to_xyz_exact();
+    let to_xyz = ColourSpace::Srgb.npm();
     let lab_of = |p: &[f64]| lab(to_xyz.apply([p[0], p[1], p[2]]), observer.white);
     let expected: Vec<f64> = truth
         .chunks(4)

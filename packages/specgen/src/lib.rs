@@ -4,8 +4,8 @@
 //! checks and every refusal's wording are the command line's own
 //! ([`specgen::cli::options`]).
 
+use specgen::ColourSpace;
 use specgen::cli::{TableRequest, describe, options};
-use specgen::colour::space::srgb_to_xyz_exact;
 use specgen::emit::write_frames;
 use specgen::judge::difference::{ciede2000, lab};
 use specgen::judge::eval::{Observer, SceneSet};
@@ -57,8 +57,9 @@ pub fn judging_patches() -> Vec<f32> {
 }
 
 /// Per-pixel CIEDE2000 between two images of linear sRGB, four floats per
-/// pixel (alpha ignored, as a float render target reads back), against the
-/// default observer's white, as `specgen eval` and `preview` judge.
+/// pixel (alpha ignored, as a float render target reads back): to XYZ by
+/// sRGB's matrix (IEC 61966-2-1), CIELAB against the default observer's
+/// white, as `specgen eval` and `preview` judge.
 pub fn delta_e_2000(truth: &[f32], approx: &[f32]) -> Result<Vec<f32>, String> {
     if truth.len() != approx.len() || truth.len() % 4 != 0 {
         return Err(format!(
@@ -67,7 +68,7 @@ pub fn delta_e_2000(truth: &[f32], approx: &[f32]) -> Result<Vec<f32>, String> {
             approx.len()
         ));
     }
-    let to_xyz = srgb_to_xyz_exact();
+    let to_xyz = ColourSpace::Srgb.npm();
     let white = Observer::default().white;
     let lab_of = |p: &[f32]| lab(to_xyz.apply([p[0], p[1], p[2]].map(f64::from)), white);
     Ok(truth
