@@ -8,6 +8,7 @@
 use crate::site::{self, BuildError, Tools};
 use std::path::PathBuf;
 use std::process::Command;
+use std::sync::Mutex;
 
 /// Policy for the pages under `packages/`: the playground's, plus the inline
 /// import map that resolves `three` (allowed only from this loopback server).
@@ -22,11 +23,18 @@ pub fn dir() -> PathBuf {
 }
 
 /// Build the `specgen` package's WebAssembly and bindings into
-/// `packages/specgen/wasm/`; returns the package's folder.
+/// `packages/specgen/wasm/`; returns the package's folder. Once per process:
+/// tests running at once share one build instead of rewriting the files
+/// another is loading.
 pub fn build_js(tools: Tools) -> Result<PathBuf, BuildError> {
-    site::ensure_tools(tools)?;
+    static BUILT: Mutex<bool> = Mutex::new(false);
+    let mut built = BUILT.lock().unwrap_or_else(|p| p.into_inner());
     let package = dir().join("specgen");
-    site::bindgen("specgen-js", &package.join("wasm"), true)?;
+    if !*built {
+        site::ensure_tools(tools)?;
+        site::bindgen("specgen-js", &package.join("wasm"), true)?;
+        *built = true;
+    }
     Ok(package)
 }
 
