@@ -7,6 +7,7 @@ use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
 use crate::colour::working_space::{ColourSpace, D65_XY, Primaries};
 use crate::config::{Config, ReferenceLine};
+use crate::emit::buffer::{Layout, constant_limit, has_buffer_form};
 use crate::emit::{EmitOptions, Format};
 use crate::judge::eval::{EvalOptions, SceneSet};
 use crate::judge::preview::{self, PreviewOptions, SceneKind};
@@ -49,6 +50,13 @@ pub struct TableRequest {
     pub options: EmitOptions,
     /// Where to write it (`None`: standard output).
     pub output: Option<PathBuf>,
+    /// How the code holds the table, resolved for its size and format:
+    /// [`Layout::Constants`] or [`Layout::Buffer`], never [`Layout::Auto`].
+    pub layout: Layout,
+    /// Where the buffer form's numbers go ([`crate::emit::buffer::data`]);
+    /// given exactly when `layout` is [`Layout::Buffer`] (the binary's; an
+    /// options object has none, and its layout is always the constants).
+    pub data: Option<PathBuf>,
     /// The flags that ask for the same table, in `--help` order, each once:
     /// the observer flags as the one `--cmf` that won, a material by its
     /// catalogue name (no `--output`).
@@ -156,16 +164,95 @@ pub(super) fn request(matches: &ArgMatches) -> Result<Request, String> {
 pub(super) fn table(m: &ArgMatches) -> Result<TableRequest, String> {
     let config = config(m)?;
     let args = canonical_args(m, &config);
+    let format = value(m, "format");
+    let output = file(m, "output");
+    let data = file(m, "data");
+    let asked = m
+        .try_get_one::<Layout>("layout")
+        .ok()
+        .flatten()
+        .copied()
+        .unwrap_or(Layout::Constants);
+    let matrices = config.samples * config.method.frames();
+    let layout = layout(format, asked, matrices, data.as_deref(), output.as_deref())?;
     Ok(TableRequest {
-        format: value(m, "format"),
+        format,
         options: EmitOptions {
             debug: switch(m, "debug"),
             snippet: switch(m, "snippet"),
         },
-        output: m.try_get_one::<PathBuf>("output").ok().flatten().cloned(),
+        output,
+        layout,
+        data,
         config,
         args,
     })
+}
+
+/// A file flag's path, where the scope has the flag.
+fn file(m: &ArgMatches, key: &str) -> Option<PathBuf> {
+    m.try_get_one::<PathBuf>(key).ok().flatten().cloned()
+}
+
+/// The layout `asked` resolved for a table of `matrices` in `format`, and
+/// the refusals of `--layout` and `--data` that do not fit it.
+fn layout(
+    format: Format,
+    asked: Layout,
+    matrices: usize,
+    data: Option<&std::path::Path>,
+    output: Option<&std::path::Path>,
+) -> Result<Layout, String> {
+    let buffer = asked.uses_buffer(format, matrices).map_err(|e| {
+        format!(
+            "invalid --layout {} for --format {}: {e}",
+            asked.name(),
+            format.name()
+        )
+    })?;
+    match (buffer, data) {
+        (true, Some(path)) if path.as_os_str() == "-" => Err(
+            "invalid --data '-': the data is binary and goes to a file, not to standard output"
+                .to_string(),
+        ),
+        (true, Some(path)) if output == Some(path) => {
+            Err("invalid --data: it names the same file as --output".to_string())
+        }
+        (true, Some(_)) => Ok(Layout::Buffer),
+        (true, None) if asked == Layout::Buffer => Err(
+            "--layout buffer needs --data FILE, the file the shader's numbers are written to"
+                .to_string(),
+        ),
+        (true, None) => {
+            let limit = constant_limit(format).expect("auto chose the buffer past a limit");
+            Err(format!(
+                "the table's {matrices} matrices (N x frames) pass the {} that {} constants \
+                 compile in ({}): give --data FILE for the buffer form, or --layout constants \
+                 for a compiler that takes more",
+                limit.matrices,
+                format.name(),
+                limit.compiler
+            ))
+        }
+        (false, None) => Ok(Layout::Constants),
+        (false, Some(_)) if !has_buffer_form(format) => Err(format!(
+            "invalid --data for --format {}: only the buffer form of glsl, wgsl and hlsl has data",
+            format.name()
+        )),
+        (false, Some(_)) if asked == Layout::Constants => Err(
+            "invalid --data with --layout constants: the constants hold the numbers in the code"
+                .to_string(),
+        ),
+        (false, Some(_)) => Err(format!(
+            "invalid --data: the table's {matrices} matrices fit {} constants{}; add --layout \
+             buffer to write the buffer form",
+            format.name(),
+            constant_limit(format).map_or(String::new(), |l| format!(
+                " (up to {}, {})",
+                l.matrices, l.compiler
+            ))
+        )),
+    }
 }
 
 /// The configuration the constants' flags in `m` describe.

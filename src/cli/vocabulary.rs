@@ -10,6 +10,7 @@ use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
 use crate::config::ReferenceLine;
 use crate::emit::Format;
+use crate::emit::buffer::Layout;
 use crate::judge::eval::SceneSet;
 use crate::judge::preview::SceneKind;
 use crate::methods::MethodKind;
@@ -492,6 +493,36 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: TABLE_OUTPUT,
         doc: "shaders.md#helper-functions---snippet",
+        ..BASE
+    },
+    Flag {
+        key: "layout",
+        kind: Kind::Choice,
+        value_name: "LAYOUT",
+        default: Some("auto"),
+        label: "Shader layout",
+        help: "How glsl, wgsl and hlsl hold the table: constants (arrays in the code), buffer \
+               (the code reads a storage buffer, a texture in glsl, filled from --data) or auto: \
+               constants up to the largest table the strictest compiler takes (wgsl 1365 \
+               matrices, Tint; glsl 1820, ANGLE; N x frames), the buffer form past it.",
+        group: Group::Output,
+        scopes: &[Scope::Table],
+        doc: "shaders.md#the-buffer-form---layout-buffer",
+        parser: Some(|| ValueParser::new(named(&Layout::ALL, Layout::name))),
+        ..BASE
+    },
+    Flag {
+        key: "data",
+        kind: Kind::File,
+        value_name: "FILE",
+        label: "Data file",
+        help: "Write the numbers of the buffer form to FILE: little-endian f32, each K_n as three \
+               columns padded to 16 bytes, then the offsets (see docs/shaders.md; atomically, \
+               with --output).",
+        group: Group::Output,
+        scopes: &[Scope::Table],
+        doc: "shaders.md#the-buffer-form---layout-buffer",
+        parser: Some(values::file),
         ..BASE
     },
     // specgen eval.

@@ -5,6 +5,7 @@
 //! takes a temporal sequence of tables (one per frame, [`emit_frames`]); a
 //! sequence of one frame is written in the single-table layout of [`emit`].
 
+pub mod buffer;
 mod common;
 mod cpp;
 mod glsl;

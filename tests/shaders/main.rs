@@ -14,6 +14,7 @@ mod naga_eval;
 mod tables;
 mod tools;
 
+mod buffer;
 mod cpp;
 mod formats;
 mod glsl;

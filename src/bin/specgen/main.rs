@@ -7,6 +7,7 @@ mod report;
 
 use output::Output;
 use specgen::cli::{Request, Stop, describe};
+use specgen::emit::buffer::{self, Layout};
 use specgen::emit::{Format, write_frames};
 use std::io::{IsTerminal, Write};
 use std::process::ExitCode;
@@ -41,8 +42,20 @@ fn run() -> Result<(), String> {
     match request {
         Request::Table(r) => {
             let output = Output::open(r.output.as_deref())?;
+            let data = match &r.data {
+                Some(path) => Some(Output::open_as("--data", Some(path))?),
+                None => None,
+            };
             let frames = specgen::generate_frames(&r.config).map_err(|e| describe(&e))?;
-            output.write(|w| write_frames(&frames, r.format, r.options, w))
+            match (r.layout, data) {
+                (Layout::Buffer, Some(data)) => {
+                    // Both files are checked before any work; the data first,
+                    // so that the code never names numbers that are not written.
+                    data.write_bytes(&buffer::data(&frames))?;
+                    output.write(|w| buffer::write_buffer_frames(&frames, r.format, r.options, w))
+                }
+                _ => output.write(|w| write_frames(&frames, r.format, r.options, w)),
+            }
         }
         Request::ListMaterials { format, output } => {
             let output = Output::open(output.as_deref())?;

@@ -32,6 +32,8 @@ pub struct Output {
     dest: Dest,
     /// The path as the user wrote it, for messages.
     shown: Option<PathBuf>,
+    /// The flag that named it, for messages.
+    flag: &'static str,
 }
 
 #[derive(Debug)]
@@ -46,8 +48,8 @@ enum Dest {
     },
 }
 
-fn fail(path: &Path, why: impl std::fmt::Display) -> String {
-    format!("cannot write --output '{}': {why}", path.display())
+fn fail(flag: &str, path: &Path, why: impl std::fmt::Display) -> String {
+    format!("cannot write {flag} '{}': {why}", path.display())
 }
 
 /// An I/O error as a message that never shows a path (tempfile's errors
@@ -87,12 +89,12 @@ fn may(path: &Path, access: rustix::fs::Access) -> bool {
 
 /// Follow the symbolic links of the last component of `path` as far as they
 /// go; where they end (possibly at a name that does not exist yet).
-fn follow(path: &Path) -> Result<PathBuf, String> {
+fn follow(flag: &str, path: &Path) -> Result<PathBuf, String> {
     let mut current = path.to_path_buf();
     for _ in 0..MAX_LINKS {
         match fs::symlink_metadata(&current) {
             Ok(m) if m.file_type().is_symlink() => {
-                let link = fs::read_link(&current).map_err(|e| fail(path, plain(&e)))?;
+                let link = fs::read_link(&current).map_err(|e| fail(flag, path, plain(&e)))?;
                 current = if link.is_absolute() {
                     link
                 } else {
@@ -102,44 +104,50 @@ fn follow(path: &Path) -> Result<PathBuf, String> {
             _ => return Ok(current),
         }
     }
-    Err(fail(path, "too many levels of symbolic links"))
+    Err(fail(flag, path, "too many levels of symbolic links"))
 }
 
 impl Output {
     /// Decide where `path` (`None` or `-`: standard output) is written and
     /// check that it can be, before any work is done.
     pub fn open(path: Option<&Path>) -> Result<Output, String> {
+        Output::open_as("--output", path)
+    }
+
+    /// [`Output::open`] for the file of another flag, named in messages.
+    pub fn open_as(flag: &'static str, path: Option<&Path>) -> Result<Output, String> {
         let Some(path) = path.filter(|p| p.as_os_str() != "-") else {
             return Ok(Output {
                 dest: Dest::Stdout,
                 shown: None,
+                flag,
             });
         };
         let shown = Some(path.to_path_buf());
         let write = rustix::fs::Access::WRITE_OK;
         let dest = match fs::metadata(path) {
-            Ok(m) if m.is_dir() => return Err(fail(path, "it is a directory")),
+            Ok(m) if m.is_dir() => return Err(fail(flag, path, "it is a directory")),
             Ok(m) if !m.is_file() => {
                 let t = m.file_type();
                 if !(t.is_char_device() || t.is_fifo() || t.is_socket() || t.is_block_device()) {
-                    return Err(fail(path, "it is not a file"));
+                    return Err(fail(flag, path, "it is not a file"));
                 }
                 if !may(path, write) {
-                    return Err(fail(path, "permission denied"));
+                    return Err(fail(flag, path, "permission denied"));
                 }
                 Dest::InPlace(path.to_path_buf())
             }
             Ok(m) => {
                 // canonicalize also resolves /proc's links (-o /dev/stdout
                 // when standard output is a file).
-                let target = fs::canonicalize(path).map_err(|e| fail(path, plain(&e)))?;
+                let target = fs::canonicalize(path).map_err(|e| fail(flag, path, plain(&e)))?;
                 if !may(&target, write) {
-                    return Err(fail(path, "permission denied"));
+                    return Err(fail(flag, path, "permission denied"));
                 }
                 if m.nlink() > 1 {
                     Dest::InPlace(target)
                 } else {
-                    check_directory(path, &target)?;
+                    check_directory(flag, path, &target)?;
                     Dest::Replace {
                         target,
                         existing: Some(m),
@@ -147,23 +155,24 @@ impl Output {
                 }
             }
             Err(e) if e.kind() == io::ErrorKind::NotFound => {
-                let target = follow(path)?;
+                let target = follow(flag, path)?;
                 let dir = parent(&target);
                 if !dir.is_dir() {
                     return Err(fail(
+                        flag,
                         path,
                         format!("the directory '{}' does not exist", parent(path).display()),
                     ));
                 }
-                check_directory(path, &target)?;
+                check_directory(flag, path, &target)?;
                 Dest::Replace {
                     target,
                     existing: None,
                 }
             }
-            Err(e) => return Err(fail(path, plain(&e))),
+            Err(e) => return Err(fail(flag, path, plain(&e))),
         };
-        Ok(Output { dest, shown })
+        Ok(Output { dest, shown, flag })
     }
 
     /// Write what `produce` writes to the destination. A closed pipe on
@@ -185,15 +194,14 @@ impl Output {
                 }
             }
             Dest::InPlace(path) => {
-                let file = File::create(path).map_err(|e| fail(shown, plain(&e)))?;
+                let file = File::create(path).map_err(|e| fail(self.flag, shown, plain(&e)))?;
                 let mut w = BufWriter::with_capacity(1 << 16, &file);
                 produce(&mut w)
                     .and_then(|()| w.flush())
-                    .map_err(|e| fail(shown, plain(&e)))
+                    .map_err(|e| fail(self.flag, shown, plain(&e)))
             }
-            Dest::Replace { target, existing } => {
-                replace(target, existing.as_ref(), produce).map_err(|e| fail(shown, plain(&e)))
-            }
+            Dest::Replace { target, existing } => replace(target, existing.as_ref(), produce)
+                .map_err(|e| fail(self.flag, shown, plain(&e))),
         }
     }
 
@@ -204,11 +212,12 @@ impl Output {
 }
 
 /// The temporary file is created beside `target`: its directory must let us.
-fn check_directory(path: &Path, target: &Path) -> Result<(), String> {
+fn check_directory(flag: &str, path: &Path, target: &Path) -> Result<(), String> {
     use rustix::fs::Access;
     let dir = parent(target);
     if !may(dir, Access::WRITE_OK | Access::EXEC_OK) {
         return Err(fail(
+            flag,
             path,
             format!(
                 "the directory '{}' is not writable (the file is replaced whole, through a new file beside it)",

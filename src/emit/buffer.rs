@@ -1,0 +1,433 @@
+//! The buffer form of the shader formats: for tables too large for a
+//! compiler's constant arrays, the shader reads K and the offsets from a
+//! buffer or a texture instead, filled from [`data`].
+//!
+//! Compilers limit constant arrays well below what specgen builds (up to
+//! 1024 × 1024 matrices). Chromium's WebGPU (Tint, SPIR-V writer) refuses more
+//! than 65 536 bytes in one constant (1365 `mat3x3<f32>`), Chromium's WebGL2
+//! (ANGLE) more than 65 536 bytes of private data (1820 `mat3`); measured with
+//! `tools/shader_limits.sh` and in Chromium 156 (docs/playground.md, "Limits of
+//! the shader compilers"). Past [`constant_limit`], [`Layout::Auto`] chooses
+//! the buffer form.
+//!
+//! # The data
+//!
+//! Little-endian IEEE 754 f32, in 16-byte texels of four floats. With L = M·N
+//! entries (frame f's sample n is entry i = f·N + n):
+//! - texel 3i + c is column c of K_i: (K_i\[0\]\[c\], K_i\[1\]\[c\], K_i\[2\]\[c\], 0);
+//! - from texel 3L (byte 48L) on, the L offsets, one float each, four to a texel;
+//! - zeros after them, up to a whole number of rows of [`TEXELS_PER_ROW`] texels.
+//!
+//! The same bytes are a WGSL storage buffer of
+//! `struct { K: array<mat3x3<f32>, L>, offsets: array<f32, L> }` (std430 in
+//! GLSL: `mat3 K[L]; float offsets[L];`, each `mat3` three columns padded to 16
+//! bytes), an HLSL `ByteAddressBuffer`, and an RGBA32F texture
+//! [`TEXELS_PER_ROW`] texels wide, row after row.
+
+use super::options::{EmitOptions, Format};
+use super::shader::{Dialect, write_preamble};
+use crate::table::{Frames, Table};
+use std::io::{self, Write};
+use thiserror::Error;
+
+/// The width of the data as a texture, in texels (WebGL2 guarantees 2048).
+pub const TEXELS_PER_ROW: usize = 2048;
+
+/// How the shader formats hold the table.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
+pub enum Layout {
+    /// Constants up to the format's [`constant_limit`], the buffer form past it.
+    #[default]
+    Auto,
+    /// Constant arrays whatever the size (for a compiler known to take them).
+    Constants,
+    /// The buffer form ([`write_buffer_frames`] and [`data`]).
+    Buffer,
+}
+
+impl Layout {
+    /// Every layout, in the order `--help` lists them.
+    pub const ALL: [Layout; 3] = [Layout::Auto, Layout::Constants, Layout::Buffer];
+
+    /// The name used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Layout::Auto => "auto",
+            Layout::Constants => "constants",
+            Layout::Buffer => "buffer",
+        }
+    }
+
+    /// Whether a table of `matrices` (N × frames) entries is written in the
+    /// buffer form in `format`.
+    pub fn uses_buffer(self, format: Format, matrices: usize) -> Result<bool, LayoutError> {
+        match self {
+            Layout::Constants => Ok(false),
+            Layout::Buffer if has_buffer_form(format) => Ok(true),
+            Layout::Buffer => Err(LayoutError::NoBufferForm { format }),
+            Layout::Auto => Ok(constant_limit(format).is_some_and(|l| matrices > l.matrices)),
+        }
+    }
+}
+
+/// Why a layout cannot be written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Error)]
+pub enum LayoutError {
+    /// The format has no buffer form.
+    #[error("the {} format has no buffer form (glsl, wgsl and hlsl have one)", format.name())]
+    NoBufferForm {
+        /// The format asked for.
+        format: Format,
+    },
+}
+
+/// The largest table a format's constants are known to compile in, and the
+/// compiler that sets it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ConstantLimit {
+    /// Matrices (N × frames) in one constant array.
+    pub matrices: usize,
+    /// Which compiler refuses more.
+    pub compiler: &'static str,
+}
+
+/// [`ConstantLimit`] of `format`; `None` where no compiler met was found to
+/// refuse the largest table (C++, Rust, MSL, which is not measured here) or
+/// where there is no shader (text, JSON).
+pub fn constant_limit(format: Format) -> Option<ConstantLimit> {
+    match format {
+        // Measured in Chromium 156: 1365 compile, 1368 do not (65 536 bytes at
+        // 48 per mat3x3<f32>).
+        Format::Wgsl => Some(ConstantLimit {
+            matrices: 1365,
+            compiler: "Tint, Chromium's WebGPU",
+        }),
+        // Measured in Chromium 156: 1820 compile, 1824 do not (65 536 bytes at
+        // 36 per mat3).
+        Format::Glsl => Some(ConstantLimit {
+            matrices: 1820,
+            compiler: "ANGLE, Chromium's WebGL2",
+        }),
+        _ => None,
+    }
+}
+
+/// Whether `format` has a buffer form.
+pub fn has_buffer_form(format: Format) -> bool {
+    matches!(format, Format::Glsl | Format::Wgsl | Format::Hlsl)
+}
+
+/// The number of 16-byte texels of the data of `entries` matrices, padding
+/// included.
+pub fn texels(entries: usize) -> usize {
+    let used = 3 * entries + entries.div_ceil(4);
+    used.div_ceil(TEXELS_PER_ROW) * TEXELS_PER_ROW
+}
+
+/// The table's numbers in the layout of the [module docs](self), as f32.
+pub fn data(frames: &Frames) -> Vec<u8> {
+    let entries = frames.len() * frames.samples_per_frame();
+    let mut floats = vec![0.0f32; 4 * texels(entries)];
+    for (i, (_, _, s)) in super::common::entries(frames).enumerate() {
+        for c in 0..3 {
+            let column = s.matrix.column(c);
+            for r in 0..3 {
+                floats[4 * (3 * i + c) + r] = column[r] as f32;
+            }
+        }
+        floats[12 * entries + i] = s.offset as f32;
+    }
+    floats.iter().flat_map(|v| v.to_le_bytes()).collect()
+}
+
+/// The buffer form of `frames` in `format`: the opening comment, the counts,
+/// the declaration of the buffer or texture and the functions that read entry
+/// i of K and of the offsets (`specgen_k(i)`, `specgen_offset(i)`; `specgenK`,
+/// `specgenOffset` in GLSL and HLSL), then with [`EmitOptions::snippet`] the
+/// helpers of the constant form, with the same signatures.
+///
+/// Fails with [`io::ErrorKind::InvalidInput`] when `format` has no buffer form
+/// ([`has_buffer_form`]), with [`io::ErrorKind::InvalidData`] when a table holds
+/// a number that is not finite as an f32 (both before writing anything), and
+/// with `out`'s errors.
+pub fn write_buffer_frames(
+    frames: &Frames,
+    format: Format,
+    options: EmitOptions,
+    out: &mut dyn Write,
+) -> io::Result<()> {
+    let language = match format {
+        Format::Wgsl => &WGSL,
+        Format::Glsl => &GLSL,
+        Format::Hlsl => &HLSL,
+        _ => {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidInput,
+                LayoutError::NoBufferForm { format },
+            ));
+        }
+    };
+    for table in frames {
+        table
+            .check_finite()
+            .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
+    }
+    write_buffer(out, frames, options, language)
+}
+
+/// How one language declares and reads the data. `{L}`, `{M}`, `{N}`,
+/// `{T}` stand for the entries, frames, samples and texels per row.
+struct Language {
+    dialect: Dialect,
+    /// The counts, the declaration of the data and its two readers.
+    reader: &'static str,
+    /// The two IOR helpers; `{frame}` is the frame parameter (or nothing),
+    /// `{index}` the entry read.
+    ior: &'static str,
+    /// The frame parameter of the helpers with several frames.
+    frame_parameter: &'static str,
+    /// The first entry of the only frame, as an index.
+    zero: &'static str,
+    /// The combination helper, with `{frame}`, and `{first}` the first entry
+    /// of the frame drawn.
+    combine: &'static str,
+}
+
+const WGSL: Language = Language {
+    dialect: Dialect {
+        offsets: "specgen_table.offsets",
+        term: "specgen_table.K[{k}] * s[{n}]",
+        orientation: "K[n] is mat3x3<f32>, read from the storage buffer (its columns); K[n] * s is the row-major product.",
+        frames: "SPECGEN_FRAMES",
+        samples: "SPECGEN_SAMPLES",
+        count: "const {name}: u32 = {value};",
+    },
+    reader: "\
+const SPECGEN_FRAMES: u32 = {M};
+const SPECGEN_SAMPLES: u32 = {N};
+const SPECGEN_ENTRIES: u32 = {L};
+// The table's data (specgen --data FILE) in a storage buffer of at least 52 * {L} bytes:
+// K_i's columns padded to 16 bytes each, then the offsets (docs/shaders.md, \"The buffer form\").
+// Set the group and binding to your pipeline's layout.
+struct SpecgenTable {
+    K: array<mat3x3<f32>, {L}>,
+    offsets: array<f32, {L}>,
+}
+@group(0) @binding(0) var<storage, read> specgen_table: SpecgenTable;
+// Entry i = f * SPECGEN_SAMPLES + n of K and of the offsets.
+fn specgen_k(i: u32) -> mat3x3<f32> {
+    return specgen_table.K[i];
+}
+fn specgen_offset(i: u32) -> f32 {
+    return specgen_table.offsets[i];
+}
+",
+    ior: "\
+fn specgen_ior(base_ior: f32, abbe: f32, {frame}n: u32) -> f32 {
+    return base_ior + (base_ior - 1.0) / abbe * specgen_offset({index});
+}
+{gltf}fn specgen_ior_gltf(base_ior: f32, dispersion: f32, {frame}n: u32) -> f32 {
+    return base_ior + (base_ior - 1.0) * (dispersion / 20.0) * specgen_offset({index});
+}
+",
+    frame_parameter: "frame: u32, ",
+    zero: "0u",
+    combine: "\
+fn specgen_combine({frame}s: array<vec3<f32>, {N}>) -> vec3<f32> {
+    let first = {first};
+    var seen = s;
+    var c = vec3<f32>(0.0);
+    for (var n = 0u; n < SPECGEN_SAMPLES; n++) {
+        c += specgen_k(first + n) * seen[n];
+    }
+    return max(c, vec3<f32>(0.0));
+}
+",
+};
+
+const GLSL: Language = Language {
+    dialect: Dialect {
+        offsets: "offsets",
+        term: "K[{k}] * s[{n}]",
+        orientation: "K[n] is mat3, read from the texture by specgenK(n) (its columns); K[n] * s is the row-major product.",
+        frames: "SPECGEN_FRAMES",
+        samples: "SPECGEN_SAMPLES",
+        count: "const int {name} = {value};",
+    },
+    reader: "\
+const int SPECGEN_FRAMES = {M};
+const int SPECGEN_SAMPLES = {N};
+const int SPECGEN_ENTRIES = {L};
+const int SPECGEN_TEXELS_PER_ROW = {T};
+// The table's data (specgen --data FILE) as an RGBA32F texture {T} texels wide, read with
+// texelFetch (no filtering): texel 3 * i + c is column c of K[i], the offsets follow from
+// texel 3 * SPECGEN_ENTRIES, four to a texel (docs/shaders.md, \"The buffer form\").
+#ifdef VULKAN
+layout(set = 0, binding = 0) uniform highp sampler2D specgenTable;
+#else
+uniform highp sampler2D specgenTable;
+#endif
+highp vec4 specgenTexel(highp int t) {
+    return texelFetch(specgenTable, ivec2(t % SPECGEN_TEXELS_PER_ROW, t / SPECGEN_TEXELS_PER_ROW), 0);
+}
+// Entry i = f * SPECGEN_SAMPLES + n of K and of the offsets.
+mat3 specgenK(highp int i) {
+    return mat3(specgenTexel(3 * i).xyz, specgenTexel(3 * i + 1).xyz, specgenTexel(3 * i + 2).xyz);
+}
+highp float specgenOffset(highp int i) {
+    return specgenTexel(3 * SPECGEN_ENTRIES + i / 4)[i % 4];
+}
+",
+    ior: "\
+float specgenIor(float baseIor, float abbe, {frame}highp int n) {
+    return baseIor + (baseIor - 1.0) / abbe * specgenOffset({index});
+}
+{gltf}float specgenIorGltf(float baseIor, float dispersion, {frame}highp int n) {
+    return baseIor + (baseIor - 1.0) * (dispersion / 20.0) * specgenOffset({index});
+}
+",
+    frame_parameter: "highp int frame, ",
+    zero: "0",
+    combine: "\
+vec3 specgenCombine({frame}vec3 s[{N}]) {
+    highp int first = {first};
+    vec3 c = vec3(0.0);
+    for (highp int n = 0; n < SPECGEN_SAMPLES; ++n) {
+        c += specgenK(first + n) * s[n];
+    }
+    return max(c, vec3(0.0));
+}
+",
+};
+
+const HLSL: Language = Language {
+    dialect: Dialect {
+        offsets: "offsets",
+        term: "mul(K[{k}], s[{n}])",
+        orientation: "K[n] is float3x3, read from the buffer by specgenK(n); apply it as mul(K[n], s).",
+        frames: "SPECGEN_FRAMES",
+        samples: "SPECGEN_SAMPLES",
+        count: "static const int {name} = {value};",
+    },
+    reader: "\
+static const int SPECGEN_FRAMES = {M};
+static const int SPECGEN_SAMPLES = {N};
+static const int SPECGEN_ENTRIES = {L};
+// The table's data (specgen --data FILE) in a raw buffer: K[i]'s columns at byte 48 * i,
+// 16 bytes apart, then the offsets from byte 48 * SPECGEN_ENTRIES (docs/shaders.md,
+// \"The buffer form\"). Set the register to your root signature.
+ByteAddressBuffer specgenTable : register(t0);
+// Entry i = f * SPECGEN_SAMPLES + n of K and of the offsets.
+float3x3 specgenK(int i) {
+    uint at = 48u * uint(i);
+    // float3x3's constructor takes rows: the columns, transposed.
+    return transpose(float3x3(asfloat(specgenTable.Load3(at)),
+                              asfloat(specgenTable.Load3(at + 16u)),
+                              asfloat(specgenTable.Load3(at + 32u))));
+}
+float specgenOffset(int i) {
+    return asfloat(specgenTable.Load(48u * uint(SPECGEN_ENTRIES) + 4u * uint(i)));
+}
+",
+    ior: "\
+float specgenIor(float baseIor, float abbe, {frame}int n) {
+    return baseIor + (baseIor - 1.0) / abbe * specgenOffset({index});
+}
+{gltf}float specgenIorGltf(float baseIor, float dispersion, {frame}int n) {
+    return baseIor + (baseIor - 1.0) * (dispersion / 20.0) * specgenOffset({index});
+}
+",
+    frame_parameter: "int frame, ",
+    zero: "0",
+    combine: "\
+float3 specgenCombine({frame}float3 s[{N}]) {
+    int first = {first};
+    float3 c = float3(0.0, 0.0, 0.0);
+    for (int n = 0; n < SPECGEN_SAMPLES; ++n) {
+        c += mul(specgenK(first + n), s[n]);
+    }
+    return max(c, 0.0);
+}
+",
+};
+
+fn write_buffer(
+    out: &mut dyn Write,
+    frames: &[Table],
+    options: EmitOptions,
+    language: &Language,
+) -> io::Result<()> {
+    let (m, n) = (frames.len(), frames[0].samples.len());
+    let fill = |template: &str| {
+        template
+            .replace("{L}", &(m * n).to_string())
+            .replace("{M}", &m.to_string())
+            .replace("{N}", &n.to_string())
+            .replace("{T}", &TEXELS_PER_ROW.to_string())
+    };
+    write_preamble(out, frames, options, &language.dialect)?;
+    writeln!(
+        out,
+        "// Buffer form: the numbers are in the table's data, not in this code."
+    )?;
+    out.write_all(fill(language.reader).as_bytes())?;
+    if !options.snippet {
+        return Ok(());
+    }
+    let framed = m > 1;
+    let (frame, index, first) = if framed {
+        (
+            language.frame_parameter,
+            "(frame % SPECGEN_FRAMES) * SPECGEN_SAMPLES + n",
+            "(frame % SPECGEN_FRAMES) * SPECGEN_SAMPLES",
+        )
+    } else {
+        ("", "n", language.zero)
+    };
+    let ior = fill(language.ior)
+        .replace("{frame}", frame)
+        .replace("{index}", index)
+        .replace("{gltf}", super::shader::IOR_GLTF_COMMENT);
+    let combine = fill(language.combine)
+        .replace("{frame}", frame)
+        .replace("{first}", first);
+    write!(
+        out,
+        "{}{ior}{}{combine}",
+        super::shader::IOR_COMMENT,
+        super::shader::COMBINE_COMMENT
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_data_fills_whole_rows_and_holds_every_entry() {
+        assert_eq!(texels(1), TEXELS_PER_ROW);
+        // 3 · 682 + 171 = 2217 texels: two rows.
+        assert_eq!(texels(682), 2 * TEXELS_PER_ROW);
+        assert_eq!(texels(16384), 26 * TEXELS_PER_ROW);
+    }
+
+    #[test]
+    fn auto_switches_past_the_limit_only_where_one_is_known() {
+        let limit = constant_limit(Format::Wgsl).unwrap().matrices;
+        assert_eq!(Layout::Auto.uses_buffer(Format::Wgsl, limit), Ok(false));
+        assert_eq!(Layout::Auto.uses_buffer(Format::Wgsl, limit + 1), Ok(true));
+        assert_eq!(Layout::Auto.uses_buffer(Format::Glsl, 1821), Ok(true));
+        assert_eq!(Layout::Auto.uses_buffer(Format::Hlsl, 1 << 20), Ok(false));
+        assert_eq!(
+            Layout::Constants.uses_buffer(Format::Wgsl, 1 << 20),
+            Ok(false)
+        );
+        assert_eq!(Layout::Buffer.uses_buffer(Format::Hlsl, 4), Ok(true));
+        assert_eq!(
+            Layout::Buffer.uses_buffer(Format::Cpp, 4),
+            Err(LayoutError::NoBufferForm {
+                format: Format::Cpp
+            })
+        );
+    }
+}
