@@ -327,3 +327,17 @@ fn the_code_names_the_counts_the_data_is_laid_out_for() {
     // The code is small: the numbers are in the data.
     assert!(wgsl.len() < 40_000, "{} bytes", wgsl.len());
 }
+
+#[test]
+fn naga_takes_at_most_2047_entries_in_one_array_constructor() {
+    // The limit docs/shaders.md gives for naga: 16 × 127 = 2032 parse as
+    // constants, 16 × 128 = 2048 do not, whatever the layout's automatic choice.
+    let parse = |frames: &Frames| {
+        naga::front::wgsl::parse_str(&frames_code(frames, Format::Wgsl, false))
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    };
+    assert_eq!(parse(&spectral(16, 127)), Ok(()));
+    let refused = parse(&spectral(16, 128)).unwrap_err();
+    assert!(refused.contains("maximum of 2047 elements"), "{refused}");
+}
