@@ -510,9 +510,11 @@ fn check_history(b: &mut Browser, site: &Site, backend: &str) {
 /// is complete (or offered whole as a download), and the next small setting
 /// draws on the GPU again without a reload.
 fn check_large_tables(b: &mut Browser, site: &Site, backend: &str) {
-    // Past the compiler's limit (1365 matrices in Tint, 1820 in ANGLE):
-    // refused before compiling, the CPU model shown, the code complete.
-    let limit = if backend == "webgpu" { "1365" } else { "1820" };
+    // Past the compiler's limit for constants (1365 matrices in Tint, 1820 in
+    // ANGLE) the page compiles the buffer form, which this browser takes; on
+    // SwiftShader 2048 matrices over 128 frames would take minutes, so the
+    // live render is refused before any work, the CPU model shown, the code
+    // complete.
     let args = ["--n", "16", "--frames", "128", "--method", "spectral"];
     let s = load(
         b,
@@ -521,10 +523,18 @@ fn check_large_tables(b: &mut Browser, site: &Site, backend: &str) {
     );
     assert_eq!(s["error"], Value::Null, "{s}");
     let why = s["gpu"].as_str().unwrap_or_default();
-    assert!(why.contains("2048 matrices") && why.contains(limit), "{s}");
+    assert!(
+        why.contains("2048 matrices") && why.contains("rasterises on the CPU"),
+        "{s}"
+    );
     assert!(visible(b, "gpu-notice"));
     assert_eq!(b.text_of("label-live").unwrap().unwrap(), "CPU model");
     assert_eq!(b.text_of("code").unwrap().unwrap(), cli(&args));
+    assert_eq!(
+        b.eval("specgenCompileCheck()").unwrap(),
+        Value::Null,
+        "{backend} compiles the buffer form of 2048 matrices"
+    );
     // Past the page's limits, the compiler's own refusal is said clearly, not
     // drawn broken.
     b.eval("for (const l of Object.values(specgenLimits)) { l.matrices = 1e9; l.software.budgetSeconds = 1e9; l.software.frameSeconds = 1e9; }")
@@ -634,6 +644,37 @@ fn check_large_tables(b: &mut Browser, site: &Site, backend: &str) {
         })
         .unwrap();
     assert_eq!(s["backend"], backend, "{s}");
+    assert_eq!(s["layout"], "constants", "{s}");
+    // The buffer form drawn and verified: with the page's limit for constants
+    // at 0, a table small enough for SwiftShader is read from the storage
+    // buffer (WebGPU) or float texture (WebGL2).
+    let s = load(
+        b,
+        site,
+        &format!("n=8&frames=4&method=spectral&material=N-BK7&verify&backend={backend}"),
+    );
+    assert_eq!(s["layout"], "constants", "{s}");
+    let constants = s["gpu_cpu_max_abs_diff"].as_f64().unwrap();
+    b.eval(&format!(
+        "for (const l of Object.values(specgenLimits)) l.matrices = 0; \
+         history.pushState(null, '', '?n=9&frames=4&method=spectral&material=N-BK7&verify&backend={backend}'); \
+         window.dispatchEvent(new PopStateEvent('popstate'));"
+    ))
+    .unwrap();
+    let s = next_render(b, &s);
+    assert_eq!(
+        (&s["error"], &s["gpu"]),
+        (&Value::Null, &Value::Null),
+        "{s}"
+    );
+    assert_eq!(s["layout"], "buffer", "{s}");
+    let diff = s["gpu_cpu_max_abs_diff"].as_f64().unwrap();
+    eprintln!(
+        "{backend} buffer form, 9 × 4: GPU vs CPU model {diff:e} (constants, 8 × 4: {constants:e})"
+    );
+    assert!(diff <= 1e-3, "{s}");
+    let live = b.eval("specgenLiveAgreement()").unwrap();
+    assert_eq!(live["pixels_over"], 0, "{live}");
 }
 
 /// A lost device or context is set up again and the render drawn again.

@@ -193,14 +193,24 @@ impl Playground {
         emit_frames(&self.frames, self.settings.format, self.settings.options)
     }
 
-    /// The constants and helpers the WebGPU renderer compiles (`--format wgsl --snippet`).
-    pub fn shader_wgsl(&self) -> String {
-        self.snippet(Format::Wgsl)
+    /// The constants and helpers the WebGPU renderer compiles (`--format wgsl
+    /// --snippet`), or with `buffer` their buffer form (`--layout buffer`),
+    /// which reads [`Playground::table_data`] from a storage buffer.
+    pub fn shader_wgsl(&self, buffer: bool) -> String {
+        self.snippet(Format::Wgsl, buffer)
     }
 
-    /// The constants and helpers the WebGL2 renderer compiles (`--format glsl --snippet`).
-    pub fn shader_glsl(&self) -> String {
-        self.snippet(Format::Glsl)
+    /// The same for the WebGL2 renderer (`--format glsl --snippet`); the
+    /// buffer form reads the data from an RGBA32F texture.
+    pub fn shader_glsl(&self, buffer: bool) -> String {
+        self.snippet(Format::Glsl, buffer)
+    }
+
+    /// The table's numbers as the buffer form reads them (`--data`):
+    /// little-endian f32, [`specgen::emit::buffer::TEXELS_PER_ROW`] texels of
+    /// four floats to a row.
+    pub fn table_data(&self) -> Vec<u8> {
+        specgen::emit::buffer::data(&self.frames)
     }
 
     /// The figure of `specgen plot` for the current settings, as SVG.
@@ -402,12 +412,18 @@ impl Playground {
         )
     }
 
-    fn snippet(&self, format: Format) -> String {
+    fn snippet(&self, format: Format, buffer: bool) -> String {
         let options = EmitOptions {
             debug: false,
             snippet: true,
         };
-        emit_frames(&self.frames, format, options)
+        if !buffer {
+            return emit_frames(&self.frames, format, options);
+        }
+        let mut out = Vec::new();
+        specgen::emit::buffer::write_buffer_frames(&self.frames, format, options, &mut out)
+            .expect("WGSL and GLSL have a buffer form, and the table is finite");
+        String::from_utf8(out).expect("the emitters write UTF-8")
     }
 
     /// The heat map's top: twice the mean, rounded up to 1, 2 or 5 × 10^k, as

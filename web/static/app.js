@@ -18,6 +18,7 @@ const status = {
   backend: null,
   error: null,
   gpu: null,
+  layout: null,
   mean_delta_e: null,
   gpu_cpu_max_abs_diff: null,
   renders: 0,
@@ -267,9 +268,18 @@ function onGpuLost(which, why) {
 }
 
 /// Compile the emitted code for the current settings on the current backend.
+/// Past the compiler's limit for constants the emitted buffer form is
+/// compiled instead, with the table's data in a buffer or texture.
 async function compile(summary) {
-  const constants = renderer.name === 'webgpu' ? playground.shader_wgsl() : playground.shader_glsl();
-  await renderer.program(constants, summary.samples, summary.frames > 1, optics(summary).gltf);
+  const buffer = usesBuffer(summary);
+  const code = renderer.name === 'webgpu' ? playground.shader_wgsl(buffer) : playground.shader_glsl(buffer);
+  const data = buffer ? playground.table_data() : null;
+  await renderer.program(code, summary.samples, summary.frames > 1, optics(summary).gltf, data);
+}
+
+/// Whether the live render of `summary` reads the table from a buffer.
+function usesBuffer(summary) {
+  return summary.matrices > LIMITS[renderer.name].matrices;
 }
 
 function optics(summary) {
@@ -281,14 +291,13 @@ function optics(summary) {
 function refusal(summary) {
   const limit = LIMITS[renderer.name];
   const table = `${summary.samples} × ${summary.frames} = ${summary.matrices} matrices`;
-  if (summary.matrices > limit.matrices) {
-    return `The live render is not drawn: the table has ${table}, more than ${limit.compiler} takes as shader constants ` +
-      `(${limit.matrices}). The CPU model of the shader is shown instead; the code, plot and truth are complete.`;
-  }
   // On a software rasteriser a frame's time grows with the table's size
-  // (the constant arrays are copied for every pixel shaded).
+  // (the constant arrays are copied for every pixel shaded); read from a
+  // buffer, with the samples of a frame.
   const soft = limit.software;
-  const perFrame = soft.secondsPerFrame + soft.secondsPerMatrix * summary.matrices;
+  const perFrame = soft.secondsPerFrame + (usesBuffer(summary)
+    ? soft.secondsPerBufferSample * summary.samples
+    : soft.secondsPerMatrix * summary.matrices);
   const seconds = summary.frames * perFrame;
   if (renderer.software && soft.frameSeconds && perFrame > soft.frameSeconds) {
     return `The live render is not drawn: ${renderer.adapter} rasterises on the CPU, and one frame of ${table} ` +
@@ -504,6 +513,7 @@ async function refresh({ runVerify = false, fromAddress = false } = {}) {
     ready: true,
     error: summary.ok ? null : summary.error,
     gpu: gpuNote,
+    layout: drawn ? (usesBuffer(summary) ? 'buffer' : 'constants') : null,
     mean_delta_e: stats.mean,
     gpu_cpu_max_abs_diff: diff,
     renders: status.renders + 1,

@@ -179,6 +179,10 @@ const IDENTITY = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 /// The widest texture made (the library's MAX_TEXTURE_WIDTH).
 const MAX_TEXTURE_WIDTH = 4096;
 
+/// The width of the buffer form's data as a texture, in texels
+/// (specgen::emit::buffer::TEXELS_PER_ROW).
+const DATA_TEXELS_PER_ROW = 2048;
+
 /// The texture size that holds `height` rows `rowWidth` wide, folded.
 function folded(rowWidth, height) {
   const w = Math.min(rowWidth, MAX_TEXTURE_WIDTH);
@@ -190,22 +194,25 @@ export class ShaderError extends Error {}
 
 /// What each backend's shader compiler takes, measured in Chromium 156 (see
 /// docs/playground.md, "Limits"): the table's N × frames matrices are one
-/// constant array, and past `matrices` the compile fails. On a software
-/// rasteriser a frame takes about `secondsPerFrame` plus `secondsPerMatrix`
-/// for each matrix of the table (measured on SwiftShader, 512 × 512): a live
-/// render estimated past `budgetSeconds` there is refused before any work, and
-/// on WebGL2, which draws on the page's own thread, so is a frame estimated
-/// past `frameSeconds`.
+/// constant array, and past `matrices` the compile fails, so past it the page
+/// compiles the buffer form (specgen::emit::buffer's, as `--layout buffer`
+/// writes it) instead. On a software rasteriser a frame takes about
+/// `secondsPerFrame` plus `secondsPerMatrix` for each matrix of the table in
+/// constants, or `secondsPerBufferSample` for each sample of a frame in the
+/// buffer form (measured on SwiftShader, 512 × 512): a live render estimated
+/// past `budgetSeconds` there is refused before any work, and on WebGL2, which
+/// draws on the page's own thread, so is a frame estimated past
+/// `frameSeconds`.
 export const LIMITS = {
   webgpu: {
     compiler: "Chromium's WebGPU shader compiler (Tint: 65536 bytes per array, 48 per mat3x3<f32>)",
     matrices: 1365,
-    software: { secondsPerFrame: 0.2, secondsPerMatrix: 0.0026, budgetSeconds: 20 },
+    software: { secondsPerFrame: 0.2, secondsPerMatrix: 0.0026, secondsPerBufferSample: 0.025, budgetSeconds: 20 },
   },
   webgl2: {
     compiler: "Chromium's WebGL2 shader compiler (ANGLE: 65536 bytes per array, 36 per mat3)",
     matrices: 1820,
-    software: { secondsPerFrame: 0.2, secondsPerMatrix: 0.0026, budgetSeconds: 20, frameSeconds: 2 },
+    software: { secondsPerFrame: 0.2, secondsPerMatrix: 0.0026, secondsPerBufferSample: 0.025, budgetSeconds: 20, frameSeconds: 2 },
   },
 };
 
@@ -254,6 +261,9 @@ export class WebGpuRenderer {
         tex(1), tex(2), tex(3),
       ],
     });
+    this.dataLayout = device.createBindGroupLayout({
+      entries: [{ binding: 0, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'read-only-storage' } }],
+    });
     this.displayLayout = device.createBindGroupLayout({
       entries: [tex(0), { binding: 1, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } }],
     });
@@ -269,9 +279,14 @@ export class WebGpuRenderer {
     this.code = null;
   }
 
-  /// Compile `constants` (the emitted WGSL) with the page's shader.
-  async program(constants, n, framed, gltf) {
-    const code = constants + WGSL_MAIN(n, framed, gltf);
+  /// Compile `constants` (the emitted WGSL) with the page's shader. With
+  /// `data` (the table's bytes), `constants` is the buffer form, and the data
+  /// goes into a storage buffer bound as group 1 (the emitted group 0 is the
+  /// page's).
+  async program(constants, n, framed, gltf, data = null) {
+    this.setData(data);
+    const code = (data ? constants.replace('@group(0) @binding(0) var<storage', '@group(1) @binding(0) var<storage') : constants) +
+      WGSL_MAIN(n, framed, gltf);
     if (code === this.code) return;
     const device = this.device;
     device.pushErrorScope('validation');
@@ -283,7 +298,7 @@ export class WebGpuRenderer {
       throw new ShaderError(errors.map((m) => `${m.lineNum}:${m.linePos} ${m.message}`).join('; '));
     }
     const pipeline = device.createRenderPipeline({
-      layout: device.createPipelineLayout({ bindGroupLayouts: [this.layout] }),
+      layout: device.createPipelineLayout({ bindGroupLayouts: data ? [this.layout, this.dataLayout] : [this.layout] }),
       vertex: { module, entryPoint: 'playground_vertex' },
       fragment: { module, entryPoint: 'playground_fragment', targets: [{ format: 'rgba32float' }] },
     });
@@ -291,6 +306,21 @@ export class WebGpuRenderer {
     if (error) throw new ShaderError(error.message);
     this.pipeline = pipeline;
     this.code = code;
+  }
+
+  /// The buffer form's storage buffer and its bind group, or none.
+  setData(data) {
+    if (this.dataBuffer) this.dataBuffer.destroy();
+    this.dataBuffer = null;
+    this.dataGroup = null;
+    if (!data) return;
+    const device = this.device;
+    this.dataBuffer = device.createBuffer({ size: data.byteLength, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
+    device.queue.writeBuffer(this.dataBuffer, 0, data);
+    this.dataGroup = device.createBindGroup({
+      layout: this.dataLayout,
+      entries: [{ binding: 0, resource: { buffer: this.dataBuffer } }],
+    });
   }
 
   texture(width, height, data, usage = 0) {
@@ -357,6 +387,7 @@ export class WebGpuRenderer {
       });
       pass.setPipeline(this.pipeline);
       pass.setBindGroup(0, group);
+      if (this.dataGroup) pass.setBindGroup(1, this.dataGroup);
       pass.draw(3);
       pass.end();
       device.queue.submit([encoder.finish()]);
@@ -514,8 +545,17 @@ export class WebGl2Renderer {
     return program;
   }
 
-  /// Compile `constants` (the emitted GLSL) with the page's shader.
-  async program(constants, n, framed, gltf) {
+  /// Compile `constants` (the emitted GLSL) with the page's shader. With
+  /// `data` (the table's bytes), `constants` is the buffer form, and the data
+  /// goes into an RGBA32F texture, rows of 2048 texels.
+  async program(constants, n, framed, gltf, data = null) {
+    const gl = this.gl;
+    if (this.dataTexture) gl.deleteTexture(this.dataTexture);
+    this.dataTexture = null;
+    if (data) {
+      const floats = new Float32Array(data.buffer, data.byteOffset, data.byteLength / 4);
+      this.dataTexture = this.texture(DATA_TEXELS_PER_ROW, floats.length / (4 * DATA_TEXELS_PER_ROW), floats);
+    }
     const code = GLSL_HEAD + constants + GLSL_MAIN(n, framed, gltf);
     if (code === this.code) return;
     const program = this.link(this.compile(this.gl.FRAGMENT_SHADER, code));
@@ -575,6 +615,7 @@ export class WebGl2Renderer {
     gl.uniform1i(at('uRowWidth'), scene.rowWidth);
     this.bind(0, scene.background, p, 'uBackground');
     this.bind(1, scene.view, p, 'uView');
+    if (this.dataTexture) this.bind(3, this.dataTexture, p, 'specgenTable');
     for (let f = first; f < first + count; f++) {
       const from = scene.targets[scene.latest];
       const to = scene.targets[1 - scene.latest];
