@@ -53,3 +53,19 @@ proptest! {
         check_options(pairs);
     }
 }
+
+#[test]
+fn the_layout_flags_keep_the_invariants() {
+    // Past a limit the table's args alone would ask for the buffer form
+    // without its file; read back with the layout they resolved to, they
+    // give the same request.
+    let large = ["--n", "16", "--method", "spectral", "--frames", "128"];
+    for extra in [
+        &["-f", "wgsl", "--layout", "constants"][..],
+        &["-f", "glsl", "--data", "table.bin"],
+        &["-f", "hlsl", "--layout", "buffer", "--data", "table.bin"],
+        &["-f", "wgsl"],
+    ] {
+        run(large.iter().chain(extra).map(|s| s.to_string()).collect());
+    }
+}

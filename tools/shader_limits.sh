@@ -67,7 +67,8 @@ first_error() {
 
 for m in "${frames[@]}"; do
     matrices=$((n * m))
-    args=(--n "$n" --frames "$m" --method spectral --snippet)
+    # Constants at every size: the limits are what is measured.
+    args=(--n "$n" --frames "$m" --method spectral --snippet --layout constants)
     "$specgen" "${args[@]}" -f wgsl >"$work/s.wgsl"
     wgsl_main "$n" "$m" >>"$work/s.wgsl"
     { printf '#version 300 es\nprecision highp float;\nprecision highp int;\n'

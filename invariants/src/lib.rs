@@ -145,13 +145,27 @@ pub fn check_options<K: AsRef<str>, V: AsRef<str>>(pairs: impl IntoIterator<Item
     }
 }
 
-/// A table request, and its [`TableRequest::args`] read back.
+/// A table request, and its [`TableRequest::args`] read back with the
+/// layout it resolved to (the args name no file, and the buffer form needs
+/// `--data`).
 fn check_table(table: &TableRequest) {
-    let again = std::iter::once("specgen").chain(table.args.iter().map(String::as_str));
+    let layout = match &table.data {
+        Some(data) => vec![
+            "--layout".to_string(),
+            "buffer".to_string(),
+            "--data".to_string(),
+            data.to_string_lossy().into_owned(),
+        ],
+        None => vec!["--layout".to_string(), "constants".to_string()],
+    };
+    let again = std::iter::once("specgen")
+        .chain(table.args.iter().map(String::as_str))
+        .chain(layout.iter().map(String::as_str));
     match cli::parse(again) {
         Ok(Request::Table(same)) => {
             assert_eq!(same.config, table.config, "{:?}", table.args);
             assert_eq!((same.format, same.options), (table.format, table.options));
+            assert_eq!((same.layout, &same.data), (table.layout, &table.data));
         }
         other => panic!("{:?} read back as {other:?}", table.args),
     }

@@ -59,7 +59,7 @@ pub struct TableRequest {
     pub data: Option<PathBuf>,
     /// The flags that ask for the same table, in `--help` order, each once:
     /// the observer flags as the one `--cmf` that won, a material by its
-    /// catalogue name (no `--output`).
+    /// catalogue name (no `--output`, `--layout` or `--data`).
     pub args: Vec<String>,
 }
 
