@@ -535,6 +535,32 @@ fn check_large_tables(b: &mut Browser, site: &Site, backend: &str) {
         Value::Null,
         "{backend} compiles the buffer form of 2048 matrices"
     );
+    // In a shader format the code panel is the buffer form the command line
+    // writes with --data, and the data downloads as the binary writes it.
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("specgen-data.bin");
+    let wgsl = [&args[..], &["--format", "wgsl"]].concat();
+    load(
+        b,
+        site,
+        &format!("n=16&frames=128&method=spectral&format=wgsl&backend={backend}"),
+    );
+    assert_eq!(
+        b.text_of("command").unwrap().unwrap(),
+        "specgen --n 16 --method spectral --frames 128 --format wgsl --data specgen-data.bin"
+    );
+    let code = cli(&[&wgsl[..], &["--data", data.to_str().unwrap()]].concat());
+    assert_eq!(b.text_of("code").unwrap().unwrap(), code);
+    assert!(visible(b, "download-data"));
+    let bytes = b
+        .eval("Array.from(specgenPlayground().table_data())")
+        .unwrap();
+    let bytes: Vec<u8> = serde_json::from_value(bytes).unwrap();
+    assert_eq!(
+        bytes,
+        std::fs::read(&data).unwrap(),
+        "the page's data is the binary's"
+    );
     // Past the page's limits, the compiler's own refusal is said clearly, not
     // drawn broken.
     b.eval("for (const l of Object.values(specgenLimits)) { l.matrices = 1e9; l.software.budgetSeconds = 1e9; l.software.frameSeconds = 1e9; }")

@@ -16,6 +16,7 @@ use query::Settings;
 use scene::{BENCH_SIZE, Optics, SIZE, Texture, View};
 use serde::Serialize;
 use specgen::cli::describe;
+use specgen::emit::buffer::Layout;
 use specgen::emit::{EmitOptions, Format, emit_frames};
 use specgen::judge::caption;
 use specgen::judge::eval::{self, Observer, Stats};
@@ -52,7 +53,14 @@ struct Summary<'a> {
     caption: String,
     /// Matrices in the table, N × frames: what the shader holds as constants.
     matrices: usize,
+    /// Whether the code panel shows the buffer form, whose numbers are
+    /// [`Playground::table_data`] (the command line's `--data`).
+    data: bool,
 }
+
+/// The name the command line shown gives the buffer form's data, and the
+/// page's download of it.
+const DATA_FILE: &str = "specgen-data.bin";
 
 /// The truth is the costly part and depends on the scene alone: kept while
 /// only the constants change.
@@ -188,9 +196,26 @@ impl Playground {
         serde_json::Value::Object(lists).to_string()
     }
 
-    /// The code panel: what `specgen` prints for the current flags.
+    /// The code panel: what `specgen` prints for the current flags (with
+    /// `--data`, past the format's limit for constants, the buffer form).
     pub fn code(&self) -> String {
-        emit_frames(&self.frames, self.settings.format, self.settings.options)
+        let (format, options) = (self.settings.format, self.settings.options);
+        if !self.code_needs_data() {
+            return emit_frames(&self.frames, format, options);
+        }
+        let mut out = Vec::new();
+        specgen::emit::buffer::write_buffer_frames(&self.frames, format, options, &mut out)
+            .expect("a format past its limit has a buffer form, and the table is finite");
+        String::from_utf8(out).expect("the emitters write UTF-8")
+    }
+
+    /// Whether the command line writes the code panel's format in the buffer
+    /// form (`--layout auto` past the format's limit for constants).
+    fn code_needs_data(&self) -> bool {
+        let matrices = self.frames.len() * self.frames.samples_per_frame();
+        Layout::Auto
+            .uses_buffer(self.settings.format, matrices)
+            .unwrap_or(false)
     }
 
     /// The constants and helpers the WebGPU renderer compiles (`--format wgsl
@@ -446,7 +471,11 @@ impl Playground {
             error,
             ignored,
             inactive: query::inactive(s.config.method.kind()),
-            command: s.command_line(),
+            command: if self.code_needs_data() {
+                format!("{} --data {DATA_FILE}", s.command_line())
+            } else {
+                s.command_line()
+            },
             format: s.format.name(),
             samples: s.config.samples,
             frames: s.config.method.frames(),
@@ -464,6 +493,7 @@ impl Playground {
             bench_size: BENCH_SIZE,
             caption: caption::describe(&s.config),
             matrices: s.config.samples * s.config.method.frames(),
+            data: self.code_needs_data(),
         };
         serde_json::to_string(&summary).expect("plain data serialises")
     }

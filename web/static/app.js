@@ -443,6 +443,7 @@ async function refresh({ runVerify = false, fromAddress = false } = {}) {
   if (mine !== generation) return;
   showCode();
   $('command').textContent = summary.command;
+  $('download-data').hidden = !summary.data;
   $('caption').textContent = summary.caption;
 
   let gpuNote = noGpu ? `The live render needs a GPU interface, but ${noGpu}. ` +
@@ -529,6 +530,15 @@ function fail(e) {
 
 // ------------------------------------------------------------ start
 
+/// Offer `bytes` as a file named `name`.
+function download(bytes, type, name) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(new Blob([bytes], { type }));
+  a.download = name;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(a.href), 0);
+}
+
 async function start() {
   progress('loading the library…');
   await init();
@@ -547,14 +557,11 @@ async function start() {
     if (location.search) history.pushState(null, '', location.pathname);
     refresh({ fromAddress: true }).catch(fail);
   });
-  $('download').addEventListener('click', () => {
-    const blob = new Blob([playground.code_bytes()], { type: 'text/plain' });
-    const a = document.createElement('a');
-    a.href = URL.createObjectURL(blob);
-    a.download = `specgen.${EXTENSION[$('c-format').value] ?? 'txt'}`;
-    a.click();
-    setTimeout(() => URL.revokeObjectURL(a.href), 0);
-  });
+  $('download').addEventListener('click', () =>
+    download(playground.code_bytes(), 'text/plain', `specgen.${EXTENSION[$('c-format').value] ?? 'txt'}`));
+  // The buffer form's numbers, named as the command line shown names them.
+  $('download-data').addEventListener('click', () =>
+    download(playground.table_data(), 'application/octet-stream', 'specgen-data.bin'));
   // Back and Forward move through settings.
   window.addEventListener('popstate', () => refresh({ fromAddress: true }).catch(fail));
   await refresh({ fromAddress: true });
