@@ -125,6 +125,22 @@ fn layout_and_data_that_do_not_fit_are_refused_leaving_both_files() {
         ),
         "--n",
     );
+    // The same file spelled another way.
+    std::fs::create_dir(dir.path().join("sub")).unwrap();
+    let again = dir.path().join("sub/../k.txt");
+    refused(
+        &[
+            "-f",
+            "hlsl",
+            "--layout",
+            "buffer",
+            "--data",
+            again.to_str().unwrap(),
+            "-o",
+            out_s,
+        ],
+        "same file as --output",
+    );
     let missing = dir.path().join("no/such/k.wgsl");
     refused(
         &with(

@@ -46,6 +46,9 @@ fn run() -> Result<(), String> {
                 Some(path) => Some(Output::open_as("--data", Some(path))?),
                 None => None,
             };
+            if data.as_ref().is_some_and(|d| d.same_file(&output)) {
+                return Err("invalid --data: it names the same file as --output".to_string());
+            }
             let frames = specgen::generate_frames(&r.config).map_err(|e| describe(&e))?;
             match (r.layout, data) {
                 (Layout::Buffer, Some(data)) => {

@@ -205,6 +205,18 @@ impl Output {
         }
     }
 
+    /// Whether `self` and `other` are one file, however their paths are
+    /// spelled (standard output is no file).
+    pub fn same_file(&self, other: &Output) -> bool {
+        let file = |dest: &Dest| match dest {
+            Dest::Stdout => None,
+            Dest::InPlace(path) | Dest::Replace { target: path, .. } => {
+                Some(fs::canonicalize(parent(path)).ok()?.join(path.file_name()?))
+            }
+        };
+        matches!((file(&self.dest), file(&other.dest)), (Some(a), Some(b)) if a == b)
+    }
+
     /// Write `bytes` (see [`Output::write`]).
     pub fn write_bytes(&self, bytes: &[u8]) -> Result<(), String> {
         self.write(|w| w.write_all(bytes))
