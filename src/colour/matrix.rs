@@ -1,7 +1,7 @@
 //! The 3×3 matrix type used throughout: K_n, colour-space conversions.
 
 use serde::Serialize;
-use std::ops::{Add, Mul};
+use std::ops::{Add, Mul, Neg, Sub};
 
 /// A 3×3 matrix stored row-major: `m.0[r][c]` is row `r`, column `c`.
 ///
@@ -94,6 +94,28 @@ impl Add for Mat3 {
     }
 }
 
+impl Sub for Mat3 {
+    type Output = Mat3;
+    fn sub(self, rhs: Mat3) -> Mat3 {
+        self + -rhs
+    }
+}
+
+impl Neg for Mat3 {
+    type Output = Mat3;
+    fn neg(self) -> Mat3 {
+        Mat3(self.0.map(|row| row.map(|v| -v)))
+    }
+}
+
+/// Every entry times a scalar.
+impl Mul<f64> for Mat3 {
+    type Output = Mat3;
+    fn mul(self, s: f64) -> Mat3 {
+        Mat3(self.0.map(|row| row.map(|v| v * s)))
+    }
+}
+
 impl Mul for Mat3 {
     type Output = Mat3;
     fn mul(self, rhs: Mat3) -> Mat3 {
@@ -106,5 +128,60 @@ impl Mul for Mat3 {
             }
         }
         Mat3(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const A: Mat3 = Mat3([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 10.0]]);
+    const B: Mat3 = Mat3([[0.5, -1.0, 2.0], [3.0, 0.25, -4.0], [1.0, 1.0, 1.0]]);
+
+    #[test]
+    fn entrywise_operations_are_worked_by_hand() {
+        assert_eq!(
+            A - B,
+            Mat3([[0.5, 3.0, 1.0], [1.0, 4.75, 10.0], [6.0, 7.0, 9.0]])
+        );
+        assert_eq!(
+            A + B,
+            Mat3([[1.5, 1.0, 5.0], [7.0, 5.25, 2.0], [8.0, 9.0, 11.0]])
+        );
+        assert_eq!(
+            -B,
+            Mat3([[-0.5, 1.0, -2.0], [-3.0, -0.25, 4.0], [-1.0, -1.0, -1.0]])
+        );
+        assert_eq!(
+            B * 2.0,
+            Mat3([[1.0, -2.0, 4.0], [6.0, 0.5, -8.0], [2.0, 2.0, 2.0]])
+        );
+    }
+
+    #[test]
+    fn products_and_inverse_are_worked_by_hand() {
+        // Row 1 of A·B: 1·(0.5, −1, 2) + 2·(3, 0.25, −4) + 3·(1, 1, 1).
+        assert_eq!(
+            A * B,
+            Mat3([[9.5, 2.5, -3.0], [23.0, 3.25, -6.0], [37.5, 5.0, -8.0]])
+        );
+        assert_eq!(A.apply([1.0, 0.0, -1.0]), [-2.0, -2.0, -3.0]);
+        assert_eq!(A.column(1), [2.0, 5.0, 8.0]);
+        // det A = −3; the adjugate's first row is (2, 4, −3).
+        let inv = A.inverse().unwrap();
+        assert!(
+            inv.max_abs_diff(&Mat3([
+                [-2.0 / 3.0, -4.0 / 3.0, 1.0],
+                [-2.0 / 3.0, 11.0 / 3.0, -2.0],
+                [1.0, -2.0, 1.0],
+            ])) < 1e-15
+        );
+        assert!(
+            Mat3([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]])
+                .inverse()
+                .is_none()
+        );
+        // The largest entry of A − B: 6 − (−4).
+        assert_eq!(A.max_abs_diff(&B), 10.0);
     }
 }

@@ -370,7 +370,7 @@ impl Pooled {
         let mut running = Mat3::ZERO;
         prefix.push(running);
         for (_, m) in &samples {
-            running = running + Mat3(m.0.map(|row| row.map(|v| v * weight)));
+            running = running + *m * weight;
             prefix.push(running);
         }
         Pooled {
@@ -390,7 +390,7 @@ impl Pooled {
             let boundary = (cell + 1.0) * width;
             let j = i + 1 + self.shift[i + 1..].partition_point(|&s| x + s < boundary);
             let patch = (cell as i64).rem_euclid(count) as usize;
-            let k = self.prefix[j] + Mat3(self.prefix[i].0.map(|row| row.map(|v| -v)));
+            let k = self.prefix[j] - self.prefix[i];
             let part = k.apply(truth.patch_rgb[patch]);
             for c in 0..3 {
                 rgb[c] += part[c];

@@ -175,14 +175,6 @@ pub fn generate_frames_with(config: &Config, scheme: FrameScheme) -> Result<Vec<
         .collect())
 }
 
-fn scaled(m: Mat3, s: f64) -> Mat3 {
-    Mat3(m.0.map(|row| row.map(|v| v * s)))
-}
-
-fn minus(a: Mat3, b: Mat3) -> Mat3 {
-    a + scaled(b, -1.0)
-}
-
 /// Running sums of the response over the grid cells, read at fractional cell
 /// positions t ∈ [0, cells] (the cell's content spread evenly over its width).
 struct Cumulative {
@@ -241,7 +233,7 @@ impl Cumulative {
 
     fn matrix_at(&self, t: f64) -> Mat3 {
         let (i, f) = self.split(t);
-        self.matrix[i] + scaled(minus(self.matrix[i + 1], self.matrix[i]), f)
+        self.matrix[i] + (self.matrix[i + 1] - self.matrix[i]) * f
     }
 
     fn white_at(&self, t: f64) -> [f64; 3] {
@@ -318,10 +310,7 @@ impl<'a> Sequence<'a> {
         };
         let bin_matrix = (0..bins)
             .map(|n| {
-                minus(
-                    cumulative.matrix_at(edge_t[n + 1]),
-                    cumulative.matrix_at(edge_t[n]),
-                ) * correction
+                (cumulative.matrix_at(edge_t[n + 1]) - cumulative.matrix_at(edge_t[n])) * correction
             })
             .collect();
         let total_weight = cumulative.weight[cumulative.cells()];
@@ -441,7 +430,7 @@ impl<'a> Sequence<'a> {
         let m = self.frames as f64;
         let raw: Vec<Mat3> = strata
             .iter()
-            .map(|&(t0, t1)| scaled(minus(c.matrix_at(t1), c.matrix_at(t0)), m) * self.correction)
+            .map(|&(t0, t1)| (c.matrix_at(t1) - c.matrix_at(t0)) * m * self.correction)
             .collect();
         let matrices = self.correct(&raw);
         let mut samples = Vec::with_capacity(bins);
@@ -481,13 +470,9 @@ impl<'a> Sequence<'a> {
         let bins = raw.len();
         let total = raw.iter().fold(Mat3::ZERO, |a, m| a + *m);
         let inverse = || total.inverse().unwrap_or(Mat3::IDENTITY);
-        let residual: Vec<Mat3> = (0..bins)
-            .map(|n| minus(raw[n], self.bin_matrix[n]))
-            .collect();
+        let residual: Vec<Mat3> = (0..bins).map(|n| raw[n] - self.bin_matrix[n]).collect();
         let spread = |n: usize, weight: &dyn Fn(usize, usize) -> f64| -> Mat3 {
-            (0..bins).fold(raw[n], |acc, m| {
-                minus(acc, scaled(residual[m], weight(n, m)))
-            })
+            (0..bins).fold(raw[n], |acc, m| acc - residual[m] * weight(n, m))
         };
         match self.scheme.correction {
             Correction::Fixed => self.bin_matrix.clone(),
