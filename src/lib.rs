@@ -92,6 +92,7 @@ pub mod colour;
 pub mod config;
 pub mod emit;
 pub mod error;
+pub mod interleave;
 #[cfg(feature = "judge")]
 pub mod judge;
 pub mod methods;

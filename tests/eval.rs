@@ -209,3 +209,118 @@ fn frame_averages_keep_the_diagonal_comparison_and_say_how_many_frames() {
         "{text}"
     );
 }
+
+/// The scoring window of the first row's sets.
+fn row0_window(v: &Value) -> u64 {
+    v["report"]["rows"][0]["taa"]["sets"]["window"]
+        .as_u64()
+        .unwrap()
+}
+
+fn json(flags: &str) -> Value {
+    serde_json::from_str(&eval(flags, &["-f", "json"])).unwrap()
+}
+
+/// (mean, p99, max) of a stats object.
+fn stats(v: &Value) -> [f64; 3] {
+    ["mean", "p99", "max"].map(|k| v[k].as_f64().unwrap())
+}
+
+#[test]
+fn taa_reports_the_engine_model_beside_the_box_average_and_the_single_table() {
+    let flags = "-n 4 --method spectral --frames 4 --patch 4";
+    let plain = json(flags);
+    let taa = json(&format!("{flags} --taa"));
+    let setup = &taa["report"]["taa"];
+    assert_eq!(setup["alpha"], 0.1);
+    assert_eq!(setup["rectify"], "variance");
+    assert_eq!(setup["gamma"], 1.0);
+    assert_eq!(setup["jitter"], false);
+    assert_eq!(setup["warmup"], 256);
+    assert_eq!(row0_window(&taa), 16);
+    assert_eq!(setup["interleave"], "ign");
+    let single = json("-n 4 --method spectral --patch 4 --taa");
+    let rows = taa["report"]["rows"].as_array().unwrap();
+    for (i, row) in rows.iter().enumerate() {
+        // The box average and everything else are those of plain eval.
+        let mut without = row.clone();
+        without.as_object_mut().unwrap().remove("taa");
+        assert_eq!(without, plain["report"]["rows"][i]);
+        for side in ["sets", "single"] {
+            for what in ["error", "flicker"] {
+                let [mean, p99, max] = stats(&row["taa"][side][what]);
+                assert!(
+                    0.0 < mean && mean <= p99 && p99 <= max,
+                    "{side} {what}: {row}"
+                );
+            }
+        }
+        // The single table through the model is the single table's own run.
+        let one = &single["report"]["rows"][i]["taa"];
+        assert_eq!(row["taa"]["single"], one["sets"]);
+        assert_eq!(one["sets"], one["single"]);
+    }
+    let text = eval(&format!("{flags} --taa"), &[]);
+    let at = text
+        .lines()
+        .position(|l| l.starts_with("through an engine's TAA: alpha 0.1, variance clip (gamma 1)"))
+        .expect(&text);
+    let lines: Vec<&str> = text.lines().collect();
+    for (k, row) in rows.iter().enumerate() {
+        let words: Vec<String> = lines[at + 3 + k]
+            .split_whitespace()
+            .map(String::from)
+            .collect();
+        let spread = row["spread_px"].as_f64().unwrap();
+        let mut want = vec![format!("{spread}"), "px".to_string()];
+        for v in [
+            &row["taa"]["sets"]["error"],
+            &row["taa"]["single"]["error"],
+            &row["config"],
+        ] {
+            want.extend(stats(v).map(|x| format!("{x:.3}")));
+        }
+        assert_eq!(words, want, "{text}");
+    }
+}
+
+#[test]
+fn taa_with_alpha_one_and_no_rectification_scores_each_frame() {
+    // The model then shows the current frame: a single table scores as eval
+    // scores it, with no flicker.
+    let got = json("-n 6 --method spectral --patch 4 --taa --alpha 1 --rectify none");
+    for row in got["report"]["rows"].as_array().unwrap() {
+        let (taa, box_average) = (stats(&row["taa"]["sets"]["error"]), stats(&row["config"]));
+        for k in 0..3 {
+            assert!((taa[k] - box_average[k]).abs() < 1e-9, "{row}");
+        }
+        assert!(stats(&row["taa"]["sets"]["flicker"])[2] < 1e-9, "{row}");
+    }
+}
+
+#[test]
+fn taa_settings_are_refused_without_taa_or_out_of_range() {
+    for flag in [
+        &["--alpha", "0.5"][..],
+        &["--rectify", "clamp"],
+        &["--gamma", "2"],
+        &["--jitter"],
+        &["--interleave", "bayer"],
+    ] {
+        let mut args = vec!["eval"];
+        args.extend(flag);
+        refused(&args, "--taa");
+    }
+    for (args, flag) in [
+        (&["--alpha", "0"][..], "--alpha"),
+        (&["--alpha", "1.5"], "--alpha"),
+        (&["--rectify", "box"], "--rectify"),
+        (&["--gamma", "0"], "--gamma"),
+        (&["--interleave", "blue"], "--interleave"),
+    ] {
+        let mut all = vec!["eval", "--taa"];
+        all.extend(args);
+        refused(&all, flag);
+    }
+    refused(&["--taa"], "--taa");
+}

@@ -8,8 +8,9 @@ use crate::colour::observer::Cmf;
 use crate::colour::working_space::{ColourSpace, D65_XY, Primaries};
 use crate::config::{Config, ReferenceLine};
 use crate::emit::{EmitOptions, Format};
-use crate::judge::eval::{EvalOptions, SceneSet};
+use crate::judge::eval::{EvalOptions, SceneSet, Taa};
 use crate::judge::preview::{self, PreviewOptions, SceneKind};
+use crate::judge::taa::TaaOptions;
 use crate::methods::{Diagonal, Method, MethodKind, Spectral};
 use crate::optics::dispersion::DispersionModel;
 use crate::optics::materials::Material;
@@ -102,6 +103,16 @@ pub(super) fn request(matches: &ArgMatches) -> Result<Request, String> {
                 scene: value::<SceneSet>(m, "scene"),
                 patch_px: value(m, "patch"),
                 phase: value(m, "phase"),
+                taa: switch(m, "taa").then(|| Taa {
+                    options: TaaOptions {
+                        alpha: value(m, "alpha"),
+                        rectify: value(m, "rectify"),
+                        gamma: value(m, "gamma"),
+                        jitter: switch(m, "jitter"),
+                        ..TaaOptions::default()
+                    },
+                    interleave: value(m, "interleave"),
+                }),
                 ..EvalOptions::default()
             },
             format: value(m, "format"),

@@ -97,6 +97,22 @@ pub(super) fn phase(s: &str) -> Result<f64, String> {
     }
 }
 
+/// `eval --alpha`: the current frame's weight in (0, 1].
+pub(super) fn alpha(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v > 0.0 && v <= 1.0 => Ok(v),
+        _ => Err("expected a weight above 0, at most 1".to_string()),
+    }
+}
+
+/// `eval --gamma`: standard deviations from 0.25 to 8.
+pub(super) fn gamma(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if (0.25..=8.0).contains(&v) => Ok(v),
+        _ => Err("expected a number of standard deviations from 0.25 to 8".to_string()),
+    }
+}
+
 /// `--primaries`: xr,yr,xg,yg,xb,yb.
 pub(super) fn primaries(s: &str) -> Result<[[f64; 2]; 3], String> {
     let v = numbers(s, 6, "xr,yr,xg,yg,xb,yb")?;

@@ -10,8 +10,10 @@ use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
 use crate::config::ReferenceLine;
 use crate::emit::Format;
+use crate::interleave::Pattern;
 use crate::judge::eval::SceneSet;
 use crate::judge::preview::SceneKind;
+use crate::judge::taa::Rectify;
 use crate::methods::MethodKind;
 use crate::optics::dispersion::DispersionModel;
 use crate::sampling::Mode;
@@ -564,6 +566,92 @@ pub static FLAGS: &[Flag] = &[
         scopes: &[Scope::Eval],
         doc: "eval.md#the-judging-scene",
         parser: Some(|| ValueParser::new(values::phase)),
+        ..BASE
+    },
+    Flag {
+        key: "taa",
+        label: "Engine TAA",
+        help: "Also judge the table through an engine's temporal anti-aliasing: an exponential \
+               history rectified against each frame's 3x3 neighbourhood on the scene made 2-D, \
+               run 256 frames to settle and scored over one period of the sets, beside the box \
+               average and the single table of the same N through the same model.",
+        group: Group::Judge,
+        scopes: &[Scope::Eval],
+        doc: "eval.md#an-engines-taa---taa",
+        ..BASE
+    },
+    Flag {
+        key: "alpha",
+        kind: Kind::Number,
+        value_name: "WEIGHT",
+        default: Some("0.1"),
+        label: "TAA weight α",
+        help: "Weight of the current frame in the history of --taa, above 0 and at most 1 \
+               (Filament's default is about 0.1).",
+        group: Group::Judge,
+        scopes: &[Scope::Eval],
+        doc: "eval.md#an-engines-taa---taa",
+        parser: Some(|| ValueParser::new(values::alpha)),
+        requires: Some("taa"),
+        ..BASE
+    },
+    Flag {
+        key: "rectify",
+        kind: Kind::Choice,
+        value_name: "HOW",
+        default: Some("variance"),
+        label: "TAA rectification",
+        help: "How --taa rectifies the history against the current frame's 3x3 \
+               neighbourhood: none (a plain moving average), clamp (to the neighbourhood's \
+               minimum and maximum in YCoCg) or variance (clipped toward the mean into mean ± \
+               gamma standard deviations in YCoCg).",
+        group: Group::Judge,
+        scopes: &[Scope::Eval],
+        doc: "eval.md#an-engines-taa---taa",
+        parser: Some(|| ValueParser::new(named(&Rectify::ALL, Rectify::name))),
+        requires: Some("taa"),
+        ..BASE
+    },
+    Flag {
+        key: "gamma",
+        kind: Kind::Number,
+        value_name: "SIGMAS",
+        default: Some("1"),
+        label: "TAA variance box γ",
+        help: "Half-width of the variance box of --rectify variance in standard deviations, \
+               0.25 to 8.",
+        group: Group::Judge,
+        scopes: &[Scope::Eval],
+        doc: "eval.md#an-engines-taa---taa",
+        parser: Some(|| ValueParser::new(values::gamma)),
+        requires: Some("taa"),
+        ..BASE
+    },
+    Flag {
+        key: "jitter",
+        label: "TAA jitter",
+        help: "Sample the scene of --taa at the 16 sub-pixel positions of the Halton(2, 3) \
+               sequence, one a frame, and score against the truth averaged over them.",
+        group: Group::Judge,
+        scopes: &[Scope::Eval],
+        doc: "eval.md#an-engines-taa---taa",
+        requires: Some("taa"),
+        ..BASE
+    },
+    Flag {
+        key: "interleave",
+        kind: Kind::Choice,
+        value_name: "TILE",
+        default: Some("ign"),
+        label: "Set per pixel",
+        help: "Which set each pixel of --taa shows, (frame + tile[y][x]) mod M: screen (the \
+               whole screen switches together), ign (interleaved gradient noise), bayer (the \
+               8x8 ordered dither) or r2 (Roberts's R2 lattice).",
+        group: Group::Judge,
+        scopes: &[Scope::Eval],
+        doc: "eval.md#an-engines-taa---taa",
+        parser: Some(|| ValueParser::new(named(&Pattern::ALL, Pattern::name))),
+        requires: Some("taa"),
         ..BASE
     },
     Flag {

@@ -32,7 +32,9 @@ use crate::colour::spectra;
 use crate::colour::working_space::ColourSpace;
 use crate::config::Config;
 use crate::error::Error;
+use crate::interleave::{Interleave, Pattern};
 use crate::judge::difference::{ciede2000, lab};
+use crate::judge::taa::{Model as TaaModel, Settled, TaaOptions};
 use crate::methods::{Diagonal, Method, MethodKind, Spectral};
 use crate::optics::dispersion::ReferenceLines;
 use crate::optics::materials::{self, Material};
@@ -259,19 +261,9 @@ impl Truth {
         space: &ColourSpace,
     ) -> Truth {
         let to_rgb = space.from_xyz();
-        let shifts: Vec<f64> = medium.iter().map(|u| spread_px * u).collect();
-        let lab = (0..scene.width())
-            .map(|px| {
-                let x = px as f64 + phase;
-                let mut xyz = [0.0; 3];
-                for (i, shift) in shifts.iter().enumerate() {
-                    let r = scene.patches[scene.patch_at(x + shift)].reflectance[i];
-                    for k in 0..3 {
-                        xyz[k] += observer.weights[i][k] * r;
-                    }
-                }
-                lab(xyz, observer.white)
-            })
+        let lab = truth_xyz(scene, observer, medium, spread_px, phase)
+            .into_iter()
+            .map(|xyz| lab(xyz, observer.white))
             .collect();
         let patch_rgb = scene
             .patches
@@ -286,6 +278,11 @@ impl Truth {
             white: observer.white,
             to_xyz: space.to_xyz_exact(),
         }
+    }
+
+    /// CIELAB of a colour in the working space, against the scene's white.
+    pub(super) fn lab_of_xyz(&self, xyz: [f64; 3]) -> [f64; 3] {
+        lab(xyz, self.white)
     }
 
     /// Linear sRGB of each pixel of the frame average of `frames`:
@@ -305,7 +302,7 @@ impl Truth {
     }
 
     /// CIELAB of a rendered linear-sRGB colour, against the scene's white.
-    fn lab_of(&self, rgb: [f64; 3]) -> [f64; 3] {
+    pub(super) fn lab_of(&self, rgb: [f64; 3]) -> [f64; 3] {
         // No clamp: the truth itself leaves the sRGB gamut at saturated
         // fringes, and the score compares colours, not displays.
         lab(self.to_xyz.apply(rgb), self.white)
@@ -351,11 +348,37 @@ impl Truth {
     }
 }
 
+/// XYZ of each pixel of `scene` seen through `medium` at `spread_px`, pixel
+/// `px` sampled at `px + phase`: the CIE 1931 response to the spectrum each
+/// wavelength sees there.
+pub(super) fn truth_xyz(
+    scene: &Scene,
+    observer: &Observer,
+    medium: &[f64],
+    spread_px: f64,
+    phase: f64,
+) -> Vec<[f64; 3]> {
+    let shifts: Vec<f64> = medium.iter().map(|u| spread_px * u).collect();
+    (0..scene.width())
+        .map(|px| {
+            let x = px as f64 + phase;
+            let mut xyz = [0.0; 3];
+            for (i, shift) in shifts.iter().enumerate() {
+                let r = scene.patches[scene.patch_at(x + shift)].reflectance[i];
+                for k in 0..3 {
+                    xyz[k] += observer.weights[i][k] * r;
+                }
+            }
+            xyz
+        })
+        .collect()
+}
+
 /// Samples of one or many frames sorted by where they look (spread × offset),
 /// with running sums of their matrices. A pixel sees each patch through a run
 /// of consecutive samples, so it costs a binary search per patch it crosses,
 /// not a matrix product per sample.
-struct Pooled {
+pub(super) struct Pooled {
     /// spread × offset of each sample, ascending.
     shift: Vec<f64>,
     /// prefix[i] = Σ_{j < i} weight · K_j.
@@ -363,7 +386,11 @@ struct Pooled {
 }
 
 impl Pooled {
-    fn new(samples: impl Iterator<Item = (f64, Mat3)>, spread_px: f64, weight: f64) -> Pooled {
+    pub(super) fn new(
+        samples: impl Iterator<Item = (f64, Mat3)>,
+        spread_px: f64,
+        weight: f64,
+    ) -> Pooled {
         let mut samples: Vec<(f64, Mat3)> = samples.map(|(o, m)| (spread_px * o, m)).collect();
         samples.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mut prefix = Vec::with_capacity(samples.len() + 1);
@@ -380,7 +407,7 @@ impl Pooled {
     }
 
     /// Σ weight · K_i · c(x + shift_i).
-    fn apply(&self, truth: &Truth, scene: &Scene, x: f64) -> [f64; 3] {
+    pub(super) fn apply(&self, truth: &Truth, scene: &Scene, x: f64) -> [f64; 3] {
         let width = scene.patch_px as f64;
         let count = scene.patches.len() as i64;
         let mut rgb = [0.0; 3];
@@ -470,6 +497,32 @@ pub struct EvalOptions {
     pub spreads_px: Vec<f64>,
     /// Where in each pixel the scene is sampled (0.5: the centre).
     pub phase: f64,
+    /// Also judge through an engine's temporal anti-aliasing.
+    pub taa: Option<Taa>,
+}
+
+/// The engine model [`report`] also judges through.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Taa {
+    /// The model's settings.
+    #[serde(flatten)]
+    pub options: TaaOptions,
+    /// Which set each pixel shows.
+    #[serde(serialize_with = "pattern_name")]
+    pub interleave: Pattern,
+}
+
+fn pattern_name<S: serde::Serializer>(p: &Pattern, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(p.name())
+}
+
+/// One spread's figures through the engine model.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TaaRow {
+    /// The configuration's sets, interleaved per pixel.
+    pub sets: Settled,
+    /// The single table of the same N (`--frames 1`) through the same model.
+    pub single: Settled,
 }
 
 impl Default for EvalOptions {
@@ -480,6 +533,7 @@ impl Default for EvalOptions {
             patch_px: DEFAULT_PATCH_PX,
             spreads_px: SPREADS_PX.to_vec(),
             phase: 0.5,
+            taa: None,
         }
     }
 }
@@ -504,6 +558,9 @@ pub struct Row {
     /// With several frames: how far each frame's image lies from the frame
     /// average ([`Truth::flicker`]).
     pub flicker: Option<Stats>,
+    /// With `--taa`: the figures through the engine model.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub taa: Option<TaaRow>,
 }
 
 /// One point of a convergence curve.
@@ -540,6 +597,9 @@ pub struct Report {
     pub colour_space: ColourSpace,
     /// One row per spread.
     pub rows: Vec<Row>,
+    /// With `--taa`: the engine model's settings.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub taa: Option<Taa>,
 }
 
 /// The diagonal configurations `config` is compared with: every mode that
@@ -578,7 +638,8 @@ pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
 /// The units of work [`report_with_progress`] reports for `config`: per
 /// spread, one per diagonal candidate and one per frame of `config`.
 pub fn work_units(config: &Config, options: &EvalOptions) -> u64 {
-    let per_spread = diagonal_candidates(config).len() + config.method.frames();
+    let taa = if options.taa.is_some() { 2 } else { 0 };
+    let per_spread = diagonal_candidates(config).len() + config.method.frames() + taa;
     (options.spreads_px.len() * per_spread) as u64
 }
 
@@ -620,6 +681,19 @@ pub fn report_with_progress(
             .collect::<Result<_, _>>()?
     } else {
         Vec::new()
+    };
+    // The single table of the same N, for the engine model's comparison.
+    let single = match (options.taa, config.method) {
+        (Some(_), Method::Spectral(spectral)) if spectral.frames > 1 => {
+            Some(crate::generate(&Config {
+                method: Method::Spectral(Spectral {
+                    frames: 1,
+                    ..spectral
+                }),
+                ..config.clone()
+            })?)
+        }
+        _ => None,
     };
     let scene = scene(options.scene, options.patch_px);
     let observer = Observer::default();
@@ -663,7 +737,20 @@ pub fn report_with_progress(
                 (Vec::new(), None)
             };
             progress(frames.len() as u64);
+            let taa = options.taa.map(|taa| {
+                let model = TaaModel::new(&scene, &observer, &offsets, &truth, taa.options);
+                let tile = Interleave::pattern(taa.interleave, frames.len());
+                let sets = model.settle(&frames, &tile);
+                progress(1);
+                let single = match &single {
+                    Some(table) => model.settle(std::slice::from_ref(table), &tile),
+                    None => sets,
+                };
+                progress(1);
+                TaaRow { sets, single }
+            });
             Row {
+                taa,
                 spread_px,
                 config: stats,
                 diagonal_best: best,
@@ -681,6 +768,7 @@ pub fn report_with_progress(
         medium: medium.name,
         colour_space: config.colour_space,
         rows,
+        taa: options.taa,
     })
 }
 

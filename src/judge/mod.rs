@@ -10,3 +10,4 @@ pub(crate) mod font;
 pub mod image;
 pub mod plot;
 pub mod preview;
+pub mod taa;

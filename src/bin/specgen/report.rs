@@ -3,6 +3,7 @@
 
 use specgen::cli::{EvalRequest, ReportFormat};
 use specgen::judge::eval::{self, Report};
+use specgen::judge::taa::{Rectify, Settled};
 use specgen::methods::spectral;
 use specgen::optics::materials;
 use specgen::{Config, Error, Method};
@@ -78,7 +79,73 @@ fn render(config: &Config, report: &Report) -> String {
         ));
         stats_block(&mut out, report, |row| row.flicker);
     }
+    if let Some(taa) = report.taa {
+        taa_block(&mut out, report, &taa);
+    }
     out
+}
+
+/// The engine model's figures beside the box average and the single table.
+fn taa_block(out: &mut String, report: &Report, taa: &eval::Taa) {
+    let o = taa.options;
+    let rectify = match o.rectify {
+        Rectify::Variance => format!("variance clip (gamma {})", o.gamma),
+        other => other.name().to_string(),
+    };
+    out.push_str(&format!(
+        "through an engine's TAA: alpha {}, {rectify} in YCoCg, {}, sets per pixel: {}; \
+         {} frames to settle, then each pixel averaged over one period ({} frames; {} for \
+         the single table)\n",
+        o.alpha,
+        if o.jitter {
+            "Halton(2,3) jitter"
+        } else {
+            "no jitter"
+        },
+        taa.interleave.name(),
+        o.warmup,
+        report
+            .rows
+            .first()
+            .and_then(|r| r.taa)
+            .map_or(0, |t| t.sets.window),
+        o.window(1),
+    ));
+    for (what, pick) in [
+        (
+            "CIEDE2000",
+            (|s: &Settled| s.error) as fn(&Settled) -> eval::Stats,
+        ),
+        ("flicker (consecutive outputs)", |s: &Settled| s.flicker),
+    ] {
+        out.push_str(&format!(
+            "{what:<15} this config (TAA)       single table (TAA){}\n",
+            if what == "CIEDE2000" {
+                "       box average"
+            } else {
+                ""
+            }
+        ));
+        out.push_str("spread    mean     p99     max      mean     p99     max");
+        out.push_str(if what == "CIEDE2000" {
+            "      mean     p99     max\n"
+        } else {
+            "\n"
+        });
+        for row in &report.rows {
+            let Some(t) = row.taa else { continue };
+            let (a, b) = (pick(&t.sets), pick(&t.single));
+            out.push_str(&format!(
+                "{:>4} px {:>7.3} {:>7.3} {:>7.3}   {:>7.3} {:>7.3} {:>7.3}",
+                row.spread_px, a.mean, a.p99, a.max, b.mean, b.p99, b.max
+            ));
+            if what == "CIEDE2000" {
+                let c = row.config;
+                out.push_str(&format!("   {:>7.3} {:>7.3} {:>7.3}", c.mean, c.p99, c.max));
+            }
+            out.push('\n');
+        }
+    }
 }
 
 /// The catalogue as JSON: an array of every material with what a renderer

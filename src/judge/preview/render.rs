@@ -14,13 +14,13 @@ use std::ops::Range;
 
 /// The rows of an image buffer, on every core with the `parallel` feature.
 #[cfg(feature = "parallel")]
-fn rows_mut<T: Send>(buf: &mut [T], width: usize) -> rayon::slice::ChunksMut<'_, T> {
+pub(crate) fn rows_mut<T: Send>(buf: &mut [T], width: usize) -> rayon::slice::ChunksMut<'_, T> {
     buf.par_chunks_mut(width)
 }
 
 /// The rows of an image buffer, one after the other.
 #[cfg(not(feature = "parallel"))]
-fn rows_mut<T>(buf: &mut [T], width: usize) -> std::slice::ChunksMut<'_, T> {
+pub(crate) fn rows_mut<T>(buf: &mut [T], width: usize) -> std::slice::ChunksMut<'_, T> {
     buf.chunks_mut(width)
 }
 

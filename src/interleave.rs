@@ -1,0 +1,197 @@
+//! Which of a temporal sequence's M sets each pixel uses on each frame.
+//!
+//! Under an engine's temporal anti-aliasing (an exponential history rectified
+//! against the current frame's 3×3 neighbourhood) a whole screen that switches
+//! sets together moves every pixel of a neighbourhood at once: the settled
+//! colour then falls outside the current frame's box and the history is
+//! thrown away. A tile of per-pixel offsets spreads the M sets over every
+//! neighbourhood instead:
+//!
+//! ```text
+//! set = (frame + offsets[(y mod height) · width + (x mod width)]) mod M
+//! ```
+//!
+//! A box average of the frames (progressive refinement of a still image)
+//! sees every set once per M frames at every pixel whatever the tile, so the
+//! tile only matters to an exponential history.
+
+use serde::Serialize;
+
+/// Largest width or height of a tile.
+pub const MAX_SIDE: usize = 256;
+
+/// A tile of per-pixel set offsets, repeated over the screen.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct Interleave {
+    /// Columns of the tile (1 to [`MAX_SIDE`]).
+    pub width: usize,
+    /// Rows of the tile (1 to [`MAX_SIDE`]).
+    pub height: usize,
+    /// `width · height` offsets, row-major, each below the number of sets.
+    pub offsets: Vec<u32>,
+}
+
+/// The tile families [`Interleave::pattern`] builds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Pattern {
+    /// One offset for the whole screen: every pixel uses set `frame mod M`.
+    Screen,
+    /// Jimenez's interleaved gradient noise (2014) over 64×64 pixels.
+    Ign,
+    /// The 8×8 ordered-dither (Bayer) matrix.
+    Bayer,
+    /// Roberts's R2 low-discrepancy lattice (2018) over 64×64 pixels.
+    R2,
+}
+
+impl Pattern {
+    /// Every pattern, in the order `--help` lists them.
+    pub const ALL: [Pattern; 4] = [Pattern::Screen, Pattern::Ign, Pattern::Bayer, Pattern::R2];
+
+    /// The name used on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Pattern::Screen => "screen",
+            Pattern::Ign => "ign",
+            Pattern::Bayer => "bayer",
+            Pattern::R2 => "r2",
+        }
+    }
+}
+
+/// Side of the noise tiles: wide enough that a 3×3 neighbourhood sees no
+/// repeat, small enough to embed in a shader.
+const NOISE_SIDE: usize = 64;
+
+impl Interleave {
+    /// The whole-screen rule: one offset, 0.
+    pub fn screen() -> Interleave {
+        Interleave {
+            width: 1,
+            height: 1,
+            offsets: vec![0],
+        }
+    }
+
+    /// The tile of `pattern` for `sets` sets (at least 1): each pixel's value
+    /// of the pattern in [0, 1) scaled to 0 … sets − 1.
+    pub fn pattern(pattern: Pattern, sets: usize) -> Interleave {
+        let sets = sets.max(1);
+        let (side, value): (usize, fn(usize, usize) -> f64) = match pattern {
+            Pattern::Screen => return Interleave::screen(),
+            Pattern::Ign => (NOISE_SIDE, ign),
+            Pattern::Bayer => (8, bayer),
+            Pattern::R2 => (NOISE_SIDE, r2),
+        };
+        let offsets = (0..side * side)
+            .map(|i| {
+                let v = value(i % side, i / side);
+                ((v * sets as f64) as usize).min(sets - 1) as u32
+            })
+            .collect();
+        Interleave {
+            width: side,
+            height: side,
+            offsets,
+        }
+    }
+
+    /// The offset of pixel (x, y).
+    pub fn offset(&self, x: usize, y: usize) -> usize {
+        self.offsets[(y % self.height) * self.width + x % self.width] as usize
+    }
+
+    /// The set pixel (x, y) uses on `frame`, of `sets`.
+    pub fn set(&self, frame: usize, x: usize, y: usize, sets: usize) -> usize {
+        (frame % sets + self.offset(x, y)) % sets
+    }
+
+    /// Whether every pixel uses the same set on each frame.
+    pub fn is_screen(&self) -> bool {
+        self.offsets.iter().all(|&o| o == self.offsets[0])
+    }
+}
+
+/// Interleaved gradient noise (Jimenez, "Next generation post processing in
+/// Call of Duty: Advanced Warfare", SIGGRAPH 2014): fract(52.9829189 ·
+/// fract(0.06711056 x + 0.00583715 y)).
+fn ign(x: usize, y: usize) -> f64 {
+    let inner = (0.06711056 * x as f64 + 0.00583715 * y as f64).fract();
+    (52.9829189 * inner).fract()
+}
+
+/// The 8×8 Bayer matrix's entry / 64, built by bit interleaving.
+fn bayer(x: usize, y: usize) -> f64 {
+    let (mut v, mut x, mut y) = (0, x, y);
+    for _ in 0..3 {
+        let xor = (x ^ y) & 1;
+        v = (v << 2) | (xor << 1) | (y & 1);
+        x >>= 1;
+        y >>= 1;
+    }
+    // The first (finest) level lands in the most significant pair, so
+    // neighbouring pixels differ most.
+    v as f64 / 64.0
+}
+
+/// Roberts's R2 sequence as a lattice, "The unreasonable effectiveness of
+/// quasirandom sequences" (2018): fract(x/φ₂ + y/φ₂²), φ₂ the plastic number.
+fn r2(x: usize, y: usize) -> f64 {
+    const PLASTIC: f64 = 1.324_717_957_244_746;
+    (0.5 + x as f64 / PLASTIC + y as f64 / (PLASTIC * PLASTIC)).fract()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bayer_is_the_published_matrix() {
+        // The first two rows of the 8×8 Bayer matrix (Bayer 1973; as in
+        // Ulichney, "Digital Halftoning", 1987).
+        let row = |y: usize| {
+            (0..8)
+                .map(|x| (bayer(x, y) * 64.0) as u32)
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(row(0), [0, 32, 8, 40, 2, 34, 10, 42]);
+        assert_eq!(row(1), [48, 16, 56, 24, 50, 18, 58, 26]);
+        let mut all: Vec<u32> = (0..64)
+            .map(|i| (bayer(i % 8, i / 8) * 64.0) as u32)
+            .collect();
+        all.sort();
+        assert_eq!(all, (0..64).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn every_tile_uses_every_set_and_stays_below_m() {
+        for pattern in [Pattern::Ign, Pattern::Bayer, Pattern::R2] {
+            for sets in [1, 4, 16, 64] {
+                let tile = Interleave::pattern(pattern, sets);
+                assert_eq!(tile.offsets.len(), tile.width * tile.height);
+                let mut seen = vec![0usize; sets];
+                for &o in &tile.offsets {
+                    seen[o as usize] += 1;
+                }
+                assert!(
+                    seen.iter().all(|&c| c > 0),
+                    "{pattern:?} M = {sets}: {seen:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn each_pixel_visits_every_set_once_per_m_frames() {
+        let tile = Interleave::pattern(Pattern::Ign, 16);
+        for (x, y) in [(0, 0), (5, 7), (63, 63), (200, 3)] {
+            let mut sets: Vec<usize> = (0..16).map(|f| tile.set(f + 3, x, y, 16)).collect();
+            sets.sort();
+            assert_eq!(sets, (0..16).collect::<Vec<_>>());
+        }
+        // The whole-screen rule is frame mod M everywhere.
+        let screen = Interleave::screen();
+        assert!(screen.is_screen() && !tile.is_screen());
+        assert_eq!(screen.set(37, 11, 5, 16), 5);
+    }
+}
