@@ -45,6 +45,10 @@ pub enum Pattern {
 }
 
 impl Pattern {
+    /// The tile the output carries and `eval --taa` judges by default: the
+    /// one that scored best through the engine model on the training scene.
+    pub const DEFAULT: Pattern = Pattern::Ign;
+
     /// Every pattern, in the order `--help` lists them.
     pub const ALL: [Pattern; 4] = [Pattern::Screen, Pattern::Ign, Pattern::Bayer, Pattern::R2];
 
@@ -93,6 +97,15 @@ impl Interleave {
             width: side,
             height: side,
             offsets,
+        }
+    }
+
+    /// The tile a sequence of `sets` sets is emitted with: [`Pattern::DEFAULT`]
+    /// (the whole screen for a single set).
+    pub fn for_sets(sets: usize) -> Interleave {
+        match sets {
+            0 | 1 => Interleave::screen(),
+            _ => Interleave::pattern(Pattern::DEFAULT, sets),
         }
     }
 

@@ -2,6 +2,7 @@
 
 use crate::colour::matrix::Mat3;
 use crate::config::Config;
+use crate::interleave::Interleave;
 use crate::optics::dispersion::average_offset_distance;
 use serde::Serialize;
 
@@ -26,17 +27,27 @@ pub struct Sample {
 /// the same number of samples, all built from one configuration.
 ///
 /// A sequence of one frame is the single table of [`crate::generate`].
+///
+/// It carries which set each pixel shows on each frame ([`Interleave`]): for
+/// M sets, [`Interleave::for_sets`].
 #[derive(Debug, Clone, PartialEq)]
-pub struct Frames(Vec<Table>);
+pub struct Frames(Vec<Table>, Interleave);
 
 impl Frames {
     /// The sequence of `tables`; `None` if it is empty or the frames differ in size.
     pub fn new(tables: Vec<Table>) -> Option<Frames> {
         let n = tables.first()?.samples.len();
+        let interleave = Interleave::for_sets(tables.len());
         tables
             .iter()
             .all(|t| t.samples.len() == n)
-            .then_some(Frames(tables))
+            .then_some(Frames(tables, interleave))
+    }
+
+    /// Which set pixel (x, y) shows on each frame: set
+    /// `(frame + offset(x, y)) mod M`.
+    pub fn interleave(&self) -> &Interleave {
+        &self.1
     }
 
     /// The first frame (the only one when the sequence has one).
@@ -79,7 +90,7 @@ impl<'a> IntoIterator for &'a Frames {
 
 impl From<Table> for Frames {
     fn from(table: Table) -> Frames {
-        Frames(vec![table])
+        Frames(vec![table], Interleave::screen())
     }
 }
 

@@ -391,7 +391,8 @@ pub static FLAGS: &[Flag] = &[
         default: Some("1"),
         label: "Frames",
         help: "Number of per-frame sample sets M of the spectral method, for temporal \
-               accumulation (1 to 1024). Index the arrays with frame % M.",
+               accumulation (1 to 1024). Index the arrays with frame % M to box-average the frames, \
+               or per pixel under an engine's TAA (the JSON output's interleave tile).",
         only: Some(Only {
             method: MethodKind::Spectral,
             otherwise: "the diagonal method's error is a bias that per-frame jitter does not \

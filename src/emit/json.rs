@@ -2,6 +2,7 @@
 //! Several frames share the configuration and list their numbers under `frames`.
 
 use crate::config::Config;
+use crate::interleave::Interleave;
 use crate::methods::Method;
 use crate::table::Table;
 use serde::Serialize;
@@ -88,6 +89,9 @@ struct FrameOut<'a> {
 #[derive(Serialize)]
 struct SequenceOut<'a> {
     config: ConfigOut<'a>,
+    /// Which set each pixel shows: `(frame + offsets[(y mod height) · width +
+    /// x mod width]) mod M`.
+    interleave: Interleave,
     frames: Vec<FrameOut<'a>>,
 }
 
@@ -152,6 +156,7 @@ pub(super) fn write(out: &mut dyn Write, frames: &[Table]) -> io::Result<()> {
             &mut *out,
             &SequenceOut {
                 config,
+                interleave: Interleave::for_sets(frames.len()),
                 frames: frames
                     .iter()
                     .enumerate()

@@ -320,7 +320,10 @@ pub(super) fn write_preamble(
             out,
             "// Frame f's sample n is entry i = f * {samples} + n of K and {offsets}. Draw the frame\n\
              // numbered `frame` (a counter, one per rendered frame) with f = frame % {frames}: accumulated\n\
-             // over time, the {m} sets average to a finer sampling of the spectrum.\n",
+             // over time, the {m} sets average to a finer sampling of the spectrum. That whole-screen\n\
+             // cycling suits a box average of the frames (refining a still image); under an engine's\n\
+             // TAA give each pixel (x, y) its own set, f = (frame + tile[y % H][x % W]) % {frames},\n\
+             // with the tile of the JSON output's `interleave`.\n",
             samples = dialect.samples,
             offsets = dialect.offsets,
             frames = dialect.frames,
