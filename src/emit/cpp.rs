@@ -8,8 +8,8 @@
 use super::options::EmitOptions;
 use super::reference::{self, Spelling};
 use super::shader::{
-    Arrays, COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, write_arrays,
-    write_frame_distances,
+    Arrays, COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, SetSpelling,
+    set_helper, write_arrays, write_frame_distances,
 };
 use crate::table::Table;
 use std::io::{self, Write};
@@ -60,6 +60,14 @@ const MATRIX: MatrixSpelling = MatrixSpelling {
     number: padded,
 };
 
+const SET: SetSpelling = SetSpelling {
+    count: "const std::size_t {name} = {value};",
+    open: "const std::array<std::size_t, {len}> SPECGEN_TILE = {",
+    row: ("", ""),
+    close: "};",
+    function: "static inline std::size_t specgenSet(std::size_t frame, std::size_t x, std::size_t y) {\n    const std::size_t t = SPECGEN_TILE[(y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
+};
+
 pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
     let framed = frames.len() > 1;
     if let [table] = frames {
@@ -70,6 +78,7 @@ pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions)
     }
     if options.snippet {
         out.write_all(snippet(frames[0].samples.len(), framed).as_bytes())?;
+        out.write_all(set_helper(frames.len(), &SET).as_bytes())?;
     }
     Ok(())
 }

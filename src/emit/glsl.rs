@@ -7,8 +7,8 @@
 use super::options::EmitOptions;
 use super::reference::{self, Spelling};
 use super::shader::{
-    Arrays, Dialect, MatrixSpelling, c_like_ior_helpers, combine_entry, f32_literal, f32_padded,
-    write_arrays, write_frame_distances,
+    Arrays, Dialect, MatrixSpelling, SetSpelling, c_like_ior_helpers, combine_entry, f32_literal,
+    f32_padded, set_helper, write_arrays, write_frame_distances,
 };
 use crate::table::Table;
 use std::io::{self, Write};
@@ -48,6 +48,14 @@ const MATRIX: MatrixSpelling = MatrixSpelling {
     number: f32_padded,
 };
 
+const SET: SetSpelling = SetSpelling {
+    count: "const int {name} = {value};",
+    open: "const int SPECGEN_TILE[{len}] = int[](",
+    row: ("", ""),
+    close: ");",
+    function: "int specgenSet(int frame, ivec2 pixel) {\n    int t = SPECGEN_TILE[(pixel.y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + pixel.x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
+};
+
 pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
     let framed = frames.len() > 1;
     if let [table] = frames {
@@ -58,6 +66,7 @@ pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions)
     }
     if options.snippet {
         out.write_all(snippet(frames[0].samples.len(), framed).as_bytes())?;
+        out.write_all(set_helper(frames.len(), &SET).as_bytes())?;
     }
     Ok(())
 }

@@ -5,8 +5,8 @@
 
 use super::options::EmitOptions;
 use super::shader::{
-    Arrays, Dialect, MatrixSpelling, c_like_ior_helpers, combine_entry, f32_literal, f32_padded,
-    write_arrays,
+    Arrays, Dialect, MatrixSpelling, SetSpelling, c_like_ior_helpers, combine_entry, f32_literal,
+    f32_padded, set_helper, write_arrays,
 };
 use crate::table::Table;
 use std::io::{self, Write};
@@ -39,10 +39,19 @@ const MATRIX: MatrixSpelling = MatrixSpelling {
     number: f32_padded,
 };
 
+const SET: SetSpelling = SetSpelling {
+    count: "static const int {name} = {value};",
+    open: "static const int SPECGEN_TILE[{len}] = {",
+    row: ("", ""),
+    close: "};",
+    function: "int specgenSet(int frame, int2 pixel) {\n    int t = SPECGEN_TILE[(pixel.y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + pixel.x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
+};
+
 pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
     write_arrays(out, frames, options, &ARRAYS)?;
     if options.snippet {
         out.write_all(snippet(frames[0].samples.len(), frames.len() > 1).as_bytes())?;
+        out.write_all(set_helper(frames.len(), &SET).as_bytes())?;
     }
     Ok(())
 }

@@ -4,8 +4,8 @@
 
 use super::options::EmitOptions;
 use super::shader::{
-    Arrays, COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, f32_literal,
-    f32_padded, write_arrays,
+    Arrays, COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, SetSpelling,
+    f32_literal, f32_padded, set_helper, write_arrays,
 };
 use crate::table::Table;
 use std::io::{self, Write};
@@ -36,10 +36,19 @@ const DIALECT: Dialect = Dialect {
     count: "pub const {name}: usize = {value};",
 };
 
+const SET: SetSpelling = SetSpelling {
+    count: "pub const {name}: usize = {value};",
+    open: "pub const SPECGEN_TILE: [usize; {len}] = [",
+    row: ("", ""),
+    close: "];",
+    function: "pub fn specgen_set(frame: usize, x: usize, y: usize) -> usize {\n    let t = SPECGEN_TILE[(y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + x % SPECGEN_TILE_WIDTH];\n    (frame % FRAMES + t) % FRAMES\n}\n",
+};
+
 pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
     write_arrays(out, frames, options, &ARRAYS)?;
     if options.snippet {
         out.write_all(snippet(frames[0].samples.len(), frames.len() > 1).as_bytes())?;
+        out.write_all(set_helper(frames.len(), &SET).as_bytes())?;
     }
     Ok(())
 }

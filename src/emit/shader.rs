@@ -342,6 +342,74 @@ pub(super) fn write_preamble(
     )
 }
 
+/// How one language spells the per-pixel set helper of a sequence.
+pub(super) struct SetSpelling {
+    /// A module-scope integer constant, with `{name}` and `{value}` (the
+    /// dialect's [`Dialect::count`]).
+    pub count: &'static str,
+    /// The tile array's declaration up to its first element, with `{len}`,
+    /// `{w}` and `{h}`.
+    pub open: &'static str,
+    /// Around each row of the tile, with `{w}`: nothing for a flat array.
+    pub row: (&'static str, &'static str),
+    /// After its last element.
+    pub close: &'static str,
+    /// The function, reading `SPECGEN_TILE`, `SPECGEN_TILE_WIDTH`,
+    /// `SPECGEN_TILE_HEIGHT` and the dialect's M.
+    pub function: &'static str,
+}
+
+/// The comment above the per-pixel set helper.
+const SET_COMMENT: &str = "\
+// The set pixel (x, y) draws on frame `frame` under an engine's TAA (an exponential history
+// clipped to each frame's neighbourhood): (frame + tile[y % H][x % W]) % M, the tile of the
+// JSON output's `interleave`. Pass it as the frame to the helpers above. For a box average
+// of the frames (refining a still image) pass the frame counter itself instead.
+";
+
+/// The tile of `frames` sets and the helper that picks a pixel's set from it
+/// (nothing for a single set).
+pub(super) fn set_helper(frames: usize, spelling: &SetSpelling) -> String {
+    if frames == 1 {
+        return String::new();
+    }
+    let tile = crate::interleave::Interleave::for_sets(frames);
+    let declare = |name: &str, value: usize| {
+        spelling
+            .count
+            .replace("{name}", name)
+            .replace("{value}", &value.to_string())
+            + "\n"
+    };
+    let rows: Vec<String> = tile
+        .offsets
+        .chunks(tile.width)
+        .map(|row| {
+            let values: Vec<String> = row.iter().map(u32::to_string).collect();
+            format!(
+                "    {}{}{}",
+                spelling.row.0,
+                values.join(", "),
+                spelling.row.1
+            )
+        })
+        .collect();
+    let sizes = |text: &str| {
+        text.replace("{len}", &tile.offsets.len().to_string())
+            .replace("{w}", &tile.width.to_string())
+            .replace("{h}", &tile.height.to_string())
+    };
+    format!(
+        "{SET_COMMENT}{}{}{}\n{}\n{}\n{}",
+        declare("SPECGEN_TILE_WIDTH", tile.width),
+        declare("SPECGEN_TILE_HEIGHT", tile.height),
+        sizes(spelling.open),
+        sizes(&rows.join(",\n")),
+        spelling.close,
+        spelling.function,
+    )
+}
+
 /// The two IOR helpers in the C-like shading languages (GLSL, HLSL, MSL), whose
 /// spelling differs only in the float literal suffix (`f` in Metal), and the
 /// comment of the combination helper that follows them. With several frames the

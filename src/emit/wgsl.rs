@@ -5,8 +5,8 @@
 
 use super::options::EmitOptions;
 use super::shader::{
-    Arrays, COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, combine_entry,
-    f32_literal, f32_padded, write_arrays,
+    Arrays, COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, SetSpelling,
+    combine_entry, f32_literal, f32_padded, set_helper, write_arrays,
 };
 use crate::table::Table;
 use std::io::{self, Write};
@@ -39,10 +39,20 @@ const MATRIX: MatrixSpelling = MatrixSpelling {
     number: f32_padded,
 };
 
+const SET: SetSpelling = SetSpelling {
+    count: "const {name}: u32 = {value};",
+    // naga takes at most 2047 elements in one constructor: a row at a time.
+    open: "const SPECGEN_TILE: array<array<u32, {w}>, {h}> = array<array<u32, {w}>, {h}>(",
+    row: ("array<u32, {w}>(", ")"),
+    close: ");",
+    function: "fn specgen_set(frame: u32, pixel: vec2<u32>) -> u32 {\n    let t = SPECGEN_TILE[pixel.y % SPECGEN_TILE_HEIGHT][pixel.x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
+};
+
 pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
     write_arrays(out, frames, options, &ARRAYS)?;
     if options.snippet {
         out.write_all(snippet(frames[0].samples.len(), frames.len() > 1).as_bytes())?;
+        out.write_all(set_helper(frames.len(), &SET).as_bytes())?;
     }
     Ok(())
 }

@@ -303,3 +303,65 @@ fn frames_declare_their_counts_and_label_every_matrix() {
         }
     }
 }
+
+#[test]
+fn every_snippet_embeds_the_interleave_tile_of_the_json() {
+    for m in [2, 4, 16] {
+        let config = Config {
+            method: Method::Spectral(Spectral {
+                frames: m,
+                ..Spectral::default()
+            }),
+            ..Config::spectral(4)
+        };
+        let frames = specgen::generate_frames(&config).unwrap();
+        let json: serde_json::Value =
+            serde_json::from_str(&emit_frames(&frames, Format::Json, EmitOptions::default()))
+                .unwrap();
+        let tile = &json["interleave"];
+        let want: Vec<u64> = tile["offsets"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_u64().unwrap())
+            .collect();
+        let (width, height) = (
+            tile["width"].as_u64().unwrap(),
+            tile["height"].as_u64().unwrap(),
+        );
+        assert_eq!(want.len() as u64, width * height);
+        assert!(want.iter().all(|&o| o < m as u64));
+        let options = EmitOptions {
+            snippet: true,
+            ..EmitOptions::default()
+        };
+        for format in [
+            Format::Glsl,
+            Format::Hlsl,
+            Format::Msl,
+            Format::Wgsl,
+            Format::Rust,
+            Format::Cpp,
+        ] {
+            let text = emit_frames(&frames, format, options);
+            // The tile's rows: the lines after its declaration up to the one
+            // that closes it, WGSL's each inside `array<u32, W>(…)`.
+            let got: Vec<u64> = text
+                .lines()
+                .skip_while(|l| !l.contains("SPECGEN_TILE") || l.contains("SPECGEN_TILE_"))
+                .skip(1)
+                .take_while(|l| l.starts_with("    "))
+                .flat_map(|l| {
+                    l.trim()
+                        .trim_start_matches(&format!("array<u32, {width}>("))
+                        .split(", ")
+                })
+                .map(|v| v.trim_end_matches([',', ')']).parse().unwrap())
+                .collect();
+            assert!(
+                got == want,
+                "{format:?}, M = {m}: the tile is not the JSON's"
+            );
+        }
+    }
+}
