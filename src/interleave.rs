@@ -47,7 +47,7 @@ pub enum Pattern {
 impl Pattern {
     /// The tile the output carries and `eval --taa` judges by default: the
     /// one that scored best through the engine model on the training scene.
-    pub const DEFAULT: Pattern = Pattern::Ign;
+    pub const DEFAULT: Pattern = Pattern::Bayer;
 
     /// Every pattern, in the order `--help` lists them.
     pub const ALL: [Pattern; 4] = [Pattern::Screen, Pattern::Ign, Pattern::Bayer, Pattern::R2];

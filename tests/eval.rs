@@ -238,7 +238,12 @@ fn taa_reports_the_engine_model_beside_the_box_average_and_the_single_table() {
     assert_eq!(setup["jitter"], false);
     assert_eq!(setup["warmup"], 256);
     assert_eq!(row0_window(&taa), 16);
-    assert_eq!(setup["interleave"], "ign");
+    // The tile the model judges by default is the one the output carries.
+    assert_eq!(setup["interleave"], "bayer");
+    assert_eq!(
+        setup["interleave"],
+        specgen::interleave::Pattern::DEFAULT.name()
+    );
     let single = json("-n 4 --method spectral --patch 4 --taa");
     let rows = taa["report"]["rows"].as_array().unwrap();
     for (i, row) in rows.iter().enumerate() {

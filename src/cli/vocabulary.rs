@@ -643,11 +643,11 @@ pub static FLAGS: &[Flag] = &[
         key: "interleave",
         kind: Kind::Choice,
         value_name: "TILE",
-        default: Some("ign"),
+        default: Some("bayer"),
         label: "Set per pixel",
         help: "Which set each pixel of --taa shows, (frame + tile[y][x]) mod M: screen (the \
-               whole screen switches together), ign (interleaved gradient noise), bayer (the \
-               8x8 ordered dither) or r2 (Roberts's R2 lattice).",
+               whole screen switches together), bayer (the 8x8 ordered dither, the tile the \
+               output carries), ign (interleaved gradient noise) or r2 (Roberts's R2 lattice).",
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
