@@ -1,0 +1,90 @@
+//! Measure the temporal-sequence schemes and set tiles through `specgen eval
+//! --taa`'s engine model on the training scene.
+//!
+//! ```sh
+//! cargo run --release --example fit_taa            # N = 4 and 8, M = 16
+//! ```
+//!
+//! For every stratum cut and order (with the default correction), with the
+//! 8×8 Bayer tile, it prints the mean CIEDE2000 of the settled output at 2 / 8
+//! / 32 px (α = 0.1, variance clipping γ = 1, no jitter), the output's flicker
+//! at 8 px and the box average at 8 px; the score that ranks them is the mean
+//! over N and spreads of log(mean).
+
+use specgen::interleave::{Interleave, Pattern};
+use specgen::judge::eval::{self, Observer, SceneSet, Truth};
+use specgen::judge::taa::{Model, TaaOptions};
+use specgen::methods::spectral::{FrameScheme, Order, Strata, generate_frames_with};
+use specgen::optics::materials;
+use specgen::{Config, Method, Spectral};
+
+const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
+const SETS: usize = 16;
+
+fn main() {
+    let medium = materials::lookup("N-BK7").expect("N-BK7 is catalogued");
+    let base = Config {
+        material: Some(medium),
+        ..Config::spectral(4)
+    };
+    let observer = Observer::default();
+    let offsets = eval::medium_offsets(medium, &base.reference_line.lines());
+    let scene = eval::scene(SceneSet::Training, eval::DEFAULT_PATCH_PX);
+    let truths: Vec<Truth> = SPREADS
+        .iter()
+        .map(|&s| Truth::new(&scene, &observer, &offsets, s))
+        .collect();
+    let models: Vec<Model> = truths
+        .iter()
+        .map(|t| Model::new(&scene, &observer, &offsets, t, TaaOptions::default()))
+        .collect();
+    let mut ranked = Vec::new();
+    for strata in [Strata::Sensitivity, Strata::Width, Strata::Density] {
+        for order in [
+            Order::Shared,
+            Order::Rotated,
+            Order::Golden,
+            Order::Scrambled,
+        ] {
+            // The tiles were compared with `eval --taa --scene training`; ign and
+            // r2 need 64 rows where the 8×8 Bayer tile needs 8.
+            for pattern in [Pattern::Bayer] {
+                let scheme = FrameScheme {
+                    strata,
+                    order,
+                    ..FrameScheme::DEFAULT
+                };
+                let tile = Interleave::pattern(pattern, SETS);
+                let mut score = 0.0;
+                let mut line = format!("{strata:?} {order:?} {}:", pattern.name());
+                for n in [4, 8] {
+                    let config = Config {
+                        samples: n,
+                        method: Method::Spectral(Spectral {
+                            frames: SETS,
+                            ..Spectral::default()
+                        }),
+                        ..base.clone()
+                    };
+                    let frames = generate_frames_with(&config, scheme).expect("valid");
+                    let settled: Vec<_> = models.iter().map(|m| m.settle(&frames, &tile)).collect();
+                    score += settled.iter().map(|s| s.error.mean.ln()).sum::<f64>() / 6.0;
+                    line += &format!(
+                        "  N = {n}: {} flicker {:.3} box {:.3}",
+                        settled
+                            .iter()
+                            .map(|s| format!("{:.3}", s.error.mean))
+                            .collect::<Vec<_>>()
+                            .join(" / "),
+                        settled[1].flicker.mean,
+                        truths[1].score(&scene, &frames).mean,
+                    );
+                }
+                println!("{line}  score {score:.4}");
+                ranked.push((score, line));
+            }
+        }
+    }
+    ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
+    println!("best: {}", ranked[0].1);
+}
