@@ -69,6 +69,7 @@
 //! - [`sampling`]: sample wavelengths and quadrature weights (Gauss–Legendre),
 //! - [`methods`]: the ways of building K_n (diagonal, spectral),
 //! - [`table`]: the result, one set of samples per frame,
+//! - [`interleave`]: which frame's set each pixel shows under an engine's TAA,
 //! - [`emit`]: output formats and shader languages,
 //! - `judge` (feature `judge`): colour difference, `eval`, `preview`, `plot`,
 //! - `cli` (feature `cli`): every flag of the command line, its parser and messages.
