@@ -72,6 +72,7 @@
 //! - `src/sampling/`: sample wavelengths and quadrature weights (Gauss–Legendre),
 //! - `src/methods/`: the ways of building K_n (diagonal, spectral),
 //! - `src/table.rs`: the result, one set of samples per frame,
+//! - [`interleave`]: which frame's set each pixel shows under an engine's TAA,
 //! - `src/emit/`: output formats and shader languages,
 //! - `src/judge/` (feature `judge`): colour difference, `eval`, `preview`, `plot`,
 //! - `src/cli/` (feature `cli`): every flag of the command line, its parser and messages.
@@ -104,6 +105,7 @@ pub mod emit;
 mod error;
 #[doc(hidden)]
 pub mod experimental;
+pub mod interleave;
 #[cfg(feature = "judge")]
 pub mod judge;
 mod methods;

@@ -25,7 +25,7 @@
 //! [`TEXELS_PER_ROW`] texels wide, row after row.
 
 use super::options::{EmitOptions, Format};
-use super::shader::{Dialect, write_preamble};
+use super::shader::{Dialect, SetSpelling, set_helper, write_preamble};
 use crate::table::{Frames, Table};
 use std::io::{self, Write};
 use thiserror::Error;
@@ -191,6 +191,8 @@ struct Language {
     /// The combination helper, with `{frame}`, and `{first}` the first entry
     /// of the frame drawn.
     combine: &'static str,
+    /// The per-pixel set tile and its helper, as the constant form spells them.
+    set: &'static SetSpelling,
 }
 
 const WGSL: Language = Language {
@@ -243,6 +245,7 @@ fn specgen_combine({frame}s: array<vec3<f32>, {N}>) -> vec3<f32> {
     return max(c, vec3<f32>(0.0));
 }
 ",
+    set: &super::wgsl::SET,
 };
 
 const GLSL: Language = Language {
@@ -298,6 +301,7 @@ vec3 specgenCombine({frame}vec3 s[{N}]) {
     return max(c, vec3(0.0));
 }
 ",
+    set: &super::glsl::SET,
 };
 
 const HLSL: Language = Language {
@@ -349,6 +353,7 @@ float3 specgenCombine({frame}float3 s[{N}]) {
     return max(c, 0.0);
 }
 ",
+    set: &super::hlsl::SET,
 };
 
 fn write_buffer(
@@ -396,7 +401,8 @@ fn write_buffer(
         "{}{ior}{}{combine}",
         super::shader::IOR_COMMENT,
         super::shader::COMBINE_COMMENT
-    )
+    )?;
+    out.write_all(set_helper(m, language.set).as_bytes())
 }
 
 #[cfg(test)]

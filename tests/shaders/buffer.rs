@@ -341,3 +341,31 @@ fn naga_takes_at_most_2047_entries_in_one_array_constructor() {
     let refused = parse(&spectral(16, 128)).unwrap_err();
     assert!(refused.contains("maximum of 2047 elements"), "{refused}");
 }
+
+/// With several frames the buffer form's snippet ends with the same per-pixel
+/// set tile and helper as the constant form, in every language that has both.
+#[test]
+fn the_set_helper_is_the_constant_forms() {
+    let frames = spectral(4, 16);
+    let options = EmitOptions {
+        snippet: true,
+        ..EmitOptions::default()
+    };
+    for format in [Format::Wgsl, Format::Glsl, Format::Hlsl] {
+        let constants = specgen::emit::emit_frames(&frames, format, options);
+        let buffer = buffer_code(&frames, format, true);
+        let start = constants
+            .find("SPECGEN_TILE_WIDTH")
+            .and_then(|i| constants[..i].rfind('\n'))
+            .unwrap_or_else(|| panic!("{format:?}: no tile in the constant form"));
+        let helper = &constants[start..];
+        assert!(
+            helper.contains("SPECGEN_TILE[") || helper.contains("SPECGEN_TILE ["),
+            "{format:?}: {helper}"
+        );
+        assert!(buffer.ends_with(helper), "{format:?}:\n{buffer}");
+    }
+    // One frame: no tile.
+    let single = spectral(4, 1);
+    assert!(!buffer_code(&single, Format::Wgsl, true).contains("SPECGEN_TILE"));
+}
