@@ -361,4 +361,17 @@ mod tests {
         );
         assert_eq!(ColourSpace::Aces2065_1.primaries().check(), Ok(()));
     }
+
+    #[test]
+    fn the_collinear_threshold_is_relative_to_the_longest_side() {
+        // A sliver of height h on a side of length 1, far from the origin so that
+        // the side lengths depend on differences only: its area h against the
+        // threshold 1e-6 · 1², on both sides.
+        let sliver = |h: f64| Primaries {
+            rgb: [[10.0, 10.0], [11.0, 10.0], [10.5, 10.0 + h]],
+            white: [10.5, 10.0 + h / 3.0],
+        };
+        assert_eq!(sliver(1.5e-6).check(), Ok(()));
+        assert_eq!(sliver(0.5e-6).check(), Err(PrimariesProblem::Collinear));
+    }
 }
