@@ -364,14 +364,15 @@ mod tests {
 
     #[test]
     fn the_collinear_threshold_is_relative_to_the_longest_side() {
-        // A sliver of height h on a side of length 1, far from the origin so that
-        // the side lengths depend on differences only: its area h against the
-        // threshold 1e-6 · 1², on both sides.
+        // A sliver of height h on a side of length 2, far from the origin so that
+        // the side lengths depend on differences only: its area 2h against the
+        // threshold 1e-6 · 2² = 4e-6, on both sides (and under 1e-6 · 2.24², what
+        // a side of √5 would give).
         let sliver = |h: f64| Primaries {
-            rgb: [[10.0, 10.0], [11.0, 10.0], [10.5, 10.0 + h]],
-            white: [10.5, 10.0 + h / 3.0],
+            rgb: [[10.0, 10.0], [12.0, 10.0], [11.0, 10.0 + h]],
+            white: [11.0, 10.0 + h / 3.0],
         };
-        assert_eq!(sliver(1.5e-6).check(), Ok(()));
-        assert_eq!(sliver(0.5e-6).check(), Err(PrimariesProblem::Collinear));
+        assert_eq!(sliver(2.2e-6).check(), Ok(()));
+        assert_eq!(sliver(1e-6).check(), Err(PrimariesProblem::Collinear));
     }
 }
