@@ -375,4 +375,21 @@ mod tests {
         assert_eq!(sliver(2.2e-6).check(), Ok(()));
         assert_eq!(sliver(1e-6).check(), Err(PrimariesProblem::Collinear));
     }
+
+    #[test]
+    fn the_order_of_the_primaries_does_not_matter() {
+        // Clockwise (red, blue, green) turns every signed area negative.
+        let p = ColourSpace::Rec2020.primaries();
+        let [r, g, b] = p.rgb;
+        let clockwise = Primaries {
+            rgb: [r, b, g],
+            ..p
+        };
+        assert_eq!(clockwise.check(), Ok(()));
+        let outside = Primaries {
+            white: [0.8, 0.1],
+            ..clockwise
+        };
+        assert_eq!(outside.check(), Err(PrimariesProblem::WhiteOutside));
+    }
 }
