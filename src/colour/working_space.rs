@@ -377,6 +377,26 @@ mod tests {
     }
 
     #[test]
+    fn a_non_finite_white_is_the_whites_problem() {
+        let p = ColourSpace::Rec2020.primaries();
+        let setting = |space: ColourSpace| match space.validate() {
+            Err(Error::InvalidPrimaries {
+                setting,
+                problem: PrimariesProblem::NonFinite,
+            }) => setting,
+            other => panic!("{other:?}"),
+        };
+        let white = Primaries {
+            white: [f64::NAN, 0.3],
+            ..p
+        };
+        assert_eq!(setting(ColourSpace::Custom(white)), Setting::White);
+        let mut rgb = p;
+        rgb.rgb[1][1] = f64::INFINITY;
+        assert_eq!(setting(ColourSpace::Custom(rgb)), Setting::Primaries);
+    }
+
+    #[test]
     fn the_order_of_the_primaries_does_not_matter() {
         // Clockwise (red, blue, green) turns every signed area negative.
         let p = ColourSpace::Rec2020.primaries();
