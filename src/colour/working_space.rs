@@ -328,6 +328,8 @@ mod tests {
         let s = ColourSpace::Srgb;
         assert_eq!(s.from_xyz(), XYZ_TO_SRGB);
         assert_eq!(s.to_xyz(), SRGB_TO_XYZ);
+        assert_eq!(s.npm(), SRGB_TO_XYZ);
+        assert_ne!(s.primaries().npm(), SRGB_TO_XYZ);
         assert_eq!(s.from_srgb(), Mat3::IDENTITY);
         // The NPM of the BT.709 primaries agrees with the rounded matrix (whose
         // white is the tabulated D65, not the rounded chromaticity).
