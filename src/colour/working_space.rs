@@ -247,13 +247,10 @@ impl ColourSpace {
     /// The exact inverse of [`ColourSpace::from_xyz`], for round trips that must
     /// return what they were given (evaluation, previews).
     pub(crate) fn to_xyz_exact(self) -> Mat3 {
-        match self {
-            ColourSpace::Srgb => srgb_to_xyz_exact(),
-            _ => self
-                .from_xyz()
-                .inverse()
-                .expect("checked primaries are invertible"),
-        }
+        // For sRGB this is srgb_to_xyz_exact(): from_xyz is the rounded XYZ_TO_SRGB.
+        self.from_xyz()
+            .inverse()
+            .expect("checked primaries are invertible")
     }
 
     /// Linear sRGB → this space (A), through D65-relative XYZ: the identity for
