@@ -328,6 +328,7 @@ mod tests {
         assert_eq!(s.npm(), SRGB_TO_XYZ);
         assert_ne!(s.primaries().npm(), SRGB_TO_XYZ);
         assert_eq!(s.from_srgb(), Mat3::IDENTITY);
+        assert_eq!(s.to_srgb(), Mat3::IDENTITY);
         // The NPM of the BT.709 primaries agrees with the rounded matrix (whose
         // white is the tabulated D65, not the rounded chromaticity).
         assert!(s.primaries().npm().max_abs_diff(&SRGB_TO_XYZ) < 3e-4);
