@@ -73,12 +73,7 @@ fn main() {
     } else {
         vec![Strata::Sensitivity, Strata::Width]
     } {
-        for order in [
-            Order::Shared,
-            Order::Rotated,
-            Order::Golden,
-            Order::Scrambled,
-        ] {
+        for order in Order::ALL {
             for correction in [
                 Correction::Right,
                 Correction::Left,

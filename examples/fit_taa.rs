@@ -39,13 +39,8 @@ fn main() {
         .map(|t| Model::new(&scene, &observer, &offsets, t, TaaOptions::default()))
         .collect();
     let mut ranked = Vec::new();
-    for strata in [Strata::Sensitivity, Strata::Width, Strata::Density] {
-        for order in [
-            Order::Shared,
-            Order::Rotated,
-            Order::Golden,
-            Order::Scrambled,
-        ] {
+    for strata in Strata::ALL {
+        for order in Order::ALL {
             // The tiles were compared with `eval --taa --scene training`; ign and
             // r2 need 64 rows where the 8×8 Bayer tile needs 8.
             for pattern in [Pattern::Bayer] {

@@ -197,13 +197,8 @@ fn frame_matrices_average_to_the_bin_matrices() {
 fn every_scheme_keeps_the_identity_and_the_single_frame() {
     use spectral::{Correction, FrameScheme, Order, Strata};
     let single = specgen::generate(&spectral(5)).unwrap();
-    for strata in [Strata::Sensitivity, Strata::Width, Strata::Density] {
-        for order in [
-            Order::Shared,
-            Order::Rotated,
-            Order::Golden,
-            Order::Scrambled,
-        ] {
+    for strata in Strata::ALL {
+        for order in Order::ALL {
             for correction in [
                 Correction::Fixed,
                 Correction::Right,

@@ -46,6 +46,11 @@ pub enum Strata {
     Density,
 }
 
+impl Strata {
+    /// Every way of cutting a bin.
+    pub const ALL: [Strata; 3] = [Strata::Sensitivity, Strata::Width, Strata::Density];
+}
+
 /// Which stratum frame f samples in bin n: the rank of a low-discrepancy value
 /// x_n(f) among x_n(0), …, x_n(M − 1), so that every bin visits every stratum
 /// once per cycle and any run of consecutive frames is spread over the bin.
@@ -60,6 +65,16 @@ pub enum Order {
     Golden,
     /// Van der Corput with an independent nested (Owen) scramble per bin.
     Scrambled,
+}
+
+impl Order {
+    /// Every order.
+    pub const ALL: [Order; 4] = [
+        Order::Shared,
+        Order::Rotated,
+        Order::Golden,
+        Order::Scrambled,
+    ];
 }
 
 /// How a frame's matrices are made to sum to I.
