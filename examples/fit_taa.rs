@@ -11,6 +11,7 @@
 //! at 8 px and the box average at 8 px; the score that ranks them is the mean
 //! over N and spreads of log(mean).
 
+use specgen::Choice;
 use specgen::Material;
 use specgen::experimental::spectral::{FrameScheme, Order, Strata, generate_frames_with};
 use specgen::interleave::{Interleave, Pattern};

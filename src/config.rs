@@ -1,5 +1,6 @@
 //! Everything that determines a table, validated in one place.
 
+use crate::Choice;
 use crate::colour::observer::Cmf;
 use crate::colour::working_space::ColourSpace;
 use crate::error::{Error, Setting};
@@ -36,20 +37,23 @@ pub enum ReferenceLine {
     HeliumD,
 }
 
+impl Choice for ReferenceLine {
+    const ALL: &'static [ReferenceLine] = &[ReferenceLine::SodiumD, ReferenceLine::HeliumD];
+
+    fn name(self) -> &'static str {
+        match self {
+            ReferenceLine::SodiumD => "D",
+            ReferenceLine::HeliumD => "d",
+        }
+    }
+}
+
 impl ReferenceLine {
     /// The wavelengths of this choice.
     pub fn lines(self) -> ReferenceLines {
         match self {
             ReferenceLine::SodiumD => LINES_SODIUM_D,
             ReferenceLine::HeliumD => LINES_HELIUM_D,
-        }
-    }
-
-    /// The name used on the command line and in JSON.
-    pub fn name(self) -> &'static str {
-        match self {
-            ReferenceLine::SodiumD => "D",
-            ReferenceLine::HeliumD => "d",
         }
     }
 }

@@ -14,7 +14,7 @@
 pub mod spectral {
     pub use crate::methods::spectral::{
         Correction, EXPONENTS, FITTED, FITTED_MAX_SAMPLES, FrameScheme, Order, Placement, Response,
-        Strata, basis_of, exponents_for, generate_frame_with, generate_frames_with, per_nanometre,
+        Strata, basis_of, generate_frame_with, generate_frames_with, per_nanometre,
     };
 }
 

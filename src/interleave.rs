@@ -15,6 +15,7 @@
 //! sees every set once per M frames at every pixel whatever the tile, so the
 //! tile only matters to an exponential history.
 
+use crate::Choice;
 use serde::Serialize;
 
 /// Largest width or height of a tile.
@@ -44,16 +45,10 @@ pub enum Pattern {
     R2,
 }
 
-impl Pattern {
-    /// The tile the output carries and `eval --taa` judges by default: the
-    /// one that scored best through the engine model on the training scene.
-    pub const DEFAULT: Pattern = Pattern::Bayer;
+impl Choice for Pattern {
+    const ALL: &'static [Pattern] = &[Pattern::Screen, Pattern::Ign, Pattern::Bayer, Pattern::R2];
 
-    /// Every pattern, in the order `--help` lists them.
-    pub const ALL: [Pattern; 4] = [Pattern::Screen, Pattern::Ign, Pattern::Bayer, Pattern::R2];
-
-    /// The name used on the command line and in JSON.
-    pub fn name(self) -> &'static str {
+    fn name(self) -> &'static str {
         match self {
             Pattern::Screen => "screen",
             Pattern::Ign => "ign",
@@ -63,13 +58,19 @@ impl Pattern {
     }
 }
 
+impl Pattern {
+    /// The tile the output carries and `eval --taa` judges by default: the
+    /// one that scored best through the engine model on the training scene.
+    pub const DEFAULT: Pattern = Pattern::Bayer;
+}
+
 /// Side of the noise tiles: wide enough that a 3×3 neighbourhood sees no
 /// repeat, small enough to embed in a shader.
 const NOISE_SIDE: usize = 64;
 
 impl Interleave {
     /// The whole-screen rule: one offset, 0.
-    pub fn screen() -> Interleave {
+    pub(crate) fn screen() -> Interleave {
         Interleave {
             width: 1,
             height: 1,
@@ -102,7 +103,7 @@ impl Interleave {
 
     /// The tile a sequence of `sets` sets is emitted with: [`Pattern::DEFAULT`]
     /// (the whole screen for a single set).
-    pub fn for_sets(sets: usize) -> Interleave {
+    pub(crate) fn for_sets(sets: usize) -> Interleave {
         match sets {
             0 | 1 => Interleave::screen(),
             _ => Interleave::pattern(Pattern::DEFAULT, sets),
@@ -120,7 +121,7 @@ impl Interleave {
     }
 
     /// Whether every pixel uses the same set on each frame.
-    pub fn is_screen(&self) -> bool {
+    pub(crate) fn is_screen(&self) -> bool {
         self.offsets.iter().all(|&o| o == self.offsets[0])
     }
 }

@@ -97,6 +97,7 @@
 // Every `pub` item is reachable from the crate root: the rest say `pub(crate)`.
 #![warn(unreachable_pub)]
 
+mod choice;
 #[cfg(feature = "cli")]
 pub mod cli;
 mod colour;
@@ -113,6 +114,7 @@ mod optics;
 mod sampling;
 mod table;
 
+pub use choice::Choice;
 pub use colour::basis::Basis;
 pub use colour::matrix::Mat3;
 pub use colour::observer::Cmf;

@@ -4,6 +4,7 @@
 mod common;
 
 use common::{refused, specgen};
+use specgen::Choice;
 use specgen::emit::{EmitOptions, Format, emit_frames};
 use specgen::experimental::colour::{bradford, xy_to_xyz};
 use specgen::judge::eval::{self, EvalOptions, SceneSet};
@@ -165,7 +166,7 @@ fn every_space_sums_to_the_identity_in_every_frame() {
             let tolerance = if space.is_srgb() { 1e-6 } else { 1e-12 };
             assert!(table.sum.max_abs_diff(&Mat3::IDENTITY) < tolerance);
         }
-        for basis in Basis::ALL {
+        for &basis in Basis::ALL {
             let config = Config {
                 method: Method::Spectral(Spectral { basis, frames: 3 }),
                 colour_space: space,

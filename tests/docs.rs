@@ -7,6 +7,7 @@
 //!     SPECGEN_BLESS=1 cargo test --test docs
 //!     git diff docs/cli.md
 
+use specgen::Choice;
 use specgen::cli::{FLAGS, Flag, Group, Kind, Scope};
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};

@@ -11,6 +11,7 @@ mod common;
 
 use common::{refused, specgen};
 use serde_json::Value;
+use specgen::Choice;
 use std::path::PathBuf;
 
 /// (golden file stem, flags after `eval`).

@@ -4,6 +4,7 @@
 mod common;
 
 use common::{refused, specgen};
+use specgen::Choice;
 use specgen::emit::{EmitOptions, Format, write_frames};
 use specgen::{Config, Frames, Method, Mode, Spectral};
 use std::fs::File;
@@ -11,7 +12,7 @@ use std::process::Stdio;
 
 /// Every number a format writes, as text, must read back as a finite number.
 fn assert_finite_everywhere(args: &[&str]) {
-    for format in Format::ALL {
+    for &format in Format::ALL {
         let out = specgen()
             .args(args)
             .args(["-f", format.name()])
@@ -133,7 +134,7 @@ fn a_table_with_a_non_finite_number_is_refused_by_the_writers() {
     assert!(huge.check_finite().is_err());
     for t in [table, huge] {
         let frames = Frames::from(t);
-        for format in Format::ALL {
+        for &format in Format::ALL {
             let mut out = Vec::new();
             let e = write_frames(&frames, format, EmitOptions::default(), &mut out).unwrap_err();
             assert_eq!(e.kind(), std::io::ErrorKind::InvalidData);
@@ -153,7 +154,7 @@ fn the_streaming_writer_matches_emit() {
     };
     let frames = specgen::generate_frames(&config).unwrap();
     let single = specgen::generate(&Config::diagonal(5, Mode::Gaussian)).unwrap();
-    for format in Format::ALL {
+    for &format in Format::ALL {
         for options in [
             EmitOptions::default(),
             EmitOptions {

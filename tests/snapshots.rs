@@ -2,6 +2,7 @@
 //! to what users paste shows up in review. Update with
 //! `INSTA_UPDATE=always cargo test --test snapshots` and inspect the diff.
 
+use specgen::Choice;
 use specgen::emit::{EmitOptions, Format, emit_frames};
 use specgen::{Config, Method, Mode, ReferenceLine, Spectral};
 

@@ -10,6 +10,7 @@
 //! - the table's [`TableRequest::args`] ask for the same table again;
 //! - a picture's size and spread are drawable.
 
+use specgen::Choice;
 use specgen::cli::{self, Request, Stop, TableRequest};
 use specgen::emit::{EmitOptions, Format, write_frames};
 use specgen::judge::preview::{check_size, check_spread};
@@ -205,7 +206,7 @@ pub fn check_frames(frames: &Frames, options: EmitOptions) {
             assert!(diff < 1e-5, "Σ K_n is {:?}, {diff} from I", table.sum);
         }
     }
-    for format in Format::ALL {
+    for &format in Format::ALL {
         let mut out = Vec::new();
         write_frames(frames, format, options, &mut out).expect("a generated table is written");
         let text = String::from_utf8(out).expect("UTF-8");

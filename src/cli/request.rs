@@ -3,6 +3,7 @@
 
 use super::message::{describe, one_line};
 use super::vocabulary::{Kind, ReportFormat, Scope, flags};
+use crate::Choice;
 use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
 use crate::colour::working_space::{ColourSpace, D65_XY, Primaries};

@@ -1,6 +1,7 @@
 //! The value parsers of the command line, with its wording: `Err` is what
 //! follows "invalid value 'V' for 'FLAG': ".
 
+use crate::Choice;
 use crate::colour::working_space::ColourSpace;
 use crate::config::{MAX_FRAMES, MAX_SAMPLES, MAX_WAVELENGTH_NM, MIN_SAMPLES, MIN_WAVELENGTH_NM};
 use crate::judge::preview::MAX_SPREAD_PX;
@@ -159,19 +160,13 @@ fn sides(s: &str, min: usize, max: usize) -> Result<(usize, usize), String> {
         .ok_or_else(|| format!("expected WIDTHxHEIGHT, each an integer from {min} to {max}"))
 }
 
-/// A parser accepting exactly the names of `all`.
-pub(super) fn named<T>(
-    all: &'static [T],
-    name: fn(T) -> &'static str,
-) -> impl TypedValueParser<Value = T>
+/// A parser accepting exactly the names of `T`.
+pub(super) fn named<T>() -> impl TypedValueParser<Value = T>
 where
-    T: Copy + Send + Sync + 'static,
+    T: Choice + Send + Sync,
 {
-    PossibleValuesParser::new(all.iter().map(|&v| name(v))).map(move |s| {
-        *all.iter()
-            .find(|&&v| name(v) == s)
-            .expect("the parser admitted only known names")
-    })
+    PossibleValuesParser::new(T::ALL.iter().map(|&v| v.name()))
+        .map(|s| T::from_name(&s).expect("the parser admitted only known names"))
 }
 
 /// A parser that looks a value up with `parse` (which may accept aliases or

@@ -6,6 +6,7 @@
 //! from this table.
 
 use super::values::{self, Lookup, named};
+use crate::Choice;
 use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
 use crate::config::ReferenceLine;
@@ -227,7 +228,7 @@ pub static FLAGS: &[Flag] = &[
                --help).",
         only: DIAGONAL_PLACEMENT,
         doc: "cli.md#choosing-a-mode",
-        parser: Some(|| ValueParser::new(named(&Mode::ALL, Mode::name))),
+        parser: Some(|| ValueParser::new(named::<Mode>())),
         ..BASE
     },
     Flag {
@@ -265,7 +266,7 @@ pub static FLAGS: &[Flag] = &[
         label: "IOR model",
         help: "IOR offset model: cauchy (n = A + B/λ², closest to real glass) or linear \
                (n = A + Bλ).",
-        parser: Some(|| ValueParser::new(named(&DispersionModel::ALL, DispersionModel::name))),
+        parser: Some(|| ValueParser::new(named::<DispersionModel>())),
         ..BASE
     },
     Flag {
@@ -278,7 +279,7 @@ pub static FLAGS: &[Flag] = &[
                5 nm, 380-780 nm), or the CIE's 1 nm tables cie1931 (the default for --method \
                spectral: sRGB and the evaluation are defined on it), cie1964 (10°), cie2015-2 \
                and cie2015-10 (CIE 170-2 cone-fundamental observers).",
-        parser: Some(|| ValueParser::new(named(&Cmf::ALL, Cmf::name))),
+        parser: Some(|| ValueParser::new(named::<Cmf>())),
         ..BASE
     },
     Flag {
@@ -310,7 +311,7 @@ pub static FLAGS: &[Flag] = &[
                method, --basis and --frames to the spectral method; the other method refuses \
                them.",
         doc: "spectral.md",
-        parser: Some(|| ValueParser::new(named(&MethodKind::ALL, MethodKind::name))),
+        parser: Some(|| ValueParser::new(named::<MethodKind>())),
         ..BASE
     },
     Flag {
@@ -339,7 +340,7 @@ pub static FLAGS: &[Flag] = &[
             otherwise: "the diagonal method reads no colour as a spectrum",
         }),
         doc: "spectral.md#the-spectral-method---method-spectral",
-        parser: Some(|| ValueParser::new(named(&Basis::ALL, Basis::name))),
+        parser: Some(|| ValueParser::new(named::<Basis>())),
         ..BASE
     },
     Flag {
@@ -425,12 +426,7 @@ pub static FLAGS: &[Flag] = &[
                486.1, C 656.3; the reference tool's) or d (helium 587.56 nm with F 486.13, C \
                656.27; glTF KHR_materials_dispersion's).",
         doc: "cli.md#reference-lines-and-materials",
-        parser: Some(|| {
-            ValueParser::new(named(
-                &[ReferenceLine::SodiumD, ReferenceLine::HeliumD],
-                ReferenceLine::name,
-            ))
-        }),
+        parser: Some(|| ValueParser::new(named::<ReferenceLine>())),
         ..BASE
     },
     // The table's own.
@@ -459,7 +455,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: TABLE_OUTPUT,
         doc: "shaders.md",
-        parser: Some(|| ValueParser::new(named(&Format::ALL, Format::name))),
+        parser: Some(|| ValueParser::new(named::<Format>())),
         ..BASE
     },
     Flag {
@@ -511,7 +507,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: &[Scope::Table],
         doc: "shaders.md#the-buffer-form---layout-buffer",
-        parser: Some(|| ValueParser::new(named(&Layout::ALL, Layout::name))),
+        parser: Some(|| ValueParser::new(named::<Layout>())),
         ..BASE
     },
     Flag {
@@ -540,7 +536,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#specgen-eval",
-        parser: Some(|| ValueParser::new(named(&ReportFormat::ALL, ReportFormat::name))),
+        parser: Some(|| ValueParser::new(named::<ReportFormat>())),
         ..BASE
     },
     Flag {
@@ -569,7 +565,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#the-judging-scene",
-        parser: Some(|| ValueParser::new(named(&SceneSet::ALL, SceneSet::name))),
+        parser: Some(|| ValueParser::new(named::<SceneSet>())),
         ..BASE
     },
     Flag {
@@ -640,7 +636,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
-        parser: Some(|| ValueParser::new(named(&Rectify::ALL, Rectify::name))),
+        parser: Some(|| ValueParser::new(named::<Rectify>())),
         requires: Some("taa"),
         ..BASE
     },
@@ -682,7 +678,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
-        parser: Some(|| ValueParser::new(named(&Pattern::ALL, Pattern::name))),
+        parser: Some(|| ValueParser::new(named::<Pattern>())),
         requires: Some("taa"),
         ..BASE
     },
@@ -780,7 +776,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Preview],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
-        parser: Some(|| ValueParser::new(named(&SceneKind::ALL, SceneKind::name))),
+        parser: Some(|| ValueParser::new(named::<SceneKind>())),
         ..BASE
     },
     Flag {
@@ -807,12 +803,10 @@ pub enum ReportFormat {
     Json,
 }
 
-impl ReportFormat {
-    /// Every report format, in the order `--help` lists them.
-    pub const ALL: [ReportFormat; 2] = [ReportFormat::Text, ReportFormat::Json];
+impl Choice for ReportFormat {
+    const ALL: &'static [ReportFormat] = &[ReportFormat::Text, ReportFormat::Json];
 
-    /// The name used on the command line.
-    pub fn name(self) -> &'static str {
+    fn name(self) -> &'static str {
         match self {
             ReportFormat::Text => "text",
             ReportFormat::Json => "json",

@@ -7,6 +7,7 @@
 //! [0, 1], and white (1, 1, 1) becomes the perfect reflector. The basis is fitted
 //! so that ρ, lit by D65 and seen by the CIE 1931 2° observer, reproduces c.
 
+use crate::Choice;
 use crate::colour::colorimetry::Colorimetry;
 use crate::colour::data::mallett2019::MALLETT2019_SRGB;
 use crate::colour::grid::VisibleGrid;
@@ -38,19 +39,19 @@ pub enum Basis {
     Gamut,
 }
 
-impl Basis {
-    /// Every basis, in the order `--help` lists them.
-    pub const ALL: [Basis; 3] = [Basis::Mallett2019, Basis::Fitted, Basis::Gamut];
+impl Choice for Basis {
+    const ALL: &'static [Basis] = &[Basis::Mallett2019, Basis::Fitted, Basis::Gamut];
 
-    /// The name used on the command line and in JSON.
-    pub fn name(self) -> &'static str {
+    fn name(self) -> &'static str {
         match self {
             Basis::Fitted => "fitted",
             Basis::Mallett2019 => "mallett2019",
             Basis::Gamut => "gamut",
         }
     }
+}
 
+impl Basis {
     /// The spectral method's most accurate basis in `space`, as measured with
     /// `specgen eval` (docs/colour-spaces.md gives the figures): the Mallett–Yuksel
     /// basis, read through the space's conversion from sRGB, in every space so far.

@@ -1,5 +1,6 @@
 //! Colour matching functions (CMFs): the observer's response x̄, ȳ, z̄ to each wavelength.
 
+use crate::Choice;
 use crate::colour::data::cie1931_1nm::CIE1931_2DEG_1NM;
 use crate::colour::data::cie1931_5nm::CIE1931_2DEG_5NM;
 use crate::colour::data::cie1964_1nm::CIE1964_10DEG_1NM;
@@ -36,9 +37,8 @@ pub enum Cmf {
     Cie2015TenDegree,
 }
 
-impl Cmf {
-    /// Every observer, in the order `--help` lists them.
-    pub const ALL: [Cmf; 6] = [
+impl Choice for Cmf {
+    const ALL: &'static [Cmf] = &[
         Cmf::Wyman,
         Cmf::Cie1931Table5nm,
         Cmf::Cie1931,
@@ -47,8 +47,7 @@ impl Cmf {
         Cmf::Cie2015TenDegree,
     ];
 
-    /// The name used on the command line and in JSON.
-    pub fn name(self) -> &'static str {
+    fn name(self) -> &'static str {
         match self {
             Cmf::Wyman => "wyman",
             Cmf::Cie1931Table5nm => "cie1931-5nm",
@@ -58,7 +57,9 @@ impl Cmf {
             Cmf::Cie2015TenDegree => "cie2015-10",
         }
     }
+}
 
+impl Cmf {
     /// The wavelength range a tabulated observer covers; `None` for analytic fits.
     pub(crate) fn table_range(self) -> Option<(f64, f64)> {
         self.table().map(|t| (t[0][0], t[t.len() - 1][0]))
@@ -167,7 +168,7 @@ mod tests {
                 "cie2015-10"
             ]
         );
-        for cmf in Cmf::ALL {
+        for &cmf in Cmf::ALL {
             let json = serde_json::to_string(&cmf).unwrap();
             assert_eq!(json, format!("\"{}\"", cmf.name()));
         }

@@ -26,6 +26,7 @@
 
 use super::options::{EmitOptions, Format};
 use super::shader::{Dialect, SetSpelling, set_helper, write_preamble};
+use crate::Choice;
 use crate::table::{Frames, Table};
 use std::io::{self, Write};
 use thiserror::Error;
@@ -45,19 +46,19 @@ pub enum Layout {
     Buffer,
 }
 
-impl Layout {
-    /// Every layout, in the order `--help` lists them.
-    pub const ALL: [Layout; 3] = [Layout::Auto, Layout::Constants, Layout::Buffer];
+impl Choice for Layout {
+    const ALL: &'static [Layout] = &[Layout::Auto, Layout::Constants, Layout::Buffer];
 
-    /// The name used on the command line.
-    pub fn name(self) -> &'static str {
+    fn name(self) -> &'static str {
         match self {
             Layout::Auto => "auto",
             Layout::Constants => "constants",
             Layout::Buffer => "buffer",
         }
     }
+}
 
+impl Layout {
     /// Whether a table of `matrices` (N × frames) entries is written in the
     /// buffer form in `format`.
     pub fn uses_buffer(self, format: Format, matrices: usize) -> Result<bool, LayoutError> {
@@ -84,17 +85,17 @@ pub enum LayoutError {
 /// The largest table a format's constants are known to compile in, and the
 /// compiler that sets it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct ConstantLimit {
+pub(crate) struct ConstantLimit {
     /// Matrices (N × frames) in one constant array.
-    pub matrices: usize,
+    pub(crate) matrices: usize,
     /// Which compiler refuses more.
-    pub compiler: &'static str,
+    pub(crate) compiler: &'static str,
 }
 
 /// [`ConstantLimit`] of `format`; `None` where no compiler met was found to
 /// refuse the largest table (C++, Rust, MSL, which is not measured here) or
 /// where there is no shader (text, JSON).
-pub fn constant_limit(format: Format) -> Option<ConstantLimit> {
+pub(crate) fn constant_limit(format: Format) -> Option<ConstantLimit> {
     match format {
         // Measured in Chromium 156: 1365 compile, 1368 do not (65 536 bytes at
         // 48 per mat3x3<f32>).
@@ -113,7 +114,7 @@ pub fn constant_limit(format: Format) -> Option<ConstantLimit> {
 }
 
 /// Whether `format` has a buffer form.
-pub fn has_buffer_form(format: Format) -> bool {
+pub(crate) fn has_buffer_form(format: Format) -> bool {
     matches!(format, Format::Glsl | Format::Wgsl | Format::Hlsl)
 }
 

@@ -1,6 +1,7 @@
 //! Writers every format shares: notes on the space and the material, the debug
 //! block, the flattened entries of a sequence, labels and lists.
 
+use crate::Choice;
 use crate::table::Table;
 use std::io::{self, Write};
 

@@ -1,6 +1,7 @@
 //! JSON: the whole table, full double precision, schema documented in docs/shaders.md.
 //! Several frames share the configuration and list their numbers under `frames`.
 
+use crate::Choice;
 use crate::config::Config;
 use crate::interleave::Interleave;
 use crate::methods::Method;

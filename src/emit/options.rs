@@ -1,5 +1,6 @@
 //! What an emitter is asked for: the format, and what to write beside the numbers.
 
+use crate::Choice;
 use serde::Serialize;
 
 /// Output formats.
@@ -24,9 +25,8 @@ pub enum Format {
     Rust,
 }
 
-impl Format {
-    /// Every format, in the order `--help` lists them.
-    pub const ALL: [Format; 8] = [
+impl Choice for Format {
+    const ALL: &'static [Format] = &[
         Format::Text,
         Format::Glsl,
         Format::Cpp,
@@ -37,8 +37,7 @@ impl Format {
         Format::Rust,
     ];
 
-    /// The name used on the command line.
-    pub fn name(self) -> &'static str {
+    fn name(self) -> &'static str {
         match self {
             Format::Text => "text",
             Format::Glsl => "glsl",

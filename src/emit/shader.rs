@@ -5,6 +5,7 @@
 
 use super::common::write_debug_comments;
 use super::options::EmitOptions;
+use crate::Choice;
 use crate::methods::Method;
 use crate::table::{Sample, Table};
 use std::io::{self, Write};

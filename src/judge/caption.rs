@@ -1,5 +1,6 @@
 //! Captions: a configuration and a number as short text.
 
+use crate::Choice;
 use crate::config::Config;
 use crate::methods::Method;
 use crate::sampling::Mode;

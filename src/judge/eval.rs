@@ -24,6 +24,7 @@
 //! its cost grows with the number of patches a pixel's samples cross, not with
 //! N·M.
 
+use crate::Choice;
 use crate::colour::colorimetry::Colorimetry;
 use crate::colour::grid::VisibleGrid;
 use crate::colour::matrix::Mat3;
@@ -442,12 +443,10 @@ pub enum SceneSet {
     WideGamut,
 }
 
-impl SceneSet {
-    /// Every scene set, in the order `--help` lists them.
-    pub const ALL: [SceneSet; 3] = [SceneSet::Judging, SceneSet::Training, SceneSet::WideGamut];
+impl Choice for SceneSet {
+    const ALL: &'static [SceneSet] = &[SceneSet::Judging, SceneSet::Training, SceneSet::WideGamut];
 
-    /// The name used on the command line and in JSON.
-    pub fn name(self) -> &'static str {
+    fn name(self) -> &'static str {
         match self {
             SceneSet::Judging => "judging",
             SceneSet::Training => "training",

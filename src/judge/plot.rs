@@ -6,6 +6,7 @@
 //! a small 3×3 heat-map. Text is set in DejaVu Sans, compiled in, so the figure
 //! is the same on a machine without fonts.
 
+use crate::Choice;
 use crate::config::Config;
 use crate::error::PictureError;
 use crate::judge::font::register_font;

@@ -26,6 +26,7 @@
 use super::difference::ciede2000;
 use super::eval::{Observer, Pooled, Scene, Stats, Truth, truth_xyz};
 use super::preview::render::rows_mut;
+use crate::Choice;
 use crate::interleave::Interleave;
 use crate::table::Table;
 #[cfg(feature = "parallel")]
@@ -44,12 +45,10 @@ pub enum Rectify {
     Variance,
 }
 
-impl Rectify {
-    /// Every rectification, in the order `--help` lists them.
-    pub const ALL: [Rectify; 3] = [Rectify::None, Rectify::Clamp, Rectify::Variance];
+impl Choice for Rectify {
+    const ALL: &'static [Rectify] = &[Rectify::None, Rectify::Clamp, Rectify::Variance];
 
-    /// The name used on the command line and in JSON.
-    pub fn name(self) -> &'static str {
+    fn name(self) -> &'static str {
         match self {
             Rectify::None => "none",
             Rectify::Clamp => "clamp",

@@ -4,6 +4,7 @@ pub(crate) mod diagonal;
 pub(crate) mod spectral;
 pub(crate) mod spectral_fit;
 
+use crate::Choice;
 use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
 use crate::sampling::{Mode, WavelengthRange};
@@ -109,10 +110,18 @@ pub enum MethodKind {
     Spectral,
 }
 
-impl MethodKind {
-    /// Every method, in the order `--help` lists them.
-    pub const ALL: [MethodKind; 2] = [MethodKind::Diagonal, MethodKind::Spectral];
+impl Choice for MethodKind {
+    const ALL: &'static [MethodKind] = &[MethodKind::Diagonal, MethodKind::Spectral];
 
+    fn name(self) -> &'static str {
+        match self {
+            MethodKind::Diagonal => "diagonal",
+            MethodKind::Spectral => "spectral",
+        }
+    }
+}
+
+impl MethodKind {
     /// The observer this method uses unless told otherwise: the reference tool's
     /// Wyman fit for the diagonal method (so its output is unchanged), and the
     /// CIE 1931 2° 1 nm table for the spectral method, because sRGB and the
@@ -122,14 +131,6 @@ impl MethodKind {
         match self {
             MethodKind::Diagonal => Cmf::Wyman,
             MethodKind::Spectral => Cmf::Cie1931,
-        }
-    }
-
-    /// The name used on the command line and in JSON.
-    pub fn name(self) -> &'static str {
-        match self {
-            MethodKind::Diagonal => "diagonal",
-            MethodKind::Spectral => "spectral",
         }
     }
 }

@@ -8,6 +8,7 @@
 //! Every model gives offset(λ_ref) = 0 and offset(λ_F) − offset(λ_C) = 1, which
 //! is what makes the Abbe number V = (n_ref − 1)/(n_F − n_C) come out right.
 
+use crate::Choice;
 use crate::sampling::{FRAUNHOFER_C, FRAUNHOFER_D, FRAUNHOFER_F};
 use serde::Serialize;
 
@@ -21,18 +22,18 @@ pub enum DispersionModel {
     Linear,
 }
 
-impl DispersionModel {
-    /// Every model, in the order `--help` lists them.
-    pub const ALL: [DispersionModel; 2] = [DispersionModel::Cauchy, DispersionModel::Linear];
+impl Choice for DispersionModel {
+    const ALL: &'static [DispersionModel] = &[DispersionModel::Cauchy, DispersionModel::Linear];
 
-    /// The name used on the command line and in JSON.
-    pub fn name(self) -> &'static str {
+    fn name(self) -> &'static str {
         match self {
             DispersionModel::Cauchy => "cauchy",
             DispersionModel::Linear => "linear",
         }
     }
+}
 
+impl DispersionModel {
     /// The normalised offset at `lambda_nm` relative to `lines`.
     pub fn offset(self, lambda_nm: f64, lines: &ReferenceLines) -> f64 {
         match self {
@@ -91,7 +92,7 @@ mod tests {
     #[test]
     fn offsets_are_normalised_to_the_lines() {
         for lines in [LINES_SODIUM_D, LINES_HELIUM_D] {
-            for model in DispersionModel::ALL {
+            for &model in DispersionModel::ALL {
                 assert_eq!(model.offset(lines.reference, &lines), 0.0);
                 let span = model.offset(lines.f, &lines) - model.offset(lines.c, &lines);
                 assert!((span - 1.0).abs() < 1e-12, "{model:?}: {span}");

@@ -17,14 +17,14 @@ use serde::Serialize;
 
 /// A dispersion formula n(λ).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub enum Formula {
+pub(crate) enum Formula {
     /// Sellmeier: n² = 1 + Σᵢ Bᵢ·λ²/(λ² − Cᵢ), λ in µm, terms (Bᵢ, Cᵢ) with Cᵢ in µm².
     Sellmeier(&'static [(f64, f64)]),
 }
 
 impl Formula {
     /// n at `lambda_nm`; NaN below a resonance, where the formula has no real root.
-    pub fn evaluate(&self, lambda_nm: f64) -> f64 {
+    pub(crate) fn evaluate(&self, lambda_nm: f64) -> f64 {
         match self {
             Formula::Sellmeier(terms) => {
                 let l2 = (lambda_nm * 1e-3).powi(2);
@@ -45,7 +45,7 @@ pub struct Material {
     /// Where the formula and its coefficients are published.
     pub source: &'static str,
     /// The dispersion formula.
-    pub formula: Formula,
+    pub(crate) formula: Formula,
     /// The wavelengths, nm, the formula was fitted over; outside it is an
     /// extrapolation (still smooth and monotonic over 380–780 nm for every entry).
     pub valid_nm: (f64, f64),
@@ -53,7 +53,7 @@ pub struct Material {
 
 impl Material {
     /// The refractive index at `lambda_nm`.
-    pub(crate) fn refractive_index(&self, lambda_nm: f64) -> f64 {
+    pub fn refractive_index(&self, lambda_nm: f64) -> f64 {
         self.formula.evaluate(lambda_nm)
     }
 

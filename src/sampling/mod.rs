@@ -2,6 +2,7 @@
 
 pub(crate) mod quadrature;
 
+use crate::Choice;
 use crate::error::Error;
 use quadrature::gauss_legendre;
 use serde::Serialize;
@@ -18,19 +19,19 @@ pub enum Mode {
     Linear,
 }
 
-impl Mode {
-    /// Every mode, in the order `--help` lists them.
-    pub const ALL: [Mode; 3] = [Mode::Fraunhofer, Mode::Gaussian, Mode::Linear];
+impl Choice for Mode {
+    const ALL: &'static [Mode] = &[Mode::Fraunhofer, Mode::Gaussian, Mode::Linear];
 
-    /// The name used on the command line and in JSON.
-    pub fn name(self) -> &'static str {
+    fn name(self) -> &'static str {
         match self {
             Mode::Fraunhofer => "fraunhofer",
             Mode::Gaussian => "gaussian",
             Mode::Linear => "linear",
         }
     }
+}
 
+impl Mode {
     /// Whether the mode reads the wavelength range.
     pub(crate) fn uses_range(self) -> bool {
         !matches!(self, Mode::Fraunhofer)

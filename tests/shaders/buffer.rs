@@ -8,6 +8,7 @@
 use crate::naga_eval::{constant_values, parse_wgsl, validate};
 use crate::tables::*;
 use crate::tools::{glslang, require_glslang};
+use specgen::Choice;
 use specgen::emit::buffer::{self, TEXELS_PER_ROW};
 use specgen::emit::{EmitOptions, Format};
 use specgen::{Config, Frames, Method, Spectral};

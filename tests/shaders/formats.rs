@@ -3,6 +3,7 @@
 //! temporal sequences are laid out.
 
 use crate::tables::*;
+use specgen::Choice;
 use specgen::emit::{EmitOptions, Format, emit, emit_frames};
 use specgen::{Config, Method, Mode, Spectral};
 
@@ -202,7 +203,7 @@ fn frames_command_line_writes_what_the_library_does() {
     };
     let three = specgen::generate_frames(&config(3)).unwrap();
     let one = table(config(1));
-    for format in Format::ALL {
+    for &format in Format::ALL {
         for snippet in [false, true] {
             for (m, want) in [
                 ("3", frames_code(&three, format, snippet)),

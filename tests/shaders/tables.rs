@@ -1,6 +1,7 @@
 //! What the language checks share: the tables they run on, the probe every
 //! compiled shader evaluates, and the numbers the emitted constants must hold.
 
+use specgen::Choice;
 use specgen::Material;
 use specgen::Table;
 use specgen::emit::{EmitOptions, Format, emit, emit_frames};

@@ -15,6 +15,7 @@ pub mod scene;
 use query::Settings;
 use scene::{BENCH_SIZE, Optics, SIZE, Texture, View};
 use serde::Serialize;
+use specgen::Choice;
 use specgen::Frames;
 use specgen::Material;
 use specgen::cli::describe;

@@ -10,6 +10,7 @@
 //! is ignored ([`ignored`]).
 
 use serde::Serialize;
+use specgen::Choice;
 use specgen::Material;
 use specgen::cli::{self, Kind, Scope};
 use specgen::emit::{EmitOptions, Format};

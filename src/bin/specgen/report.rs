@@ -1,6 +1,7 @@
 //! Text the command line prints besides the constants: the eval report and the
 //! material catalogue.
 
+use specgen::Choice;
 use specgen::Material;
 use specgen::cli::{EvalRequest, ReportFormat};
 use specgen::experimental::spectral;

@@ -1,6 +1,7 @@
 //! The preview's scenes: rows of regions, each one reflectance, and the F–C
 //! spread across the picture.
 
+use crate::Choice;
 use crate::colour::grid::VisibleGrid;
 use crate::colour::spectra;
 use crate::error::PictureError;
@@ -31,12 +32,10 @@ pub enum SceneKind {
     Eval,
 }
 
-impl SceneKind {
-    /// Every scene, in the order `--help` lists them.
-    pub const ALL: [SceneKind; 2] = [SceneKind::Glass, SceneKind::Eval];
+impl Choice for SceneKind {
+    const ALL: &'static [SceneKind] = &[SceneKind::Glass, SceneKind::Eval];
 
-    /// The name used on the command line.
-    pub fn name(self) -> &'static str {
+    fn name(self) -> &'static str {
         match self {
             SceneKind::Glass => "glass",
             SceneKind::Eval => "eval",

@@ -52,5 +52,5 @@ pub use frames::{
     per_nanometre,
 };
 pub(crate) use frames::{generate_frame, generate_frames};
-pub use placement::{FITTED_MAX_SAMPLES, Placement, exponents_for};
+pub use placement::{FITTED_MAX_SAMPLES, Placement};
 pub use response::{Response, basis_of};

@@ -39,7 +39,7 @@ impl Placement {
 
 /// The placement exponents (α, β) for `n` bins: those fitted for the nearest
 /// size in [`EXPONENTS`], nearness measured by ratio.
-pub fn exponents_for(n: usize) -> (f64, f64) {
+pub(crate) fn exponents_for(n: usize) -> (f64, f64) {
     let distance = |size: usize| (n as f64 / size as f64).ln().abs();
     EXPONENTS
         .iter()
