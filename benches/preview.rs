@@ -3,8 +3,9 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use specgen::experimental::colour::VisibleGrid;
-use specgen::judge::eval::{Observer, medium_offsets};
 use specgen::judge::preview::{self, Picture};
+use specgen::judge::scene::medium_offsets;
+use specgen::judge::truth::Observer;
 use std::hint::black_box;
 use std::time::Duration;
 

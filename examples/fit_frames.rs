@@ -20,7 +20,8 @@ use specgen::Material;
 use specgen::experimental::spectral::{
     Correction, FrameScheme, Order, Strata, generate_frames_with,
 };
-use specgen::judge::eval::{self, Observer, SceneSet, Truth};
+use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
+use specgen::judge::truth::{Observer, Truth};
 use specgen::{Config, Method, Spectral};
 
 const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
@@ -38,14 +39,14 @@ fn main() {
     };
     let observer = Observer::default();
     let medium = Material::find("N-BK7").expect("N-BK7 is catalogued");
-    let offsets = eval::medium_offsets(medium, &base.reference_line.lines());
-    let scene = eval::scene(
+    let offsets = medium_offsets(medium, &base.reference_line.lines());
+    let scene = Scene::standard(
         if std::env::var("JUDGE").is_ok() {
             SceneSet::Judging
         } else {
             SceneSet::Training
         },
-        eval::DEFAULT_PATCH_PX,
+        DEFAULT_PATCH_PX,
     );
     let truths: Vec<Truth> = SPREADS
         .iter()

@@ -26,7 +26,9 @@
 
 use specgen::Material;
 use specgen::experimental::spectral::{FITTED, FITTED_MAX_SAMPLES, Response};
-use specgen::judge::eval::{self, Observer, SceneSet, Truth};
+use specgen::judge::eval;
+use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
+use specgen::judge::truth::{Observer, Truth};
 use specgen::{Config, Table};
 use std::fmt::Write as _;
 
@@ -36,7 +38,7 @@ const PHASES: [f64; 4] = [0.5, 0.0, 0.25, 0.75];
 const CENTRE_WEIGHT: f64 = 0.75;
 
 struct Bench {
-    scene: eval::Scene,
+    scene: Scene,
     truths: Vec<Vec<Truth>>,
 }
 
@@ -44,8 +46,8 @@ impl Bench {
     fn new(config: &Config) -> Bench {
         let observer = Observer::default();
         let medium = Material::find("N-BK7").expect("N-BK7 is catalogued");
-        let offsets = eval::medium_offsets(medium, &config.reference_line.lines());
-        let scene = eval::scene(SceneSet::Training, eval::DEFAULT_PATCH_PX);
+        let offsets = medium_offsets(medium, &config.reference_line.lines());
+        let scene = Scene::standard(SceneSet::Training, DEFAULT_PATCH_PX);
         let truths = SPREADS
             .iter()
             .map(|&s| {

@@ -15,8 +15,9 @@ use specgen::Choice;
 use specgen::Material;
 use specgen::experimental::spectral::{FrameScheme, Order, Strata, generate_frames_with};
 use specgen::interleave::{Interleave, Pattern};
-use specgen::judge::eval::{self, Observer, SceneSet, Truth};
+use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, TaaOptions};
+use specgen::judge::truth::{Observer, Truth};
 use specgen::{Config, Method, Spectral};
 
 const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
@@ -29,8 +30,8 @@ fn main() {
         ..Config::spectral(4)
     };
     let observer = Observer::default();
-    let offsets = eval::medium_offsets(medium, &base.reference_line.lines());
-    let scene = eval::scene(SceneSet::Training, eval::DEFAULT_PATCH_PX);
+    let offsets = medium_offsets(medium, &base.reference_line.lines());
+    let scene = Scene::standard(SceneSet::Training, DEFAULT_PATCH_PX);
     let truths: Vec<Truth> = SPREADS
         .iter()
         .map(|&s| Truth::new(&scene, &observer, &offsets, s))

@@ -18,6 +18,8 @@
 //! without running.
 
 use serde_json::{Value, json};
+use specgen::judge::scene::SceneSet;
+use specgen::judge::truth::Observer;
 use std::io::Write;
 use std::process::{Command, Stdio};
 use xtask::packages;
@@ -205,7 +207,6 @@ fn generate_and_emit_are_the_command_lines() {
 fn judging_helpers_are_the_librarys() {
     use specgen::ColourSpace;
     use specgen::judge::difference::{ciede2000, lab};
-    use specgen::judge::eval::{Observer, SceneSet};
     use specgen::judge::preview::{Picture, input};
     if !ready() {
         return;

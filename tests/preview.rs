@@ -7,9 +7,12 @@ mod common;
 use common::{refused, specgen};
 use serde_json::Value;
 use specgen::Material;
-use specgen::judge::eval::{self, EvalOptions, Observer, SceneSet, Truth, medium_offsets};
+use specgen::judge::eval::{self, EvalOptions};
 use specgen::judge::image;
 use specgen::judge::preview::{self, Picture, PreviewOptions, SceneKind};
+use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
+use specgen::judge::stats::Stats;
+use specgen::judge::truth::{Observer, Truth};
 use specgen::{Config, Diagonal, Method, Mode, ReferenceLine, Spectral, WavelengthRange};
 use std::path::Path;
 
@@ -64,7 +67,7 @@ fn without_spread_truth_and_approximation_are_the_input() {
     let observer = Observer::default();
     let pictures = [
         Picture::glass(240, 120, 0.0),
-        Picture::eval(SceneSet::Judging, eval::DEFAULT_PATCH_PX, 2, 0.0),
+        Picture::eval(SceneSet::Judging, DEFAULT_PATCH_PX, 2, 0.0),
     ];
     for picture in &pictures {
         let input = preview::input(picture, &observer);
@@ -97,14 +100,14 @@ fn without_spread_truth_and_approximation_are_the_input() {
 #[test]
 fn the_eval_scene_scores_as_specgen_eval_does() {
     let observer = Observer::default();
-    let scene = eval::scene(SceneSet::Judging, eval::DEFAULT_PATCH_PX);
+    let scene = Scene::standard(SceneSet::Judging, DEFAULT_PATCH_PX);
     for config in configs() {
         let frames = specgen::generate_frames(&config).unwrap();
         let u = bk7(config.reference_line);
         let report = eval::report(&config, &EvalOptions::default()).unwrap();
         for row in &report.rows {
             let spread = row.spread_px;
-            let picture = Picture::eval(SceneSet::Judging, eval::DEFAULT_PATCH_PX, 1, spread);
+            let picture = Picture::eval(SceneSet::Judging, DEFAULT_PATCH_PX, 1, spread);
             assert_eq!(picture.width, scene.width());
             let truth = preview::truth(&picture, &observer, &u, &|_| {});
             let approx = preview::approximation(&picture, &observer, &frames, &|_| {});
@@ -127,7 +130,7 @@ fn the_eval_scene_scores_as_specgen_eval_does() {
                     reference_de[x]
                 );
             }
-            let mean = eval::Stats::of(&de).mean;
+            let mean = Stats::of(&de).mean;
             assert!(
                 (mean - row.config.mean).abs() < 1e-9 * row.config.mean.max(1.0),
                 "{config:?} at {spread} px: {mean} vs {}",
@@ -154,7 +157,7 @@ fn compute_scores_each_configuration_against_its_own_truth() {
         assert!((a.stats.mean - row.config.mean).abs() < 1e-9, "{config:?}");
     }
     let (width, _) = png_size(&preview.png().unwrap());
-    let strip = eval::scene(SceneSet::Judging, eval::DEFAULT_PATCH_PX).width();
+    let strip = Scene::standard(SceneSet::Judging, DEFAULT_PATCH_PX).width();
     assert_eq!(width, strip, "one column per pixel of the strip");
 }
 

@@ -2,7 +2,9 @@
 
 use specgen::Material;
 use specgen::experimental::spectral;
-use specgen::judge::eval::{self, EvalOptions, Observer, SceneSet, Truth};
+use specgen::judge::eval::{self, EvalOptions};
+use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
+use specgen::judge::truth::{Observer, Truth};
 use specgen::{Config, Mat3, Method, Mode, ReferenceLine, Spectral, Table};
 
 fn spectral(n: usize) -> Config {
@@ -25,9 +27,9 @@ fn with_frames(n: usize, frames: usize) -> Config {
 
 /// Mean CIEDE2000 of the frame average of `frames` on the judging scene at `spread`.
 fn judged(frames: &[Table], spread: f64) -> f64 {
-    let scene = eval::scene(SceneSet::Judging, eval::DEFAULT_PATCH_PX);
+    let scene = Scene::standard(SceneSet::Judging, DEFAULT_PATCH_PX);
     let medium = Material::find("N-BK7").unwrap();
-    let offsets = eval::medium_offsets(medium, &ReferenceLine::SodiumD.lines());
+    let offsets = medium_offsets(medium, &ReferenceLine::SodiumD.lines());
     Truth::new(&scene, &Observer::default(), &offsets, spread)
         .score(&scene, frames)
         .mean
@@ -131,9 +133,9 @@ fn error_falls_as_n_grows_and_beats_the_diagonal_method() {
 
 /// Mean CIEDE2000 of the frame average of `frames` on the training scene at `spread`.
 fn trained(frames: &[Table], spread: f64) -> f64 {
-    let scene = eval::scene(SceneSet::Training, eval::DEFAULT_PATCH_PX);
+    let scene = Scene::standard(SceneSet::Training, DEFAULT_PATCH_PX);
     let medium = Material::find("N-BK7").unwrap();
-    let offsets = eval::medium_offsets(medium, &ReferenceLine::SodiumD.lines());
+    let offsets = medium_offsets(medium, &ReferenceLine::SodiumD.lines());
     Truth::new(&scene, &Observer::default(), &offsets, spread)
         .score(&scene, frames)
         .mean
@@ -280,9 +282,9 @@ fn eval_reports_the_curve_the_flicker_and_the_limit() {
 
 #[test]
 fn flicker_is_zero_for_identical_frames_and_the_fast_render_is_exact() {
-    let scene = eval::scene(SceneSet::Judging, eval::DEFAULT_PATCH_PX);
+    let scene = Scene::standard(SceneSet::Judging, DEFAULT_PATCH_PX);
     let medium = Material::find("N-BK7").unwrap();
-    let offsets = eval::medium_offsets(medium, &ReferenceLine::SodiumD.lines());
+    let offsets = medium_offsets(medium, &ReferenceLine::SodiumD.lines());
     // One observer for the whole test: building it integrates the CMF table.
     let observer = Observer::default();
     let truth = Truth::new(&scene, &observer, &offsets, 8.0);

@@ -42,3 +42,10 @@ impl Colorimetry {
         out
     }
 }
+
+/// The observer the judge integrates with: CIE 1931 2° at 1 nm.
+impl Default for Colorimetry {
+    fn default() -> Self {
+        Colorimetry::new(Cmf::Cie1931)
+    }
+}

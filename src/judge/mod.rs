@@ -10,4 +10,7 @@ pub(crate) mod font;
 pub mod image;
 pub mod plot;
 pub mod preview;
+pub mod scene;
+pub mod stats;
 pub mod taa;
+pub mod truth;

@@ -24,10 +24,12 @@
 //!   outputs (the flicker); mean, p99 and max are over the pixels.
 
 use super::difference::ciede2000;
-use super::eval::{Observer, Pooled, Scene, Stats, Truth, truth_xyz};
 use super::preview::render::rows_mut;
 use crate::Choice;
 use crate::interleave::Interleave;
+use crate::judge::scene::Scene;
+use crate::judge::stats::Stats;
+use crate::judge::truth::{Observer, Pooled, Truth, truth_xyz};
 use crate::table::Table;
 #[cfg(feature = "parallel")]
 use rayon::prelude::*;
@@ -632,7 +634,7 @@ mod tests {
     }
 
     use crate::interleave::Pattern;
-    use crate::judge::eval::{self, SceneSet};
+    use crate::judge::scene::{SceneSet, medium_offsets};
     use crate::optics::materials::Material;
     use crate::{Config, Method, Spectral};
 
@@ -647,7 +649,7 @@ mod tests {
         frames: usize,
         patch_px: usize,
     ) -> (Scene, Observer, Vec<f64>, Truth, Vec<Table>) {
-        let scene = eval::scene(SceneSet::Judging, patch_px);
+        let scene = Scene::standard(SceneSet::Judging, patch_px);
         let observer = Observer::default();
         let config = Config {
             material: Material::find("N-BK7").ok(),
@@ -657,7 +659,7 @@ mod tests {
             }),
             ..Config::spectral(4)
         };
-        let medium = eval::medium_offsets(config.material.unwrap(), &config.reference_line.lines());
+        let medium = medium_offsets(config.material.unwrap(), &config.reference_line.lines());
         let truth = Truth::new(&scene, &observer, &medium, 8.0);
         let tables = crate::generate_frames(&config).unwrap().into_tables();
         (scene, observer, medium, truth, tables)

@@ -22,10 +22,12 @@ use specgen::cli::describe;
 use specgen::emit::buffer::Layout;
 use specgen::emit::{EmitOptions, Format, emit_frames};
 use specgen::judge::caption;
-use specgen::judge::eval::{self, Observer, Stats};
 use specgen::judge::image;
 use specgen::judge::plot::{self, PlotFormat};
 use specgen::judge::preview::{self, Image, Picture};
+use specgen::judge::scene::medium_offsets;
+use specgen::judge::stats::Stats;
+use specgen::judge::truth::Observer;
 use wasm_bindgen::prelude::*;
 
 /// What the page needs to know after an address was read.
@@ -327,7 +329,7 @@ impl Playground {
         };
         if self.truth.as_ref().map(|t| &t.0) != Some(&key) {
             let medium = Material::find(key.scene.medium).expect("catalogued");
-            let u = eval::medium_offsets(medium, &key.line.lines());
+            let u = medium_offsets(medium, &key.line.lines());
             let image = preview::truth_through(&self.picture, &self.observer, &u, &view, &quiet);
             self.truth = Some((key, image));
         }

@@ -20,8 +20,9 @@
 use crate::query::{Background, Scene};
 use specgen::Material;
 use specgen::Table;
-use specgen::judge::eval::{self, Observer, SceneSet};
 use specgen::judge::preview::{self, Picture};
+use specgen::judge::scene::{DEFAULT_PATCH_PX, SceneSet};
+use specgen::judge::truth::Observer;
 
 /// Side of the live render, pixels.
 pub const SIZE: usize = 512;
@@ -142,12 +143,8 @@ fn side(a: (f64, f64), b: (f64, f64), p: (f64, f64)) -> f64 {
 pub fn background(kind: Background, height: usize) -> Picture {
     match kind {
         Background::Glass => Picture::glass(SIZE, height, 0.0),
-        Background::Judging => {
-            Picture::eval(SceneSet::Judging, eval::DEFAULT_PATCH_PX, height, 0.0)
-        }
-        Background::Training => {
-            Picture::eval(SceneSet::Training, eval::DEFAULT_PATCH_PX, height, 0.0)
-        }
+        Background::Judging => Picture::eval(SceneSet::Judging, DEFAULT_PATCH_PX, height, 0.0),
+        Background::Training => Picture::eval(SceneSet::Training, DEFAULT_PATCH_PX, height, 0.0),
     }
 }
 

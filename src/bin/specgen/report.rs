@@ -6,6 +6,7 @@ use specgen::Material;
 use specgen::cli::{EvalRequest, ReportFormat};
 use specgen::experimental::spectral;
 use specgen::judge::eval::{self, Report};
+use specgen::judge::stats::Stats;
 use specgen::judge::taa::{Rectify, Settled};
 use specgen::{Config, Error, Method};
 
@@ -115,7 +116,7 @@ fn taa_block(out: &mut String, report: &Report, taa: &eval::Taa) {
     for (what, pick) in [
         (
             "CIEDE2000",
-            (|s: &Settled| s.error) as fn(&Settled) -> eval::Stats,
+            (|s: &Settled| s.error) as fn(&Settled) -> Stats,
         ),
         ("flicker (consecutive outputs)", |s: &Settled| s.flicker),
     ] {
@@ -176,11 +177,7 @@ pub(crate) fn materials_json() -> String {
 }
 
 /// A mean / p99 / max table, one line per spread.
-fn stats_block(
-    out: &mut String,
-    report: &Report,
-    pick: impl Fn(&eval::Row) -> Option<eval::Stats>,
-) {
+fn stats_block(out: &mut String, report: &Report, pick: impl Fn(&eval::Row) -> Option<Stats>) {
     out.push_str("spread    mean     p99     max\n");
     for row in &report.rows {
         if let Some(s) = pick(row) {

@@ -36,8 +36,11 @@ pub use scene::{
 use crate::config::Config;
 use crate::error::PictureError;
 use crate::judge::caption::{describe, trim};
-use crate::judge::eval::{self, Observer, Stats};
+
 use crate::judge::image::{heat_map, nice_ceiling, space_to_srgb8, xyz_to_srgb8};
+use crate::judge::scene::medium_offsets;
+use crate::judge::stats::Stats;
+use crate::judge::truth::Observer;
 use crate::optics::materials::Material;
 use crate::table::Frames;
 use std::borrow::Cow;
@@ -146,7 +149,7 @@ fn compute_in_bands(
     for config in configs {
         let line = config.reference_line;
         if !lines.iter().any(|(l, _)| *l == line) {
-            lines.push((line, eval::medium_offsets(medium, &line.lines())));
+            lines.push((line, medium_offsets(medium, &line.lines())));
         }
     }
     let pixels = picture.width * picture.height;
@@ -300,7 +303,7 @@ mod tests {
         };
         let picture = Picture::of_kind(options.scene, options.size, options.spread_px).unwrap();
         let observer = Observer::default();
-        let u = eval::medium_offsets(options.medium, &crate::ReferenceLine::SodiumD.lines());
+        let u = medium_offsets(options.medium, &crate::ReferenceLine::SodiumD.lines());
         let truth = truth(&picture, &observer, &u, &|_| {});
         for band in [1, 5, 23, 100] {
             let preview = compute_in_bands(&configs, &options, band, &|_| {}).unwrap();

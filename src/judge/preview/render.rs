@@ -6,7 +6,8 @@ use super::scene::{Layout, Picture};
 use crate::colour::matrix::Mat3;
 use crate::colour::working_space::ColourSpace;
 use crate::judge::difference::{ciede2000, lab};
-use crate::judge::eval::Observer;
+
+use crate::judge::truth::Observer;
 use crate::table::Table;
 #[cfg(feature = "parallel")]
 use rayon::prelude::*;
@@ -197,7 +198,7 @@ fn sorted(values: &[f64]) -> (Vec<usize>, Vec<f64>) {
 }
 
 /// The spectral truth of `picture` seen through a medium whose normalised
-/// dispersion at 380, 381, …, 780 nm is `medium` ([`medium_offsets`](crate::judge::eval::medium_offsets)): CIE
+/// dispersion at 380, 381, …, 780 nm is `medium` ([`medium_offsets`](crate::judge::scene::medium_offsets)): CIE
 /// XYZ per pixel, white at `observer.white`. `progress` hears of each row.
 pub fn truth(
     picture: &Picture,

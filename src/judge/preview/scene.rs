@@ -5,7 +5,8 @@ use crate::Choice;
 use crate::colour::grid::VisibleGrid;
 use crate::colour::spectra;
 use crate::error::PictureError;
-use crate::judge::eval::{self, Patch, SceneSet};
+
+use crate::judge::scene::{DEFAULT_PATCH_PX, Patch, Scene, SceneSet};
 
 /// Default F–C spread at the right-hand edge of the glass scene, pixels.
 pub const DEFAULT_SPREAD_PX: f64 = 32.0;
@@ -146,10 +147,10 @@ pub struct Picture {
 }
 
 impl Picture {
-    /// Exactly [`eval::scene`]`(set, patch_px)`: one periodic strip, one pixel per
+    /// Exactly [`Scene::standard`]`(set, patch_px)`: one periodic strip, one pixel per
     /// column, repeated on `height` identical rows, at one spread.
     pub fn eval(set: SceneSet, patch_px: usize, height: usize, spread_px: f64) -> Picture {
-        let scene = eval::scene(set, patch_px);
+        let scene = Scene::standard(set, patch_px);
         let pw = scene.patch_px as f64;
         let regions: Vec<(f64, usize)> = (0..scene.patches.len())
             .map(|i| (i as f64 * pw, i))
@@ -274,7 +275,7 @@ impl Picture {
         Ok(match kind {
             SceneKind::Glass => Picture::glass(size.0, size.1, spread_px),
             SceneKind::Eval => {
-                Picture::eval(SceneSet::Judging, eval::DEFAULT_PATCH_PX, size.1, spread_px)
+                Picture::eval(SceneSet::Judging, DEFAULT_PATCH_PX, size.1, spread_px)
             }
         })
     }
