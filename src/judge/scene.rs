@@ -92,11 +92,12 @@ impl Scene {
         self.patches.len() * self.patch_px
     }
 
-    /// Index of the patch at position `x` (pixels, periodic).
-    pub(super) fn patch_at(&self, x: f64) -> usize {
-        let period = self.width() as f64;
-        let p = x.rem_euclid(period);
-        ((p / self.patch_px as f64) as usize).min(self.patches.len() - 1)
+    /// The strip as one row of regions: patch i over [i·w, (i + 1)·w).
+    pub(crate) fn layout(&self) -> Layout {
+        let w = self.patch_px as f64;
+        let regions: Vec<(f64, usize)> =
+            (0..self.patches.len()).map(|i| (i as f64 * w, i)).collect();
+        Layout::new(&regions, self.width() as f64)
     }
 }
 
@@ -105,6 +106,62 @@ pub fn medium_offsets(material: &Material, lines: &ReferenceLines) -> Vec<f64> {
     (0..VisibleGrid::LEN)
         .map(|i| material.normalised_offset(VisibleGrid::wavelength(i), lines))
         .collect()
+}
+
+/// One row layout: regions between ascending edges, repeating with period
+/// `edges.last()`.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Layout {
+    /// `patches.len() + 1` ascending positions, pixels; the first is 0.
+    pub(crate) edges: Vec<f64>,
+    /// Palette index of each region.
+    pub(crate) patches: Vec<usize>,
+}
+
+impl Layout {
+    pub(crate) fn new(regions: &[(f64, usize)], width: f64) -> Layout {
+        // `regions` are (start, palette index), ascending from 0; regions that
+        // rounding left empty are dropped rather than kept as zero-width cells.
+        let mut edges = vec![0.0];
+        let mut patches = Vec::new();
+        for (i, &(start, patch)) in regions.iter().enumerate() {
+            let end = regions.get(i + 1).map_or(width, |r| r.0);
+            if end > start {
+                if !patches.is_empty() {
+                    edges.push(start);
+                }
+                patches.push(patch);
+            }
+        }
+        edges.push(width);
+        Layout { edges, patches }
+    }
+
+    /// The region at position `p`, and the start of the period it falls in.
+    pub(crate) fn locate(&self, p: f64) -> (usize, f64) {
+        let n = self.patches.len();
+        let period = self.edges[n];
+        let q = p.rem_euclid(period);
+        let k = self.edges[1..].partition_point(|&e| e <= q).min(n - 1);
+        (k, p - q)
+    }
+
+    /// From region `k` of the period starting at `base`, the region holding `p`
+    /// at or beyond it: usually the next one, so step there before searching.
+    pub(crate) fn advance(&self, mut k: usize, mut base: f64, p: f64) -> (usize, f64) {
+        let n = self.patches.len();
+        for _ in 0..4 {
+            k += 1;
+            if k == n {
+                k = 0;
+                base += self.edges[n];
+            }
+            if p < base + self.edges[k + 1] {
+                return (k, base);
+            }
+        }
+        self.locate(p)
+    }
 }
 
 /// Which spectra a scene shows.

@@ -29,7 +29,7 @@ use crate::Choice;
 use crate::interleave::Interleave;
 use crate::judge::scene::Scene;
 use crate::judge::stats::Stats;
-use crate::judge::truth::{Observer, Pooled, Truth, truth_xyz};
+use crate::judge::truth::{Observer, ShaderRuns, Truth, truth_xyz};
 use crate::table::Table;
 #[cfg(feature = "parallel")]
 use rayon::prelude::*;
@@ -213,19 +213,12 @@ impl<'a> Model<'a> {
     ) {
         let (width, sets) = (self.scene.width(), frames.len());
         let rows = Model::rows(tile, sets);
-        let pooled: Vec<Pooled> = frames
+        let shaders: Vec<ShaderRuns> = frames
             .iter()
-            .map(|t| {
-                Pooled::new(
-                    t.samples.iter().map(|s| (s.offset, s.matrix)),
-                    self.truth.spread_px,
-                    1.0,
-                )
-            })
+            .map(|t| self.truth.shader(std::slice::from_ref(t)))
             .collect();
-        let colour = |set: usize, phase: f64, x: usize| {
-            pooled[set].apply(self.truth, self.scene, x as f64 + phase)
-        };
+        let colour =
+            |set: usize, phase: f64, x: usize| self.truth.shade(&shaders[set], x as f64 + phase);
         let cached = self.phases.len() * sets * width <= CACHE_LIMIT;
         // cache[(phase · sets + set) · width + x]
         let cache: Vec<[f64; 3]> = if cached {

@@ -16,7 +16,7 @@ use crate::colour::colorimetry::Colorimetry;
 use crate::colour::matrix::Mat3;
 use crate::colour::working_space::ColourSpace;
 use crate::judge::difference::{ciede2000, lab};
-use crate::judge::scene::Scene;
+use crate::judge::scene::{Layout, Patch, Scene};
 use crate::judge::stats::Stats;
 use crate::table::Table;
 
@@ -35,6 +35,8 @@ pub struct Truth {
     pub lab: Vec<[f64; 3]>,
     /// Each patch's colour in the working space (what the approximation is given).
     patch_rgb: Vec<[f64; 3]>,
+    /// The scene as one row of regions.
+    layout: Layout,
     /// Observer white, for Lab.
     white: [f64; 3],
     to_xyz: Mat3,
@@ -92,6 +94,7 @@ impl Truth {
             phase,
             lab,
             patch_rgb,
+            layout: scene.layout(),
             white: observer.white,
             to_xyz: space.to_xyz_exact(),
         }
@@ -105,17 +108,20 @@ impl Truth {
     /// Linear sRGB of each pixel of the frame average of `frames`:
     /// `Σ_f Σ_n K_{f,n} · c(x + s·offset_{f,n}) / M`, no clamping.
     pub fn render(&self, scene: &Scene, frames: &[Table]) -> Vec<[f64; 3]> {
-        let weight = 1.0 / frames.len() as f64;
-        let pooled = Pooled::new(
-            frames
-                .iter()
-                .flat_map(|t| t.samples.iter().map(|s| (s.offset, s.matrix))),
-            self.spread_px,
-            weight,
-        );
+        let shader = self.shader(frames);
         (0..scene.width())
-            .map(|px| pooled.apply(self, scene, px as f64 + self.phase))
+            .map(|px| self.shade(&shader, px as f64 + self.phase))
             .collect()
+    }
+
+    /// The shader model of the frame average of `frames` over this scene's patches.
+    pub(super) fn shader(&self, frames: &[Table]) -> ShaderRuns {
+        ShaderRuns::new(self.patch_rgb.clone(), frames)
+    }
+
+    /// What `shader` gives at position `x`, pixels, at this truth's spread.
+    pub(super) fn shade(&self, shader: &ShaderRuns, x: f64) -> [f64; 3] {
+        shader.at(&self.layout, x, self.spread_px)
     }
 
     /// CIELAB of a rendered linear-sRGB colour, against the scene's white.
@@ -150,13 +156,9 @@ impl Truth {
             .collect();
         let mut sum = vec![0.0; scene.width()];
         for table in frames {
-            let pooled = Pooled::new(
-                table.samples.iter().map(|s| (s.offset, s.matrix)),
-                self.spread_px,
-                1.0,
-            );
+            let shader = self.shader(std::slice::from_ref(table));
             for (px, total) in sum.iter_mut().enumerate() {
-                let rgb = pooled.apply(self, scene, px as f64 + self.phase);
+                let rgb = self.shade(&shader, px as f64 + self.phase);
                 *total += ciede2000(average[px], self.lab_of(rgb));
             }
         }
@@ -175,72 +177,195 @@ pub(super) fn truth_xyz(
     spread_px: f64,
     phase: f64,
 ) -> Vec<[f64; 3]> {
-    let shifts: Vec<f64> = medium.iter().map(|u| spread_px * u).collect();
+    let (layout, spectral) = (
+        scene.layout(),
+        SpectralRuns::new(&scene.patches, observer, medium),
+    );
     (0..scene.width())
-        .map(|px| {
-            let x = px as f64 + phase;
-            let mut xyz = [0.0; 3];
-            for (i, shift) in shifts.iter().enumerate() {
-                let r = scene.patches[scene.patch_at(x + shift)].reflectance[i];
-                for k in 0..3 {
-                    xyz[k] += observer.weights[i][k] * r;
-                }
-            }
-            xyz
-        })
+        .map(|px| spectral.at(&layout, px as f64 + phase, spread_px))
         .collect()
 }
 
-/// Samples of one or many frames sorted by where they look (spread × offset),
-/// with running sums of their matrices. A pixel sees each patch through a run
-/// of consecutive samples, so it costs a binary search per patch it crosses,
-/// not a matrix product per sample.
-pub(super) struct Pooled {
-    /// spread × offset of each sample, ascending.
-    shift: Vec<f64>,
-    /// prefix[i] = Σ_{j < i} weight · K_j.
-    prefix: Vec<Mat3>,
+/// A weighted sum over contributions sorted by their displacement
+/// coefficient, split into runs that each see one region: the one integrator
+/// of the truth (the wavelengths, [`SpectralRuns`]) and of the shader model
+/// (the samples, [`ShaderRuns`]), for the judging strip and the preview's
+/// pictures alike.
+pub(crate) trait Runs: Sync {
+    /// The displacement coefficient of each contribution, ascending.
+    fn coeff(&self) -> &[f64];
+    /// The whole sum for a pixel that sees palette entry `patch` with every contribution.
+    fn total(&self, patch: usize) -> [f64; 3];
+    /// Contributions `from..to` seeing `patch`.
+    fn run(&self, patch: usize, from: usize, to: usize) -> [f64; 3];
+
+    /// Σ over contributions j of what j sees at `x + s·coeff[j]` in `layout`.
+    fn at(&self, layout: &Layout, x: f64, s: f64) -> [f64; 3] {
+        let coeff = self.coeff();
+        let m = coeff.len();
+        let at = |i: usize| x + s * coeff[i];
+        let (mut k, mut base) = layout.locate(at(0));
+        let mut right = base + layout.edges[k + 1];
+        if at(m - 1) < right {
+            return self.total(layout.patches[k]);
+        }
+        let mut out = [0.0; 3];
+        let mut j = 0;
+        loop {
+            // Runs are short where regions are narrow: gallop from j, then bisect.
+            // Contribution j is the region's own, so every step makes progress.
+            let (mut lo, mut step) = (j + 1, 1);
+            let hi = loop {
+                let probe = lo + step - 1;
+                if probe >= m {
+                    break m;
+                }
+                if at(probe) >= right {
+                    break probe;
+                }
+                lo = probe + 1;
+                step *= 2;
+            };
+            let next = lo + coeff[lo..hi].partition_point(|&a| x + s * a < right);
+            let part = self.run(layout.patches[k], j, next);
+            for c in 0..3 {
+                out[c] += part[c];
+            }
+            if next == m {
+                return out;
+            }
+            j = next;
+            (k, base) = layout.advance(k, base, at(j));
+            right = base + layout.edges[k + 1];
+        }
+    }
 }
 
-impl Pooled {
-    pub(super) fn new(
-        samples: impl Iterator<Item = (f64, Mat3)>,
-        spread_px: f64,
-        weight: f64,
-    ) -> Pooled {
-        let mut samples: Vec<(f64, Mat3)> = samples.map(|(o, m)| (spread_px * o, m)).collect();
-        samples.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut prefix = Vec::with_capacity(samples.len() + 1);
-        let mut running = Mat3::ZERO;
-        prefix.push(running);
-        for (_, m) in &samples {
-            running = running + *m * weight;
-            prefix.push(running);
+/// The truth's runs: per palette entry, prefix sums of CMF·D65·ρ over the
+/// wavelengths in order of the medium's dispersion u(λ).
+pub(crate) struct SpectralRuns {
+    coeff: Vec<f64>,
+    stride: usize,
+    prefix: Vec<[f64; 3]>,
+    totals: Vec<[f64; 3]>,
+}
+
+impl SpectralRuns {
+    /// The runs of `palette` seen through `medium` (u at 380, 381, …, 780 nm).
+    pub(crate) fn new(palette: &[Patch], observer: &Observer, medium: &[f64]) -> SpectralRuns {
+        let (order, coeff) = sorted(medium);
+        let stride = order.len() + 1;
+        let mut prefix = Vec::with_capacity(palette.len() * stride);
+        let mut totals = Vec::with_capacity(palette.len());
+        for patch in palette {
+            let mut acc = [0.0; 3];
+            prefix.push(acc);
+            for &i in &order {
+                let (w, r) = (observer.weights[i], patch.reflectance[i]);
+                for k in 0..3 {
+                    acc[k] += w[k] * r;
+                }
+                prefix.push(acc);
+            }
+            // Summed in wavelength order, so an undispersed pixel is bit for
+            // bit the patch's colour.
+            totals.push(observer.xyz(&patch.reflectance));
         }
-        Pooled {
-            shift: samples.into_iter().map(|s| s.0).collect(),
+        SpectralRuns {
+            coeff,
+            stride,
             prefix,
+            totals,
         }
+    }
+}
+
+impl Runs for SpectralRuns {
+    fn coeff(&self) -> &[f64] {
+        &self.coeff
     }
 
-    /// Σ weight · K_i · c(x + shift_i).
-    pub(super) fn apply(&self, truth: &Truth, scene: &Scene, x: f64) -> [f64; 3] {
-        let width = scene.patch_px as f64;
-        let count = scene.patches.len() as i64;
-        let mut rgb = [0.0; 3];
-        let mut i = 0;
-        while i < self.shift.len() {
-            let cell = ((x + self.shift[i]) / width).floor();
-            let boundary = (cell + 1.0) * width;
-            let j = i + 1 + self.shift[i + 1..].partition_point(|&s| x + s < boundary);
-            let patch = (cell as i64).rem_euclid(count) as usize;
-            let k = self.prefix[j] - self.prefix[i];
-            let part = k.apply(truth.patch_rgb[patch]);
-            for c in 0..3 {
-                rgb[c] += part[c];
-            }
-            i = j;
-        }
-        rgb
+    fn total(&self, patch: usize) -> [f64; 3] {
+        self.totals[patch]
     }
+
+    fn run(&self, patch: usize, from: usize, to: usize) -> [f64; 3] {
+        let (a, b) = (
+            self.prefix[patch * self.stride + from],
+            self.prefix[patch * self.stride + to],
+        );
+        [b[0] - a[0], b[1] - a[1], b[2] - a[2]]
+    }
+}
+
+/// The shader model's runs: prefix sums of the frame-weighted K_n in offset
+/// order, applied to each palette entry's colour.
+pub(crate) struct ShaderRuns {
+    coeff: Vec<f64>,
+    prefix: Vec<Mat3>,
+    colours: Vec<[f64; 3]>,
+    totals: Vec<[f64; 3]>,
+}
+
+impl ShaderRuns {
+    /// The frame average of `frames` (not empty) over palette entries of
+    /// `colours` (in the tables' working space).
+    pub(crate) fn new(colours: Vec<[f64; 3]>, frames: &[Table]) -> ShaderRuns {
+        let weight = 1.0 / frames.len() as f64;
+        let samples: Vec<(f64, Mat3)> = frames
+            .iter()
+            .flat_map(|t| t.samples.iter().map(|s| (s.offset, s.matrix)))
+            .collect();
+        let offsets: Vec<f64> = samples.iter().map(|s| s.0).collect();
+        let (order, coeff) = sorted(&offsets);
+        let mut prefix = Vec::with_capacity(order.len() + 1);
+        let mut acc = Mat3::ZERO;
+        prefix.push(acc);
+        for &i in &order {
+            acc = acc + samples[i].1 * weight;
+            prefix.push(acc);
+        }
+        // Undispersed pixels are summed frame by frame, as a shader would.
+        let totals = colours
+            .iter()
+            .map(|&c| {
+                let mut rgb = [0.0; 3];
+                for table in frames {
+                    let frame = table.combine(&vec![c; table.samples.len()]);
+                    for k in 0..3 {
+                        rgb[k] += weight * frame[k];
+                    }
+                }
+                rgb
+            })
+            .collect();
+        ShaderRuns {
+            coeff,
+            prefix,
+            colours,
+            totals,
+        }
+    }
+}
+
+impl Runs for ShaderRuns {
+    fn coeff(&self) -> &[f64] {
+        &self.coeff
+    }
+
+    fn total(&self, patch: usize) -> [f64; 3] {
+        self.totals[patch]
+    }
+
+    fn run(&self, patch: usize, from: usize, to: usize) -> [f64; 3] {
+        (self.prefix[to] - self.prefix[from]).apply(self.colours[patch])
+    }
+}
+
+/// Indices of `values` sorted ascending, and the sorted values.
+fn sorted(values: &[f64]) -> (Vec<usize>, Vec<f64>) {
+    let mut order: Vec<usize> = (0..values.len()).collect();
+    order.sort_by(|&a, &b| values[a].total_cmp(&values[b]));
+    let sorted = order.iter().map(|&i| values[i]).collect();
+    (order, sorted)
 }

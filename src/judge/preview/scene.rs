@@ -6,7 +6,7 @@ use crate::colour::grid::VisibleGrid;
 use crate::colour::spectra;
 use crate::error::PictureError;
 
-use crate::judge::scene::{DEFAULT_PATCH_PX, Patch, Scene, SceneSet};
+use crate::judge::scene::{DEFAULT_PATCH_PX, Layout, Patch, Scene, SceneSet};
 
 /// Default F–C spread at the right-hand edge of the glass scene, pixels.
 pub const DEFAULT_SPREAD_PX: f64 = 32.0;
@@ -70,64 +70,6 @@ impl Spread {
     }
 }
 
-/// One row layout: regions between ascending edges, repeating with period
-/// `edges.last()`.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Layout {
-    /// `patches.len() + 1` ascending positions, pixels; the first is 0.
-    pub(crate) edges: Vec<f64>,
-    /// Palette index of each region.
-    pub(crate) patches: Vec<usize>,
-}
-
-impl Layout {
-    fn new(regions: &[(f64, usize)], width: f64) -> Layout {
-        // `regions` are (start, palette index), ascending from 0; regions that
-        // rounding left empty are dropped rather than kept as zero-width cells.
-        let mut edges = vec![0.0];
-        let mut patches = Vec::new();
-        for (i, &(start, patch)) in regions.iter().enumerate() {
-            let end = regions.get(i + 1).map_or(width, |r| r.0);
-            if end > start {
-                if !patches.is_empty() {
-                    edges.push(start);
-                }
-                patches.push(patch);
-            }
-        }
-        edges.push(width);
-        Layout { edges, patches }
-    }
-
-    /// The region at position `p`, and the start of the period it falls in.
-    pub(crate) fn locate(&self, p: f64) -> (usize, f64) {
-        let n = self.patches.len();
-        let period = self.edges[n];
-        // The same reduction and the same rounding as `eval`'s scene, so both put
-        // every wavelength in the same region.
-        let q = p.rem_euclid(period);
-        let k = self.edges[1..].partition_point(|&e| e <= q).min(n - 1);
-        (k, p - q)
-    }
-
-    /// From region `k` of the period starting at `base`, the region holding `p`
-    /// at or beyond it: usually the next one, so step there before searching.
-    pub(crate) fn advance(&self, mut k: usize, mut base: f64, p: f64) -> (usize, f64) {
-        let n = self.patches.len();
-        for _ in 0..4 {
-            k += 1;
-            if k == n {
-                k = 0;
-                base += self.edges[n];
-            }
-            if p < base + self.edges[k + 1] {
-                return (k, base);
-            }
-        }
-        self.locate(p)
-    }
-}
-
 /// A scene to preview: a palette of reflectances laid out in rows.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Picture {
@@ -151,16 +93,12 @@ impl Picture {
     /// column, repeated on `height` identical rows, at one spread.
     pub fn eval(set: SceneSet, patch_px: usize, height: usize, spread_px: f64) -> Picture {
         let scene = Scene::standard(set, patch_px);
-        let pw = scene.patch_px as f64;
-        let regions: Vec<(f64, usize)> = (0..scene.patches.len())
-            .map(|i| (i as f64 * pw, i))
-            .collect();
         let width = scene.width();
         Picture {
             name: format!("the {} strip of specgen eval", scene.name),
             width,
             height,
-            layouts: vec![Layout::new(&regions, width as f64)],
+            layouts: vec![scene.layout()],
             layout_of_row: vec![0; height],
             palette: scene.patches,
             spread: Spread::Uniform(spread_px),
