@@ -130,8 +130,23 @@ impl Interleave {
 /// Call of Duty: Advanced Warfare", SIGGRAPH 2014): fract(52.9829189 ·
 /// fract(0.06711056 x + 0.00583715 y)).
 fn ign(x: usize, y: usize) -> f64 {
-    let inner = (0.06711056 * x as f64 + 0.00583715 * y as f64).fract();
+    ign_at(x as f64, y as f64)
+}
+
+/// [`ign`] at any position.
+fn ign_at(x: f64, y: f64) -> f64 {
+    let inner = (0.06711056 * x + 0.00583715 * y).fract();
     (52.9829189 * inner).fract()
+}
+
+/// Interleaved gradient noise animated over frames: pixel (x, y) of frame f
+/// reads [`ign`] at (x, y) + 5.588238·(f mod 64)·(1, 1), the offset with
+/// which Jimenez's noise stays low-discrepancy from frame to frame as well
+/// (Wolfe, "Interleaved Gradient Noise: A Different Kind of Low Discrepancy
+/// Sequence", 2022).
+pub(crate) fn ign_frame(x: usize, y: usize, frame: usize) -> f64 {
+    let shift = 5.588238 * (frame % 64) as f64;
+    ign_at(x as f64 + shift, y as f64 + shift)
 }
 
 /// The 8×8 Bayer matrix's entry / 64, built by bit interleaving.

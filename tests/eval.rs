@@ -237,6 +237,7 @@ fn taa_reports_the_engine_model_beside_the_box_average_and_the_single_table() {
     assert_eq!(setup["rectify"], "variance");
     assert_eq!(setup["gamma"], 1.0);
     assert_eq!(setup["jitter"], false);
+    assert_eq!(setup["ior_jitter"], 0.0);
     assert_eq!(setup["warmup"], 256);
     assert_eq!(row0_window(&taa), 16);
     // The tile the model judges by default is the one the output carries.
@@ -246,13 +247,15 @@ fn taa_reports_the_engine_model_beside_the_box_average_and_the_single_table() {
         specgen::interleave::Pattern::DEFAULT.name()
     );
     let single = json("-n 4 --method spectral --patch 4 --taa");
+    let jittered = json("-n 4 --method spectral --patch 4 --taa --ior-jitter 0.35");
+    assert_eq!(jittered["report"]["taa"]["ior_jitter"], 0.35);
     let rows = taa["report"]["rows"].as_array().unwrap();
     for (i, row) in rows.iter().enumerate() {
         // The box average and everything else are those of plain eval.
         let mut without = row.clone();
         without.as_object_mut().unwrap().remove("taa");
         assert_eq!(without, plain["report"]["rows"][i]);
-        for side in ["sets", "single"] {
+        for side in ["sets", "single", "filament"] {
             for what in ["error", "flicker"] {
                 let [mean, p99, max] = stats(&row["taa"][side][what]);
                 assert!(
@@ -265,6 +268,11 @@ fn taa_reports_the_engine_model_beside_the_box_average_and_the_single_table() {
         let one = &single["report"]["rows"][i]["taa"];
         assert_eq!(row["taa"]["single"], one["sets"]);
         assert_eq!(one["sets"], one["single"]);
+        // The baseline is that single table with Filament's IOR jitter.
+        assert_eq!(
+            row["taa"]["filament"],
+            jittered["report"]["rows"][i]["taa"]["sets"]
+        );
     }
     let text = eval(&format!("{flags} --taa"), &[]);
     let at = text
@@ -282,6 +290,7 @@ fn taa_reports_the_engine_model_beside_the_box_average_and_the_single_table() {
         for v in [
             &row["taa"]["sets"]["error"],
             &row["taa"]["single"]["error"],
+            &row["taa"]["filament"]["error"],
             &row["config"],
         ] {
             want.extend(stats(v).map(|x| format!("{x:.3}")));
@@ -311,6 +320,7 @@ fn taa_settings_are_refused_without_taa_or_out_of_range() {
         &["--rectify", "clamp"],
         &["--gamma", "2"],
         &["--jitter"],
+        &["--ior-jitter", "0.35"],
         &["--interleave", "bayer"],
     ] {
         let mut args = vec!["eval"];
@@ -322,6 +332,8 @@ fn taa_settings_are_refused_without_taa_or_out_of_range() {
         (&["--alpha", "1.5"], "--alpha"),
         (&["--rectify", "box"], "--rectify"),
         (&["--gamma", "0"], "--gamma"),
+        (&["--ior-jitter", "-0.1"], "--ior-jitter"),
+        (&["--ior-jitter", "3"], "--ior-jitter"),
         (&["--interleave", "blue"], "--interleave"),
     ] {
         let mut all = vec!["eval", "--taa"];

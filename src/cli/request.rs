@@ -119,6 +119,7 @@ pub(super) fn request(matches: &ArgMatches) -> Result<Request, String> {
                         rectify: value(m, "rectify"),
                         gamma: value(m, "gamma"),
                         jitter: switch(m, "jitter"),
+                        ior_jitter: value(m, "ior-jitter"),
                         ..TaaOptions::default()
                     },
                     interleave: value(m, "interleave"),

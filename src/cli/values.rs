@@ -114,6 +114,14 @@ pub(super) fn gamma(s: &str) -> Result<f64, String> {
     }
 }
 
+/// `eval --ior-jitter`: a fraction of n_F − n_C from 0 to 2.
+pub(super) fn ior_jitter(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if (0.0..=2.0).contains(&v) => Ok(v),
+        _ => Err("expected a multiple of n_F - n_C from 0 to 2".to_string()),
+    }
+}
+
 /// `--primaries`: xr,yr,xg,yg,xb,yb.
 pub(super) fn primaries(s: &str) -> Result<[[f64; 2]; 3], String> {
     let v = numbers(s, 6, "xr,yr,xg,yg,xb,yb")?;

@@ -667,6 +667,22 @@ pub static FLAGS: &[Flag] = &[
         ..BASE
     },
     Flag {
+        key: "ior-jitter",
+        kind: Kind::Number,
+        value_name: "SPREAD",
+        default: Some("0"),
+        label: "TAA IOR jitter",
+        help: "Move every sample's IOR offset of --taa, per pixel and frame, by (IGN - 1/2) \
+               times this many n_F - n_C (0 to 2; 0: none). The baseline column is always \
+               the single table with Filament's 0.35.",
+        group: Group::Judge,
+        scopes: &[Scope::Eval],
+        doc: "eval.md#an-engines-taa---taa",
+        parser: Some(|| ValueParser::new(values::ior_jitter)),
+        requires: Some("taa"),
+        ..BASE
+    },
+    Flag {
         key: "interleave",
         kind: Kind::Choice,
         value_name: "TILE",

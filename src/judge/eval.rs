@@ -25,7 +25,7 @@ use crate::interleave::{Interleave, Pattern};
 
 use crate::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
 use crate::judge::stats::Stats;
-use crate::judge::taa::{Model as TaaModel, Settled, TaaOptions};
+use crate::judge::taa::{FILAMENT_IOR_JITTER, Model as TaaModel, Settled, TaaOptions};
 use crate::judge::truth::{Observer, Truth};
 use crate::methods::{Diagonal, Method, MethodKind, Spectral};
 use crate::optics::materials::Material;
@@ -74,6 +74,9 @@ pub struct TaaRow {
     pub sets: Settled,
     /// The single table of the same N (`--frames 1`) through the same model.
     pub single: Settled,
+    /// The baseline to beat: that single table with Filament's per-pixel IOR
+    /// jitter ([`FILAMENT_IOR_JITTER`]) through the same model.
+    pub filament: Settled,
 }
 
 impl Default for EvalOptions {
@@ -189,7 +192,7 @@ pub fn report(config: &Config, options: &EvalOptions) -> Result<Report, Error> {
 /// The units of work [`report_with_progress`] reports for `config`: per
 /// spread, one per diagonal candidate and one per frame of `config`.
 pub fn work_units(config: &Config, options: &EvalOptions) -> u64 {
-    let taa = if options.taa.is_some() { 2 } else { 0 };
+    let taa = if options.taa.is_some() { 3 } else { 0 };
     let per_spread = diagonal_candidates(config).len() + config.method.frames() + taa;
     (options.spreads_px.len() * per_spread) as u64
 }
@@ -293,12 +296,29 @@ pub fn report_with_progress(
                 let tile = Interleave::pattern(taa.interleave, frames.len());
                 let sets = model.settle(&frames, &tile);
                 progress(1);
+                let one = single.as_ref().map_or(&frames[..1], std::slice::from_ref);
                 let single = match &single {
                     Some(table) => model.settle(std::slice::from_ref(table), &tile),
                     None => sets,
                 };
                 progress(1);
-                TaaRow { sets, single }
+                let filament = TaaModel::new(
+                    &scene,
+                    &observer,
+                    &offsets,
+                    &truth,
+                    TaaOptions {
+                        ior_jitter: FILAMENT_IOR_JITTER,
+                        ..taa.options
+                    },
+                )
+                .settle(one, &tile);
+                progress(1);
+                TaaRow {
+                    sets,
+                    single,
+                    filament,
+                }
             });
             Row {
                 taa,

@@ -26,7 +26,7 @@
 use super::difference::ciede2000;
 use super::preview::render::rows_mut;
 use crate::Choice;
-use crate::interleave::Interleave;
+use crate::interleave::{Interleave, ign_frame};
 use crate::judge::scene::Scene;
 use crate::judge::stats::Stats;
 use crate::judge::truth::{Observer, ShaderRuns, Truth, truth_xyz};
@@ -59,6 +59,13 @@ impl Choice for Rectify {
     }
 }
 
+/// The IOR jitter of Filament's screen-space refraction, in units of
+/// n_F − n_C: the baseline a temporal sequence has to beat.
+pub const FILAMENT_IOR_JITTER: f64 = 0.35;
+
+/// Rows the per-pixel IOR noise is modelled over (wrapped like the tile).
+const NOISE_ROWS: usize = 16;
+
 /// Frames of the sub-pixel jitter sequence.
 pub const JITTER_FRAMES: usize = 16;
 
@@ -73,6 +80,11 @@ pub struct TaaOptions {
     pub gamma: f64,
     /// Whether the scene is sampled at Halton(2, 3) sub-pixel positions.
     pub jitter: bool,
+    /// Filament's per-pixel IOR jitter, in units of n_F − n_C: each frame,
+    /// every sample of pixel (x, y) refracts with its offset moved by
+    /// (IGN(x, y, frame) − ½)·`ior_jitter` (interleaved gradient noise
+    /// animated over frames). 0 for none.
+    pub ior_jitter: f64,
     /// Frames run before any is scored.
     pub warmup: usize,
 }
@@ -106,6 +118,7 @@ impl Default for TaaOptions {
             rectify: Rectify::Variance,
             gamma: 1.0,
             jitter: false,
+            ior_jitter: 0.0,
             warmup: 256,
         }
     }
@@ -191,12 +204,17 @@ impl<'a> Model<'a> {
     /// Rows of the 2-D scene for `tile` and `sets` sets: one period of the
     /// tile, wrapped, which is the tile repeated down an endless screen (one
     /// row when every row is the same: a single table, or a whole-screen
-    /// rule).
-    pub fn rows(tile: &Interleave, sets: usize) -> usize {
-        if sets == 1 || tile.is_screen() {
+    /// rule); with IOR jitter at least [`NOISE_ROWS`].
+    pub fn rows(&self, tile: &Interleave, sets: usize) -> usize {
+        let rows = if sets == 1 || tile.is_screen() {
             1
         } else {
             tile.height
+        };
+        if self.options.ior_jitter != 0.0 {
+            rows.max(NOISE_ROWS)
+        } else {
+            rows
         }
     }
 
@@ -212,14 +230,15 @@ impl<'a> Model<'a> {
         mut each: impl FnMut(usize, &[[f64; 3]]),
     ) {
         let (width, sets) = (self.scene.width(), frames.len());
-        let rows = Model::rows(tile, sets);
+        let rows = self.rows(tile, sets);
         let shaders: Vec<ShaderRuns> = frames
             .iter()
             .map(|t| self.truth.shader(std::slice::from_ref(t)))
             .collect();
         let colour =
             |set: usize, phase: f64, x: usize| self.truth.shade(&shaders[set], x as f64 + phase);
-        let cached = self.phases.len() * sets * width <= CACHE_LIMIT;
+        let ior_jitter = self.options.ior_jitter * self.truth.spread_px;
+        let cached = ior_jitter == 0.0 && self.phases.len() * sets * width <= CACHE_LIMIT;
         // cache[(phase · sets + set) · width + x]
         let cache: Vec<[f64; 3]> = if cached {
             let mut cache = vec![[0.0; 3]; self.phases.len() * sets * width];
@@ -263,6 +282,9 @@ impl<'a> Model<'a> {
                         }
                         *c = if cached {
                             cache[(p * sets + set) * width + x]
+                        } else if ior_jitter != 0.0 {
+                            let moved = (ign_frame(x, y, f) - 0.5) * ior_jitter;
+                            colour(set, self.phases[p] + moved, x)
                         } else {
                             colour(set, self.phases[p], x)
                         };
@@ -302,7 +324,7 @@ impl<'a> Model<'a> {
 
     /// The settled error and flicker of `frames` interleaved by `tile`.
     pub fn settle(&self, frames: &[Table], tile: &Interleave) -> Settled {
-        let (width, rows) = (self.scene.width(), Model::rows(tile, frames.len()));
+        let (width, rows) = (self.scene.width(), self.rows(tile, frames.len()));
         let warmup = self.options.warmup.max(1);
         let window = self.options.window(frames.len());
         let mut error = vec![0.0; rows * width];
@@ -677,7 +699,7 @@ mod tests {
             options(1.0, Rectify::None),
         );
         let tile = Interleave::pattern(Pattern::Ign, 4);
-        let rows = Model::rows(&tile, 4);
+        let rows = model.rows(&tile, 4);
         let width = scene.width();
         let renders: Vec<Vec<[f64; 3]>> = tables
             .iter()

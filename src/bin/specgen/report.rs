@@ -7,7 +7,7 @@ use specgen::cli::{EvalRequest, ReportFormat};
 use specgen::experimental::spectral;
 use specgen::judge::eval::{self, Report};
 use specgen::judge::stats::Stats;
-use specgen::judge::taa::{Rectify, Settled};
+use specgen::judge::taa::{FILAMENT_IOR_JITTER, Rectify, Settled};
 use specgen::{Config, Error, Method};
 
 /// Run `specgen eval` and render the report in the requested format.
@@ -99,10 +99,11 @@ fn taa_block(out: &mut String, report: &Report, taa: &eval::Taa) {
          {} frames to settle, then each pixel averaged over one period ({} frames; {} for \
          the single table)\n",
         o.alpha,
-        if o.jitter {
-            "Halton(2,3) jitter"
-        } else {
-            "no jitter"
+        match (o.jitter, o.ior_jitter) {
+            (false, 0.0) => "no jitter".to_string(),
+            (true, 0.0) => "Halton(2,3) jitter".to_string(),
+            (false, j) => format!("IOR jitter {j}"),
+            (true, j) => format!("Halton(2,3) jitter, IOR jitter {j}"),
         },
         taa.interleave.name(),
         o.warmup,
@@ -121,14 +122,17 @@ fn taa_block(out: &mut String, report: &Report, taa: &eval::Taa) {
         ("flicker (consecutive outputs)", |s: &Settled| s.flicker),
     ] {
         out.push_str(&format!(
-            "{what:<15} this config (TAA)       single table (TAA){}\n",
+            "{what:<15} this config (TAA)       single table (TAA)       single, IOR jitter {}{}\n",
+            FILAMENT_IOR_JITTER,
             if what == "CIEDE2000" {
-                "       box average"
+                "   box average"
             } else {
                 ""
             }
         ));
-        out.push_str("spread    mean     p99     max      mean     p99     max");
+        out.push_str(
+            "spread    mean     p99     max      mean     p99     max      mean     p99     max",
+        );
         out.push_str(if what == "CIEDE2000" {
             "      mean     p99     max\n"
         } else {
@@ -136,11 +140,17 @@ fn taa_block(out: &mut String, report: &Report, taa: &eval::Taa) {
         });
         for row in &report.rows {
             let Some(t) = row.taa else { continue };
-            let (a, b) = (pick(&t.sets), pick(&t.single));
-            out.push_str(&format!(
-                "{:>4} px {:>7.3} {:>7.3} {:>7.3}   {:>7.3} {:>7.3} {:>7.3}",
-                row.spread_px, a.mean, a.p99, a.max, b.mean, b.p99, b.max
-            ));
+            out.push_str(&format!("{:>4} px", row.spread_px));
+            for (i, s) in [pick(&t.sets), pick(&t.single), pick(&t.filament)]
+                .into_iter()
+                .enumerate()
+            {
+                let gap = if i == 0 { " " } else { "   " };
+                out.push_str(&format!(
+                    "{gap}{:>7.3} {:>7.3} {:>7.3}",
+                    s.mean, s.p99, s.max
+                ));
+            }
             if what == "CIEDE2000" {
                 let c = row.config;
                 out.push_str(&format!("   {:>7.3} {:>7.3} {:>7.3}", c.mean, c.p99, c.max));
