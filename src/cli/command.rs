@@ -99,6 +99,28 @@ fn with_flags(cmd: Command, scope: Scope) -> Command {
 }
 
 fn arg(flag: &'static Flag) -> Arg {
+    let mut arg = alone(flag);
+    if let Some(other) = flag.conflicts_with {
+        arg = arg.conflicts_with(other);
+    }
+    if let Some(other) = flag.requires {
+        arg = arg.requires(other);
+    }
+    arg
+}
+
+/// `flag` alone, in a command of its own: as [`bare`], without its
+/// companions (`--alpha` without `--taa`).
+pub(super) fn single(flag: &'static Flag) -> Command {
+    Command::new(flag.key)
+        .no_binary_name(true)
+        .disable_help_flag(true)
+        .disable_version_flag(true)
+        .arg(alone(flag))
+}
+
+/// `flag`'s argument without the flags it conflicts with or requires.
+fn alone(flag: &'static Flag) -> Arg {
     // As clap's derive writes a one-sentence doc comment: no final full stop.
     let help = flag.help.strip_suffix('.').unwrap_or(flag.help);
     let mut arg = Arg::new(flag.key).long(flag.key).help(help);
@@ -110,12 +132,6 @@ fn arg(flag: &'static Flag) -> Arg {
     }
     if let Some(default) = flag.default {
         arg = arg.default_value(default);
-    }
-    if let Some(other) = flag.conflicts_with {
-        arg = arg.conflicts_with(other);
-    }
-    if let Some(other) = flag.requires {
-        arg = arg.requires(other);
     }
     match (flag.kind, flag.parser) {
         (Kind::Switch, _) | (_, None) => arg.action(ArgAction::SetTrue),

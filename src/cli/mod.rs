@@ -107,5 +107,38 @@ where
     request::table(&matches)
 }
 
+/// The value of one number flag of `scope` (`eval`'s `alpha`, say) given as
+/// `value`, read by the flag's own parser alone (without the flags it needs
+/// on a command line), or its default when `value` is `None`. A refusal is the
+/// line the command line prints after `specgen: ` for the same value.
+///
+/// ```
+/// use specgen::cli::{Scope, number};
+///
+/// assert_eq!(number(Scope::Eval, "alpha", None)?, 0.1);
+/// assert_eq!(number(Scope::Eval, "gamma", Some("2"))?, 2.0);
+/// assert_eq!(
+///     number(Scope::Eval, "alpha", Some("0")).unwrap_err(),
+///     "invalid value '0' for '--alpha <WEIGHT>': expected a weight above 0, at most 1"
+/// );
+/// # Ok::<(), String>(())
+/// ```
+///
+/// # Panics
+///
+/// When `key` is not a number flag of `scope` with a default.
+pub fn number(scope: Scope, key: &str, value: Option<&str>) -> Result<f64, String> {
+    let flag = flag(scope, key)
+        .filter(|f| f.kind == Kind::Number && f.default.is_some())
+        .unwrap_or_else(|| panic!("--{key} is not a number flag with a default"));
+    let args: Vec<String> = value.map(|v| format!("--{key}={v}")).into_iter().collect();
+    let matches = command::single(flag)
+        .try_get_matches_from(args)
+        .map_err(|e| one_line(&e))?;
+    Ok(*matches
+        .get_one::<f64>(key)
+        .expect("a number flag's parser gives an f64"))
+}
+
 #[cfg(test)]
 mod tests;

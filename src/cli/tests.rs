@@ -305,3 +305,24 @@ fn words_split_on_space_and_keep_quoted_names() {
     assert_eq!(request::split_words("-n 'open"), None);
     assert!(request::split_words("   ").unwrap().is_empty());
 }
+
+#[test]
+fn a_number_flag_alone_reads_and_refuses_as_the_command_line() {
+    use crate::judge::taa::TaaOptions;
+    let defaults = TaaOptions::default();
+    assert_eq!(number(Scope::Eval, "alpha", None), Ok(defaults.alpha));
+    assert_eq!(number(Scope::Eval, "gamma", None), Ok(defaults.gamma));
+    assert_eq!(number(Scope::Eval, "gamma", Some("0.25")), Ok(0.25));
+    for (key, value) in [
+        ("alpha", "0"),
+        ("alpha", "1.5"),
+        ("gamma", "9"),
+        ("gamma", "x"),
+    ] {
+        assert_eq!(
+            number(Scope::Eval, key, Some(value)).unwrap_err(),
+            refused(&["eval", "--taa", &format!("--{key}"), value]),
+            "--{key} {value}"
+        );
+    }
+}

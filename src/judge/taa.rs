@@ -244,13 +244,7 @@ impl<'a> Model<'a> {
         // Each offset below M, so that a set is one conditional subtraction.
         let offsets: Vec<usize> = tile.offsets.iter().map(|&o| o as usize % sets).collect();
         let mut current = vec![[0.0; 3]; rows * width];
-        let mut ycocg = vec![[0.0; 3]; rows * width];
-        let mut history = vec![[0.0; 3]; rows * width];
-        let mut next = vec![[0.0; 3]; rows * width];
-        let mut boxes: Vec<Moments> = match self.options.rectify {
-            Rectify::None => Vec::new(),
-            _ => vec![[[0.0; 3]; 2]; rows * width],
-        };
+        let mut history = History::new(width, rows, self.options);
         for f in 0..count {
             let (p, shift) = (f % self.phases.len(), f % sets);
             rows_mut(&mut current, width)
@@ -274,35 +268,8 @@ impl<'a> Model<'a> {
                         };
                     }
                 });
-            if f == 0 {
-                history.copy_from_slice(&current);
-            }
-            if self.options.rectify != Rectify::None {
-                for (o, c) in ycocg.iter_mut().zip(&current) {
-                    *o = to_ycocg(*c);
-                }
-                neighbourhoods(&ycocg, width, self.options.rectify, &mut boxes);
-            }
-            let (now, boxes, before) = (&current, &boxes, &history);
-            let (alpha, options) = (self.options.alpha, self.options);
-            rows_mut(&mut next, width).enumerate().for_each(|(y, row)| {
-                for (x, out) in row.iter_mut().enumerate() {
-                    let i = y * width + x;
-                    let h = match options.rectify {
-                        Rectify::None => before[i],
-                        rectify => from_ycocg(rectified(
-                            to_ycocg(before[i]),
-                            &boxes[i],
-                            rectify,
-                            options.gamma,
-                        )),
-                    };
-                    let c = now[i];
-                    *out = [0, 1, 2].map(|k| (1.0 - alpha) * h[k] + alpha * c[k]);
-                }
-            });
-            std::mem::swap(&mut history, &mut next);
-            each(f, &history);
+            history.push(&current);
+            each(f, history.colours());
         }
     }
 
@@ -342,6 +309,88 @@ impl<'a> Model<'a> {
             error: Stats::of(&error),
             flicker: Stats::of(&flicker),
         }
+    }
+}
+
+/// An engine's history over a picture, one frame at a time: each
+/// [`History::push`] is `h ← mix(rectify(h), current, α)`, rectified against
+/// the current frame's 3×3 neighbourhood in YCoCg, the picture wrapped at its
+/// edges (the first frame starts the history as itself). [`Model::run`] runs
+/// it on the judging scene; the playground runs it on its own pictures.
+#[derive(Debug, Clone)]
+pub struct History {
+    options: TaaOptions,
+    width: usize,
+    started: bool,
+    colours: Vec<[f64; 3]>,
+    ycocg: Vec<[f64; 3]>,
+    boxes: Vec<Moments>,
+    next: Vec<[f64; 3]>,
+}
+
+impl History {
+    /// An empty history of `rows` rows `width` wide (both at least 1).
+    pub fn new(width: usize, rows: usize, options: TaaOptions) -> History {
+        let len = width * rows;
+        History {
+            options,
+            width,
+            started: false,
+            colours: vec![[0.0; 3]; len],
+            ycocg: vec![[0.0; 3]; len],
+            boxes: match options.rectify {
+                Rectify::None => Vec::new(),
+                _ => vec![[[0.0; 3]; 2]; len],
+            },
+            next: vec![[0.0; 3]; len],
+        }
+    }
+
+    /// Take frame `current` (row-major, the history's size, in the working
+    /// space) into the history.
+    pub fn push(&mut self, current: &[[f64; 3]]) {
+        assert_eq!(
+            current.len(),
+            self.colours.len(),
+            "a frame of the history's size"
+        );
+        let (width, options) = (self.width, self.options);
+        if !self.started {
+            self.colours.copy_from_slice(current);
+            self.started = true;
+        }
+        if options.rectify != Rectify::None {
+            for (o, c) in self.ycocg.iter_mut().zip(current) {
+                *o = to_ycocg(*c);
+            }
+            neighbourhoods(&self.ycocg, width, options.rectify, &mut self.boxes);
+        }
+        let (boxes, before) = (&self.boxes, &self.colours);
+        let alpha = options.alpha;
+        rows_mut(&mut self.next, width)
+            .enumerate()
+            .for_each(|(y, row)| {
+                for (x, out) in row.iter_mut().enumerate() {
+                    let i = y * width + x;
+                    let h = match options.rectify {
+                        Rectify::None => before[i],
+                        rectify => from_ycocg(rectified(
+                            to_ycocg(before[i]),
+                            &boxes[i],
+                            rectify,
+                            options.gamma,
+                        )),
+                    };
+                    let c = current[i];
+                    *out = [0, 1, 2].map(|k| (1.0 - alpha) * h[k] + alpha * c[k]);
+                }
+            });
+        std::mem::swap(&mut self.colours, &mut self.next);
+    }
+
+    /// The history so far (zeros before the first frame).
+    pub fn colours(&self) -> &[[f64; 3]] {
+        &self.colours
     }
 }
 
@@ -501,6 +550,39 @@ mod tests {
         for (g, w) in base3.iter().zip(want) {
             assert!((g - w).abs() < 1e-15);
         }
+    }
+
+    #[test]
+    fn a_history_clips_toward_the_wrapped_neighbourhood_then_mixes() {
+        // A 3×3 picture: every pixel's wrapped neighbourhood is the whole picture.
+        let still: Vec<[f64; 3]> = (0..9)
+            .map(|i| [0.1 * i as f64, 0.5, 0.05 * (9 - i) as f64])
+            .collect();
+        let options = TaaOptions::default();
+        let mut history = History::new(3, 3, options);
+        history.push(&still);
+        let m = moments(still.iter().map(|&c| to_ycocg(c)), Rectify::Variance);
+        for (i, (&h, &c)) in history.colours().iter().zip(&still).enumerate() {
+            let clipped = from_ycocg(rectified(to_ycocg(c), &m, Rectify::Variance, 1.0));
+            for k in 0..3 {
+                let want = 0.9 * clipped[k] + 0.1 * c[k];
+                assert!((h[k] - want).abs() < 1e-15, "pixel {i}");
+            }
+        }
+        // α = 1 without rectification is the current frame itself.
+        let mut plain = History::new(
+            3,
+            3,
+            TaaOptions {
+                alpha: 1.0,
+                rectify: Rectify::None,
+                ..options
+            },
+        );
+        plain.push(&still);
+        let flat = vec![[0.25; 3]; 9];
+        plain.push(&flat);
+        assert_eq!(plain.colours(), &flat[..]);
     }
 
     #[test]
