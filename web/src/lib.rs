@@ -12,7 +12,7 @@
 pub mod query;
 pub mod scene;
 
-use query::Settings;
+use query::{Accumulate, Settings};
 use scene::{BENCH_SIZE, Optics, SIZE, Texture, View};
 use serde::Serialize;
 use specgen::Frames;
@@ -25,6 +25,7 @@ use specgen::judge::eval::{self, Observer, Stats};
 use specgen::judge::image;
 use specgen::judge::plot::{self, PlotFormat};
 use specgen::judge::preview::{self, Image, Picture};
+use specgen::judge::taa::TaaOptions;
 use wasm_bindgen::prelude::*;
 
 /// What the page needs to know after an address was read.
@@ -56,6 +57,16 @@ struct Summary<'a> {
     /// Whether the code panel shows the buffer form, whose numbers are
     /// [`Playground::table_data`] (the command line's `--data`).
     data: bool,
+    /// How the live render accumulates several frames: `taa` or `box`.
+    accumulate: &'static str,
+    /// The TAA history's weight α and variance box γ (the defaults under `box`).
+    alpha: f64,
+    gamma: f64,
+    /// Frames the live render and the verification draw ([`scene::drawn_frames`]).
+    drawn_frames: usize,
+    /// The library's interleave tile ([`Playground::tile`]), columns and rows.
+    tile_width: usize,
+    tile_height: usize,
 }
 
 /// The name the command line shown gives the buffer form's data, and the
@@ -285,16 +296,31 @@ impl Playground {
         self.bench().rgba()
     }
 
-    /// The CPU model of the page's shader on the bench (linear fetches), RGBA f32.
-    pub fn bench_model(&self) -> Vec<f32> {
-        let texture = Texture::bench(BENCH_SIZE, BENCH_SIZE);
-        scene::shader_model(&self.frames, &self.optics, &self.bench(), &texture, true)
+    /// The tile of per-pixel set offsets the library emits with the table
+    /// ([`Frames::interleave`], the JSON's `interleave`), as RGBA f32 texels
+    /// (offset, 0, 0, 1), row-major: what the shader picks each pixel's set by
+    /// under TAA.
+    pub fn tile(&self) -> Vec<f32> {
+        self.frames
+            .interleave()
+            .offsets
+            .iter()
+            .flat_map(|&o| [o as f32, 0.0, 0.0, 1.0])
+            .collect()
     }
 
-    /// The CPU model of the page's shader on the live scene (texel fetches), RGBA f32.
+    /// The CPU model of the page's shader on the bench (linear fetches),
+    /// accumulated as the live render is, RGBA f32.
+    pub fn bench_model(&self) -> Vec<f32> {
+        let texture = Texture::bench(BENCH_SIZE, BENCH_SIZE);
+        self.model(&self.bench(), &texture, true, self.settings.accumulate)
+    }
+
+    /// The CPU model of the page's shader on the live scene (texel fetches),
+    /// accumulated as the live render is, RGBA f32.
     pub fn live_model(&self) -> Vec<f32> {
         let texture = self.live_texture();
-        scene::shader_model(&self.frames, &self.optics, &self.view, &texture, false)
+        self.model(&self.view, &texture, false, self.settings.accumulate)
     }
 
     /// The largest absolute difference between two float images (RGB only).
@@ -399,6 +425,25 @@ impl Playground {
 }
 
 impl Playground {
+    fn model(
+        &self,
+        view: &View,
+        texture: &Texture,
+        linear: bool,
+        accumulate: Accumulate,
+    ) -> Vec<f32> {
+        let tile = self.frames.interleave();
+        scene::shader_model(
+            &self.frames,
+            tile,
+            accumulate,
+            &self.optics,
+            view,
+            texture,
+            linear,
+        )
+    }
+
     fn apply(&mut self, settings: Settings, frames: Frames) {
         let medium = Material::find(settings.scene.medium).expect("catalogued");
         self.optics = Optics::of(&settings.scene, medium, settings.config.reference_line);
@@ -466,11 +511,15 @@ impl Playground {
 
     fn summary(&self, error: Option<String>, ignored: Vec<String>) -> String {
         let s = &self.settings;
+        let taa = match s.accumulate {
+            Accumulate::Taa(options) => options,
+            Accumulate::Box => TaaOptions::default(),
+        };
         let summary = Summary {
             ok: error.is_none(),
             error,
             ignored,
-            inactive: query::inactive(s.config.method.kind()),
+            inactive: query::inactive_in(s),
             command: if self.code_needs_data() {
                 format!("{} --data {DATA_FILE}", s.command_line())
             } else {
@@ -494,6 +543,12 @@ impl Playground {
             caption: caption::describe(&s.config),
             matrices: s.config.samples * s.config.method.frames(),
             data: self.code_needs_data(),
+            accumulate: s.accumulate.name(),
+            alpha: taa.alpha,
+            gamma: taa.gamma,
+            drawn_frames: scene::drawn_frames(s.accumulate, self.frames.len()),
+            tile_width: self.frames.interleave().width,
+            tile_height: self.frames.interleave().height,
         };
         serde_json::to_string(&summary).expect("plain data serialises")
     }
@@ -554,7 +609,26 @@ mod tests {
         assert_eq!(s["ignored"], serde_json::json!(["fbclid", "utm_source"]));
         assert_eq!(
             s["inactive"],
-            serde_json::json!(["mode", "min", "max", "no-correct"])
+            serde_json::json!(["mode", "min", "max", "no-correct", "alpha", "gamma", "box"]),
+            "one frame: nothing to accumulate"
+        );
+        let taa: serde_json::Value =
+            serde_json::from_str(&p.update("method=spectral&frames=4&alpha=0.2")).unwrap();
+        assert_eq!(
+            (&taa["accumulate"], &taa["alpha"], &taa["gamma"]),
+            (&"taa".into(), &0.2.into(), &1.0.into())
+        );
+        assert_eq!(taa["drawn_frames"], 21, "0.8^21 < 1 % < 0.8^20");
+        assert_eq!(
+            (&taa["tile_width"], &taa["tile_height"]),
+            (&8.into(), &8.into())
+        );
+        assert_eq!(p.tile().len(), 8 * 8 * 4);
+        let boxed: serde_json::Value =
+            serde_json::from_str(&p.update("method=spectral&frames=4&box")).unwrap();
+        assert_eq!(
+            (&boxed["accumulate"], &boxed["drawn_frames"]),
+            (&"box".into(), &4.into())
         );
         let bad: serde_json::Value =
             serde_json::from_str(&p.update("method=spectral&min=400")).unwrap();
@@ -622,7 +696,7 @@ mod tests {
             let mut p = Playground::new();
             p.update(query);
             p.render_cpu();
-            let model = p.live_model();
+            let model = p.model(&p.view, &p.live_texture(), false, Accumulate::Box);
             let approx = p.approximation.as_ref().unwrap();
             let mut compared = 0;
             for (i, a) in approx.pixels.iter().enumerate() {

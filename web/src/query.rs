@@ -5,7 +5,9 @@
 //! (`specgen::cli::options`), so a value the command line would refuse is
 //! refused here with the line `specgen` prints after `specgen: `. The scene's
 //! own settings (`background`, `spread`, `medium`, `ior`, `abbe`,
-//! `gltf-dispersion`) and the page's (`backend`, `verify`) are read here, and
+//! `gltf-dispersion`), how frames are accumulated (`alpha`, `gamma`, read by
+//! `specgen eval --taa`'s own parsers, and `box`) and the page's (`backend`,
+//! `verify`) are read here, and
 //! [`controls`] describes every key for the page's controls. Any other key
 //! is ignored ([`ignored`]).
 
@@ -14,6 +16,7 @@ use specgen::Material;
 use specgen::cli::{self, Kind, Scope};
 use specgen::emit::{EmitOptions, Format};
 use specgen::judge::preview::MAX_SPREAD_PX;
+use specgen::judge::taa::{Rectify, TaaOptions};
 use specgen::{Config, MethodKind};
 
 /// Which background the glass stands in front of.
@@ -101,6 +104,41 @@ impl Default for Scene {
     }
 }
 
+/// How the live render accumulates the frames of a sequence.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Accumulate {
+    /// An engine's TAA ([`specgen::judge::taa`]): each pixel draws its own set
+    /// of the library's interleave tile, and an exponential history with
+    /// weight α is clipped toward its 3×3 neighbourhood's mean into μ ± γσ in
+    /// YCoCg.
+    Taa(TaaOptions),
+    /// A running box average of frames 0 … M − 1, the whole screen drawing
+    /// one set per frame (progressive refinement of a still image).
+    Box,
+}
+
+impl Accumulate {
+    /// The name in the page's summary.
+    pub fn name(self) -> &'static str {
+        match self {
+            Accumulate::Taa(_) => "taa",
+            Accumulate::Box => "box",
+        }
+    }
+}
+
+impl Default for Accumulate {
+    /// TAA with `specgen eval --taa`'s defaults (variance clipping, α and γ
+    /// the command line's).
+    fn default() -> Self {
+        Accumulate::Taa(TaaOptions::default())
+    }
+}
+
+/// The engine-model flags of `specgen eval` the page takes as its own keys:
+/// labels, help, defaults and the reading of a value are the command line's.
+pub const TAA_KEYS: [&str; 2] = ["alpha", "gamma"];
+
 /// Everything the address says.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Settings {
@@ -116,6 +154,8 @@ pub struct Settings {
     pub backend: Backend,
     /// Whether to check the GPU against the CPU model after drawing.
     pub verify: bool,
+    /// How several frames are accumulated.
+    pub accumulate: Accumulate,
     /// The command-line flags that give the same constants, in `--help` order.
     pub flags: Vec<String>,
 }
@@ -143,7 +183,7 @@ struct PageKey {
 }
 
 /// The scene's keys, then the page's.
-const PAGE_KEYS: [PageKey; 8] = [
+const PAGE_KEYS: [PageKey; 9] = [
     PageKey {
         key: "background",
         label: "Background",
@@ -201,6 +241,17 @@ const PAGE_KEYS: [PageKey; 8] = [
         help: "glTF's dispersion (20/V, 0.001 to 20) instead of the Abbe number: the shader then \
                calls the glTF helper.",
         group: "scene",
+    },
+    PageKey {
+        key: "box",
+        label: "Box average",
+        kind: Kind::Switch,
+        choices: || None,
+        default: None,
+        help: "Accumulate the frames as a running box average of frames 0 to M-1, the whole \
+               screen drawing one set per frame, instead of an engine's TAA (each pixel its own \
+               set of the interleave tile, an exponential history with variance clipping).",
+        group: "frames",
     },
     PageKey {
         key: "backend",
@@ -276,14 +327,33 @@ pub fn controls() -> Vec<Control> {
         default: k.default,
         help: k.help,
         methods: None,
-        doc: if k.group == "scene" {
-            "playground.md#the-scene"
-        } else {
-            "playground.md#contract-links-and-automation"
+        doc: match k.group {
+            "scene" => "playground.md#the-scene",
+            "frames" => "playground.md#accumulating-frames",
+            _ => "playground.md#contract-links-and-automation",
         },
         group: k.group,
     });
-    flags.chain(page).collect()
+    let taa = TAA_KEYS.iter().map(|&key| {
+        let f = cli::flag(Scope::Eval, key).expect("an eval flag");
+        Control {
+            key: f.key,
+            flag: None,
+            label: f.label,
+            kind: f.kind.name(),
+            choices: f.choices(),
+            default: f.default,
+            help: f.help,
+            methods: Some(vec![MethodKind::Spectral.name()]),
+            doc: "playground.md#accumulating-frames",
+            group: "frames",
+        }
+    });
+    let mut all: Vec<Control> = flags.chain(page).collect();
+    // The accumulation's controls together, before the page's own.
+    let at = all.iter().position(|c| c.key == "box").expect("listed");
+    all.splice(at..at, taa);
+    all
 }
 
 /// The keys of the settings that `method` does not read: its controls are
@@ -293,6 +363,19 @@ pub fn inactive(method: MethodKind) -> Vec<&'static str> {
         .filter(|f| !f.applies_to(method))
         .map(|f| f.key)
         .collect()
+}
+
+/// The keys that `settings` do not read: [`inactive`]'s, then the
+/// accumulation's with a single frame (`box` too) or a box average (α, γ).
+pub fn inactive_in(settings: &Settings) -> Vec<&'static str> {
+    let mut keys = inactive(settings.config.method.kind());
+    if settings.config.method.frames() == 1 {
+        keys.extend(TAA_KEYS);
+        keys.push("box");
+    } else if settings.accumulate == Accumulate::Box {
+        keys.extend(TAA_KEYS);
+    }
+    keys
 }
 
 /// The keys of `query` that are neither a flag nor one of the page's (a
@@ -313,7 +396,7 @@ fn known(key: &str) -> Option<bool> {
     if cli::flag(Scope::Options, key).is_some() {
         Some(true)
     } else {
-        PAGE_KEYS.iter().any(|k| k.key == key).then_some(false)
+        (PAGE_KEYS.iter().any(|k| k.key == key) || TAA_KEYS.contains(&key)).then_some(false)
     }
 }
 
@@ -383,15 +466,19 @@ pub fn parse(query: &str) -> Result<Settings, String> {
         Some(v) => named_page(&Backend::ALL, Backend::name, "backend", v)?,
         None => Backend::Auto,
     };
-    let verify = match get("verify") {
-        None | Some("0" | "false") => false,
-        Some("" | "1" | "true") => true,
-        Some(v) => {
-            return Err(format!(
-                "unexpected value '{}' for verify; it takes none",
-                cli::quoted(v)
-            ));
-        }
+    let verify = switch(get("verify"), "verify")?;
+    // α and γ are read (and refused) even when a box average or a single
+    // frame leaves them unused, as the command line reads every value given.
+    let taa = TaaOptions {
+        alpha: cli::number(Scope::Eval, "alpha", get("alpha"))?,
+        gamma: cli::number(Scope::Eval, "gamma", get("gamma"))?,
+        rectify: Rectify::Variance,
+        ..TaaOptions::default()
+    };
+    let accumulate = if switch(get("box"), "box")? {
+        Accumulate::Box
+    } else {
+        Accumulate::Taa(taa)
     };
     Ok(Settings {
         config,
@@ -400,8 +487,21 @@ pub fn parse(query: &str) -> Result<Settings, String> {
         scene,
         backend,
         verify,
+        accumulate,
         flags: request.args,
     })
+}
+
+/// A page switch: present (`""`, `1`, `true`) or not (absent, `0`, `false`).
+fn switch(value: Option<&str>, key: &str) -> Result<bool, String> {
+    match value {
+        None | Some("0" | "false") => Ok(false),
+        Some("" | "1" | "true") => Ok(true),
+        Some(v) => Err(format!(
+            "unexpected value '{}' for {key}; it takes none",
+            cli::quoted(v)
+        )),
+    }
 }
 
 fn names_of_materials() -> String {
@@ -678,6 +778,9 @@ mod tests {
                 "ior",
                 "abbe",
                 "gltf-dispersion",
+                "alpha",
+                "gamma",
+                "box",
                 "backend",
                 "verify",
             ]
@@ -710,7 +813,7 @@ mod tests {
         for c in &controls {
             assert_eq!(c.choices.is_some(), c.kind == "choice", "{}", c.key);
             assert!(!c.label.is_empty() && !c.help.is_empty(), "{}", c.key);
-            let page = matches!(c.group, "scene" | "page");
+            let page = matches!(c.group, "scene" | "frames" | "page");
             assert_eq!(c.flag.is_none(), page, "{}", c.key);
             // Every default is a value the key accepts.
             if let Some(default) = c.default {
@@ -719,6 +822,54 @@ mod tests {
                 assert!(parse(&query).is_ok(), "{query}");
             }
         }
+    }
+
+    #[test]
+    fn frames_accumulate_with_the_engine_model_unless_box_is_set() {
+        let s = parse("method=spectral&frames=4").unwrap();
+        assert_eq!(s.accumulate, Accumulate::Taa(TaaOptions::default()));
+        assert!(inactive_in(&s).iter().all(|k| !TAA_KEYS.contains(k)));
+        let s = parse("method=spectral&frames=4&alpha=0.25&gamma=2").unwrap();
+        let Accumulate::Taa(taa) = s.accumulate else {
+            panic!("{:?}", s.accumulate)
+        };
+        assert_eq!(
+            (taa.alpha, taa.gamma, taa.rectify),
+            (0.25, 2.0, Rectify::Variance)
+        );
+        assert_eq!(
+            s.command_line(),
+            "specgen --method spectral --frames 4",
+            "the page's own keys"
+        );
+        let s = parse("method=spectral&frames=4&box").unwrap();
+        assert_eq!(s.accumulate, Accumulate::Box);
+        assert!(inactive_in(&s).ends_with(&["alpha", "gamma"]));
+        // One frame: nothing to accumulate.
+        let s = parse("method=spectral").unwrap();
+        assert!(inactive_in(&s).ends_with(&["alpha", "gamma", "box"]));
+        // Refused in the command line's words (`specgen eval --taa --alpha 0`).
+        assert_eq!(
+            parse("method=spectral&frames=4&alpha=0").unwrap_err(),
+            "invalid value '0' for '--alpha <WEIGHT>': expected a weight above 0, at most 1"
+        );
+        assert_eq!(
+            parse("gamma=9").unwrap_err(),
+            "invalid value '9' for '--gamma <SIGMAS>': expected a number of standard \
+             deviations from 0.25 to 8"
+        );
+        assert_eq!(
+            parse("box=yes").unwrap_err(),
+            "unexpected value 'yes' for box; it takes none"
+        );
+        // The controls are the command line's words and defaults.
+        let alpha = controls().into_iter().find(|c| c.key == "alpha").unwrap();
+        let flag = cli::flag(Scope::Eval, "alpha").unwrap();
+        assert_eq!(
+            (alpha.label, alpha.help, alpha.default),
+            (flag.label, flag.help, flag.default)
+        );
+        assert!(ignored("alpha=0.5&gamma=1&box").is_empty());
     }
 
     #[test]

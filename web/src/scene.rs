@@ -17,11 +17,13 @@
 //! `power·(ior − 1)/V`. The prism's power is set so that the spread is the
 //! scene's `spread` inside it.
 
-use crate::query::{Background, Scene};
+use crate::query::{Accumulate, Background, Scene};
 use specgen::Material;
 use specgen::Table;
+use specgen::interleave::Interleave;
 use specgen::judge::eval::{self, Observer, SceneSet};
 use specgen::judge::preview::{self, Picture};
+use specgen::judge::taa::History;
 
 /// Side of the live render, pixels.
 pub const SIZE: usize = 512;
@@ -245,42 +247,109 @@ impl Texture {
     }
 }
 
-/// The page's shader on the CPU: per pixel and frame, each sample's IOR from
-/// the table's offset, the background fetched where it lands, the table's
-/// K_n combined over the fetches ([`Table::combine`]) and clamped at 0; the
-/// frames averaged. RGBA f32 per pixel, as the GPU writes its float target.
+/// The first frame's weight left in a TAA history when the live render stops:
+/// (1 − α)^K at most this.
+pub const SETTLED: f64 = 0.01;
+
+/// How many frames the live render draws of `sets` sets: M for a box average
+/// (or a single set); under TAA the K frames after which the first one weighs
+/// at most [`SETTLED`], (1 − α)^K ≤ 1 %, at least M and at most the engine
+/// model's warm-up (256 frames).
+pub fn drawn_frames(accumulate: Accumulate, sets: usize) -> usize {
+    match accumulate {
+        Accumulate::Taa(options) if sets > 1 => {
+            let k = if options.alpha >= 1.0 {
+                1
+            } else {
+                (SETTLED.ln() / (1.0 - options.alpha).ln()).ceil() as usize
+            };
+            k.clamp(sets, options.warmup.max(sets))
+        }
+        _ => sets,
+    }
+}
+
+/// Above this many colours (24 bytes each) the model computes each TAA
+/// frame's picture afresh instead of keeping one picture per set.
+const CACHE_LIMIT: usize = 1 << 21;
+
+/// The page's shader on the CPU: per pixel, the set it draws, each sample's
+/// IOR from the table's offset, the background fetched where it lands, the
+/// table's K_n combined over the fetches ([`Table::combine`]) and clamped at
+/// 0; then the frames accumulated as the page does. Under TAA (several sets)
+/// frame f of [`drawn_frames`] shows pixel (x, y) set `tile.set(f, x, y, M)`,
+/// taken into the engine model's [`History`] (the picture wrapped at its
+/// edges, as the GPU's resolve pass wraps it); a box average, or one set,
+/// averages frames 0 … M − 1 of the whole screen. RGBA f32 per pixel, as the
+/// GPU writes its float target.
 pub fn shader_model(
     frames: &[Table],
+    tile: &Interleave,
+    accumulate: Accumulate,
     optics: &Optics,
     view: &View,
     texture: &Texture,
     linear: bool,
 ) -> Vec<f32> {
-    let mut out = Vec::with_capacity(view.width * view.height * 4);
-    let weight = 1.0 / frames.len() as f64;
-    for y in 0..view.height {
-        for x in 0..view.width {
-            let i = y * view.width + x;
-            let (entry, power) = (f64::from(view.entry[i]), f64::from(view.power[i]));
-            let mut colour = [0.0; 3];
-            for table in frames {
-                let seen: Vec<[f64; 3]> = table
-                    .samples
+    let (width, height) = (view.width, view.height);
+    let colour = |table: &Table, i: usize| {
+        let (entry, power) = (f64::from(view.entry[i]), f64::from(view.power[i]));
+        let seen: Vec<[f64; 3]> = table
+            .samples
+            .iter()
+            .map(|s| {
+                let p = entry + power * (optics.ior_of(s.offset) - 1.0);
+                texture.fetch(p, i / width, linear)
+            })
+            .collect();
+        table.combine(&seen).map(|c| c.max(0.0))
+    };
+    let sets = frames.len();
+    let colours: Vec<[f64; 3]> = match accumulate {
+        Accumulate::Taa(options) if sets > 1 => {
+            let pixels = width * height;
+            let cache: Vec<Vec<[f64; 3]>> = if sets * pixels <= CACHE_LIMIT {
+                frames
                     .iter()
-                    .map(|s| {
-                        let p = entry + power * (optics.ior_of(s.offset) - 1.0);
-                        texture.fetch(p, y, linear)
-                    })
-                    .collect();
-                let c = table.combine(&seen);
-                for k in 0..3 {
-                    colour[k] += weight * c[k].max(0.0);
+                    .map(|t| (0..pixels).map(|i| colour(t, i)).collect())
+                    .collect()
+            } else {
+                Vec::new()
+            };
+            let mut history = History::new(width, height, options);
+            let mut current = vec![[0.0; 3]; pixels];
+            for f in 0..drawn_frames(accumulate, sets) {
+                for (i, c) in current.iter_mut().enumerate() {
+                    let set = tile.set(f, i % width, i / width, sets);
+                    *c = match cache.get(set) {
+                        Some(picture) => picture[i],
+                        None => colour(&frames[set], i),
+                    };
                 }
+                history.push(&current);
             }
-            out.extend([colour[0] as f32, colour[1] as f32, colour[2] as f32, 1.0]);
+            history.colours().to_vec()
         }
-    }
-    out
+        _ => {
+            let weight = 1.0 / sets as f64;
+            (0..width * height)
+                .map(|i| {
+                    let mut sum = [0.0; 3];
+                    for table in frames {
+                        let c = colour(table, i);
+                        for k in 0..3 {
+                            sum[k] += weight * c[k];
+                        }
+                    }
+                    sum
+                })
+                .collect()
+        }
+    };
+    colours
+        .iter()
+        .flat_map(|c| [c[0] as f32, c[1] as f32, c[2] as f32, 1.0])
+        .collect()
 }
 
 #[cfg(test)]
@@ -362,10 +431,89 @@ mod tests {
         let o = optics();
         let view = View::prism(16, 16, 8.0, &o);
         let tex = Texture::bench(16, 16);
-        let out = shader_model(&frames, &o, &view, &tex, true);
-        let c = tex.fetch(0.5, 0, true);
-        for k in 0..3 {
-            assert!((f64::from(out[k]) - c[k]).abs() < 1e-6);
+        for accumulate in [Accumulate::Box, Accumulate::default()] {
+            let out = shader_model(
+                &frames,
+                frames.interleave(),
+                accumulate,
+                &o,
+                &view,
+                &tex,
+                true,
+            );
+            let c = tex.fetch(0.5, 0, true);
+            for k in 0..3 {
+                assert!((f64::from(out[k]) - c[k]).abs() < 1e-6);
+            }
         }
+    }
+
+    #[test]
+    fn taa_draws_until_the_first_frame_weighs_a_percent() {
+        let taa = |alpha: f64| {
+            Accumulate::Taa(specgen::judge::taa::TaaOptions {
+                alpha,
+                ..Default::default()
+            })
+        };
+        // 0.9^44 = 0.0097, 0.9^43 = 0.0108.
+        assert_eq!(drawn_frames(Accumulate::default(), 4), 44);
+        assert_eq!(
+            drawn_frames(taa(1.0), 4),
+            4,
+            "at least one pass over the sets"
+        );
+        assert_eq!(drawn_frames(taa(0.5), 16), 16);
+        assert_eq!(
+            drawn_frames(taa(0.001), 4),
+            256,
+            "the engine model's warm-up"
+        );
+        assert_eq!(drawn_frames(Accumulate::Box, 4), 4);
+        assert_eq!(drawn_frames(Accumulate::default(), 1), 1);
+    }
+
+    #[test]
+    fn the_taa_model_is_the_engine_history_of_per_pixel_sets() {
+        // Four sets on the bench: the model is taa::History over the frames
+        // whose pixels show the library's tile's sets; it is not the box average.
+        let settings = crate::query::parse("n=4&method=spectral&frames=4").unwrap();
+        let frames = specgen::generate_frames(&settings.config).unwrap();
+        let o = optics();
+        let view = View::prism(32, 24, 16.0, &o);
+        let tex = Texture::bench(32, 24);
+        let tile = frames.interleave();
+        assert!(!tile.is_screen());
+        let taa = Accumulate::default();
+        let model = shader_model(&frames, tile, taa, &o, &view, &tex, true);
+        let pictures: Vec<Vec<f32>> = (0..4)
+            .map(|s| shader_model(&frames[s..=s], tile, taa, &o, &view, &tex, true))
+            .collect();
+        let Accumulate::Taa(options) = taa else {
+            unreachable!()
+        };
+        let mut history = History::new(32, 24, options);
+        for f in 0..drawn_frames(taa, 4) {
+            let current: Vec<[f64; 3]> = (0..32 * 24)
+                .map(|i| {
+                    let p = &pictures[tile.set(f, i % 32, i / 32, 4)];
+                    [0, 1, 2].map(|k| f64::from(p[4 * i + k]))
+                })
+                .collect();
+            history.push(&current);
+        }
+        let mut differs = 0.0f64;
+        let boxed = shader_model(&frames, tile, Accumulate::Box, &o, &view, &tex, true);
+        for (i, h) in history.colours().iter().enumerate() {
+            for k in 0..3 {
+                // The single-set pictures were rounded to f32 once.
+                assert!(
+                    (f64::from(model[4 * i + k]) - h[k]).abs() < 1e-6,
+                    "pixel {i}"
+                );
+                differs = differs.max((model[4 * i + k] - boxed[4 * i + k]).abs().into());
+            }
+        }
+        assert!(differs > 1e-3, "TAA is not the box average: {differs}");
     }
 }
