@@ -152,7 +152,9 @@ const CASES: &[(&str, &[&str])] = &[
         ],
     ),
     (
-        "n=32&method=spectral&frames=4&format=msl&snippet&reference-line=d",
+        // A box average: 44 frames of TAA at 128 matrices would pass the
+        // page's budget on SwiftShader.
+        "n=32&method=spectral&frames=4&format=msl&snippet&reference-line=d&box",
         &[
             "--n",
             "32",
@@ -342,7 +344,7 @@ fn check_backend(gpu: Gpu) {
             live["pixels"].as_u64().unwrap(),
         );
         assert!(
-            pixels > 0 && over * 1000 < pixels,
+            pixels > 0 && over * live_bound(&s) < pixels,
             "{url}: the live render is not the model's: {live}"
         );
         let code = b.text_of("code").unwrap().unwrap();
@@ -677,13 +679,13 @@ fn check_large_tables(b: &mut Browser, site: &Site, backend: &str) {
     let s = load(
         b,
         site,
-        &format!("n=8&frames=4&method=spectral&material=N-BK7&verify&backend={backend}"),
+        &format!("n=8&frames=4&method=spectral&material=N-BK7&verify&box&backend={backend}"),
     );
     assert_eq!(s["layout"], "constants", "{s}");
     let constants = s["gpu_cpu_max_abs_diff"].as_f64().unwrap();
     b.eval(&format!(
         "for (const l of Object.values(specgenLimits)) l.matrices = 0; \
-         history.pushState(null, '', '?n=9&frames=4&method=spectral&material=N-BK7&verify&backend={backend}'); \
+         history.pushState(null, '', '?n=9&frames=4&method=spectral&material=N-BK7&verify&box&backend={backend}'); \
          window.dispatchEvent(new PopStateEvent('popstate'));"
     ))
     .unwrap();
@@ -713,6 +715,183 @@ fn check_lost_device(b: &mut Browser, site: &Site, backend: &str) {
     assert_eq!(after["mean_delta_e"], before["mean_delta_e"]);
     let live = b.eval("specgenLiveAgreement()").unwrap();
     assert_eq!(live["pixels_over"], 0, "{live}");
+}
+
+/// Several frames accumulate with the engine TAA model by default: each pixel
+/// its own set of the library's interleave tile, an exponential history
+/// clipped in YCoCg. The GPU's history matches the library's CPU model of it
+/// (taa::History over the same frames) on the bench and the live scene; α
+/// and γ are controls refused in `specgen eval --taa`'s words; the box
+/// average is a switch, and what it draws differs from TAA inside the glass.
+fn check_taa(gpu: Gpu) {
+    let Some(site) = site() else { return };
+    let _serial = one_at_a_time();
+    let backend = gpu.name();
+    let mut b = browser(site, gpu, (1400, 1000));
+    let query = format!("n=4&method=spectral&frames=4&verify&backend={backend}");
+    let started = std::time::Instant::now();
+    let s = load(&mut b, site, &query);
+    let taa_ms = started.elapsed().as_millis();
+    assert_eq!(s["error"], Value::Null, "{s}");
+    assert_eq!(s["gpu"], Value::Null, "{s}");
+    assert_eq!(s["accumulate"], "taa", "{s}");
+    assert_eq!(s["frames_drawn"], 44, "0.9^44 < 1 %: {s}");
+    let (frame_diff, history) = check_taa_verified(&mut b, &s);
+    eprintln!(
+        "{backend} TAA n=4 frames=4 (44 drawn): {taa_ms} ms to ready, bench: one frame of per-pixel sets GPU vs CPU model {frame_diff:.3e}, the history {history}"
+    );
+    // The controls: the command line's defaults, enabled under TAA.
+    let controls = b
+        .eval("['c-alpha', 'c-gamma', 'c-box'].map((id) => { const e = document.getElementById(id); return e && [e.value, e.disabled, e.checked]; })")
+        .unwrap();
+    assert_eq!(
+        controls,
+        serde_json::json!([
+            ["0.1", false, false],
+            ["1", false, false],
+            ["on", false, false]
+        ])
+    );
+    // A bad α is refused as the command line refuses it; a good one is drawn.
+    set_control(&mut b, "c-alpha", "0");
+    let s = status(&mut b);
+    assert_eq!(
+        s["error"],
+        cli_refusal(&["eval", "--taa", "--alpha", "0"]),
+        "{s}"
+    );
+    set_control(&mut b, "c-alpha", "0.5");
+    let s = status(&mut b);
+    assert_eq!(s["error"], Value::Null, "{s}");
+    assert_eq!(s["frames_drawn"], 7, "0.5^7 < 1 %: {s}");
+    check_taa_verified(&mut b, &s);
+    set_control(&mut b, "c-gamma", "9");
+    let s = status(&mut b);
+    assert_eq!(
+        s["error"],
+        cli_refusal(&["eval", "--taa", "--gamma", "9"]),
+        "{s}"
+    );
+    set_control(&mut b, "c-gamma", "2");
+    let s = status(&mut b);
+    assert_eq!(s["error"], Value::Null, "{s}");
+    let search = b.eval("location.search").unwrap();
+    assert!(
+        search.as_str().unwrap().contains("alpha=0.5&gamma=2"),
+        "{search}"
+    );
+    check_taa_verified(&mut b, &s);
+    // Back to the defaults, keep the picture, then the box average.
+    set_control(&mut b, "c-alpha", "");
+    set_control(&mut b, "c-gamma", "");
+    let taa = status(&mut b);
+    assert_eq!(taa["frames_drawn"], 44, "{taa}");
+    assert_eq!(
+        b.eval("specgenLiveImage().then((a) => { window.taaImage = a; return a.length; })")
+            .unwrap(),
+        512 * 512 * 4
+    );
+    b.eval("(() => { const e = document.getElementById('c-box'); e.checked = true; e.dispatchEvent(new Event('change')); })()")
+        .unwrap();
+    let s = next_render(&mut b, &taa);
+    assert_eq!(s["error"], Value::Null, "{s}");
+    assert_eq!(s["accumulate"], "box", "{s}");
+    assert_eq!(s["frames_drawn"], 4, "{s}");
+    let box_diff = s["gpu_cpu_max_abs_diff"].as_f64().unwrap_or(f64::NAN);
+    assert!(box_diff <= 1e-3, "box: GPU vs CPU model {box_diff}");
+    assert_eq!(
+        b.eval("document.getElementById('c-alpha').disabled")
+            .unwrap(),
+        true,
+        "α is not read by a box average"
+    );
+    // Where the sets differ (inside the glass) the two pictures differ; off
+    // the glass (the rows above the prism's apex) every frame is the
+    // background, which both keep except where variance clipping softens a
+    // region's edge.
+    let apart = b
+        .eval("specgenLiveImage().then((a) => { let inside = 0, same = 0; \
+               for (let y = 0; y < 512; y++) for (let x = 0; x < 512; x++) { let d = 0; \
+                 for (let k = 0; k < 3; k++) { const i = 4 * (512 * y + x) + k; d = Math.max(d, Math.abs(a[i] - taaImage[i])); } \
+                 if (y > 300 && y < 400 && x > 200 && x < 312) inside = Math.max(inside, d); \
+                 if (y < 40 && d <= 1e-6) same++; } \
+               return [inside, same / (40 * 512)]; })")
+        .unwrap();
+    let (inside, same) = (apart[0].as_f64().unwrap(), apart[1].as_f64().unwrap());
+    eprintln!(
+        "{backend} box average (4 frames): bench GPU vs CPU model {box_diff:.3e}; TAA vs box: inside the glass up to {inside:.3e}, above it {:.1} % of pixels within 1e-6",
+        100.0 * same
+    );
+    assert!(
+        inside > 1e-3,
+        "TAA is not the box average inside the glass: {inside}"
+    );
+    assert!(same > 0.8, "off the glass both are the background: {same}");
+    // TAA read from the buffer form (the page's limit for constants at 0).
+    b.eval(&format!(
+        "for (const l of Object.values(specgenLimits)) l.matrices = 0; \
+         history.pushState(null, '', '?n=4&frames=4&method=spectral&verify&backend={backend}'); \
+         window.dispatchEvent(new PopStateEvent('popstate'));"
+    ))
+    .unwrap();
+    let s = next_render(&mut b, &s);
+    assert_eq!(
+        (&s["error"], &s["gpu"]),
+        (&Value::Null, &Value::Null),
+        "{s}"
+    );
+    assert_eq!(
+        (&s["layout"], &s["accumulate"]),
+        (&"buffer".into(), &"taa".into()),
+        "{s}"
+    );
+    let (frame_diff, history) = check_taa_verified(&mut b, &s);
+    eprintln!("{backend} TAA, buffer form: one frame {frame_diff:.3e}, the history {history}");
+    assert_clean(&mut b, &format!("{backend} TAA"));
+}
+
+/// The live render matches the CPU model within 1e-3 on all but one pixel in
+/// this many: a sample landing within rounding of a region's edge may fetch
+/// the texel beside it, which a box average weighs 1/M at that pixel (0.1 %);
+/// under TAA the fetch also moves its neighbours' clipping box, on every frame
+/// it recurs (0.5 %).
+fn live_bound(s: &Value) -> u64 {
+    if s["accumulate"] == "taa" { 200 } else { 1000 }
+}
+
+/// What a verification under TAA promises: one frame of per-pixel sets and
+/// the whole history on the bench within 1e-3 of the CPU model, and the live
+/// render's history within 1e-3 on all but 0.5 % of pixels ([`live_bound`]).
+/// Returns the largest difference and the figures.
+fn check_taa_verified(b: &mut Browser, s: &Value) -> (f64, Value) {
+    let diff = s["gpu_cpu_max_abs_diff"].as_f64().unwrap_or(f64::NAN);
+    assert!(diff <= 1e-3, "TAA: GPU vs CPU model {diff}: {s}");
+    let history = s["taa_history"].clone();
+    assert_eq!(history["pixels_over"], 0, "{s}");
+    assert!(
+        history["frame_max_abs_diff"].as_f64().unwrap() <= diff,
+        "{s}"
+    );
+    let live = b.eval("specgenLiveAgreement()").unwrap();
+    let (over, pixels) = (
+        live["pixels_over"].as_u64().unwrap(),
+        live["pixels"].as_u64().unwrap(),
+    );
+    assert!(
+        pixels > 0 && over * live_bound(s) < pixels,
+        "the live TAA history is not the model's: {live}"
+    );
+    (diff, serde_json::json!({ "bench": history, "live": live }))
+}
+
+#[test]
+fn frames_accumulate_with_taa_by_default_on_webgpu() {
+    check_taa(Gpu::WebGpu);
+}
+
+#[test]
+fn frames_accumulate_with_taa_by_default_on_webgl2() {
+    check_taa(Gpu::WebGl2);
 }
 
 #[test]

@@ -316,6 +316,22 @@ impl Playground {
         self.model(&self.bench(), &texture, true, self.settings.accumulate)
     }
 
+    /// The CPU model of the last of M frames alone under TAA (α = 1: the
+    /// history is the current frame), each pixel its own set of the tile: what
+    /// a verification checks exactly, RGBA f32. Under a box average, or with
+    /// one frame, [`Playground::bench_model`].
+    pub fn bench_frame_model(&self) -> Vec<f32> {
+        let texture = Texture::bench(BENCH_SIZE, BENCH_SIZE);
+        let alone = match self.settings.accumulate {
+            Accumulate::Taa(options) => Accumulate::Taa(TaaOptions {
+                alpha: 1.0,
+                ..options
+            }),
+            Accumulate::Box => Accumulate::Box,
+        };
+        self.model(&self.bench(), &texture, true, alone)
+    }
+
     /// The CPU model of the page's shader on the live scene (texel fetches),
     /// accumulated as the live render is, RGBA f32.
     pub fn live_model(&self) -> Vec<f32> {

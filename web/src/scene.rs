@@ -515,5 +515,17 @@ mod tests {
             }
         }
         assert!(differs > 1e-3, "TAA is not the box average: {differs}");
+        // With α = 1 the history is the last frame alone: frame M − 1, each
+        // pixel its own set (what a verification checks exactly).
+        let alone = Accumulate::Taa(specgen::judge::taa::TaaOptions {
+            alpha: 1.0,
+            ..options
+        });
+        assert_eq!(drawn_frames(alone, 4), 4);
+        let frame = shader_model(&frames, tile, alone, &o, &view, &tex, true);
+        for i in 0..32 * 24 {
+            let p = &pictures[tile.set(3, i % 32, i / 32, 4)];
+            assert_eq!(frame[4 * i..4 * i + 3], p[4 * i..4 * i + 3], "pixel {i}");
+        }
     }
 }

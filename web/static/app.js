@@ -19,8 +19,11 @@ const status = {
   error: null,
   gpu: null,
   layout: null,
+  accumulate: null,
+  frames_drawn: null,
   mean_delta_e: null,
   gpu_cpu_max_abs_diff: null,
+  taa_history: null,
   renders: 0,
 };
 
@@ -35,7 +38,7 @@ const CODE_PANEL_MAX_BYTES = 2 * 1024 * 1024;
 /// Longest part of an address key the page quotes, as the library cuts values.
 const QUOTED_CHARS = 40;
 
-const GROUPS = { constants: 'Constants', output: 'Code panel', scene: 'Scene', page: 'Page' };
+const GROUPS = { constants: 'Constants', output: 'Code panel', scene: 'Scene', frames: 'Accumulating frames', page: 'Page' };
 const EMPTY_CHOICE = { cmf: "(the method's)", material: '(none: the model)', medium: "(the material's)" };
 const PLACEHOLDER = {
   ior: "(the medium's)", abbe: "(the medium's)", 'gltf-dispersion': '(use Abbe)',
@@ -282,6 +285,22 @@ function usesBuffer(summary) {
   return summary.matrices > LIMITS[renderer.name].matrices;
 }
 
+/// How the frames of `summary` are accumulated: TAA (per-pixel sets and the
+/// engine's history) or the running box average.
+function accumulation(summary) {
+  return {
+    taa: summary.accumulate === 'taa' && summary.frames > 1,
+    alpha: summary.alpha,
+    gamma: summary.gamma,
+    sets: summary.frames,
+  };
+}
+
+/// The library's interleave tile, as the renderers take it.
+function tile(summary) {
+  return { width: summary.tile_width, height: summary.tile_height, texels: playground.tile() };
+}
+
 function optics(summary) {
   const gltf = summary.gltf_dispersion !== null;
   return { ior: summary.ior, dispersion: gltf ? summary.gltf_dispersion : summary.abbe, gltf };
@@ -298,14 +317,14 @@ function refusal(summary) {
   const perFrame = soft.secondsPerFrame + (usesBuffer(summary)
     ? soft.secondsPerBufferSample * summary.samples
     : soft.secondsPerMatrix * summary.matrices);
-  const seconds = summary.frames * perFrame;
+  const seconds = summary.drawn_frames * perFrame;
   if (renderer.software && soft.frameSeconds && perFrame > soft.frameSeconds) {
     return `The live render is not drawn: ${renderer.adapter} rasterises on the CPU, and one frame of ${table} ` +
       `would hold the page for about ${perFrame.toFixed(1)} s (${renderer.name} draws on the page's own thread). ` +
       'The CPU model of the shader is shown instead; the code, plot and truth are complete.';
   }
   if (renderer.software && seconds > soft.budgetSeconds) {
-    return `The live render is not drawn: ${renderer.adapter} rasterises on the CPU, and ${table} over ${summary.frames} ` +
+    return `The live render is not drawn: ${renderer.adapter} rasterises on the CPU, and ${table} over ${summary.drawn_frames} ` +
       `frames would take about ${Math.round(seconds)} s there. The CPU model of the shader is shown instead; the code, plot and truth are complete.`;
   }
   return null;
@@ -317,16 +336,18 @@ function refusal(summary) {
 async function drawLive(summary, mine) {
   renderer.destroy(liveScene);
   liveScene = renderer.scene(playground.background_width(), summary.size,
-    playground.background(), summary.size, playground.view());
+    playground.background(), summary.size, playground.view(), tile(summary));
   liveScene.toSrgb = playground.display_matrix();
-  const m = summary.frames;
+  const m = summary.drawn_frames;
+  const how = accumulation(summary);
+  const kind = how.taa ? `TAA, α = ${how.alpha}, γ = ${how.gamma}` : 'box average';
   const perTick = Math.max(1, Math.ceil(m / 30));
   for (let first = 0; first < m; first += perTick) {
     const count = Math.min(perTick, m - first);
-    renderer.frames(liveScene, optics(summary), first, count, false);
+    renderer.frames(liveScene, optics(summary), first, count, false, how);
     await renderer.show(liveScene, $('live'));
     if (mine !== generation) return 'superseded';
-    $('accumulated').textContent = m > 1 ? `${first + count} of ${m} frames accumulated` : '';
+    $('accumulated').textContent = m > 1 ? `${first + count} of ${m} frames accumulated (${kind})` : '';
     if (m > 1) progress(`drawing: ${first + count} of ${m} frames`);
     if (first + count < m) {
       await nextFrame();
@@ -338,19 +359,47 @@ async function drawLive(summary, mine) {
   return mine === generation ? 'done' : 'superseded';
 }
 
-/// Render the bench on the GPU into a float target and compare it with the
-/// library's CPU model of the same shader.
-async function verify(summary) {
+/// Draw `count` frames of the bench as `how` says and read them back.
+async function drawBench(summary, count, how) {
   const size = summary.bench_size;
-  const bench = renderer.scene(size, size, playground.bench_background(), size, playground.bench_view());
+  const bench = renderer.scene(size, size, playground.bench_background(), size, playground.bench_view(), tile(summary));
   try {
-    renderer.frames(bench, optics(summary), 0, summary.frames, true);
-    const gpu = await renderer.read(bench);
-    const cpu = playground.bench_model();
-    return Playground.max_abs_diff(gpu, cpu);
+    renderer.frames(bench, optics(summary), 0, count, true, how);
+    return await renderer.read(bench);
   } finally {
     renderer.destroy(bench);
   }
+}
+
+/// How far `gpu` is from `cpu`: the largest difference, and the pixels
+/// beyond 1e-3.
+function agreement(gpu, cpu) {
+  let over = 0;
+  for (let i = 0; i < gpu.length; i += 4) {
+    const d = Math.max(Math.abs(gpu[i] - cpu[i]), Math.abs(gpu[i + 1] - cpu[i + 1]), Math.abs(gpu[i + 2] - cpu[i + 2]));
+    if (!(d <= 1e-3)) over++;
+  }
+  return { max_abs_diff: Playground.max_abs_diff(gpu, cpu), pixels_over: over, pixels: gpu.length / 4 };
+}
+
+/// Render the bench on the GPU into a float target and compare it with the
+/// library's CPU model of the same shader. Returns the largest difference
+/// and, under TAA, what was compared: the last of M frames alone (each pixel
+/// its own set, through the resolve pass with α = 1) and the whole history
+/// after the frames the live render draws (null otherwise). The largest
+/// difference is the larger of the two.
+async function verify(summary) {
+  const how = accumulation(summary);
+  if (!how.taa) {
+    const gpu = await drawBench(summary, summary.drawn_frames, how);
+    return { diff: Playground.max_abs_diff(gpu, playground.bench_model()), history: null };
+  }
+  const frame = await drawBench(summary, summary.frames, { ...how, alpha: 1 });
+  const frameDiff = Playground.max_abs_diff(frame, playground.bench_frame_model());
+  const history = agreement(await drawBench(summary, summary.drawn_frames, how), playground.bench_model());
+  history.frame_max_abs_diff = frameDiff;
+  history.frames = summary.drawn_frames;
+  return { diff: Math.max(frameDiff, history.max_abs_diff), history };
 }
 
 // ------------------------------------------------------------ one change
@@ -463,7 +512,7 @@ async function refresh({ runVerify = false, fromAddress = false } = {}) {
     }
     if (mine !== generation) return;
     if (!gpuNote) {
-      progress(summary.frames > 1 ? `drawing: 0 of ${summary.frames} frames` : 'drawing…');
+      progress(summary.frames > 1 ? `drawing: 0 of ${summary.drawn_frames} frames` : 'drawing…');
       const result = await drawLive(summary, mine);
       if (result === 'superseded') return;
       if (result === 'cancelled') {
@@ -499,12 +548,15 @@ async function refresh({ runVerify = false, fromAddress = false } = {}) {
   $('timings').dataset.gpuMs = drawn ? (t1 - t0).toFixed(3) : '';
   $('timings').dataset.cpuMs = (t3 - t2).toFixed(3);
   let diff = null;
+  let history = null;
   if (drawn && (runVerify || summary.verify)) {
     progress('verifying…');
-    diff = await verify(summary);
+    ({ diff, history } = await verify(summary));
     if (mine !== generation) return;
     $('verified').textContent = `GPU vs CPU model on the bench: largest difference ${diff.toExponential(3)}` +
-      (diff <= 1e-3 ? ' (within 1e-3)' : ' (MORE than 1e-3)');
+      (diff <= 1e-3 ? ' (within 1e-3)' : ' (MORE than 1e-3)') +
+      (history === null ? '' : `: one frame of per-pixel sets ${history.frame_max_abs_diff.toExponential(3)}, ` +
+        `the TAA history after ${history.frames} frames ${history.max_abs_diff.toExponential(3)}`);
   } else if (runVerify) {
     $('verified').textContent = 'Nothing to verify: the live render was not drawn on the GPU.';
   }
@@ -515,8 +567,11 @@ async function refresh({ runVerify = false, fromAddress = false } = {}) {
     error: summary.ok ? null : summary.error,
     gpu: gpuNote,
     layout: drawn ? (usesBuffer(summary) ? 'buffer' : 'constants') : null,
+    accumulate: drawn && summary.frames > 1 ? summary.accumulate : null,
+    frames_drawn: drawn ? summary.drawn_frames : null,
     mean_delta_e: stats.mean,
     gpu_cpu_max_abs_diff: diff,
+    taa_history: history,
     renders: status.renders + 1,
   });
 }
@@ -571,16 +626,11 @@ async function start() {
 /// the shader on the live scene: the largest difference and how many pixels
 /// differ by more than 1e-3 (a sample landing within float rounding of a
 /// region's edge may fetch the texel beside it). For tests and the curious.
-window.specgenLiveAgreement = async () => {
-  const gpu = await renderer.read(liveScene);
-  const cpu = playground.live_model();
-  let over = 0;
-  for (let i = 0; i < gpu.length; i += 4) {
-    const d = Math.max(Math.abs(gpu[i] - cpu[i]), Math.abs(gpu[i + 1] - cpu[i + 1]), Math.abs(gpu[i + 2] - cpu[i + 2]));
-    if (!(d <= 1e-3)) over++;
-  }
-  return { max_abs_diff: Playground.max_abs_diff(gpu, cpu), pixels_over: over, pixels: gpu.length / 4 };
-};
+window.specgenLiveAgreement = async () => agreement(await renderer.read(liveScene), playground.live_model());
+
+/// The live render's float target as read back (RGBA f32, rows from the
+/// top): for tests that compare two ways of accumulating.
+window.specgenLiveImage = async () => renderer.read(liveScene);
 
 /// Compile the current table's shader on this backend without drawing: null
 /// when it compiles, else the compiler's words. For tests and for checking

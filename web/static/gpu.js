@@ -4,16 +4,25 @@
 // helper, deflects the ray through the prism by that IOR, fetches the
 // background where it lands and combines the N fetches with the emitted
 // combination (the K_n, clamped at 0). Frames of a temporal sequence are
-// accumulated into a float target, a running average as TAA keeps one.
+// accumulated into a float target, by default as an engine's TAA does: each
+// pixel draws its own set, (frame + tile[y % H][x % W]) % M with the library's
+// interleave tile, into a target of its own, and a resolve pass keeps an
+// exponential history clipped toward each pixel's 3x3 neighbourhood in YCoCg
+// (specgen::judge::taa's model, the picture wrapped at its edges); or, with
+// `box`, as a running average of frames 0 .. M-1, the whole screen drawing
+// one set per frame.
 //
 // Inputs (all RGBA float textures, read texel by texel):
 //   background: linear sRGB, rows repeat across the width;
 //   view:       per pixel, x = where the undeflected ray meets the background
 //               (pixels along the row), y = the prism's deflection per unit of
 //               (n - 1), 0 off the glass;
-//   previous:   the running average so far.
+//   previous:   the running average so far;
+//   tile:       the interleave tile, one offset per texel (x).
 // Uniforms: ior, abbe (or glTF dispersion), frame, weight = 1 / (frame + 1),
-// linear (1: mix the two nearest texels, as the verification bench does).
+// linear (1: mix the two nearest texels, as the verification bench does),
+// sets (M), per_pixel (1: draw each pixel's own set and write the frame
+// alone, for the resolve pass).
 
 const WGSL_MAIN = (n, framed, gltf) => `
 struct Params {
@@ -23,13 +32,14 @@ struct Params {
     weight: f32,
     linear: u32,
     row_width: u32,
-    pad1: u32,
-    pad2: u32,
+    sets: u32,
+    per_pixel: u32,
 };
 @group(0) @binding(0) var<uniform> P: Params;
 @group(0) @binding(1) var background: texture_2d<f32>;
 @group(0) @binding(2) var view: texture_2d<f32>;
 @group(0) @binding(3) var previous: texture_2d<f32>;
+@group(0) @binding(4) var tile: texture_2d<f32>;
 
 @vertex
 fn playground_vertex(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
@@ -62,14 +72,94 @@ fn playground_fetch(p: f32, y: i32) -> vec3<f32> {
 fn playground_fragment(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     let xy = vec2<i32>(position.xy);
     let v = textureLoad(view, xy, 0);
+    var frame_set = P.frame;
+    if (P.per_pixel == 1u) {
+        let size = vec2<i32>(textureDimensions(tile));
+        let t = u32(textureLoad(tile, vec2<i32>(xy.x % size.x, xy.y % size.y), 0).x);
+        frame_set = (P.frame % P.sets + t) % P.sets;
+    }
     var s: array<vec3<f32>, ${n}>;
     for (var n = 0u; n < ${n}u; n++) {
-        let ior_n = ${gltf ? 'specgen_ior_gltf' : 'specgen_ior'}(P.ior, P.dispersion, ${framed ? 'P.frame, ' : ''}n);
+        let ior_n = ${gltf ? 'specgen_ior_gltf' : 'specgen_ior'}(P.ior, P.dispersion, ${framed ? 'frame_set, ' : ''}n);
         s[n] = playground_fetch(v.x + v.y * (ior_n - 1.0), xy.y);
     }
-    let c = specgen_combine(${framed ? 'P.frame, ' : ''}s);
+    let c = specgen_combine(${framed ? 'frame_set, ' : ''}s);
+    if (P.per_pixel == 1u) {
+        return vec4<f32>(c, 1.0);
+    }
     let before = textureLoad(previous, xy, 0).rgb;
     return vec4<f32>(before + (c - before) * P.weight, 1.0);
+}
+`;
+
+// The TAA resolve (specgen::judge::taa::History): the history rectified by
+// variance clipping against the current frame's 3x3 neighbourhood (wrapped at
+// the picture's edges) in YCoCg, moved toward the mean mu until it lies within
+// mu +- gamma sigma, then mixed with the current frame by alpha. On the first
+// frame the history is the frame itself. sigma is the neighbourhood's
+// population standard deviation, sqrt(mean((q - mu)^2)): the model's
+// sqrt(mean(q^2) - mu^2), summed about the mean so that f32 keeps it where a
+// channel hardly varies (luma often does: 0.25 - 0.25 leaves nothing of a
+// variance of 1e-7 in f32).
+const WGSL_RESOLVE = `
+struct Resolve {
+    alpha: f32,
+    gamma: f32,
+    first: u32,
+    pad: u32,
+};
+@group(0) @binding(0) var<uniform> R: Resolve;
+@group(0) @binding(1) var current: texture_2d<f32>;
+@group(0) @binding(2) var history: texture_2d<f32>;
+
+@vertex
+fn resolve_vertex(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+    let corners = array<vec2<f32>, 3>(vec2<f32>(-1.0, -1.0), vec2<f32>(3.0, -1.0), vec2<f32>(-1.0, 3.0));
+    return vec4<f32>(corners[i], 0.0, 1.0);
+}
+
+fn to_ycocg(c: vec3<f32>) -> vec3<f32> {
+    return vec3<f32>(0.25 * c.r + 0.5 * c.g + 0.25 * c.b, 0.5 * c.r - 0.5 * c.b, -0.25 * c.r + 0.5 * c.g - 0.25 * c.b);
+}
+
+fn from_ycocg(v: vec3<f32>) -> vec3<f32> {
+    return vec3<f32>(v.x + v.y - v.z, v.x + v.z, v.x - v.y - v.z);
+}
+
+@fragment
+fn resolve_fragment(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
+    let size = vec2<i32>(textureDimensions(current));
+    let xy = vec2<i32>(position.xy);
+    var cells: array<vec3<f32>, 9>;
+    var sum = vec3<f32>(0.0);
+    for (var i = 0; i < 9; i++) {
+        let q = to_ycocg(textureLoad(current, (xy + vec2<i32>(i % 3 - 1, i / 3 - 1) + size) % size, 0).rgb);
+        cells[i] = q;
+        sum += q;
+    }
+    let mean = sum / 9.0;
+    var squares = vec3<f32>(0.0);
+    for (var i = 0; i < 9; i++) {
+        let e = cells[i] - mean;
+        squares += e * e;
+    }
+    let c = textureLoad(current, xy, 0).rgb;
+    var h = c;
+    if (R.first == 0u) {
+        h = textureLoad(history, xy, 0).rgb;
+    }
+    let extent = R.gamma * sqrt(squares / 9.0);
+    var y = to_ycocg(h);
+    let d = abs(y - mean);
+    // How many extents the history lies from the mean along its worst
+    // channel (a channel at the mean counts 0); beyond 1 it is pulled back.
+    let r = select(d / max(extent, vec3<f32>(1e-30)), vec3<f32>(0.0), d == vec3<f32>(0.0));
+    let reach = max(r.x, max(r.y, r.z));
+    if (reach > 1.0) {
+        y = mean + (y - mean) / reach;
+    }
+    h = from_ycocg(y);
+    return vec4<f32>((1.0 - R.alpha) * h + R.alpha * c, 1.0);
 }
 `;
 
@@ -109,9 +199,12 @@ uniform int uFrame;
 uniform float uWeight;
 uniform int uLinear;
 uniform int uRowWidth;
+uniform int uSets;
+uniform int uPerPixel;
 uniform sampler2D uBackground;
 uniform sampler2D uView;
 uniform sampler2D uPrevious;
+uniform sampler2D uTile;
 out vec4 outColour;
 
 // Background rows repeat every uRowWidth texels; rows wider than the
@@ -139,12 +232,22 @@ void main() {
     // row is the model's row; the display pass turns the picture upright.
     ivec2 xy = ivec2(gl_FragCoord.xy);
     vec4 v = texelFetch(uView, xy, 0);
+    int frameSet = uFrame;
+    if (uPerPixel == 1) {
+        ivec2 size = textureSize(uTile, 0);
+        int t = int(texelFetch(uTile, ivec2(xy.x % size.x, xy.y % size.y), 0).x);
+        frameSet = (uFrame % uSets + t) % uSets;
+    }
     vec3 s[${n}];
     for (int n = 0; n < ${n}; n++) {
-        float iorN = ${gltf ? 'specgenIorGltf' : 'specgenIor'}(uIor, uDispersion, ${framed ? 'uFrame, ' : ''}n);
+        float iorN = ${gltf ? 'specgenIorGltf' : 'specgenIor'}(uIor, uDispersion, ${framed ? 'frameSet, ' : ''}n);
         s[n] = playgroundFetch(v.x + v.y * (iorN - 1.0), xy.y);
     }
-    vec3 c = specgenCombine(${framed ? 'uFrame, ' : ''}s);
+    vec3 c = specgenCombine(${framed ? 'frameSet, ' : ''}s);
+    if (uPerPixel == 1) {
+        outColour = vec4(c, 1.0);
+        return;
+    }
     vec3 before = texelFetch(uPrevious, xy, 0).rgb;
     outColour = vec4(before + (c - before) * uWeight, 1.0);
 }
@@ -154,6 +257,51 @@ const GLSL_VERTEX = `#version 300 es
 void main() {
     vec2 corners[3] = vec2[](vec2(-1.0, -1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0));
     gl_Position = vec4(corners[gl_VertexID], 0.0, 1.0);
+}
+`;
+
+// The same resolve as WGSL_RESOLVE (sigma summed about the mean likewise).
+const GLSL_RESOLVE = GLSL_HEAD + `
+uniform float uAlpha;
+uniform float uGamma;
+uniform int uFirst;
+uniform sampler2D uCurrent;
+uniform sampler2D uHistory;
+out vec4 outColour;
+vec3 toYcocg(vec3 c) {
+    return vec3(0.25 * c.r + 0.5 * c.g + 0.25 * c.b, 0.5 * c.r - 0.5 * c.b, -0.25 * c.r + 0.5 * c.g - 0.25 * c.b);
+}
+vec3 fromYcocg(vec3 v) {
+    return vec3(v.x + v.y - v.z, v.x + v.z, v.x - v.y - v.z);
+}
+void main() {
+    ivec2 size = textureSize(uCurrent, 0);
+    ivec2 xy = ivec2(gl_FragCoord.xy);
+    vec3 cells[9];
+    vec3 sum = vec3(0.0);
+    for (int i = 0; i < 9; i++) {
+        vec3 q = toYcocg(texelFetch(uCurrent, (xy + ivec2(i % 3 - 1, i / 3 - 1) + size) % size, 0).rgb);
+        cells[i] = q;
+        sum += q;
+    }
+    vec3 mean = sum / 9.0;
+    vec3 squares = vec3(0.0);
+    for (int i = 0; i < 9; i++) {
+        vec3 e = cells[i] - mean;
+        squares += e * e;
+    }
+    vec3 c = texelFetch(uCurrent, xy, 0).rgb;
+    vec3 h = uFirst == 1 ? c : texelFetch(uHistory, xy, 0).rgb;
+    vec3 extent = uGamma * sqrt(squares / 9.0);
+    vec3 y = toYcocg(h);
+    vec3 d = abs(y - mean);
+    vec3 r = mix(d / max(extent, vec3(1e-30)), vec3(0.0), equal(d, vec3(0.0)));
+    float reach = max(r.x, max(r.y, r.z));
+    if (reach > 1.0) {
+        y = mean + (y - mean) / reach;
+    }
+    h = fromYcocg(y);
+    outColour = vec4((1.0 - uAlpha) * h + uAlpha * c, 1.0);
 }
 `;
 
@@ -258,9 +406,22 @@ export class WebGpuRenderer {
     this.layout = device.createBindGroupLayout({
       entries: [
         { binding: 0, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
-        tex(1), tex(2), tex(3),
+        tex(1), tex(2), tex(3), tex(4),
       ],
     });
+    this.resolveLayout = device.createBindGroupLayout({
+      entries: [
+        { binding: 0, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
+        tex(1), tex(2),
+      ],
+    });
+    const resolve = device.createShaderModule({ code: WGSL_RESOLVE });
+    this.resolve = device.createRenderPipeline({
+      layout: device.createPipelineLayout({ bindGroupLayouts: [this.resolveLayout] }),
+      vertex: { module: resolve, entryPoint: 'resolve_vertex' },
+      fragment: { module: resolve, entryPoint: 'resolve_fragment', targets: [{ format: 'rgba32float' }] },
+    });
+    this.resolveUniforms = device.createBuffer({ size: 16, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.dataLayout = device.createBindGroupLayout({
       entries: [{ binding: 0, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'read-only-storage' } }],
     });
@@ -336,8 +497,10 @@ export class WebGpuRenderer {
   }
 
   /// A scene: the background (rows `rowWidth` wide, folded as the library
-  /// folds them) and view textures, and two float targets.
-  scene(rowWidth, height, background, width, view) {
+  /// folds them), view and interleave tile (`{ width, height, texels }`)
+  /// textures, two float targets (the picture) and one for the current frame
+  /// under TAA.
+  scene(rowWidth, height, background, width, view, tile) {
     const target = GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC;
     const [w, h] = folded(rowWidth, height);
     return {
@@ -346,18 +509,22 @@ export class WebGpuRenderer {
       rowWidth,
       background: this.texture(w, h, background),
       view: this.texture(width, height, view),
+      tile: this.texture(tile.width, tile.height, tile.texels),
       targets: [this.texture(width, height, null, target), this.texture(width, height, null, target)],
+      current: this.texture(width, height, null, target),
       latest: 0,
     };
   }
 
   destroy(scene) {
     if (!scene) return;
-    for (const t of [scene.background, scene.view, ...scene.targets]) t.destroy();
+    for (const t of [scene.background, scene.view, scene.tile, ...scene.targets, scene.current]) t.destroy();
   }
 
-  /// Accumulate frames `first` .. `first + count - 1` of the sequence.
-  frames(scene, optics, first, count, linear) {
+  /// Accumulate frames `first` .. `first + count - 1` of the sequence, as
+  /// `how` says: `{ taa, alpha, gamma, sets }` (TAA when `taa`, else the
+  /// running box average).
+  frames(scene, optics, first, count, linear, how) {
     const device = this.device;
     for (let f = first; f < first + count; f++) {
       const values = new ArrayBuffer(32);
@@ -369,6 +536,8 @@ export class WebGpuRenderer {
       floats[3] = 1 / (f + 1);
       ints[4] = linear ? 1 : 0;
       ints[5] = scene.rowWidth;
+      ints[6] = how.sets;
+      ints[7] = how.taa ? 1 : 0;
       device.queue.writeBuffer(this.uniforms, 0, values);
       const from = scene.targets[scene.latest];
       const to = scene.targets[1 - scene.latest];
@@ -379,17 +548,41 @@ export class WebGpuRenderer {
           { binding: 1, resource: scene.background.createView() },
           { binding: 2, resource: scene.view.createView() },
           { binding: 3, resource: from.createView() },
+          { binding: 4, resource: scene.tile.createView() },
         ],
       });
       const encoder = device.createCommandEncoder();
       const pass = encoder.beginRenderPass({
-        colorAttachments: [{ view: to.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
+        colorAttachments: [{ view: (how.taa ? scene.current : to).createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
       });
       pass.setPipeline(this.pipeline);
       pass.setBindGroup(0, group);
       if (this.dataGroup) pass.setBindGroup(1, this.dataGroup);
       pass.draw(3);
       pass.end();
+      if (how.taa) {
+        const resolveValues = new ArrayBuffer(16);
+        const resolveFloats = new Float32Array(resolveValues);
+        resolveFloats[0] = how.alpha;
+        resolveFloats[1] = how.gamma;
+        new Uint32Array(resolveValues)[2] = f === 0 ? 1 : 0;
+        device.queue.writeBuffer(this.resolveUniforms, 0, resolveValues);
+        const resolveGroup = device.createBindGroup({
+          layout: this.resolveLayout,
+          entries: [
+            { binding: 0, resource: { buffer: this.resolveUniforms } },
+            { binding: 1, resource: scene.current.createView() },
+            { binding: 2, resource: from.createView() },
+          ],
+        });
+        const resolvePass = encoder.beginRenderPass({
+          colorAttachments: [{ view: to.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
+        });
+        resolvePass.setPipeline(this.resolve);
+        resolvePass.setBindGroup(0, resolveGroup);
+        resolvePass.draw(3);
+        resolvePass.end();
+      }
       device.queue.submit([encoder.finish()]);
       scene.latest = 1 - scene.latest;
     }
@@ -511,6 +704,7 @@ export class WebGl2Renderer {
     });
     this.vertex = this.compile(gl.VERTEX_SHADER, GLSL_VERTEX);
     this.display = this.link(this.compile(gl.FRAGMENT_SHADER, GLSL_DISPLAY));
+    this.resolve = this.link(this.compile(gl.FRAGMENT_SHADER, GLSL_RESOLVE));
     this.vao = gl.createVertexArray();
     this.framebuffer = gl.createFramebuffer();
     this.program_ = null;
@@ -576,7 +770,7 @@ export class WebGl2Renderer {
     return t;
   }
 
-  scene(rowWidth, height, background, width, view) {
+  scene(rowWidth, height, background, width, view, tile) {
     const [w, h] = folded(rowWidth, height);
     return {
       width,
@@ -584,14 +778,16 @@ export class WebGl2Renderer {
       rowWidth,
       background: this.texture(w, h, background),
       view: this.texture(width, height, view),
+      tile: this.texture(tile.width, tile.height, tile.texels),
       targets: [this.texture(width, height, null), this.texture(width, height, null)],
+      current: this.texture(width, height, null),
       latest: 0,
     };
   }
 
   destroy(scene) {
     if (!scene) return;
-    for (const t of [scene.background, scene.view, ...scene.targets]) this.gl.deleteTexture(t);
+    for (const t of [scene.background, scene.view, scene.tile, ...scene.targets, scene.current]) this.gl.deleteTexture(t);
   }
 
   bind(unit, texture, program, name) {
@@ -601,34 +797,56 @@ export class WebGl2Renderer {
     gl.uniform1i(gl.getUniformLocation(program, name), unit);
   }
 
-  frames(scene, optics, first, count, linear) {
+  /// As WebGpuRenderer.frames. The page's shader samples units 0-4, the
+  /// resolve 5 and 6, so that no pass samples the target it draws into.
+  frames(scene, optics, first, count, linear, how) {
     const gl = this.gl;
     const p = this.program_;
-    gl.useProgram(p);
+    const r = this.resolve;
     gl.bindVertexArray(this.vao);
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.framebuffer);
     gl.viewport(0, 0, scene.width, scene.height);
+    if (how.taa) {
+      gl.useProgram(r);
+      gl.uniform1f(gl.getUniformLocation(r, 'uAlpha'), how.alpha);
+      gl.uniform1f(gl.getUniformLocation(r, 'uGamma'), how.gamma);
+      this.bind(5, scene.current, r, 'uCurrent');
+    }
+    gl.useProgram(p);
     const at = (name) => gl.getUniformLocation(p, name);
     gl.uniform1f(at('uIor'), optics.ior);
     gl.uniform1f(at('uDispersion'), optics.dispersion);
     gl.uniform1i(at('uLinear'), linear ? 1 : 0);
     gl.uniform1i(at('uRowWidth'), scene.rowWidth);
+    gl.uniform1i(at('uSets'), how.sets);
+    gl.uniform1i(at('uPerPixel'), how.taa ? 1 : 0);
     this.bind(0, scene.background, p, 'uBackground');
     this.bind(1, scene.view, p, 'uView');
     if (this.dataTexture) this.bind(3, this.dataTexture, p, 'specgenTable');
+    this.bind(4, scene.tile, p, 'uTile');
     for (let f = first; f < first + count; f++) {
       const from = scene.targets[scene.latest];
       const to = scene.targets[1 - scene.latest];
-      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, to, 0);
+      gl.useProgram(p);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, how.taa ? scene.current : to, 0);
       this.bind(2, from, p, 'uPrevious');
       gl.uniform1i(at('uFrame'), f);
       gl.uniform1f(at('uWeight'), 1 / (f + 1));
       gl.drawArrays(gl.TRIANGLES, 0, 3);
+      if (how.taa) {
+        gl.useProgram(r);
+        gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, to, 0);
+        this.bind(6, from, r, 'uHistory');
+        gl.uniform1i(gl.getUniformLocation(r, 'uFirst'), f === 0 ? 1 : 0);
+        gl.drawArrays(gl.TRIANGLES, 0, 3);
+      }
       scene.latest = 1 - scene.latest;
     }
     // Leave no target bound to a texture unit it might be drawn into next.
-    gl.activeTexture(gl.TEXTURE2);
-    gl.bindTexture(gl.TEXTURE_2D, null);
+    for (const unit of [2, 5, 6]) {
+      gl.activeTexture(gl.TEXTURE0 + unit);
+      gl.bindTexture(gl.TEXTURE_2D, null);
+    }
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   }
 
