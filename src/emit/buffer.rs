@@ -176,22 +176,39 @@ pub fn write_buffer_frames(
     write_buffer(out, frames, options, language)
 }
 
-/// How one language declares and reads the data. `{L}`, `{M}`, `{N}`,
-/// `{T}` stand for the entries, frames, samples and texels per row.
+/// What a language's buffer-form code is written with.
+struct Fill<'a> {
+    /// Entries, M·N.
+    l: usize,
+    /// Frames.
+    m: usize,
+    /// Samples per frame.
+    n: usize,
+    /// Texels per row of the GLSL texture.
+    t: usize,
+    /// The helpers' frame parameter, or nothing for one frame.
+    frame: &'a str,
+    /// The entry an IOR helper reads.
+    index: &'a str,
+    /// The first entry of the frame drawn.
+    first: &'a str,
+    /// The comment above the glTF IOR helper.
+    gltf: &'a str,
+}
+
+/// How one language declares and reads the data.
 struct Language {
     dialect: Dialect,
     /// The counts, the declaration of the data and its two readers.
-    reader: &'static str,
-    /// The two IOR helpers; `{frame}` is the frame parameter (or nothing),
-    /// `{index}` the entry read.
-    ior: &'static str,
+    reader: fn(&Fill) -> String,
+    /// The two IOR helpers.
+    ior: fn(&Fill) -> String,
     /// The frame parameter of the helpers with several frames.
     frame_parameter: &'static str,
     /// The first entry of the only frame, as an index.
     zero: &'static str,
-    /// The combination helper, with `{frame}`, and `{first}` the first entry
-    /// of the frame drawn.
-    combine: &'static str,
+    /// The combination helper.
+    combine: fn(&Fill) -> String,
     /// The per-pixel set tile and its helper, as the constant form spells them.
     set: &'static SetSpelling,
 }
@@ -199,71 +216,93 @@ struct Language {
 const WGSL: Language = Language {
     dialect: Dialect {
         offsets: "specgen_table.offsets",
-        term: "specgen_table.K[{k}] * s[{n}]",
+        term: |k, n| format!("specgen_table.K[{k}] * s[{n}]"),
         orientation: "K[n] is mat3x3<f32>, read from the storage buffer (its columns); K[n] * s is the row-major product.",
         frames: "SPECGEN_FRAMES",
         samples: "SPECGEN_SAMPLES",
-        count: "const {name}: u32 = {value};",
+        count: |name, value| format!("const {name}: u32 = {value};"),
     },
-    reader: "\
-const SPECGEN_FRAMES: u32 = {M};
-const SPECGEN_SAMPLES: u32 = {N};
-const SPECGEN_ENTRIES: u32 = {L};
-// The table's data (specgen --data FILE) in a storage buffer of at least 52 * {L} bytes:
+    reader: |f| {
+        format!(
+            "\
+const SPECGEN_FRAMES: u32 = {m};
+const SPECGEN_SAMPLES: u32 = {n};
+const SPECGEN_ENTRIES: u32 = {l};
+// The table's data (specgen --data FILE) in a storage buffer of at least 52 * {l} bytes:
 // K_i's columns padded to 16 bytes each, then the offsets (docs/shaders.md, \"The buffer form\").
 // Set the group and binding to your pipeline's layout.
-struct SpecgenTable {
-    K: array<mat3x3<f32>, {L}>,
-    offsets: array<f32, {L}>,
-}
+struct SpecgenTable {{
+    K: array<mat3x3<f32>, {l}>,
+    offsets: array<f32, {l}>,
+}}
 @group(0) @binding(0) var<storage, read> specgen_table: SpecgenTable;
 // Entry i = f * SPECGEN_SAMPLES + n of K and of the offsets.
-fn specgen_k(i: u32) -> mat3x3<f32> {
+fn specgen_k(i: u32) -> mat3x3<f32> {{
     return specgen_table.K[i];
-}
-fn specgen_offset(i: u32) -> f32 {
+}}
+fn specgen_offset(i: u32) -> f32 {{
     return specgen_table.offsets[i];
-}
+}}
 ",
-    ior: "\
-fn specgen_ior(base_ior: f32, abbe: f32, {frame}n: u32) -> f32 {
+            l = f.l,
+            m = f.m,
+            n = f.n
+        )
+    },
+    ior: |f| {
+        format!(
+            "\
+fn specgen_ior(base_ior: f32, abbe: f32, {frame}n: u32) -> f32 {{
     return base_ior + (base_ior - 1.0) / abbe * specgen_offset({index});
-}
-{gltf}fn specgen_ior_gltf(base_ior: f32, dispersion: f32, {frame}n: u32) -> f32 {
+}}
+{gltf}fn specgen_ior_gltf(base_ior: f32, dispersion: f32, {frame}n: u32) -> f32 {{
     return base_ior + (base_ior - 1.0) * (dispersion / 20.0) * specgen_offset({index});
-}
+}}
 ",
+            frame = f.frame,
+            index = f.index,
+            gltf = f.gltf
+        )
+    },
     frame_parameter: "frame: u32, ",
     zero: "0u",
-    combine: "\
-fn specgen_combine({frame}s: array<vec3<f32>, {N}>) -> vec3<f32> {
+    combine: |f| {
+        format!(
+            "\
+fn specgen_combine({frame}s: array<vec3<f32>, {n}>) -> vec3<f32> {{
     let first = {first};
     var seen = s;
     var c = vec3<f32>(0.0);
-    for (var n = 0u; n < SPECGEN_SAMPLES; n++) {
+    for (var n = 0u; n < SPECGEN_SAMPLES; n++) {{
         c += specgen_k(first + n) * seen[n];
-    }
+    }}
     return max(c, vec3<f32>(0.0));
-}
+}}
 ",
+            n = f.n,
+            frame = f.frame,
+            first = f.first
+        )
+    },
     set: &super::wgsl::SET,
 };
 
 const GLSL: Language = Language {
     dialect: Dialect {
         offsets: "offsets",
-        term: "K[{k}] * s[{n}]",
+        term: |k, n| format!("K[{k}] * s[{n}]"),
         orientation: "K[n] is mat3, read from the texture by specgenK(n) (its columns); K[n] * s is the row-major product.",
         frames: "SPECGEN_FRAMES",
         samples: "SPECGEN_SAMPLES",
-        count: "const int {name} = {value};",
+        count: |name, value| format!("const int {name} = {value};"),
     },
-    reader: "\
-const int SPECGEN_FRAMES = {M};
-const int SPECGEN_SAMPLES = {N};
-const int SPECGEN_ENTRIES = {L};
-const int SPECGEN_TEXELS_PER_ROW = {T};
-// The table's data (specgen --data FILE) as an RGBA32F texture {T} texels wide, read with
+    reader: |f| {
+        format!("\
+const int SPECGEN_FRAMES = {m};
+const int SPECGEN_SAMPLES = {n};
+const int SPECGEN_ENTRIES = {l};
+const int SPECGEN_TEXELS_PER_ROW = {t};
+// The table's data (specgen --data FILE) as an RGBA32F texture {t} texels wide, read with
 // texelFetch (no filtering): texel 3 * i + c is column c of K[i], the offsets follow from
 // texel 3 * SPECGEN_ENTRIES, four to a texel (docs/shaders.md, \"The buffer form\").
 #ifdef VULKAN
@@ -271,89 +310,125 @@ layout(set = 0, binding = 0) uniform highp sampler2D specgenTable;
 #else
 uniform highp sampler2D specgenTable;
 #endif
-highp vec4 specgenTexel(highp int t) {
+highp vec4 specgenTexel(highp int t) {{
     return texelFetch(specgenTable, ivec2(t % SPECGEN_TEXELS_PER_ROW, t / SPECGEN_TEXELS_PER_ROW), 0);
-}
+}}
 // Entry i = f * SPECGEN_SAMPLES + n of K and of the offsets.
-mat3 specgenK(highp int i) {
+mat3 specgenK(highp int i) {{
     return mat3(specgenTexel(3 * i).xyz, specgenTexel(3 * i + 1).xyz, specgenTexel(3 * i + 2).xyz);
-}
-highp float specgenOffset(highp int i) {
+}}
+highp float specgenOffset(highp int i) {{
     return specgenTexel(3 * SPECGEN_ENTRIES + i / 4)[i % 4];
-}
-",
-    ior: "\
-float specgenIor(float baseIor, float abbe, {frame}highp int n) {
+}}
+", l = f.l, m = f.m, n = f.n, t = f.t)
+    },
+    ior: |f| {
+        format!(
+            "\
+float specgenIor(float baseIor, float abbe, {frame}highp int n) {{
     return baseIor + (baseIor - 1.0) / abbe * specgenOffset({index});
-}
-{gltf}float specgenIorGltf(float baseIor, float dispersion, {frame}highp int n) {
+}}
+{gltf}float specgenIorGltf(float baseIor, float dispersion, {frame}highp int n) {{
     return baseIor + (baseIor - 1.0) * (dispersion / 20.0) * specgenOffset({index});
-}
+}}
 ",
+            frame = f.frame,
+            index = f.index,
+            gltf = f.gltf
+        )
+    },
     frame_parameter: "highp int frame, ",
     zero: "0",
-    combine: "\
-vec3 specgenCombine({frame}vec3 s[{N}]) {
+    combine: |f| {
+        format!(
+            "\
+vec3 specgenCombine({frame}vec3 s[{n}]) {{
     highp int first = {first};
     vec3 c = vec3(0.0);
-    for (highp int n = 0; n < SPECGEN_SAMPLES; ++n) {
+    for (highp int n = 0; n < SPECGEN_SAMPLES; ++n) {{
         c += specgenK(first + n) * s[n];
-    }
+    }}
     return max(c, vec3(0.0));
-}
+}}
 ",
+            n = f.n,
+            frame = f.frame,
+            first = f.first
+        )
+    },
     set: &super::glsl::SET,
 };
 
 const HLSL: Language = Language {
     dialect: Dialect {
         offsets: "offsets",
-        term: "mul(K[{k}], s[{n}])",
+        term: |k, n| format!("mul(K[{k}], s[{n}])"),
         orientation: "K[n] is float3x3, read from the buffer by specgenK(n); apply it as mul(K[n], s).",
         frames: "SPECGEN_FRAMES",
         samples: "SPECGEN_SAMPLES",
-        count: "static const int {name} = {value};",
+        count: |name, value| format!("static const int {name} = {value};"),
     },
-    reader: "\
-static const int SPECGEN_FRAMES = {M};
-static const int SPECGEN_SAMPLES = {N};
-static const int SPECGEN_ENTRIES = {L};
+    reader: |f| {
+        format!(
+            "\
+static const int SPECGEN_FRAMES = {m};
+static const int SPECGEN_SAMPLES = {n};
+static const int SPECGEN_ENTRIES = {l};
 // The table's data (specgen --data FILE) in a raw buffer: K[i]'s columns at byte 48 * i,
 // 16 bytes apart, then the offsets from byte 48 * SPECGEN_ENTRIES (docs/shaders.md,
 // \"The buffer form\"). Set the register to your root signature.
 ByteAddressBuffer specgenTable : register(t0);
 // Entry i = f * SPECGEN_SAMPLES + n of K and of the offsets.
-float3x3 specgenK(int i) {
+float3x3 specgenK(int i) {{
     uint at = 48u * uint(i);
     // float3x3's constructor takes rows: the columns, transposed.
     return transpose(float3x3(asfloat(specgenTable.Load3(at)),
                               asfloat(specgenTable.Load3(at + 16u)),
                               asfloat(specgenTable.Load3(at + 32u))));
-}
-float specgenOffset(int i) {
+}}
+float specgenOffset(int i) {{
     return asfloat(specgenTable.Load(48u * uint(SPECGEN_ENTRIES) + 4u * uint(i)));
-}
+}}
 ",
-    ior: "\
-float specgenIor(float baseIor, float abbe, {frame}int n) {
+            l = f.l,
+            m = f.m,
+            n = f.n
+        )
+    },
+    ior: |f| {
+        format!(
+            "\
+float specgenIor(float baseIor, float abbe, {frame}int n) {{
     return baseIor + (baseIor - 1.0) / abbe * specgenOffset({index});
-}
-{gltf}float specgenIorGltf(float baseIor, float dispersion, {frame}int n) {
+}}
+{gltf}float specgenIorGltf(float baseIor, float dispersion, {frame}int n) {{
     return baseIor + (baseIor - 1.0) * (dispersion / 20.0) * specgenOffset({index});
-}
+}}
 ",
+            frame = f.frame,
+            index = f.index,
+            gltf = f.gltf
+        )
+    },
     frame_parameter: "int frame, ",
     zero: "0",
-    combine: "\
-float3 specgenCombine({frame}float3 s[{N}]) {
+    combine: |f| {
+        format!(
+            "\
+float3 specgenCombine({frame}float3 s[{n}]) {{
     int first = {first};
     float3 c = float3(0.0, 0.0, 0.0);
-    for (int n = 0; n < SPECGEN_SAMPLES; ++n) {
+    for (int n = 0; n < SPECGEN_SAMPLES; ++n) {{
         c += mul(specgenK(first + n), s[n]);
-    }
+    }}
     return max(c, 0.0);
-}
+}}
 ",
+            n = f.n,
+            frame = f.frame,
+            first = f.first
+        )
+    },
     set: &super::hlsl::SET,
 };
 
@@ -364,22 +439,6 @@ fn write_buffer(
     language: &Language,
 ) -> io::Result<()> {
     let (m, n) = (frames.len(), frames[0].samples.len());
-    let fill = |template: &str| {
-        template
-            .replace("{L}", &(m * n).to_string())
-            .replace("{M}", &m.to_string())
-            .replace("{N}", &n.to_string())
-            .replace("{T}", &TEXELS_PER_ROW.to_string())
-    };
-    write_preamble(out, frames, options, &language.dialect)?;
-    writeln!(
-        out,
-        "// Buffer form: the numbers are in the table's data, not in this code."
-    )?;
-    out.write_all(fill(language.reader).as_bytes())?;
-    if !options.snippet {
-        return Ok(());
-    }
     let framed = m > 1;
     let (frame, index, first) = if framed {
         (
@@ -390,18 +449,32 @@ fn write_buffer(
     } else {
         ("", "n", language.zero)
     };
-    let ior = fill(language.ior)
-        .replace("{frame}", frame)
-        .replace("{index}", index)
-        .replace("{gltf}", super::shader::IOR_GLTF_COMMENT);
-    let combine = fill(language.combine)
-        .replace("{frame}", frame)
-        .replace("{first}", first);
+    let fill = Fill {
+        l: m * n,
+        m,
+        n,
+        t: TEXELS_PER_ROW,
+        frame,
+        index,
+        first,
+        gltf: super::shader::IOR_GLTF_COMMENT,
+    };
+    write_preamble(out, frames, options, &language.dialect)?;
+    writeln!(
+        out,
+        "// Buffer form: the numbers are in the table's data, not in this code."
+    )?;
+    out.write_all((language.reader)(&fill).as_bytes())?;
+    if !options.snippet {
+        return Ok(());
+    }
     write!(
         out,
-        "{}{ior}{}{combine}",
+        "{}{}{}{}",
         super::shader::IOR_COMMENT,
-        super::shader::COMBINE_COMMENT
+        (language.ior)(&fill),
+        super::shader::COMBINE_COMMENT,
+        (language.combine)(&fill)
     )?;
     out.write_all(set_helper(m, language.set).as_bytes())
 }

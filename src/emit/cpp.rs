@@ -15,29 +15,29 @@ use crate::table::Table;
 use std::io::{self, Write};
 
 const REFERENCE: Spelling = Spelling {
-    matrix_open: "const std::array<double, 9> K{i} = {",
+    matrix_open: |i| format!("const std::array<double, 9> K{i} = {{"),
     matrix_close: "}",
-    offsets_open: "const std::array<double, {n}> offsets = {",
+    offsets_open: |n| format!("const std::array<double, {n}> offsets = {{"),
     offsets_close: "}",
 };
 
 const ARRAYS: Arrays = Arrays {
     dialect: DIALECT,
     matrix: MATRIX,
-    k_open: "const std::array<std::array<double, 9>, {len}> K = {{",
+    k_open: |len| format!("const std::array<std::array<double, 9>, {len}> K = {{{{"),
     k_close: "}};",
-    offsets_decl: "const std::array<double, {len}> offsets = ",
-    offsets_brackets: ("{", "}", ""),
+    offsets_decl: |len| format!("const std::array<double, {len}> offsets = "),
+    offsets_brackets: (|_| "{".to_string(), "}", ""),
     literal,
 };
 
 const DIALECT: Dialect = Dialect {
     offsets: "offsets",
-    term: "K[{k}] * s[{n}]",
+    term: |k, n| format!("K[{k}] * s[{n}]"),
     orientation: "K[n] is a 3x3 matrix stored by columns: K[n][3 * c + r] is row r, column c.",
     frames: "SPECGEN_FRAMES",
     samples: "SPECGEN_SAMPLES",
-    count: "const std::size_t {name} = {value};",
+    count: |name, value| format!("const std::size_t {name} = {value};"),
 };
 
 use super::number::f64_literal as literal;
@@ -61,9 +61,9 @@ const MATRIX: MatrixSpelling = MatrixSpelling {
 };
 
 const SET: SetSpelling = SetSpelling {
-    count: "const std::size_t {name} = {value};",
-    open: "const std::array<std::size_t, {len}> SPECGEN_TILE = {",
-    row: ("", ""),
+    count: DIALECT.count,
+    open: |len, _, _| format!("const std::array<std::size_t, {len}> SPECGEN_TILE = {{"),
+    row: (|_| "".to_string(), ""),
     close: "};",
     function: "static inline std::size_t specgenSet(std::size_t frame, std::size_t x, std::size_t y) {\n    const std::size_t t = SPECGEN_TILE[(y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
 };

@@ -14,29 +14,29 @@ use crate::table::Table;
 use std::io::{self, Write};
 
 const REFERENCE: Spelling = Spelling {
-    matrix_open: "const mat3 K{i} = mat3(",
+    matrix_open: |i| format!("const mat3 K{i} = mat3("),
     matrix_close: ")",
-    offsets_open: "const float offsets[{n}] = float[](",
+    offsets_open: |n| format!("const float offsets[{n}] = float[]("),
     offsets_close: ")",
 };
 
 const ARRAYS: Arrays = Arrays {
     dialect: DIALECT,
     matrix: MATRIX,
-    k_open: "const mat3 K[{len}] = mat3[](",
+    k_open: |len| format!("const mat3 K[{len}] = mat3[]("),
     k_close: ");",
-    offsets_decl: "const float offsets[{len}] = ",
-    offsets_brackets: ("float[](", ")", ""),
+    offsets_decl: |len| format!("const float offsets[{len}] = "),
+    offsets_brackets: (|_| "float[](".to_string(), ")", ""),
     literal: f32_literal,
 };
 
 const DIALECT: Dialect = Dialect {
     offsets: "offsets",
-    term: "K[{k}] * s[{n}]",
+    term: |k, n| format!("K[{k}] * s[{n}]"),
     orientation: "K[n] is mat3, listed by columns (GLSL's constructor order); K[n] * s is the row-major product.",
     frames: "SPECGEN_FRAMES",
     samples: "SPECGEN_SAMPLES",
-    count: "const int {name} = {value};",
+    count: |name, value| format!("const int {name} = {value};"),
 };
 
 const MATRIX: MatrixSpelling = MatrixSpelling {
@@ -49,9 +49,9 @@ const MATRIX: MatrixSpelling = MatrixSpelling {
 };
 
 pub(super) const SET: SetSpelling = SetSpelling {
-    count: "const int {name} = {value};",
-    open: "const int SPECGEN_TILE[{len}] = int[](",
-    row: ("", ""),
+    count: DIALECT.count,
+    open: |len, _, _| format!("const int SPECGEN_TILE[{len}] = int[]("),
+    row: (|_| "".to_string(), ""),
     close: ");",
     function: "int specgenSet(int frame, ivec2 pixel) {\n    int t = SPECGEN_TILE[(pixel.y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + pixel.x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
 };

@@ -14,20 +14,20 @@ use std::io::{self, Write};
 const ARRAYS: Arrays = Arrays {
     dialect: DIALECT,
     matrix: MATRIX,
-    k_open: "static const float3x3 K[{len}] = {",
+    k_open: |len| format!("static const float3x3 K[{len}] = {{"),
     k_close: "};",
-    offsets_decl: "static const float offsets[{len}] = ",
-    offsets_brackets: ("{", "}", " "),
+    offsets_decl: |len| format!("static const float offsets[{len}] = "),
+    offsets_brackets: (|_| "{".to_string(), "}", " "),
     literal: f32_literal,
 };
 
 const DIALECT: Dialect = Dialect {
     offsets: "offsets",
-    term: "mul(K[{k}], s[{n}])",
+    term: |k, n| format!("mul(K[{k}], s[{n}])"),
     orientation: "K[n] is float3x3, listed by rows (HLSL's constructor order); apply it as mul(K[n], s).",
     frames: "SPECGEN_FRAMES",
     samples: "SPECGEN_SAMPLES",
-    count: "static const int {name} = {value};",
+    count: |name, value| format!("static const int {name} = {value};"),
 };
 
 const MATRIX: MatrixSpelling = MatrixSpelling {
@@ -40,9 +40,9 @@ const MATRIX: MatrixSpelling = MatrixSpelling {
 };
 
 pub(super) const SET: SetSpelling = SetSpelling {
-    count: "static const int {name} = {value};",
-    open: "static const int SPECGEN_TILE[{len}] = {",
-    row: ("", ""),
+    count: DIALECT.count,
+    open: |len, _, _| format!("static const int SPECGEN_TILE[{len}] = {{"),
+    row: (|_| "".to_string(), ""),
     close: "};",
     function: "int specgenSet(int frame, int2 pixel) {\n    int t = SPECGEN_TILE[(pixel.y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + pixel.x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
 };

@@ -15,20 +15,20 @@ use std::io::{self, Write};
 const ARRAYS: Arrays = Arrays {
     dialect: DIALECT,
     matrix: MATRIX,
-    k_open: "constant metal::float3x3 K[{len}] = {",
+    k_open: |len| format!("constant metal::float3x3 K[{len}] = {{"),
     k_close: "};",
-    offsets_decl: "constant float offsets[{len}] = ",
-    offsets_brackets: ("{", "}", " "),
+    offsets_decl: |len| format!("constant float offsets[{len}] = "),
+    offsets_brackets: (|_| "{".to_string(), "}", " "),
     literal,
 };
 
 const DIALECT: Dialect = Dialect {
     offsets: "offsets",
-    term: "K[{k}] * s[{n}]",
+    term: |k, n| format!("K[{k}] * s[{n}]"),
     orientation: "K[n] is metal::float3x3, built from its columns; K[n] * s is the row-major product. Needs <metal_stdlib>.",
     frames: "SPECGEN_FRAMES",
     samples: "SPECGEN_SAMPLES",
-    count: "constant int {name} = {value};",
+    count: |name, value| format!("constant int {name} = {value};"),
 };
 
 fn literal(value: f64) -> String {
@@ -49,9 +49,9 @@ const MATRIX: MatrixSpelling = MatrixSpelling {
 };
 
 const SET: SetSpelling = SetSpelling {
-    count: "constant int {name} = {value};",
-    open: "constant int SPECGEN_TILE[{len}] = {",
-    row: ("", ""),
+    count: DIALECT.count,
+    open: |len, _, _| format!("constant int SPECGEN_TILE[{len}] = {{"),
+    row: (|_| "".to_string(), ""),
     close: "};",
     function: "int specgenSet(int frame, int x, int y) {\n    int t = SPECGEN_TILE[(y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
 };

@@ -8,15 +8,15 @@ use super::options::EmitOptions;
 use crate::table::Table;
 use std::io::{self, Write};
 
-/// How GLSL or C++ spells the reference layout; `{i}` stands for the sample
-/// index, `{n}` for N.
+/// How GLSL or C++ spells the reference layout.
 pub(super) struct Spelling {
-    /// A matrix constant's declaration up to its first number, e.g. `const mat3 K{i} = mat3(`.
-    pub matrix_open: &'static str,
+    /// A matrix constant's declaration up to its first number, given the
+    /// sample index i, e.g. `const mat3 K{i} = mat3(`.
+    pub matrix_open: fn(usize) -> String,
     /// What closes it, e.g. `)`.
     pub matrix_close: &'static str,
-    /// The offsets' declaration up to the first offset.
-    pub offsets_open: &'static str,
+    /// The offsets' declaration up to the first offset, given N.
+    pub offsets_open: fn(usize) -> String,
     /// What closes it.
     pub offsets_close: &'static str,
 }
@@ -31,12 +31,11 @@ pub(super) fn write(
     if options.debug {
         out.write_all(debug_comment(table).as_bytes())?;
     }
-    let n = table.samples.len().to_string();
     for s in &table.samples {
         write!(
             out,
             "{}\n{}\n{}; // {}\n",
-            spelling.matrix_open.replace("{i}", &s.index.to_string()),
+            (spelling.matrix_open)(s.index),
             column_major_body(&s.matrix),
             spelling.matrix_close,
             wavelength_label(s.wavelength_nm)
@@ -45,7 +44,7 @@ pub(super) fn write(
     writeln!(
         out,
         "{}{}{};",
-        spelling.offsets_open.replace("{n}", &n),
+        (spelling.offsets_open)(table.samples.len()),
         offsets_list(table, ", "),
         spelling.offsets_close
     )?;

@@ -20,26 +20,26 @@ const ARRAYS: Arrays = Arrays {
         trailing_commas: true,
         number: f32_padded,
     },
-    k_open: "pub const K: [[[f32; 3]; 3]; {len}] = [",
+    k_open: |len| format!("pub const K: [[[f32; 3]; 3]; {len}] = ["),
     k_close: "];",
-    offsets_decl: "pub const OFFSETS: [f32; {len}] = ",
-    offsets_brackets: ("[", "]", ""),
+    offsets_decl: |len| format!("pub const OFFSETS: [f32; {len}] = "),
+    offsets_brackets: (|_| "[".to_string(), "]", ""),
     literal: f32_literal,
 };
 
 const DIALECT: Dialect = Dialect {
     offsets: "OFFSETS",
-    term: "K[{k}] * s[{n}]",
+    term: |k, n| format!("K[{k}] * s[{n}]"),
     orientation: "K[n][r][c] (row r, column c) is how much input channel c adds to output channel r, as in the JSON matrix.",
     frames: "FRAMES",
     samples: "SAMPLES",
-    count: "pub const {name}: usize = {value};",
+    count: |name, value| format!("pub const {name}: usize = {value};"),
 };
 
 const SET: SetSpelling = SetSpelling {
-    count: "pub const {name}: usize = {value};",
-    open: "pub const SPECGEN_TILE: [usize; {len}] = [",
-    row: ("", ""),
+    count: DIALECT.count,
+    open: |len, _, _| format!("pub const SPECGEN_TILE: [usize; {len}] = ["),
+    row: (|_| "".to_string(), ""),
     close: "];",
     function: "pub fn specgen_set(frame: usize, x: usize, y: usize) -> usize {\n    let t = SPECGEN_TILE[(y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + x % SPECGEN_TILE_WIDTH];\n    (frame % FRAMES + t) % FRAMES\n}\n",
 };

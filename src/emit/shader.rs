@@ -100,21 +100,21 @@ pub(super) fn write_matrix_entries(
 
 /// One language's spelling of the arrays every code format shares with
 /// several frames (and the non-reference formats with one): the declarations
-/// of K and of the offsets. `{len}` stands for the number of entries, M·N.
+/// of K and of the offsets, each given the number of entries, M·N.
 pub(super) struct Arrays {
     /// What the opening comment calls things.
     pub dialect: Dialect,
     /// How each K_n is written.
     pub matrix: MatrixSpelling,
     /// K's declaration up to its opening bracket.
-    pub k_open: &'static str,
+    pub k_open: fn(usize) -> String,
     /// The line that closes K.
     pub k_close: &'static str,
     /// The offsets' declaration up to its initialiser.
-    pub offsets_decl: &'static str,
+    pub offsets_decl: fn(usize) -> String,
     /// The initialiser's opening and closing, and the padding inside them on
     /// one line.
-    pub offsets_brackets: (&'static str, &'static str, &'static str),
+    pub offsets_brackets: (fn(usize) -> String, &'static str, &'static str),
     /// How an offset is written.
     pub literal: fn(f64) -> String,
 }
@@ -126,16 +126,15 @@ pub(super) fn write_arrays(
     options: EmitOptions,
     spelling: &Arrays,
 ) -> io::Result<()> {
-    let len = (frames.len() * frames[0].samples.len()).to_string();
-    let fill = |template: &str| template.replace("{len}", &len);
+    let len = frames.len() * frames[0].samples.len();
     write_preamble(out, frames, options, &spelling.dialect)?;
     out.write_all(counts(frames, &spelling.dialect).as_bytes())?;
-    writeln!(out, "{}", fill(spelling.k_open))?;
+    writeln!(out, "{}", (spelling.k_open)(len))?;
     write_matrix_entries(out, frames, &spelling.matrix)?;
     writeln!(out, "{}", spelling.k_close)?;
     let (open, close, pad) = spelling.offsets_brackets;
-    out.write_all(fill(spelling.offsets_decl).as_bytes())?;
-    write_offsets_array(out, frames, spelling.literal, &fill(open), close, pad)?;
+    out.write_all((spelling.offsets_decl)(len).as_bytes())?;
+    write_offsets_array(out, frames, spelling.literal, &open(len), close, pad)?;
     out.write_all(b";\n")
 }
 
@@ -143,17 +142,16 @@ pub(super) fn write_arrays(
 pub(super) struct Dialect {
     /// The name of the offsets array.
     pub offsets: &'static str,
-    /// Sample n's term of the combination, with `{k}` for its entry of K and
-    /// `{n}` for n.
-    pub term: &'static str,
+    /// Sample n's term of the combination, given its entry of K and n.
+    pub term: fn(&str, usize) -> String,
     /// How K[n] is laid out, one comment line.
     pub orientation: &'static str,
     /// The name of the constant holding M, declared when there are several frames.
     pub frames: &'static str,
     /// The name of the constant holding N, likewise.
     pub samples: &'static str,
-    /// A module-scope integer constant, with `{name}` and `{value}`.
-    pub count: &'static str,
+    /// A module-scope integer constant, given its name and value.
+    pub count: fn(&str, usize) -> String,
 }
 
 /// The declarations of M and N for a sequence of several frames; nothing for
@@ -162,13 +160,7 @@ pub(super) fn counts(frames: &[Table], dialect: &Dialect) -> String {
     if frames.len() == 1 {
         return String::new();
     }
-    let declare = |name: &str, value: usize| {
-        dialect
-            .count
-            .replace("{name}", name)
-            .replace("{value}", &value.to_string())
-            + "\n"
-    };
+    let declare = |name: &str, value: usize| (dialect.count)(name, value) + "\n";
     declare(dialect.frames, frames.len()) + &declare(dialect.samples, frames[0].samples.len())
 }
 
@@ -307,10 +299,7 @@ pub(super) fn write_preamble(
         } else {
             format!("f * {} + {n}", table.samples.len())
         };
-        dialect
-            .term
-            .replace("{k}", &entry)
-            .replace("{n}", &n.to_string())
+        (dialect.term)(&entry, n)
     };
     let index = if m == 1 {
         writeln!(out, "// {}", dialect.orientation)?;
@@ -345,14 +334,15 @@ pub(super) fn write_preamble(
 
 /// How one language spells the per-pixel set helper of a sequence.
 pub(super) struct SetSpelling {
-    /// A module-scope integer constant, with `{name}` and `{value}` (the
+    /// A module-scope integer constant, given its name and value (the
     /// dialect's [`Dialect::count`]).
-    pub count: &'static str,
-    /// The tile array's declaration up to its first element, with `{len}`,
-    /// `{w}` and `{h}`.
-    pub open: &'static str,
-    /// Around each row of the tile, with `{w}`: nothing for a flat array.
-    pub row: (&'static str, &'static str),
+    pub count: fn(&str, usize) -> String,
+    /// The tile array's declaration up to its first element, given the
+    /// tile's length, width and height.
+    pub open: fn(usize, usize, usize) -> String,
+    /// Around each row of the tile, the opening given the width: nothing for
+    /// a flat array.
+    pub row: (fn(usize) -> String, &'static str),
     /// After its last element.
     pub close: &'static str,
     /// The function, reading `SPECGEN_TILE`, `SPECGEN_TILE_WIDTH`,
@@ -375,13 +365,7 @@ pub(super) fn set_helper(frames: usize, spelling: &SetSpelling) -> String {
         return String::new();
     }
     let tile = crate::interleave::Interleave::for_sets(frames);
-    let declare = |name: &str, value: usize| {
-        spelling
-            .count
-            .replace("{name}", name)
-            .replace("{value}", &value.to_string())
-            + "\n"
-    };
+    let declare = |name: &str, value: usize| (spelling.count)(name, value) + "\n";
     let rows: Vec<String> = tile
         .offsets
         .chunks(tile.width)
@@ -389,23 +373,18 @@ pub(super) fn set_helper(frames: usize, spelling: &SetSpelling) -> String {
             let values: Vec<String> = row.iter().map(u32::to_string).collect();
             format!(
                 "    {}{}{}",
-                spelling.row.0,
+                (spelling.row.0)(tile.width),
                 values.join(", "),
                 spelling.row.1
             )
         })
         .collect();
-    let sizes = |text: &str| {
-        text.replace("{len}", &tile.offsets.len().to_string())
-            .replace("{w}", &tile.width.to_string())
-            .replace("{h}", &tile.height.to_string())
-    };
     format!(
         "{SET_COMMENT}{}{}{}\n{}\n{}\n{}",
         declare("SPECGEN_TILE_WIDTH", tile.width),
         declare("SPECGEN_TILE_HEIGHT", tile.height),
-        sizes(spelling.open),
-        sizes(&rows.join(",\n")),
+        (spelling.open)(tile.offsets.len(), tile.width, tile.height),
+        rows.join(",\n"),
         spelling.close,
         spelling.function,
     )

@@ -14,20 +14,20 @@ use std::io::{self, Write};
 const ARRAYS: Arrays = Arrays {
     dialect: DIALECT,
     matrix: MATRIX,
-    k_open: "const K: array<mat3x3<f32>, {len}> = array<mat3x3<f32>, {len}>(",
+    k_open: |len| format!("const K: array<mat3x3<f32>, {len}> = array<mat3x3<f32>, {len}>("),
     k_close: ");",
-    offsets_decl: "const offsets: array<f32, {len}> = ",
-    offsets_brackets: ("array<f32, {len}>(", ")", ""),
+    offsets_decl: |len| format!("const offsets: array<f32, {len}> = "),
+    offsets_brackets: (|len| format!("array<f32, {len}>("), ")", ""),
     literal: f32_literal,
 };
 
 const DIALECT: Dialect = Dialect {
     offsets: "offsets",
-    term: "K[{k}] * s[{n}]",
+    term: |k, n| format!("K[{k}] * s[{n}]"),
     orientation: "K[n] is mat3x3<f32>, listed by columns (WGSL's constructor order); K[n] * s is the row-major product.",
     frames: "SPECGEN_FRAMES",
     samples: "SPECGEN_SAMPLES",
-    count: "const {name}: u32 = {value};",
+    count: |name, value| format!("const {name}: u32 = {value};"),
 };
 
 const MATRIX: MatrixSpelling = MatrixSpelling {
@@ -40,10 +40,12 @@ const MATRIX: MatrixSpelling = MatrixSpelling {
 };
 
 pub(super) const SET: SetSpelling = SetSpelling {
-    count: "const {name}: u32 = {value};",
+    count: DIALECT.count,
     // naga takes at most 2047 elements in one constructor: a row at a time.
-    open: "const SPECGEN_TILE: array<array<u32, {w}>, {h}> = array<array<u32, {w}>, {h}>(",
-    row: ("array<u32, {w}>(", ")"),
+    open: |_, w, h| {
+        format!("const SPECGEN_TILE: array<array<u32, {w}>, {h}> = array<array<u32, {w}>, {h}>(")
+    },
+    row: (|w| format!("array<u32, {w}>("), ")"),
     close: ");",
     function: "fn specgen_set(frame: u32, pixel: vec2<u32>) -> u32 {\n    let t = SPECGEN_TILE[pixel.y % SPECGEN_TILE_HEIGHT][pixel.x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
 };
