@@ -118,3 +118,42 @@ fn write_tables(
         Format::Rust => rust::write(out, frames, options),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{ColourSpace, Config, Material};
+
+    #[test]
+    fn the_material_and_space_notes_close_the_reference_layouts_in_their_own_syntax() {
+        let config = Config {
+            material: Some(Material::find("N-BK7").unwrap()),
+            colour_space: ColourSpace::Rec2020,
+            ..Config::default()
+        };
+        let table = crate::generate(&config).unwrap();
+        // ITU-R BT.2020's primaries and D65, as the note spells them.
+        let space = "K_n act on linear RGB of colour space rec2020 (primaries xy R 0.708 0.292, \
+                     G 0.17 0.797, B 0.131 0.046; white 0.3127 0.329)";
+        let last_two = |format| {
+            let text = emit(&table, format, EmitOptions::default());
+            let lines: Vec<String> = text.lines().map(String::from).collect();
+            [
+                lines[lines.len() - 2].clone(),
+                lines[lines.len() - 1].clone(),
+            ]
+        };
+        // The text layout ends with bare lines, the code layouts with comments.
+        let [material, last] = last_two(Format::Text);
+        assert!(
+            material.starts_with("Material: N-BK7 (n_D = "),
+            "{material}"
+        );
+        assert_eq!(last, space);
+        for format in [Format::Glsl, Format::Cpp] {
+            let [m, s] = last_two(format);
+            assert_eq!(m, format!("// {material}"));
+            assert_eq!(s, format!("// {space}"));
+        }
+    }
+}
