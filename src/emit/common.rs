@@ -108,3 +108,74 @@ pub(super) fn offsets_list(table: &Table, separator: &str) -> String {
         .collect::<Vec<_>>()
         .join(separator)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Config, Method, Spectral};
+
+    /// The three rows of Σ K_n a debug block prints.
+    fn sum_rows(block: &str) -> Vec<[f64; 3]> {
+        block
+            .lines()
+            .skip_while(|l| *l != "// Sum Kn (rows):")
+            .skip(1)
+            .take(3)
+            .map(|l| {
+                let v: Vec<f64> = l[3..]
+                    .split_whitespace()
+                    .map(|x| x.parse().unwrap())
+                    .collect();
+                [v[0], v[1], v[2]]
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_debug_block_prints_the_weight_sums_and_the_sum_of_the_matrices() {
+        // The reference tool's default table: unit weight sums, Σ K_n = I.
+        let table = crate::generate(&Config::default()).unwrap();
+        let block = debug_comment(&table);
+        assert!(
+            block.starts_with("// Debug Info:\n// Sum Wn: 1, 1, 1\n// Sum Kn (rows):\n"),
+            "{block}"
+        );
+        assert_eq!(block.lines().count(), 6, "{block}");
+        let rows = sum_rows(&block);
+        for (r, row) in rows.iter().enumerate() {
+            for (c, v) in row.iter().enumerate() {
+                let identity = if r == c { 1.0 } else { 0.0 };
+                assert!((v - identity).abs() < 1e-6, "{block}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_sequence_has_a_debug_block_per_frame() {
+        let config = Config {
+            method: Method::Spectral(Spectral {
+                frames: 3,
+                ..Spectral::default()
+            }),
+            ..Config::default()
+        };
+        let frames = crate::generate_frames(&config).unwrap().into_tables();
+        let mut out = Vec::new();
+        write_debug_comments(&mut out, &frames).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        let mut want = String::new();
+        for (f, table) in frames.iter().enumerate() {
+            want.push_str(&format!("// Frame {f} of 3:\n{}", debug_comment(table)));
+        }
+        assert_eq!(text, want);
+        // Each frame's matrices sum to I on their own.
+        for block in text.split("// Frame ").skip(1) {
+            for (r, row) in sum_rows(block).iter().enumerate() {
+                for (c, v) in row.iter().enumerate() {
+                    let identity = if r == c { 1.0 } else { 0.0 };
+                    assert!((v - identity).abs() < 1e-6, "{block}");
+                }
+            }
+        }
+    }
+}
