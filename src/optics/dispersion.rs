@@ -105,6 +105,9 @@ mod tests {
             average_offset_distance(&[1.0, 0.5, 0.0, -1.0]),
             Some(2.0 / 3.0)
         );
+        // Two offsets already have one distance between them.
+        assert_eq!(average_offset_distance(&[0.25, -0.5]), Some(0.75));
         assert_eq!(average_offset_distance(&[1.0]), None);
+        assert_eq!(average_offset_distance(&[]), None);
     }
 }
