@@ -158,4 +158,75 @@ mod tests {
         assert_eq!(fraunhofer(4).unwrap()[1].wavelength_nm, 546.1);
         assert_eq!(fraunhofer(5), Err(Error::FraunhoferCount { got: 5 }));
     }
+
+    #[test]
+    fn fraunhofer_lines_are_the_published_wavelengths() {
+        // Fraunhofer's lines in air (NIST Atomic Spectra Database): hydrogen F
+        // (Hβ) 486.1327 nm, mercury e 546.0740 nm, the sodium D doublet's centre
+        // 589.2938 nm and hydrogen C (Hα) 656.2725 nm; the reference tool rounds
+        // them to 0.1 nm.
+        let published = [486.1327, 546.0740, 589.2938, 656.2725];
+        let four = fraunhofer(4).unwrap();
+        for (q, line) in four.iter().zip(published) {
+            assert!((q.wavelength_nm - line).abs() < 0.05, "{q:?}");
+            assert_eq!(q.weight, 1.0);
+        }
+        let three: Vec<f64> = fraunhofer(3)
+            .unwrap()
+            .iter()
+            .map(|q| q.wavelength_nm)
+            .collect();
+        assert_eq!(three, [FRAUNHOFER_F, FRAUNHOFER_D, FRAUNHOFER_C]);
+        assert_eq!(fraunhofer(2), Err(Error::FraunhoferCount { got: 2 }));
+    }
+
+    #[test]
+    fn three_gaussian_samples_over_the_default_range() {
+        // The 3-point rule's nodes 0, ±√(3/5) and weights 8/9, 5/9 (Abramowitz &
+        // Stegun 25.4.29) mapped onto 420-680 nm: centre 550, half-width 130.
+        let range = WavelengthRange::default();
+        assert_eq!((range.min_nm, range.max_nm), (420.0, 680.0));
+        let s = place(Mode::Gaussian, 3, range).unwrap();
+        let r = 130.0 * (0.6f64).sqrt();
+        let expected = [
+            (550.0 - r, 650.0 / 9.0),
+            (550.0, 1040.0 / 9.0),
+            (550.0 + r, 650.0 / 9.0),
+        ];
+        for (q, (l, w)) in s.iter().zip(expected) {
+            assert!(
+                (q.wavelength_nm - l).abs() < 1e-9 && (q.weight - w).abs() < 1e-9,
+                "{q:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn each_mode_places_its_own_samples() {
+        let range = WavelengthRange {
+            min_nm: 400.0,
+            max_nm: 700.0,
+        };
+        assert_eq!(
+            place(Mode::Linear, 5, range).unwrap(),
+            linear(5, 400.0, 700.0)
+        );
+        assert_eq!(
+            place(Mode::Gaussian, 5, range).unwrap(),
+            gaussian(5, 400.0, 700.0)
+        );
+        assert_eq!(
+            place(Mode::Fraunhofer, 4, range).unwrap(),
+            fraunhofer(4).unwrap()
+        );
+        assert!(place(Mode::Fraunhofer, 6, range).is_err());
+        let names: Vec<_> = Mode::ALL
+            .iter()
+            .map(|m| (m.name(), m.uses_range()))
+            .collect();
+        assert_eq!(
+            names,
+            [("fraunhofer", false), ("gaussian", true), ("linear", true)]
+        );
+    }
 }
