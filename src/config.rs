@@ -223,3 +223,240 @@ pub fn material_range(material: &Material) -> (f64, f64) {
         material.valid_nm.1.max(MATERIAL_CHECKED_NM.1),
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::error::Setting;
+
+    fn gaussian(min_nm: f64, max_nm: f64) -> Config {
+        let mut config = Config::diagonal(8, Mode::Gaussian);
+        if let Method::Diagonal(d) = &mut config.method {
+            d.range = WavelengthRange { min_nm, max_nm };
+        }
+        config
+    }
+
+    fn refused(config: &Config) -> Setting {
+        config.validate().expect_err("should be refused").setting()
+    }
+
+    #[test]
+    fn reference_lines_are_the_published_wavelengths() {
+        // Fraunhofer's lines (NIST Atomic Spectra Database, in air): sodium D
+        // doublet centre 589.29 nm, helium d 587.5618 nm, hydrogen F (Hβ)
+        // 486.1327 nm and C (Hα) 656.2725 nm.
+        let sodium = ReferenceLine::SodiumD.lines();
+        assert!((sodium.reference - 589.29).abs() < 0.02, "{sodium:?}");
+        assert!((sodium.f - 486.1327).abs() < 0.05 && (sodium.c - 656.2725).abs() < 0.05);
+        let helium = ReferenceLine::HeliumD.lines();
+        assert!((helium.reference - 587.5618).abs() < 0.005, "{helium:?}");
+        assert!((helium.f - 486.1327).abs() < 0.005 && (helium.c - 656.2725).abs() < 0.005);
+        assert_eq!(ReferenceLine::SodiumD.name(), "D");
+        assert_eq!(ReferenceLine::HeliumD.name(), "d");
+    }
+
+    #[test]
+    fn constructors_set_what_they_name() {
+        let d = Config::diagonal(5, Mode::Gaussian);
+        assert_eq!(d.samples, 5);
+        assert_eq!(
+            d.method,
+            Method::Diagonal(Diagonal {
+                mode: Mode::Gaussian,
+                range: WavelengthRange::default(),
+                correct: true,
+            })
+        );
+        assert_eq!(d.cmf, Cmf::Wyman);
+        let s = Config::spectral(7);
+        assert_eq!(s.samples, 7);
+        assert_eq!(s.method, Method::Spectral(Spectral::default()));
+        assert_eq!(s.cmf, Cmf::Cie1931);
+    }
+
+    #[test]
+    fn sample_counts_at_the_limits() {
+        for (n, ok) in [
+            (2, false),
+            (3, true),
+            (MAX_SAMPLES, true),
+            (MAX_SAMPLES + 1, false),
+        ] {
+            assert_eq!(
+                Config::diagonal(n, Mode::Linear).validate().is_ok(),
+                ok,
+                "{n}"
+            );
+            assert_eq!(Config::spectral(n).validate().is_ok(), ok, "{n}");
+        }
+        assert_eq!(
+            refused(&Config::diagonal(2, Mode::Linear)),
+            Setting::Samples
+        );
+        // Fraunhofer has line sets of three and four only.
+        for (n, ok) in [(3, true), (4, true), (5, false)] {
+            assert_eq!(Config::diagonal(n, Mode::Fraunhofer).validate().is_ok(), ok);
+        }
+        assert_eq!(
+            Config::diagonal(5, Mode::Fraunhofer).validate(),
+            Err(Error::FraunhoferCount { got: 5 })
+        );
+    }
+
+    #[test]
+    fn frame_counts_at_the_limits() {
+        for (frames, ok) in [
+            (0, false),
+            (1, true),
+            (MAX_FRAMES, true),
+            (MAX_FRAMES + 1, false),
+        ] {
+            let mut config = Config::spectral(8);
+            config.method = Method::Spectral(Spectral {
+                frames,
+                ..Spectral::default()
+            });
+            assert_eq!(config.validate().is_ok(), ok, "{frames}");
+        }
+    }
+
+    #[test]
+    fn the_spectral_method_needs_an_observer_over_380_to_780() {
+        // CIE 1931 and 1964 span 360-830 nm, the 5 nm table exactly 380-780 nm,
+        // the CIE 2015 observers start at 390 nm.
+        for (cmf, ok) in [
+            (Cmf::Wyman, true),
+            (Cmf::Cie1931Table5nm, true),
+            (Cmf::Cie1931, true),
+            (Cmf::Cie1964, true),
+            (Cmf::Cie2015TwoDegree, false),
+            (Cmf::Cie2015TenDegree, false),
+        ] {
+            let config = Config {
+                cmf,
+                ..Config::spectral(8)
+            };
+            assert_eq!(config.validate().is_ok(), ok, "{cmf:?}");
+        }
+        let narrow = Config {
+            cmf: Cmf::Cie2015TwoDegree,
+            ..Config::spectral(8)
+        };
+        assert_eq!(
+            narrow.validate(),
+            Err(Error::ObserverTooNarrow { cmf: "cie2015-2" })
+        );
+    }
+
+    #[test]
+    fn wavelength_bounds_and_their_order() {
+        assert!(
+            gaussian(MIN_WAVELENGTH_NM, MAX_WAVELENGTH_NM)
+                .validate()
+                .is_ok()
+        );
+        assert_eq!(refused(&gaussian(0.5, 700.0)), Setting::Min);
+        assert_eq!(refused(&gaussian(400.0, 100_001.0)), Setting::Max);
+        assert_eq!(refused(&gaussian(f64::NAN, 700.0)), Setting::Min);
+        // An empty range is refused even in the mode that ignores it.
+        assert_eq!(
+            gaussian(500.0, 500.0).validate(),
+            Err(Error::EmptyRange {
+                min: 500.0,
+                max: 500.0
+            })
+        );
+        assert!(gaussian(500.0, 500.5).validate().is_ok());
+        let mut fraunhofer = gaussian(600.0, 500.0);
+        if let Method::Diagonal(d) = &mut fraunhofer.method {
+            d.mode = Mode::Fraunhofer;
+        }
+        fraunhofer.samples = 4;
+        assert!(fraunhofer.validate().is_err());
+    }
+
+    #[test]
+    fn a_material_holds_over_its_published_range_and_the_visible() {
+        // Sultanova et al. publish polycarbonate for 436.8-1052 nm, SCHOTT N-BK7
+        // for 300-2500 nm and Peter's diamond for 226-644 nm.
+        let pc = Material::find("polycarbonate").unwrap();
+        assert_eq!(material_range(pc), (380.0, 1052.0));
+        assert_eq!(
+            material_range(Material::find("N-BK7").unwrap()),
+            (300.0, 2500.0)
+        );
+        assert_eq!(
+            material_range(Material::find("diamond").unwrap()),
+            (226.0, 780.0)
+        );
+        let with_pc = |min, max| Config {
+            material: Some(pc),
+            ..gaussian(min, max)
+        };
+        assert!(with_pc(380.0, 1052.0).validate().is_ok());
+        assert_eq!(refused(&with_pc(379.0, 700.0)), Setting::Min);
+        assert_eq!(refused(&with_pc(400.0, 1053.0)), Setting::Max);
+        // At its lower end exactly, the upper end is what is wrong.
+        assert_eq!(refused(&with_pc(380.0, 1100.0)), Setting::Max);
+        assert!(matches!(
+            with_pc(300.0, 1100.0).validate(),
+            Err(Error::MaterialRange {
+                material: "polycarbonate",
+                valid_min: 380.0,
+                valid_max: 1052.0,
+                ..
+            })
+        ));
+        // Fraunhofer lines ignore the range, so the material does not judge it.
+        let mut lines = with_pc(200.0, 1100.0);
+        lines.method = Method::default();
+        lines.samples = 4;
+        assert!(lines.validate().is_ok());
+    }
+
+    #[test]
+    fn a_tabulated_observer_must_cover_the_range() {
+        let with_table = |min, max| Config {
+            cmf: Cmf::Cie1931Table5nm,
+            ..gaussian(min, max)
+        };
+        assert!(with_table(380.0, 780.0).validate().is_ok());
+        assert_eq!(refused(&with_table(379.9, 700.0)), Setting::Min);
+        assert_eq!(refused(&with_table(400.0, 780.1)), Setting::Max);
+        assert_eq!(refused(&with_table(380.0, 800.0)), Setting::Max);
+        assert_eq!(
+            with_table(370.0, 790.0).validate(),
+            Err(Error::RangeOutsideTable {
+                table: "cie1931-5nm",
+                table_min: 380.0,
+                table_max: 780.0,
+                min: 370.0,
+                max: 790.0,
+            })
+        );
+        let mut lines = with_table(300.0, 900.0);
+        lines.method = Method::default();
+        lines.samples = 4;
+        assert!(lines.validate().is_ok());
+    }
+
+    #[test]
+    fn offsets_follow_the_material_data_sheet() {
+        // SCHOTT's N-BK7 data sheet: n_F = 1.52238, n_d = 1.51680, n_C = 1.51432,
+        // so (n_F − n_d)/(n_F − n_C) = 0.6923 and (n_C − n_d)/(n_F − n_C) = −0.3077.
+        let config = Config {
+            material: Some(Material::find("N-BK7").unwrap()),
+            reference_line: ReferenceLine::HeliumD,
+            ..Config::default()
+        };
+        assert!((config.offset_at(486.13) - 0.6923).abs() < 2e-3);
+        assert!((config.offset_at(656.27) + 0.3077).abs() < 2e-3);
+        // Without a material, Cauchy's 1/λ² law, 0 at D and 1 apart from F to C.
+        let cauchy = Config::default();
+        let expected = (1.0 / 500f64.powi(2) - 1.0 / 589.3f64.powi(2))
+            / (1.0 / 486.1f64.powi(2) - 1.0 / 656.3f64.powi(2));
+        assert!((cauchy.offset_at(500.0) - expected).abs() < 1e-12);
+        assert!(cauchy.offset_at(700.0) < -0.4);
+    }
+}
