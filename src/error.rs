@@ -311,3 +311,79 @@ pub enum PictureError {
     #[error("drawing failed: {0}")]
     Drawing(String),
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_in_messages() {
+        for (v, shown) in [
+            (0.0, "0"),
+            (589.3, "589.3"),
+            (0.001, "0.001"),
+            (-2.5, "-2.5"),
+            (1e308, "1e308"),
+            (5e-324, "5e-324"),
+            (1e7, "1e7"),
+            (f64::NAN, "NaN"),
+            (f64::INFINITY, "inf"),
+        ] {
+            assert_eq!(Num(v).to_string(), shown, "{v}");
+        }
+        for (v, shown) in [
+            (0.0, "0.0"),
+            (656.27, "656.3"),
+            (0.1, "0.1"),
+            (0.05, "5e-2"),
+            (1e9, "1e9"),
+            (f64::NAN, "NaN"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            assert_eq!(Num1(v).to_string(), shown, "{v}");
+        }
+    }
+
+    #[test]
+    fn primaries_problems_have_their_own_messages() {
+        let message = |problem| {
+            Error::InvalidPrimaries {
+                setting: Setting::Primaries,
+                problem,
+            }
+            .to_string()
+        };
+        assert_eq!(
+            message(PrimariesProblem::WhiteNoLuminance),
+            "the white point's y must be positive"
+        );
+        assert!(message(PrimariesProblem::Collinear).contains("one line"));
+        assert!(message(PrimariesProblem::NonFinite).contains("finite"));
+        assert!(message(PrimariesProblem::WhiteOutside).contains("inside the triangle"));
+    }
+
+    #[test]
+    fn a_range_error_names_the_bound_at_fault() {
+        let material = |min, max| Error::MaterialRange {
+            material: "polycarbonate",
+            published: (436.8, 1052.0),
+            valid_min: 380.0,
+            valid_max: 1052.0,
+            min,
+            max,
+        };
+        assert_eq!(material(379.0, 700.0).setting(), Setting::Min);
+        assert_eq!(material(380.0, 1100.0).setting(), Setting::Max);
+        assert_eq!(material(400.0, 1100.0).setting(), Setting::Max);
+        let table = |min, max| Error::RangeOutsideTable {
+            table: "cie1931-5nm",
+            table_min: 380.0,
+            table_max: 780.0,
+            min,
+            max,
+        };
+        assert_eq!(table(379.0, 700.0).setting(), Setting::Min);
+        assert_eq!(table(380.0, 800.0).setting(), Setting::Max);
+        assert_eq!(table(400.0, 800.0).setting(), Setting::Max);
+    }
+}
