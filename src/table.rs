@@ -195,3 +195,97 @@ impl Table {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::methods::{Method, Spectral};
+
+    fn two_frames() -> (Config, Frames) {
+        let config = Config {
+            method: Method::Spectral(Spectral {
+                frames: 2,
+                ..Spectral::default()
+            }),
+            ..Config::spectral(6)
+        };
+        let frames = crate::generate_frames(&config).unwrap();
+        (config, frames)
+    }
+
+    #[test]
+    fn a_sequence_of_frames() {
+        let (config, frames) = two_frames();
+        assert_eq!(frames.len(), 2);
+        assert_eq!(frames.samples_per_frame(), 6);
+        assert_eq!(frames.config(), &config);
+        assert_eq!((&frames).into_iter().count(), 2);
+        assert!(frames.iter().all(|t| t.samples.len() == 6));
+        assert_eq!(frames.first(), &frames[0]);
+        let tables = frames.into_tables();
+        assert_eq!(tables.len(), 2);
+        assert_ne!(tables[0], tables[1], "each frame has its own bins");
+        let one = Frames::from(tables[0].clone());
+        assert_eq!((one.len(), one.samples_per_frame()), (1, 6));
+        assert_eq!(Frames::new(vec![]), None);
+    }
+
+    #[test]
+    fn offsets_and_combination() {
+        // The reference tool's default: Fraunhofer F, e, D, C, Cauchy offsets
+        // normalised to D (0) and one apart from F to C.
+        let table = crate::generate(&Config::default()).unwrap();
+        let offsets = table.offsets();
+        assert_eq!(offsets.len(), 4);
+        assert_eq!(offsets[2], 0.0);
+        assert!((offsets[0] - offsets[3] - 1.0).abs() < 1e-12);
+        // Σ K_n · white is white, the matrices summing to the identity to ~1e-7.
+        let white = table.combine(&[[1.0; 3]; 4]);
+        assert!(white.iter().all(|c| (c - 1.0).abs() < 1e-6), "{white:?}");
+        // Red alone in one sample: that sample's first column.
+        let red = table.combine(&[[0.0; 3], [1.0, 0.0, 0.0], [0.0; 3], [0.0; 3]]);
+        let k = table.samples[1].matrix.0;
+        assert_eq!(red, [k[0][0], k[1][0], k[2][0]]);
+        assert!(red[0] > 0.0);
+    }
+
+    #[test]
+    fn check_finite_names_the_number_at_fault() {
+        let table = crate::generate(&Config::default()).unwrap();
+        assert_eq!(table.check_finite(), Ok(()));
+        let what = |t: &Table| match t.check_finite() {
+            Err(crate::Error::NotFinite { what, .. }) => what,
+            other => panic!("{other:?}"),
+        };
+        // The largest f32 fits; anything beyond it (or not finite) does not.
+        let mut edge = table.clone();
+        edge.samples[0].offset = f32::MAX as f64;
+        assert_eq!(edge.check_finite(), Ok(()));
+        for bad in [f64::NAN, f64::INFINITY, 1e39, -1e39] {
+            let mut t = table.clone();
+            t.samples[1].wavelength_nm = bad;
+            assert_eq!(what(&t), "wavelength");
+            let mut t = table.clone();
+            t.samples[1].offset = bad;
+            assert_eq!(what(&t), "IOR offset");
+            let mut t = table.clone();
+            t.samples[1].weight = bad;
+            assert_eq!(what(&t), "weight");
+            let mut t = table.clone();
+            t.samples[1].xyz_weight[2] = bad;
+            assert_eq!(what(&t), "weight");
+            let mut t = table.clone();
+            t.samples[1].matrix.0[1][2] = bad;
+            assert_eq!(what(&t), "matrix entry");
+            let mut t = table.clone();
+            t.sum.0[2][2] = bad;
+            assert_eq!(what(&t), "sum");
+            let mut t = table.clone();
+            t.xyz_weight_sum[0] = bad;
+            assert_eq!(what(&t), "sum");
+            let mut t = table.clone();
+            t.average_offset_distance = bad;
+            assert_eq!(what(&t), "average offset distance");
+        }
+    }
+}
