@@ -243,11 +243,11 @@ mod tests {
 
     #[test]
     fn reference_lines_are_the_published_wavelengths() {
-        // Fraunhofer's lines (NIST Atomic Spectra Database, in air): sodium D
-        // doublet centre 589.29 nm, helium d 587.5618 nm, hydrogen F (Hβ)
-        // 486.1327 nm and C (Hα) 656.2725 nm.
+        // The spectral lines in air as SCHOTT's optical glass catalogue lists
+        // them: sodium D (doublet centre) 589.2938 nm, helium d 587.5618 nm,
+        // hydrogen F (Hβ) 486.1327 nm and C (Hα) 656.2725 nm.
         let sodium = ReferenceLine::SodiumD.lines();
-        assert!((sodium.reference - 589.29).abs() < 0.02, "{sodium:?}");
+        assert!((sodium.reference - 589.2938).abs() < 0.01, "{sodium:?}");
         assert!((sodium.f - 486.1327).abs() < 0.05 && (sodium.c - 656.2725).abs() < 0.05);
         let helium = ReferenceLine::HeliumD.lines();
         assert!((helium.reference - 587.5618).abs() < 0.005, "{helium:?}");

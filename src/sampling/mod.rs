@@ -161,10 +161,10 @@ mod tests {
 
     #[test]
     fn fraunhofer_lines_are_the_published_wavelengths() {
-        // Fraunhofer's lines in air (NIST Atomic Spectra Database): hydrogen F
-        // (Hβ) 486.1327 nm, mercury e 546.0740 nm, the sodium D doublet's centre
-        // 589.2938 nm and hydrogen C (Hα) 656.2725 nm; the reference tool rounds
-        // them to 0.1 nm.
+        // The spectral lines in air as SCHOTT's optical glass catalogue lists
+        // them: hydrogen F (Hβ) 486.1327 nm, mercury e 546.0740 nm, the sodium
+        // D doublet's centre 589.2938 nm and hydrogen C (Hα) 656.2725 nm; the
+        // reference tool rounds them to 0.1 nm.
         let published = [486.1327, 546.0740, 589.2938, 656.2725];
         let four = fraunhofer(4).unwrap();
         for (q, line) in four.iter().zip(published) {
