@@ -14,30 +14,36 @@
 /// ```
 pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
     const EPS: f64 = 1e-14;
+    const MAX_STEPS: usize = 100;
     let mut x = vec![0.0; n];
     let mut w = vec![0.0; n];
     let nf = n as f64;
     for i in 0..n.div_ceil(2) {
         let mut z = (std::f64::consts::PI * (i as f64 + 0.75) / (nf + 0.5)).cos();
-        loop {
-            // Three-term recurrence for P_n(z) (p1) and P_{n-1}(z) (p2).
-            let mut p1 = 1.0;
-            let mut p2 = 0.0;
-            for j in 0..n {
-                let p3 = p2;
-                p2 = p1;
-                let jf = j as f64;
-                p1 = ((2.0 * jf + 1.0) * z * p2 - jf * p3) / (jf + 1.0);
+        // From that guess Newton's method converges in a handful of steps; a
+        // bounded loop turns a step that never converges into a panic, not a hang.
+        'newton: {
+            for _ in 0..MAX_STEPS {
+                // Three-term recurrence for P_n(z) (p1) and P_{n-1}(z) (p2).
+                let mut p1 = 1.0;
+                let mut p2 = 0.0;
+                for j in 0..n {
+                    let p3 = p2;
+                    p2 = p1;
+                    let jf = j as f64;
+                    p1 = ((2.0 * jf + 1.0) * z * p2 - jf * p3) / (jf + 1.0);
+                }
+                let pp = nf * (z * p1 - p2) / (z * z - 1.0);
+                z -= p1 / pp;
+                if (p1 / pp).abs() <= EPS {
+                    x[i] = -z;
+                    x[n - 1 - i] = z;
+                    w[i] = 2.0 / ((1.0 - z * z) * pp * pp);
+                    w[n - 1 - i] = w[i];
+                    break 'newton;
+                }
             }
-            let pp = nf * (z * p1 - p2) / (z * z - 1.0);
-            z -= p1 / pp;
-            if (p1 / pp).abs() <= EPS {
-                x[i] = -z;
-                x[n - 1 - i] = z;
-                w[i] = 2.0 / ((1.0 - z * z) * pp * pp);
-                w[n - 1 - i] = w[i];
-                break;
-            }
+            panic!("Gauss-Legendre node {i} of {n} did not converge in {MAX_STEPS} Newton steps");
         }
     }
     (x, w)
