@@ -8,8 +8,9 @@ use specgen::ColourSpace;
 use specgen::cli::{TableRequest, describe, options};
 use specgen::emit::write_frames;
 use specgen::judge::difference::{ciede2000, lab};
-use specgen::judge::eval::{Observer, SceneSet};
 use specgen::judge::preview::{Picture, input};
+use specgen::judge::scene::SceneSet;
+use specgen::judge::truth::Observer;
 use wasm_bindgen::prelude::*;
 
 /// What `specgen` prints for these flags (`keys[i]` = `values[i]`, keys the
