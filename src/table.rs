@@ -29,7 +29,7 @@ pub struct Sample {
 /// A sequence of one frame is the single table of [`crate::generate`].
 ///
 /// It carries which set each pixel shows on each frame ([`Interleave`]): for
-/// M sets, [`Interleave::for_sets`].
+/// M sets, the tile of [`Pattern::DEFAULT`](crate::interleave::Pattern::DEFAULT) (the whole screen for one set).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Frames(Vec<Table>, Interleave);
 

@@ -7,7 +7,7 @@
 //! than 65 536 bytes in one constant (1365 `mat3x3<f32>`), Chromium's WebGL2
 //! (ANGLE) more than 65 536 bytes of private data (1820 `mat3`); measured with
 //! `tools/shader_limits.sh` and in Chromium 156 (docs/playground.md, "Limits of
-//! the shader compilers"). Past [`constant_limit`], [`Layout::Auto`] chooses
+//! the shader compilers"). Past those limits, [`Layout::Auto`] chooses
 //! the buffer form.
 //!
 //! # The data
@@ -37,7 +37,7 @@ pub const TEXELS_PER_ROW: usize = 2048;
 /// How the shader formats hold the table.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
 pub enum Layout {
-    /// Constants up to the format's [`constant_limit`], the buffer form past it.
+    /// Constants up to the format's compiler limit, the buffer form past it.
     #[default]
     Auto,
     /// Constant arrays whatever the size (for a compiler known to take them).
@@ -148,7 +148,7 @@ pub fn data(frames: &Frames) -> Vec<u8> {
 /// helpers of the constant form, with the same signatures.
 ///
 /// Fails with [`io::ErrorKind::InvalidInput`] when `format` has no buffer form
-/// ([`has_buffer_form`]), with [`io::ErrorKind::InvalidData`] when a table holds
+/// (glsl, wgsl and hlsl have one), with [`io::ErrorKind::InvalidData`] when a table holds
 /// a number that is not finite as an f32 (both before writing anything), and
 /// with `out`'s errors.
 pub fn write_buffer_frames(

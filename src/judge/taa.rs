@@ -204,7 +204,7 @@ impl<'a> Model<'a> {
     /// Rows of the 2-D scene for `tile` and `sets` sets: one period of the
     /// tile, wrapped, which is the tile repeated down an endless screen (one
     /// row when every row is the same: a single table, or a whole-screen
-    /// rule); with IOR jitter at least [`NOISE_ROWS`].
+    /// rule); with IOR jitter at least 16, the rows the noise is modelled over.
     pub fn rows(&self, tile: &Interleave, sets: usize) -> usize {
         let rows = if sets == 1 || tile.is_screen() {
             1

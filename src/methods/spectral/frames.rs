@@ -41,7 +41,7 @@ pub enum Strata {
     /// Equal widths in nm.
     Width,
     /// Equal shares of the placement density w^α·|du/dλ|^β with the exponents
-    /// of N·M bins ([`exponents_for`]): the strata of all frames together are
+    /// of N·M bins (the fitted exponents): the strata of all frames together are
     /// laid out as the bins of one N·M table would be.
     Density,
 }
