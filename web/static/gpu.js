@@ -24,6 +24,13 @@
 // sets (M), per_pixel (1: draw each pixel's own set and write the frame
 // alone, for the resolve pass).
 
+// The vertex stage of every WGSL pass: one triangle that covers the screen.
+const fullscreenVertex = (name) => `@vertex
+fn ${name}(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+    let corners = array<vec2<f32>, 3>(vec2<f32>(-1.0, -1.0), vec2<f32>(3.0, -1.0), vec2<f32>(-1.0, 3.0));
+    return vec4<f32>(corners[i], 0.0, 1.0);
+}`;
+
 const WGSL_MAIN = (n, framed, gltf) => `
 struct Params {
     ior: f32,
@@ -41,11 +48,7 @@ struct Params {
 @group(0) @binding(3) var previous: texture_2d<f32>;
 @group(0) @binding(4) var tile: texture_2d<f32>;
 
-@vertex
-fn playground_vertex(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
-    let corners = array<vec2<f32>, 3>(vec2<f32>(-1.0, -1.0), vec2<f32>(3.0, -1.0), vec2<f32>(-1.0, 3.0));
-    return vec4<f32>(corners[i], 0.0, 1.0);
-}
+${fullscreenVertex("playground_vertex")}
 
 // Background rows repeat every row_width texels; rows wider than the
 // texture are folded into consecutive texture rows.
@@ -112,11 +115,7 @@ struct Resolve {
 @group(0) @binding(1) var current: texture_2d<f32>;
 @group(0) @binding(2) var history: texture_2d<f32>;
 
-@vertex
-fn resolve_vertex(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
-    let corners = array<vec2<f32>, 3>(vec2<f32>(-1.0, -1.0), vec2<f32>(3.0, -1.0), vec2<f32>(-1.0, 3.0));
-    return vec4<f32>(corners[i], 0.0, 1.0);
-}
+${fullscreenVertex("resolve_vertex")}
 
 fn to_ycocg(c: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(0.25 * c.r + 0.5 * c.g + 0.25 * c.b, 0.5 * c.r - 0.5 * c.b, -0.25 * c.r + 0.5 * c.g - 0.25 * c.b);
@@ -168,11 +167,7 @@ const WGSL_DISPLAY = `
 // The working space to linear sRGB.
 @group(0) @binding(1) var<uniform> to_srgb: mat3x3<f32>;
 
-@vertex
-fn display_vertex(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
-    let corners = array<vec2<f32>, 3>(vec2<f32>(-1.0, -1.0), vec2<f32>(3.0, -1.0), vec2<f32>(-1.0, 3.0));
-    return vec4<f32>(corners[i], 0.0, 1.0);
-}
+${fullscreenVertex("display_vertex")}
 
 fn encode(v: f32) -> f32 {
     let c = clamp(v, 0.0, 1.0);
