@@ -24,8 +24,9 @@
 //! bytes), an HLSL `ByteAddressBuffer`, and an RGBA32F texture
 //! [`TEXELS_PER_ROW`] texels wide, row after row.
 
+use super::helpers::{self, Combine, Helpers, first_entry};
 use super::options::{EmitOptions, Format};
-use super::shader::{Dialect, SetSpelling, set_helper, write_preamble};
+use super::shader::{Dialect, write_preamble};
 use crate::Choice;
 use crate::table::{Frames, Table};
 use std::io::{self, Write};
@@ -176,8 +177,8 @@ pub fn write_buffer_frames(
     write_buffer(out, frames, options, language)
 }
 
-/// What a language's buffer-form code is written with.
-struct Fill<'a> {
+/// What a language's buffer-form declarations are written with.
+struct Fill {
     /// Entries, M·N.
     l: usize,
     /// Frames.
@@ -186,14 +187,6 @@ struct Fill<'a> {
     n: usize,
     /// Texels per row of the GLSL texture.
     t: usize,
-    /// The helpers' frame parameter, or nothing for one frame.
-    frame: &'a str,
-    /// The entry an IOR helper reads.
-    index: &'a str,
-    /// The first entry of the frame drawn.
-    first: &'a str,
-    /// The comment above the glTF IOR helper.
-    gltf: &'a str,
 }
 
 /// How one language declares and reads the data.
@@ -201,16 +194,8 @@ struct Language {
     dialect: Dialect,
     /// The counts, the declaration of the data and its two readers.
     reader: fn(&Fill) -> String,
-    /// The two IOR helpers.
-    ior: fn(&Fill) -> String,
-    /// The frame parameter of the helpers with several frames.
-    frame_parameter: &'static str,
-    /// The first entry of the only frame, as an index.
-    zero: &'static str,
-    /// The combination helper.
-    combine: fn(&Fill) -> String,
-    /// The per-pixel set tile and its helper, as the constant form spells them.
-    set: &'static SetSpelling,
+    /// The helpers: the constant form's, reading the data through the readers.
+    helpers: Helpers,
 }
 
 const WGSL: Language = Language {
@@ -249,28 +234,11 @@ fn specgen_offset(i: u32) -> f32 {{
             n = f.n
         )
     },
-    ior: |f| {
-        format!(
-            "\
-fn specgen_ior(base_ior: f32, abbe: f32, {frame}n: u32) -> f32 {{
-    return base_ior + (base_ior - 1.0) / abbe * specgen_offset({index});
-}}
-{gltf}fn specgen_ior_gltf(base_ior: f32, dispersion: f32, {frame}n: u32) -> f32 {{
-    return base_ior + (base_ior - 1.0) * (dispersion / 20.0) * specgen_offset({index});
-}}
-",
-            frame = f.frame,
-            index = f.index,
-            gltf = f.gltf
-        )
-    },
-    frame_parameter: "frame: u32, ",
-    zero: "0u",
-    combine: |f| {
-        format!(
-            "\
-fn specgen_combine({frame}s: array<vec3<f32>, {n}>) -> vec3<f32> {{
-    let first = {first};
+    helpers: Helpers {
+        offset: |i| format!("specgen_offset({i})"),
+        combine: Combine::Loop(|_, framed| {
+            format!(
+                "    let first = {};
     var seen = s;
     var c = vec3<f32>(0.0);
     for (var n = 0u; n < SPECGEN_SAMPLES; n++) {{
@@ -279,12 +247,11 @@ fn specgen_combine({frame}s: array<vec3<f32>, {n}>) -> vec3<f32> {{
     return max(c, vec3<f32>(0.0));
 }}
 ",
-            n = f.n,
-            frame = f.frame,
-            first = f.first
-        )
+                first_entry(&super::wgsl::HELPERS, framed, "0u")
+            )
+        }),
+        ..super::wgsl::HELPERS
     },
-    set: &super::wgsl::SET,
 };
 
 const GLSL: Language = Language {
@@ -322,28 +289,12 @@ highp float specgenOffset(highp int i) {{
 }}
 ", l = f.l, m = f.m, n = f.n, t = f.t)
     },
-    ior: |f| {
-        format!(
-            "\
-float specgenIor(float baseIor, float abbe, {frame}highp int n) {{
-    return baseIor + (baseIor - 1.0) / abbe * specgenOffset({index});
-}}
-{gltf}float specgenIorGltf(float baseIor, float dispersion, {frame}highp int n) {{
-    return baseIor + (baseIor - 1.0) * (dispersion / 20.0) * specgenOffset({index});
-}}
-",
-            frame = f.frame,
-            index = f.index,
-            gltf = f.gltf
-        )
-    },
-    frame_parameter: "highp int frame, ",
-    zero: "0",
-    combine: |f| {
-        format!(
-            "\
-vec3 specgenCombine({frame}vec3 s[{n}]) {{
-    highp int first = {first};
+    helpers: Helpers {
+        index: "highp int",
+        offset: |i| format!("specgenOffset({i})"),
+        combine: Combine::Loop(|_, framed| {
+            format!(
+                "    highp int first = {};
     vec3 c = vec3(0.0);
     for (highp int n = 0; n < SPECGEN_SAMPLES; ++n) {{
         c += specgenK(first + n) * s[n];
@@ -351,12 +302,11 @@ vec3 specgenCombine({frame}vec3 s[{n}]) {{
     return max(c, vec3(0.0));
 }}
 ",
-            n = f.n,
-            frame = f.frame,
-            first = f.first
-        )
+                first_entry(&super::glsl::HELPERS, framed, "0")
+            )
+        }),
+        ..super::glsl::HELPERS
     },
-    set: &super::glsl::SET,
 };
 
 const HLSL: Language = Language {
@@ -395,28 +345,11 @@ float specgenOffset(int i) {{
             n = f.n
         )
     },
-    ior: |f| {
-        format!(
-            "\
-float specgenIor(float baseIor, float abbe, {frame}int n) {{
-    return baseIor + (baseIor - 1.0) / abbe * specgenOffset({index});
-}}
-{gltf}float specgenIorGltf(float baseIor, float dispersion, {frame}int n) {{
-    return baseIor + (baseIor - 1.0) * (dispersion / 20.0) * specgenOffset({index});
-}}
-",
-            frame = f.frame,
-            index = f.index,
-            gltf = f.gltf
-        )
-    },
-    frame_parameter: "int frame, ",
-    zero: "0",
-    combine: |f| {
-        format!(
-            "\
-float3 specgenCombine({frame}float3 s[{n}]) {{
-    int first = {first};
+    helpers: Helpers {
+        offset: |i| format!("specgenOffset({i})"),
+        combine: Combine::Loop(|_, framed| {
+            format!(
+                "    int first = {};
     float3 c = float3(0.0, 0.0, 0.0);
     for (int n = 0; n < SPECGEN_SAMPLES; ++n) {{
         c += mul(specgenK(first + n), s[n]);
@@ -424,12 +357,11 @@ float3 specgenCombine({frame}float3 s[{n}]) {{
     return max(c, 0.0);
 }}
 ",
-            n = f.n,
-            frame = f.frame,
-            first = f.first
-        )
+                first_entry(&super::hlsl::HELPERS, framed, "0")
+            )
+        }),
+        ..super::hlsl::HELPERS
     },
-    set: &super::hlsl::SET,
 };
 
 fn write_buffer(
@@ -439,25 +371,11 @@ fn write_buffer(
     language: &Language,
 ) -> io::Result<()> {
     let (m, n) = (frames.len(), frames[0].samples.len());
-    let framed = m > 1;
-    let (frame, index, first) = if framed {
-        (
-            language.frame_parameter,
-            "(frame % SPECGEN_FRAMES) * SPECGEN_SAMPLES + n",
-            "(frame % SPECGEN_FRAMES) * SPECGEN_SAMPLES",
-        )
-    } else {
-        ("", "n", language.zero)
-    };
     let fill = Fill {
         l: m * n,
         m,
         n,
         t: TEXELS_PER_ROW,
-        frame,
-        index,
-        first,
-        gltf: super::shader::IOR_GLTF_COMMENT,
     };
     write_preamble(out, frames, options, &language.dialect)?;
     writeln!(
@@ -468,15 +386,7 @@ fn write_buffer(
     if !options.snippet {
         return Ok(());
     }
-    write!(
-        out,
-        "{}{}{}{}",
-        super::shader::IOR_COMMENT,
-        (language.ior)(&fill),
-        super::shader::COMBINE_COMMENT,
-        (language.combine)(&fill)
-    )?;
-    out.write_all(set_helper(m, language.set).as_bytes())
+    helpers::write(out, n, m, &language.helpers)
 }
 
 #[cfg(test)]

@@ -4,14 +4,9 @@
 //! as `const mat3 K[M*N]` and `const float offsets[M*N]` with f32 literals, in
 //! the style of the other shader languages.
 
-use super::options::EmitOptions;
-use super::reference::{self, Spelling};
-use super::shader::{
-    Arrays, Dialect, MatrixSpelling, SetSpelling, c_like_ior_helpers, combine_entry, f32_literal,
-    f32_padded, set_helper, write_arrays, write_frame_distances,
-};
-use crate::table::Table;
-use std::io::{self, Write};
+use super::helpers::{Combine, Helpers, SetSpelling, combine_entry};
+use super::reference::Spelling;
+use super::shader::{Arrays, Code, Dialect, MatrixSpelling, f32_literal, f32_padded};
 
 const REFERENCE: Spelling = Spelling {
     matrix_open: |i| format!("const mat3 K{i} = mat3("),
@@ -56,43 +51,41 @@ pub(super) const SET: SetSpelling = SetSpelling {
     function: "int specgenSet(int frame, ivec2 pixel) {\n    int t = SPECGEN_TILE[(pixel.y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + pixel.x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
 };
 
-pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
-    let framed = frames.len() > 1;
-    if let [table] = frames {
-        reference::write(out, table, options, &REFERENCE)?;
-    } else {
-        write_arrays(out, frames, options, &ARRAYS)?;
-        write_frame_distances(out, frames)?;
-    }
-    if options.snippet {
-        out.write_all(snippet(frames[0].samples.len(), framed).as_bytes())?;
-        out.write_all(set_helper(frames.len(), &SET).as_bytes())?;
-    }
-    Ok(())
-}
+/// The helpers in GLSL (and, with other types and names, in HLSL and MSL).
+/// One frame's matrices are separate constants, so every term is written out.
+pub(super) const HELPERS: Helpers = Helpers {
+    preface: "",
+    function: |ret, name, params| format!("{ret} {name}({params}) {{"),
+    parameter: |ty, name| format!("{ty} {name}"),
+    names: ["specgenIor", "specgenIorGltf", "specgenCombine"],
+    ior_parameters: ["baseIor", "abbe", "dispersion"],
+    scalar: "float",
+    index: "int",
+    float_suffix: "",
+    result: |e| format!("return {e};"),
+    offset: |i| format!("offsets[{i}]"),
+    counts: ("SPECGEN_FRAMES", "SPECGEN_SAMPLES"),
+    colour: "vec3",
+    seen: |n| format!("vec3 s[{n}]"),
+    combine_note: "",
+    combine: Combine::Unrolled {
+        first: "int k = ",
+        declare: "vec3 c = ",
+        matrix: |framed, i| {
+            if framed {
+                format!("K[{}]", combine_entry(true, i, ""))
+            } else {
+                format!("K{i}")
+            }
+        },
+        term: |k, i| format!("{k} * s[{i}]"),
+        clamp: "max(c, vec3(0.0))",
+    },
+    set: &SET,
+};
 
-/// The `--snippet` helpers, after the constants so that the reference layout
-/// stays intact. Every term of the sum is written out, as the single-frame
-/// matrices are separate constants; with several frames the helpers take the
-/// frame counter first and read frame `frame % M`'s entries.
-fn snippet(n: usize, framed: bool) -> String {
-    let frame = if framed { "int frame, " } else { "" };
-    let mut out = c_like_ior_helpers(framed, "");
-    out.push_str(&format!("vec3 specgenCombine({frame}vec3 s[{n}]) {{\n"));
-    let matrix = |i| {
-        if framed {
-            format!("K[{}]", combine_entry(true, i, ""))
-        } else {
-            format!("K{i}")
-        }
-    };
-    if framed {
-        out.push_str("    int k = (frame % SPECGEN_FRAMES) * SPECGEN_SAMPLES;\n");
-    }
-    out.push_str(&format!("    vec3 c = {} * s[0];\n", matrix(0)));
-    for i in 1..n {
-        out.push_str(&format!("    c += {} * s[{i}];\n", matrix(i)));
-    }
-    out.push_str("    return max(c, vec3(0.0));\n}\n");
-    out
-}
+pub(super) const CODE: Code = Code {
+    reference: Some(REFERENCE),
+    arrays: ARRAYS,
+    helpers: HELPERS,
+};

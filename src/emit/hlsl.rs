@@ -3,13 +3,8 @@
 //! each K_n is listed by rows and applied as `mul(K[n], s)`. Several frames make
 //! both arrays M·N long.
 
-use super::options::EmitOptions;
-use super::shader::{
-    Arrays, Dialect, MatrixSpelling, SetSpelling, c_like_ior_helpers, combine_entry, f32_literal,
-    f32_padded, set_helper, write_arrays,
-};
-use crate::table::Table;
-use std::io::{self, Write};
+use super::helpers::{Combine, Helpers, SetSpelling, combine_entry};
+use super::shader::{Arrays, Code, Dialect, MatrixSpelling, f32_literal, f32_padded};
 
 const ARRAYS: Arrays = Arrays {
     dialect: DIALECT,
@@ -47,29 +42,23 @@ pub(super) const SET: SetSpelling = SetSpelling {
     function: "int specgenSet(int frame, int2 pixel) {\n    int t = SPECGEN_TILE[(pixel.y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + pixel.x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
 };
 
-pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
-    write_arrays(out, frames, options, &ARRAYS)?;
-    if options.snippet {
-        out.write_all(snippet(frames[0].samples.len(), frames.len() > 1).as_bytes())?;
-        out.write_all(set_helper(frames.len(), &SET).as_bytes())?;
-    }
-    Ok(())
-}
+/// The helpers: GLSL's, with HLSL's vector type and `mul`.
+pub(super) const HELPERS: Helpers = Helpers {
+    colour: "float3",
+    seen: |n| format!("float3 s[{n}]"),
+    combine: Combine::Unrolled {
+        first: "int k = ",
+        declare: "float3 c = ",
+        matrix: |framed, i| format!("K[{}]", combine_entry(framed, i, "")),
+        term: |k, i| format!("mul({k}, s[{i}])"),
+        clamp: "max(c, 0.0)",
+    },
+    set: &SET,
+    ..super::glsl::HELPERS
+};
 
-/// The helpers; with several frames they take the frame counter first and
-/// read frame `frame % M`'s entries.
-fn snippet(n: usize, framed: bool) -> String {
-    let frame = if framed { "int frame, " } else { "" };
-    let mut out = c_like_ior_helpers(framed, "");
-    out.push_str(&format!("float3 specgenCombine({frame}float3 s[{n}]) {{\n"));
-    let entry = |i| combine_entry(framed, i, "");
-    if framed {
-        out.push_str("    int k = (frame % SPECGEN_FRAMES) * SPECGEN_SAMPLES;\n");
-    }
-    out.push_str(&format!("    float3 c = mul(K[{}], s[0]);\n", entry(0)));
-    for i in 1..n {
-        out.push_str(&format!("    c += mul(K[{}], s[{i}]);\n", entry(i)));
-    }
-    out.push_str("    return max(c, 0.0);\n}\n");
-    out
-}
+pub(super) const CODE: Code = Code {
+    reference: None,
+    arrays: ARRAYS,
+    helpers: HELPERS,
+};

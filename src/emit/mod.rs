@@ -9,6 +9,7 @@ pub mod buffer;
 mod common;
 mod cpp;
 mod glsl;
+mod helpers;
 mod hlsl;
 mod json;
 mod msl;
@@ -104,18 +105,18 @@ fn write_tables(
             note.map_or(Ok(()), |n| writeln!(out, "{n}"))
         }
         Format::Glsl => {
-            glsl::write(out, frames, options)?;
+            shader::write_code(out, frames, options, &glsl::CODE)?;
             note.map_or(Ok(()), |n| writeln!(out, "// {n}"))
         }
         Format::Cpp => {
-            cpp::write(out, frames, options)?;
+            shader::write_code(out, frames, options, &cpp::CODE)?;
             note.map_or(Ok(()), |n| writeln!(out, "// {n}"))
         }
         Format::Json => json::write(out, frames),
-        Format::Wgsl => wgsl::write(out, frames, options),
-        Format::Hlsl => hlsl::write(out, frames, options),
-        Format::Msl => msl::write(out, frames, options),
-        Format::Rust => rust::write(out, frames, options),
+        Format::Wgsl => shader::write_code(out, frames, options, &wgsl::CODE),
+        Format::Hlsl => shader::write_code(out, frames, options, &hlsl::CODE),
+        Format::Msl => shader::write_code(out, frames, options, &msl::CODE),
+        Format::Rust => shader::write_code(out, frames, options, &rust::CODE),
     }
 }
 

@@ -4,13 +4,8 @@
 //! not depend on `using namespace metal;`; literals carry `f` because Metal has
 //! no `double`. Several frames make both arrays M·N long.
 
-use super::options::EmitOptions;
-use super::shader::{
-    Arrays, Dialect, MatrixSpelling, SetSpelling, c_like_ior_helpers, combine_entry, f32_literal,
-    f32_padded, set_helper, write_arrays,
-};
-use crate::table::Table;
-use std::io::{self, Write};
+use super::helpers::{Combine, Helpers, SetSpelling, combine_entry};
+use super::shader::{Arrays, Code, Dialect, MatrixSpelling, f32_literal, f32_padded};
 
 const ARRAYS: Arrays = Arrays {
     dialect: DIALECT,
@@ -56,31 +51,25 @@ const SET: SetSpelling = SetSpelling {
     function: "int specgenSet(int frame, int x, int y) {\n    int t = SPECGEN_TILE[(y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
 };
 
-pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
-    write_arrays(out, frames, options, &ARRAYS)?;
-    if options.snippet {
-        out.write_all(snippet(frames[0].samples.len(), frames.len() > 1).as_bytes())?;
-        out.write_all(set_helper(frames.len(), &SET).as_bytes())?;
-    }
-    Ok(())
-}
+/// The helpers: GLSL's, with Metal's vector type, `f` literals and the
+/// colours passed by reference.
+const HELPERS: Helpers = Helpers {
+    float_suffix: "f",
+    colour: "metal::float3",
+    seen: |n| format!("thread const metal::float3 (&s)[{n}]"),
+    combine: Combine::Unrolled {
+        first: "int k = ",
+        declare: "metal::float3 c = ",
+        matrix: |framed, i| format!("K[{}]", combine_entry(framed, i, "")),
+        term: |k, i| format!("{k} * s[{i}]"),
+        clamp: "metal::max(c, metal::float3(0.0f))",
+    },
+    set: &SET,
+    ..super::glsl::HELPERS
+};
 
-/// The helpers; with several frames they take the frame counter first and
-/// read frame `frame % M`'s entries.
-fn snippet(n: usize, framed: bool) -> String {
-    let frame = if framed { "int frame, " } else { "" };
-    let mut out = c_like_ior_helpers(framed, "f");
-    out.push_str(&format!(
-        "metal::float3 specgenCombine({frame}thread const metal::float3 (&s)[{n}]) {{\n"
-    ));
-    let entry = |i| combine_entry(framed, i, "");
-    if framed {
-        out.push_str("    int k = (frame % SPECGEN_FRAMES) * SPECGEN_SAMPLES;\n");
-    }
-    out.push_str(&format!("    metal::float3 c = K[{}] * s[0];\n", entry(0)));
-    for i in 1..n {
-        out.push_str(&format!("    c += K[{}] * s[{i}];\n", entry(i)));
-    }
-    out.push_str("    return metal::max(c, metal::float3(0.0f));\n}\n");
-    out
-}
+pub(super) const CODE: Code = Code {
+    reference: None,
+    arrays: ARRAYS,
+    helpers: HELPERS,
+};

@@ -2,13 +2,8 @@
 //! arrays of f32, each K_n row-major as `K[n][row][column]`, the orientation of
 //! the JSON `matrix`. Several frames make both arrays M·N long.
 
-use super::options::EmitOptions;
-use super::shader::{
-    Arrays, COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, SetSpelling,
-    f32_literal, f32_padded, set_helper, write_arrays,
-};
-use crate::table::Table;
-use std::io::{self, Write};
+use super::helpers::{Combine, Helpers, SetSpelling};
+use super::shader::{Arrays, Code, Dialect, MatrixSpelling, f32_literal, f32_padded};
 
 const ARRAYS: Arrays = Arrays {
     dialect: DIALECT,
@@ -44,42 +39,44 @@ const SET: SetSpelling = SetSpelling {
     function: "pub fn specgen_set(frame: usize, x: usize, y: usize) -> usize {\n    let t = SPECGEN_TILE[(y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + x % SPECGEN_TILE_WIDTH];\n    (frame % FRAMES + t) % FRAMES\n}\n",
 };
 
-pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
-    write_arrays(out, frames, options, &ARRAYS)?;
-    if options.snippet {
-        out.write_all(snippet(frames[0].samples.len(), frames.len() > 1).as_bytes())?;
-        out.write_all(set_helper(frames.len(), &SET).as_bytes())?;
-    }
-    Ok(())
-}
-
-/// The helpers; with several frames they take the frame counter first and
-/// read frame `frame % FRAMES`'s entries.
-fn snippet(n: usize, framed: bool) -> String {
-    let (frame, index, matrices) = if framed {
-        (
-            "frame: usize, ",
-            "(frame % FRAMES) * SAMPLES + n",
-            "K[(frame % FRAMES) * SAMPLES..]",
-        )
-    } else {
-        ("", "n", "K")
-    };
-    format!(
-        "{IOR_COMMENT}\
-         pub fn specgen_ior(base_ior: f32, abbe: f32, {frame}n: usize) -> f32 {{\n    \
-             base_ior + (base_ior - 1.0) / abbe * OFFSETS[{index}]\n}}\n\
-         {IOR_GLTF_COMMENT}\
-         pub fn specgen_ior_gltf(base_ior: f32, dispersion: f32, {frame}n: usize) -> f32 {{\n    \
-             base_ior + (base_ior - 1.0) * (dispersion / 20.0) * OFFSETS[{index}]\n}}\n\
-         {COMBINE_COMMENT}\
-         pub fn specgen_combine({frame}s: &[[f32; 3]; {n}]) -> [f32; 3] {{\n    \
-             let mut colour = [0.0f32; 3];\n    \
+/// The helpers in Rust: expression bodies, the combination as iterators
+/// over the frame's matrices.
+const HELPERS: Helpers = Helpers {
+    preface: "",
+    function: |ret, name, params| format!("pub fn {name}({params}) -> {ret} {{"),
+    parameter: |ty, name| format!("{name}: {ty}"),
+    names: ["specgen_ior", "specgen_ior_gltf", "specgen_combine"],
+    ior_parameters: ["base_ior", "abbe", "dispersion"],
+    scalar: "f32",
+    index: "usize",
+    float_suffix: "",
+    result: |e| e.to_string(),
+    offset: |i| format!("OFFSETS[{i}]"),
+    counts: ("FRAMES", "SAMPLES"),
+    colour: "[f32; 3]",
+    seen: |n| format!("s: &[[f32; 3]; {n}]"),
+    combine_note: "",
+    combine: Combine::Loop(|_, framed| {
+        let matrices = if framed {
+            "K[(frame % FRAMES) * SAMPLES..]"
+        } else {
+            "K"
+        };
+        format!(
+            "    let mut colour = [0.0f32; 3];\n    \
              for (k, seen) in {matrices}.iter().zip(s) {{\n        \
                  for (out, row) in colour.iter_mut().zip(k) {{\n            \
                      *out += row[0] * seen[0] + row[1] * seen[1] + row[2] * seen[2];\n        \
                  }}\n    \
              }}\n    \
              colour.map(|v| v.max(0.0))\n}}\n"
-    )
-}
+        )
+    }),
+    set: &SET,
+};
+
+pub(super) const CODE: Code = Code {
+    reference: None,
+    arrays: ARRAYS,
+    helpers: HELPERS,
+};

@@ -4,7 +4,9 @@
 //! functions' comments.
 
 use super::common::write_debug_comments;
+use super::helpers::{self, Helpers};
 use super::options::EmitOptions;
+use super::reference::{self, Spelling};
 use crate::Choice;
 use crate::methods::Method;
 use crate::table::{Sample, Table};
@@ -119,6 +121,40 @@ pub(super) struct Arrays {
     pub literal: fn(f64) -> String,
 }
 
+/// Everything one shading language's code format is written with.
+pub(super) struct Code {
+    /// The reference tool's layout of a single table (GLSL and C++ reproduce it).
+    pub reference: Option<Spelling>,
+    /// The arrays of a sequence, and of a single table without a reference layout.
+    pub arrays: Arrays,
+    /// The `--snippet` helpers.
+    pub helpers: Helpers,
+}
+
+/// `frames` as `code`'s language writes them: the reference layout of one
+/// table where the language has one (its closing comment then once per frame
+/// for a sequence), the arrays otherwise, then with `--snippet` the helpers,
+/// after the constants so that the reference layout stays intact.
+pub(super) fn write_code(
+    out: &mut dyn Write,
+    frames: &[Table],
+    options: EmitOptions,
+    code: &Code,
+) -> io::Result<()> {
+    match (frames, &code.reference) {
+        ([table], Some(spelling)) => reference::write(out, table, options, spelling)?,
+        (_, Some(_)) => {
+            write_arrays(out, frames, options, &code.arrays)?;
+            write_frame_distances(out, frames)?;
+        }
+        (_, None) => write_arrays(out, frames, options, &code.arrays)?,
+    }
+    if options.snippet {
+        helpers::write(out, frames[0].samples.len(), frames.len(), &code.helpers)?;
+    }
+    Ok(())
+}
+
 /// The opening comment, the counts and both arrays of `frames` in `spelling`.
 pub(super) fn write_arrays(
     out: &mut dyn Write,
@@ -212,17 +248,6 @@ pub(super) fn write_offsets_array(
     write!(out, "\n{close}")
 }
 
-/// The entry of K that sample `i`'s term of the combination reads: `i` itself,
-/// or with several frames `i` past `k`, the first entry of the frame (integer
-/// literals carrying `suffix`).
-pub(super) fn combine_entry(framed: bool, i: usize, suffix: &str) -> String {
-    match (framed, i) {
-        (false, _) => i.to_string(),
-        (true, 0) => "k".to_string(),
-        (true, _) => format!("k + {i}{suffix}"),
-    }
-}
-
 /// The debug blocks (when asked for) and the comment that opens every module:
 /// where the numbers came from, the sample wavelengths, the layout of K and how
 /// a shader uses the constants.
@@ -235,10 +260,24 @@ pub(super) fn write_preamble(
     if options.debug {
         write_debug_comments(out, frames)?;
     }
-    let table = &frames[0];
-    let n = table.samples.len();
-    let m = frames.len();
-    let c = &table.config;
+    writeln!(out, "// specgen: {}", summary(frames))?;
+    let c = &frames[0].config;
+    if let Some(note) = super::common::material_note(c) {
+        writeln!(out, "// {note}")?;
+    }
+    if let Some(space) = super::common::space_note(c) {
+        writeln!(out, "// {space}")?;
+    }
+    write_wavelengths(out, frames)?;
+    write_usage(out, frames, dialect)
+}
+
+/// The first line of the opening comment: the size, the method and its
+/// placement, the offsets, the observer, the reference line and, for raw
+/// weights, that they are raw.
+fn summary(frames: &[Table]) -> String {
+    let (n, m) = (frames[0].samples.len(), frames.len());
+    let c = &frames[0].config;
     let placement = match c.method {
         Method::Diagonal(d) if d.mode.uses_range() => {
             format!(
@@ -260,22 +299,21 @@ pub(super) fn write_preamble(
     } else {
         ", raw weights"
     };
-    let note = super::common::material_note(c).map_or(String::new(), |n| format!("// {n}\n"));
     let size = if m == 1 {
         format!("{n} samples")
     } else {
         format!("{n} samples x {m} frames")
     };
-    writeln!(
-        out,
-        "// specgen: {size}, {placement}, {offsets}, {} observer, reference line {}{weights}",
+    format!(
+        "{size}, {placement}, {offsets}, {} observer, reference line {}{weights}",
         c.cmf.name(),
         c.reference_line.name(),
-    )?;
-    out.write_all(note.as_bytes())?;
-    if let Some(space) = super::common::space_note(c) {
-        writeln!(out, "// {space}")?;
-    }
+    )
+}
+
+/// Every frame's sample wavelengths, a line per frame.
+fn write_wavelengths(out: &mut dyn Write, frames: &[Table]) -> io::Result<()> {
+    let m = frames.len();
     for (f, table) in frames.iter().enumerate() {
         let wavelengths: Vec<String> = table
             .samples
@@ -293,6 +331,14 @@ pub(super) fn write_preamble(
             wavelengths.join(", ")
         )?;
     }
+    Ok(())
+}
+
+/// How K is laid out and how a shader combines the samples with it, in the
+/// dialect's names.
+fn write_usage(out: &mut dyn Write, frames: &[Table], dialect: &Dialect) -> io::Result<()> {
+    let table = &frames[0];
+    let (n, m) = (table.samples.len(), frames.len());
     let term = |n: usize| {
         let entry = if m == 1 {
             n.to_string()
@@ -331,98 +377,6 @@ pub(super) fn write_preamble(
         last = term(n - 1),
     )
 }
-
-/// How one language spells the per-pixel set helper of a sequence.
-pub(super) struct SetSpelling {
-    /// A module-scope integer constant, given its name and value (the
-    /// dialect's [`Dialect::count`]).
-    pub count: fn(&str, usize) -> String,
-    /// The tile array's declaration up to its first element, given the
-    /// tile's length, width and height.
-    pub open: fn(usize, usize, usize) -> String,
-    /// Around each row of the tile, the opening given the width: nothing for
-    /// a flat array.
-    pub row: (fn(usize) -> String, &'static str),
-    /// After its last element.
-    pub close: &'static str,
-    /// The function, reading `SPECGEN_TILE`, `SPECGEN_TILE_WIDTH`,
-    /// `SPECGEN_TILE_HEIGHT` and the dialect's M.
-    pub function: &'static str,
-}
-
-/// The comment above the per-pixel set helper.
-const SET_COMMENT: &str = "\
-// The set pixel (x, y) draws on frame `frame` under an engine's TAA (an exponential history
-// clipped to each frame's neighbourhood): (frame + tile[y % H][x % W]) % M, the tile of the
-// JSON output's `interleave`. Pass it as the frame to the helpers above. For a box average
-// of the frames (refining a still image) pass the frame counter itself instead.
-";
-
-/// The tile of `frames` sets and the helper that picks a pixel's set from it
-/// (nothing for a single set).
-pub(super) fn set_helper(frames: usize, spelling: &SetSpelling) -> String {
-    if frames == 1 {
-        return String::new();
-    }
-    let tile = crate::interleave::Interleave::for_sets(frames);
-    let declare = |name: &str, value: usize| (spelling.count)(name, value) + "\n";
-    let rows: Vec<String> = tile
-        .offsets
-        .chunks(tile.width)
-        .map(|row| {
-            let values: Vec<String> = row.iter().map(u32::to_string).collect();
-            format!(
-                "    {}{}{}",
-                (spelling.row.0)(tile.width),
-                values.join(", "),
-                spelling.row.1
-            )
-        })
-        .collect();
-    format!(
-        "{SET_COMMENT}{}{}{}\n{}\n{}\n{}",
-        declare("SPECGEN_TILE_WIDTH", tile.width),
-        declare("SPECGEN_TILE_HEIGHT", tile.height),
-        (spelling.open)(tile.offsets.len(), tile.width, tile.height),
-        rows.join(",\n"),
-        spelling.close,
-        spelling.function,
-    )
-}
-
-/// The two IOR helpers in the C-like shading languages (GLSL, HLSL, MSL), whose
-/// spelling differs only in the float literal suffix (`f` in Metal), and the
-/// comment of the combination helper that follows them. With several frames the
-/// helpers take the frame counter first and read frame `frame % M`'s entries.
-pub(super) fn c_like_ior_helpers(framed: bool, suffix: &str) -> String {
-    let (frame, index) = if framed {
-        (
-            "int frame, ",
-            "(frame % SPECGEN_FRAMES) * SPECGEN_SAMPLES + n",
-        )
-    } else {
-        ("", "n")
-    };
-    format!(
-        "{IOR_COMMENT}\
-         float specgenIor(float baseIor, float abbe, {frame}int n) {{\n    \
-             return baseIor + (baseIor - 1.0{suffix}) / abbe * offsets[{index}];\n}}\n\
-         {IOR_GLTF_COMMENT}\
-         float specgenIorGltf(float baseIor, float dispersion, {frame}int n) {{\n    \
-             return baseIor + (baseIor - 1.0{suffix}) * (dispersion / 20.0{suffix}) * offsets[{index}];\n}}\n\
-         {COMBINE_COMMENT}"
-    )
-}
-
-/// The comment above the Abbe-number IOR helper.
-pub(super) const IOR_COMMENT: &str =
-    "// Index of refraction of sample n, from the base IOR and the Abbe number V.\n";
-/// The comment above the glTF IOR helper.
-pub(super) const IOR_GLTF_COMMENT: &str = "// The same from glTF KHR_materials_dispersion's `dispersion` (= 20 / V; \
-     exact with --reference-line d).\n";
-/// The comment above the combination helper.
-pub(super) const COMBINE_COMMENT: &str =
-    "// The colour: the sum of K_n applied to sample n's fetched background s[n], clamped at 0.\n";
 
 #[cfg(test)]
 mod tests {

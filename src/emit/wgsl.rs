@@ -3,13 +3,8 @@
 //! `array<f32, N>`, and with `--snippet` the helper functions. Several frames
 //! make both arrays M·N long.
 
-use super::options::EmitOptions;
-use super::shader::{
-    Arrays, COMBINE_COMMENT, Dialect, IOR_COMMENT, IOR_GLTF_COMMENT, MatrixSpelling, SetSpelling,
-    combine_entry, f32_literal, f32_padded, set_helper, write_arrays,
-};
-use crate::table::Table;
-use std::io::{self, Write};
+use super::helpers::{Combine, Helpers, SetSpelling, combine_entry};
+use super::shader::{Arrays, Code, Dialect, MatrixSpelling, f32_literal, f32_padded};
 
 const ARRAYS: Arrays = Arrays {
     dialect: DIALECT,
@@ -50,44 +45,34 @@ pub(super) const SET: SetSpelling = SetSpelling {
     function: "fn specgen_set(frame: u32, pixel: vec2<u32>) -> u32 {\n    let t = SPECGEN_TILE[pixel.y % SPECGEN_TILE_HEIGHT][pixel.x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
 };
 
-pub(super) fn write(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> io::Result<()> {
-    write_arrays(out, frames, options, &ARRAYS)?;
-    if options.snippet {
-        out.write_all(snippet(frames[0].samples.len(), frames.len() > 1).as_bytes())?;
-        out.write_all(set_helper(frames.len(), &SET).as_bytes())?;
-    }
-    Ok(())
-}
+/// The helpers in WGSL: unsigned indices, every term written out.
+pub(super) const HELPERS: Helpers = Helpers {
+    preface: "",
+    function: |ret, name, params| format!("fn {name}({params}) -> {ret} {{"),
+    parameter: |ty, name| format!("{name}: {ty}"),
+    names: ["specgen_ior", "specgen_ior_gltf", "specgen_combine"],
+    ior_parameters: ["base_ior", "abbe", "dispersion"],
+    scalar: "f32",
+    index: "u32",
+    float_suffix: "",
+    result: |e| format!("return {e};"),
+    offset: |i| format!("offsets[{i}]"),
+    counts: ("SPECGEN_FRAMES", "SPECGEN_SAMPLES"),
+    colour: "vec3<f32>",
+    seen: |n| format!("s: array<vec3<f32>, {n}>"),
+    combine_note: "",
+    combine: Combine::Unrolled {
+        first: "let k = ",
+        declare: "var c = ",
+        matrix: |framed, i| format!("K[{}]", combine_entry(framed, i, "u")),
+        term: |k, i| format!("{k} * s[{i}]"),
+        clamp: "max(c, vec3<f32>(0.0))",
+    },
+    set: &SET,
+};
 
-/// The helpers; with several frames they take the frame counter first and
-/// read frame `frame % M`'s entries.
-fn snippet(n: usize, framed: bool) -> String {
-    let (frame, index) = if framed {
-        (
-            "frame: u32, ",
-            "(frame % SPECGEN_FRAMES) * SPECGEN_SAMPLES + n",
-        )
-    } else {
-        ("", "n")
-    };
-    let mut out = format!(
-        "{IOR_COMMENT}\
-         fn specgen_ior(base_ior: f32, abbe: f32, {frame}n: u32) -> f32 {{\n    \
-             return base_ior + (base_ior - 1.0) / abbe * offsets[{index}];\n}}\n\
-         {IOR_GLTF_COMMENT}\
-         fn specgen_ior_gltf(base_ior: f32, dispersion: f32, {frame}n: u32) -> f32 {{\n    \
-             return base_ior + (base_ior - 1.0) * (dispersion / 20.0) * offsets[{index}];\n}}\n\
-         {COMBINE_COMMENT}\
-         fn specgen_combine({frame}s: array<vec3<f32>, {n}>) -> vec3<f32> {{\n"
-    );
-    let entry = |i| combine_entry(framed, i, "u");
-    if framed {
-        out.push_str("    let k = (frame % SPECGEN_FRAMES) * SPECGEN_SAMPLES;\n");
-    }
-    out.push_str(&format!("    var c = K[{}] * s[0];\n", entry(0)));
-    for i in 1..n {
-        out.push_str(&format!("    c += K[{}] * s[{i}];\n", entry(i)));
-    }
-    out.push_str("    return max(c, vec3<f32>(0.0));\n}\n");
-    out
-}
+pub(super) const CODE: Code = Code {
+    reference: None,
+    arrays: ARRAYS,
+    helpers: HELPERS,
+};
