@@ -90,8 +90,10 @@ impl Interleave {
         };
         let offsets = (0..side * side)
             .map(|i| {
+                // v ≤ 1 − 2⁻⁵³ and M·2⁻⁵³ is at least half a unit in the last
+                // place of M, so v·M rounds below M and truncates to M − 1 at most.
                 let v = value(i % side, i / side);
-                ((v * sets as f64) as usize).min(sets - 1) as u32
+                (v * sets as f64) as u32
             })
             .collect();
         Interleave {
@@ -208,6 +210,37 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn tiles_hold_the_published_patterns_scaled_to_the_sets() {
+        // The 8×8 Bayer matrix over 4 for 16 sets: its first two rows.
+        let bayer = Interleave::pattern(Pattern::Bayer, 16);
+        assert_eq!((bayer.width, bayer.height), (8, 8));
+        assert_eq!(bayer.offsets[..8], [0, 8, 2, 10, 0, 8, 2, 10]);
+        assert_eq!(bayer.offsets[8..16], [12, 4, 14, 6, 12, 4, 14, 6]);
+        // Jimenez's noise, fract(52.9829189 · fract(0.06711056 x + 0.00583715 y)),
+        // times 16 and truncated, worked out by hand at four pixels of the 64×64 tile.
+        let ign = Interleave::pattern(Pattern::Ign, 16);
+        assert_eq!((ign.width, ign.height), (64, 64));
+        for (x, y, set) in [(5, 3, 11), (63, 0, 1), (0, 63, 7), (40, 17, 8)] {
+            assert_eq!(ign.offset(x, y), set, "({x}, {y})");
+            assert_eq!(ign.offset(x + 64, y + 128), set, "wrapped ({x}, {y})");
+        }
+    }
+
+    #[test]
+    fn a_single_set_is_the_whole_screen() {
+        assert_eq!(Interleave::for_sets(1), Interleave::screen());
+        assert_eq!(Interleave::screen().offsets, [0]);
+        assert_eq!(
+            (Interleave::screen().width, Interleave::screen().height),
+            (1, 1)
+        );
+        assert_eq!(
+            Interleave::for_sets(16),
+            Interleave::pattern(Pattern::DEFAULT, 16)
+        );
     }
 
     #[test]
