@@ -251,6 +251,11 @@ mod tests {
             sets.sort();
             assert_eq!(sets, (0..16).collect::<Vec<_>>());
         }
+        // A frame counter near its end does not overflow: usize::MAX is 15 mod 16.
+        assert_eq!(
+            tile.set(usize::MAX, 5, 7, 16),
+            (15 + tile.offset(5, 7)) % 16
+        );
         // The whole-screen rule is frame mod M everywhere.
         let screen = Interleave::screen();
         assert!(screen.is_screen() && !tile.is_screen());
