@@ -118,7 +118,8 @@ pub use choice::Choice;
 pub use colour::basis::Basis;
 pub use colour::matrix::Mat3;
 pub use colour::observer::Cmf;
-pub use colour::working_space::{ColourSpace, Primaries};
+pub use colour::value::{Lab, Rgb, Xyz};
+pub use colour::working_space::{ColourSpace, Primaries, SpaceMatrices};
 pub use config::{
     Config, MAX_FRAMES, MAX_SAMPLES, MAX_WAVELENGTH_NM, MIN_SAMPLES, MIN_WAVELENGTH_NM,
     ReferenceLine,

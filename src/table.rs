@@ -1,6 +1,7 @@
 //! The result: per-sample wavelengths, weights, offsets and matrices.
 
 use crate::colour::matrix::Mat3;
+use crate::colour::value::Rgb;
 use crate::config::Config;
 use crate::interleave::Interleave;
 use crate::optics::dispersion::average_offset_distance;
@@ -183,16 +184,14 @@ impl Table {
         self.samples.iter().map(|s| s.offset).collect()
     }
 
-    /// Apply the table to N seen colours: Σ K_n · seen_n (no clamping).
-    pub fn combine(&self, seen: &[[f64; 3]]) -> [f64; 3] {
-        let mut out = [0.0; 3];
-        for (sample, colour) in self.samples.iter().zip(seen) {
-            let part = sample.matrix.apply(*colour);
-            for k in 0..3 {
-                out[k] += part[k];
-            }
-        }
-        out
+    /// Apply the table to N colours seen in its working space:
+    /// Σ K_n · seen_n (no clamping).
+    pub fn combine(&self, seen: &[Rgb]) -> Rgb {
+        self.samples
+            .iter()
+            .zip(seen)
+            .map(|(sample, colour)| Rgb(sample.matrix.apply(colour.0)))
+            .sum()
     }
 }
 
@@ -240,13 +239,13 @@ mod tests {
         assert_eq!(offsets[2], 0.0);
         assert!((offsets[0] - offsets[3] - 1.0).abs() < 1e-12);
         // Σ K_n · white is white, the matrices summing to the identity to ~1e-7.
-        let white = table.combine(&[[1.0; 3]; 4]);
+        let white = table.combine(&[Rgb([1.0; 3]); 4]).0;
         assert!(white.iter().all(|c| (c - 1.0).abs() < 1e-6), "{white:?}");
         // Red alone in one sample: that sample's first column.
-        let red = table.combine(&[[0.0; 3], [1.0, 0.0, 0.0], [0.0; 3], [0.0; 3]]);
-        let k = table.samples[1].matrix.0;
-        assert_eq!(red, [k[0][0], k[1][0], k[2][0]]);
-        assert!(red[0] > 0.0);
+        let black = Rgb([0.0; 3]);
+        let red = table.combine(&[black, Rgb([1.0, 0.0, 0.0]), black, black]);
+        assert_eq!(red.0, table.samples[1].matrix.column(0));
+        assert!(red.0[0] > 0.0);
     }
 
     #[test]

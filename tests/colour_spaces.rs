@@ -10,7 +10,7 @@ use specgen::experimental::colour::{bradford, xy_to_xyz};
 use specgen::judge::eval::{self, EvalOptions};
 use specgen::judge::scene::SceneSet;
 use specgen::{Basis, experimental::colour::GamutBands};
-use specgen::{ColourSpace, Primaries};
+use specgen::{ColourSpace, Primaries, Xyz};
 use specgen::{Config, Diagonal, Mat3, Method, Mode, Spectral, WavelengthRange};
 
 const ALL_SPACES: [ColourSpace; 5] = ColourSpace::NAMED;
@@ -61,20 +61,19 @@ fn normalised_primary_matrices_match_the_published_ones() {
     assert!(npm(ColourSpace::DisplayP3).max_abs_diff(&P3_TO_XYZ) < 1e-15);
     assert!(npm(ColourSpace::AcesCg).max_abs_diff(&AP1_TO_XYZ) < 6e-11);
     assert!(npm(ColourSpace::Aces2065_1).max_abs_diff(&AP0_TO_XYZ) < 6e-11);
-    // D65 spaces need no adaptation: from_xyz is the NPM's inverse.
-    let rec2020 = ColourSpace::Rec2020;
+    // D65 spaces need no adaptation: xyz_to_rgb is the NPM's inverse.
+    let rec2020 = ColourSpace::Rec2020.matrices().xyz_to_rgb;
     assert!(
-        (rec2020.from_xyz() * REC2020_TO_XYZ).max_abs_diff(&Mat3::IDENTITY) < 1e-14,
-        "{:?}",
-        rec2020.from_xyz()
+        (rec2020 * REC2020_TO_XYZ).max_abs_diff(&Mat3::IDENTITY) < 1e-14,
+        "{rec2020:?}"
     );
 }
 
 #[test]
 fn bradford_matches_published_matrices() {
     // Lindbloom, "Chromatic Adaptation": Bradford D65 → D50 for his whites.
-    let d65 = [0.95047, 1.0, 1.08883];
-    let d50 = [0.96422, 1.0, 0.82521];
+    let d65 = Xyz([0.95047, 1.0, 1.08883]);
+    let d50 = Xyz([0.96422, 1.0, 0.82521]);
     let published = Mat3([
         [1.0478112, 0.0228866, -0.0501270],
         [0.0295424, 0.9904844, -0.0170491],
@@ -89,11 +88,14 @@ fn bradford_matches_published_matrices() {
         [0.0206155929, 0.1095697729, 0.8698146342],
     ]);
     let srgb_npm = ColourSpace::Srgb.primaries().npm();
-    let ours = ColourSpace::AcesCg.from_xyz() * srgb_npm;
+    let ours = ColourSpace::AcesCg.matrices().xyz_to_rgb * srgb_npm;
     assert!(ours.max_abs_diff(&srgb_to_acescg) < 1e-9, "{ours:?}");
     // D65 white becomes RGB (1, 1, 1) in the ACES spaces.
     for space in [ColourSpace::AcesCg, ColourSpace::Aces2065_1, custom()] {
-        let w = space.from_xyz().apply(xy_to_xyz([0.3127, 0.3290]));
+        let w = space
+            .matrices()
+            .xyz_to_rgb
+            .apply(xy_to_xyz([0.3127, 0.3290]).0);
         assert!(
             w.iter().all(|v| (v - 1.0).abs() < 1e-12),
             "{space:?}: {w:?}"
@@ -192,7 +194,7 @@ fn every_space_sums_to_the_identity_in_every_frame() {
 #[test]
 fn both_methods_conjugate_the_srgb_operator() {
     for space in every_space() {
-        let a = space.from_srgb();
+        let a = space.matrices().srgb_to_rgb;
         let a_inv = a.inverse().unwrap();
         // Spectral with an sRGB basis: K' = A·K·A⁻¹, frame by frame.
         for basis in [Basis::Mallett2019, Basis::Fitted] {
@@ -251,11 +253,11 @@ fn gamut_bands_are_a_smooth_non_negative_partition_of_unity() {
     let miss = |fit_for: ColourSpace| {
         let bands = GamutBands::fit(&fit_for);
         let observer = specgen::experimental::colour::Colorimetry::new(specgen::Cmf::Cie1931);
-        let to_rgb = ColourSpace::Rec2020.from_xyz();
+        let to_rgb = ColourSpace::Rec2020.matrices().xyz_to_rgb;
         (0..3)
             .map(|k| {
                 let r: Vec<f64> = (380..=780).map(|l| bands.at(f64::from(l))[k]).collect();
-                let c = to_rgb.apply(observer.xyz(&r));
+                let c = to_rgb.apply(observer.xyz(&r).0);
                 (0..3)
                     .map(|j| (c[j] - f64::from(u8::from(j == k))).powi(2))
                     .sum::<f64>()

@@ -205,9 +205,9 @@ fn generate_and_emit_are_the_command_lines() {
 /// observer's white, and `patches` the judging strip's colours, to f32.
 #[test]
 fn judging_helpers_are_the_librarys() {
-    use specgen::ColourSpace;
-    use specgen::judge::difference::{ciede2000, lab};
+    use specgen::judge::difference::ciede2000;
     use specgen::judge::preview::{Picture, input};
+    use specgen::{ColourSpace, Xyz};
     if !ready() {
         return;
     }
@@ -234,8 +234,8 @@ fn judging_helpers_are_the_librarys() {
     let got: Value = serde_json::from_slice(&out.stdout).unwrap();
 
     let observer = Observer::default();
-    let to_xyz = ColourSpace::Srgb.npm();
-    let lab_of = |p: &[f64]| lab(to_xyz.apply([p[0], p[1], p[2]]), observer.white);
+    let to_xyz = ColourSpace::Srgb.matrices().rgb_to_xyz;
+    let lab_of = |p: &[f64]| Xyz(to_xyz.apply([p[0], p[1], p[2]])).to_lab(observer.white);
     let expected: Vec<f64> = truth
         .chunks(4)
         .zip(approx.chunks(4))

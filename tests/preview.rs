@@ -13,7 +13,7 @@ use specgen::judge::preview::{self, Picture, PreviewOptions, SceneKind};
 use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
 use specgen::judge::stats::Stats;
 use specgen::judge::truth::{Observer, Truth};
-use specgen::{Config, Diagonal, Method, Mode, ReferenceLine, Spectral, WavelengthRange};
+use specgen::{Config, Diagonal, Method, Mode, ReferenceLine, Spectral, WavelengthRange, Xyz};
 use std::path::Path;
 
 fn bk7(line: ReferenceLine) -> Vec<f64> {
@@ -76,7 +76,7 @@ fn without_spread_truth_and_approximation_are_the_input() {
         for y in 0..picture.height {
             for x in 0..picture.width {
                 let patch = &picture.palette[picture.patch_at(x, y)];
-                assert_eq!(truth.at(x, y), observer.xyz(&patch.reflectance));
+                assert_eq!(truth.at(x, y), observer.xyz(&patch.reflectance).0);
             }
         }
         assert_eq!(image::xyz_to_srgb8(&truth), image::to_srgb8(&input));
@@ -116,10 +116,11 @@ fn the_eval_scene_scores_as_specgen_eval_does() {
             let reference = Truth::new(&scene, &observer, &u, spread);
             let reference_de = reference.delta_e(&scene, &frames);
             for x in 0..picture.width {
-                let lab = specgen::judge::difference::lab(truth.at(x, 0), observer.white);
-                for k in 0..3 {
+                let lab = Xyz(truth.at(x, 0)).to_lab(observer.white);
+                let close = lab.0.iter().zip(reference.lab[x].0);
+                for (got, want) in close {
                     assert!(
-                        (lab[k] - reference.lab[x][k]).abs() < 1e-9,
+                        (got - want).abs() < 1e-9,
                         "{config:?} at {spread} px, pixel {x}"
                     );
                 }

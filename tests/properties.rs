@@ -91,8 +91,8 @@ proptest! {
             prop_assert!((table.xyz_weight_sum[k] - 1.0).abs() < 1e-12);
         }
         // White in, white out (to the same rounding).
-        let white = table.combine(&vec![[1.0; 3]; config.samples]);
-        for (r, v) in white.iter().enumerate() {
+        let white = table.combine(&vec![specgen::Rgb([1.0; 3]); config.samples]);
+        for (r, v) in white.0.iter().enumerate() {
             let want: f64 = product.0[r].iter().sum();
             prop_assert!((v - want).abs() < 1e-14, "{} vs {}", v, want);
             prop_assert!((v - 1.0).abs() < 2e-7);

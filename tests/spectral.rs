@@ -296,22 +296,18 @@ fn flicker_is_zero_for_identical_frames_and_the_fast_render_is_exact() {
     let fast = truth.render(&scene, &frames);
     for (px, rgb) in fast.iter().enumerate() {
         let x = px as f64 + 0.5;
-        let mut direct = [0.0; 3];
+        let mut direct = specgen::Rgb::default();
         for t in &frames {
             for s in &t.samples {
                 let p = (x + 8.0 * s.offset).rem_euclid(scene.width() as f64);
                 let patch = &scene.patches[(p / scene.patch_px as f64) as usize];
                 let c = specgen::experimental::colour::XYZ_TO_SRGB
-                    .apply(observer.xyz(&patch.reflectance));
-                let part = s.matrix.apply(c);
-                for k in 0..3 {
-                    direct[k] += part[k] / 3.0;
-                }
+                    .apply(observer.xyz(&patch.reflectance).0);
+                direct += specgen::Rgb(s.matrix.apply(c)) * (1.0 / 3.0);
             }
         }
-        for k in 0..3 {
-            assert!((rgb[k] - direct[k]).abs() < 1e-12, "pixel {px}");
-        }
+        let error = *rgb - direct;
+        assert!(error.0.iter().all(|e| e.abs() < 1e-12), "pixel {px}");
     }
 }
 

@@ -7,6 +7,7 @@
 //! are scaled by the ratio of the two whites' responses (von Kries).
 
 use crate::colour::matrix::Mat3;
+use crate::colour::value::Xyz;
 
 /// The Bradford cone-response matrix, XYZ → ρ, γ, β (ICC.1:2022 Annex E).
 pub(crate) const BRADFORD: Mat3 = Mat3([
@@ -17,9 +18,10 @@ pub(crate) const BRADFORD: Mat3 = Mat3([
 
 /// The Bradford adaptation of XYZ seen under white `from` to white `to` (both
 /// XYZ, any scale; the adapted white keeps `to`'s scale).
-pub fn bradford(from: [f64; 3], to: [f64; 3]) -> Mat3 {
-    let cone_from = BRADFORD.apply(from);
-    let cone_to = BRADFORD.apply(to);
+pub fn bradford(from: Xyz, to: Xyz) -> Mat3 {
+    // Cone responses ρ, γ, β: neither XYZ nor RGB, so plain arrays.
+    let cone_from = BRADFORD.apply(from.0);
+    let cone_to = BRADFORD.apply(to.0);
     let inverse = BRADFORD
         .inverse()
         .expect("the Bradford matrix is invertible");
@@ -28,8 +30,8 @@ pub fn bradford(from: [f64; 3], to: [f64; 3]) -> Mat3 {
 }
 
 /// XYZ of chromaticity `(x, y)` at luminance Y = 1.
-pub fn xy_to_xyz([x, y]: [f64; 2]) -> [f64; 3] {
-    [x / y, 1.0, (1.0 - x - y) / y]
+pub fn xy_to_xyz([x, y]: [f64; 2]) -> Xyz {
+    Xyz([x / y, 1.0, (1.0 - x - y) / y])
 }
 
 #[cfg(test)]
@@ -42,9 +44,8 @@ mod tests {
         assert!(bradford(d65, d65).max_abs_diff(&Mat3::IDENTITY) < 1e-15);
         let aces = xy_to_xyz([0.32168, 0.33767]);
         let m = bradford(d65, aces);
-        let w = m.apply(d65);
-        for k in 0..3 {
-            assert!((w[k] - aces[k]).abs() < 1e-14);
-        }
+        let w = Xyz(m.apply(d65.0));
+        let error = w - aces;
+        assert!(error.0.iter().all(|e| e.abs() < 1e-14), "{error:?}");
     }
 }

@@ -14,8 +14,8 @@ use crate::colour::grid::VisibleGrid;
 use crate::colour::interpolate::interpolate_row;
 use crate::colour::matrix::Mat3;
 use crate::colour::observer::Cmf;
-use crate::colour::space::XYZ_TO_SRGB;
 use crate::colour::spectra;
+use crate::colour::value::{Rgb, Xyz};
 use crate::colour::working_space::ColourSpace;
 use serde::Serialize;
 use std::sync::OnceLock;
@@ -71,7 +71,7 @@ impl Basis {
             srgb_basis => SpaceBasisKind::Srgb {
                 basis: srgb_basis,
                 // ρ = b·c_sRGB = b·(A⁻¹ c): the row b(λ) times A⁻¹.
-                to_srgb: (!space.is_srgb()).then(|| space.to_srgb()),
+                to_srgb: (!space.is_srgb()).then(|| space.matrices().rgb_to_srgb),
             },
         };
         SpaceBasis { kind }
@@ -157,24 +157,23 @@ impl GamutBands {
     /// The bands fitted to `space`'s primaries (see [`GamutBands`]).
     pub fn fit(space: &ColourSpace) -> GamutBands {
         let colorimetry = Colorimetry::new(Cmf::Cie1931);
-        let to_rgb = space.from_xyz();
+        let matrices = space.matrices();
         let cost = |bg: f64, gr: f64| {
             let bands = GamutBands {
                 blue_green_nm: bg,
                 green_red_nm: gr,
             };
-            let mut xyz = [[0.0; 3]; 3];
-            for (i, w) in colorimetry.weights.iter().enumerate() {
+            // The XYZ of each band, as a reflectance of 1 inside it.
+            let mut xyz = [Xyz::default(); 3];
+            for (i, &w) in colorimetry.weights.iter().enumerate() {
                 let b = bands.at(VisibleGrid::wavelength(i));
-                for k in 0..3 {
-                    for j in 0..3 {
-                        xyz[k][j] += w[j] * b[k];
-                    }
+                for (band, share) in xyz.iter_mut().zip(b) {
+                    *band += w * share;
                 }
             }
             (0..3)
                 .map(|k| {
-                    let rgb = to_rgb.apply(xyz[k]);
+                    let rgb = matrices.rgb_of(xyz[k]).0;
                     (0..3)
                         .map(|j| (rgb[j] - if j == k { 1.0 } else { 0.0 }).powi(2))
                         .sum::<f64>()
@@ -260,38 +259,29 @@ pub(crate) fn fitted_at(lambda_nm: f64) -> [f64; 3] {
 fn fit_basis() -> Vec<[f64; 3]> {
     let colorimetry = Colorimetry::new(Cmf::Cie1931);
     let last = VisibleGrid::LAST_NM as f64;
-    let samples: Vec<(Vec<f64>, [f64; 3])> = spectra::training_sets()
+    // The training colours in linear sRGB, the space the basis is fitted in.
+    let srgb = ColourSpace::Srgb.matrices();
+    let samples: Vec<(Vec<f64>, Rgb)> = spectra::training_sets()
         .iter()
         .flat_map(|set| set.iter())
         .map(|r| {
             let values = r.resample(VisibleGrid::FIRST_NM as f64, last, 1.0);
-            let rgb = XYZ_TO_SRGB.apply(colorimetry.xyz(&values));
+            let rgb = srgb.rgb_of(colorimetry.xyz(&values));
             (values, rgb)
         })
         .collect();
     // Normal equations: A = Σ c cᵀ is shared by every wavelength.
-    let mut a = [[0.0; 3]; 3];
+    let mut a = Mat3::ZERO;
     for (_, c) in &samples {
-        for r in 0..3 {
-            for k in 0..3 {
-                a[r][k] += c[r] * c[k];
-            }
-        }
+        a = a + Mat3::outer(c.0, c.0);
     }
-    let a_inv = crate::Mat3(a)
-        .inverse()
-        .expect("the training colours span RGB");
+    let a_inv = a.inverse().expect("the training colours span RGB");
     let ones = a_inv.apply([1.0; 3]);
     let ones_norm = ones[0] + ones[1] + ones[2];
     (0..VisibleGrid::LEN)
         .map(|i| {
-            let mut g = [0.0; 3];
-            for (values, c) in &samples {
-                for k in 0..3 {
-                    g[k] += c[k] * values[i];
-                }
-            }
-            let free = a_inv.apply(g);
+            let g: Rgb = samples.iter().map(|(values, c)| *c * values[i]).sum();
+            let free = a_inv.apply(g.0);
             // Lagrange step onto b·(1, 1, 1) = 1.
             let excess = (1.0 - (free[0] + free[1] + free[2])) / ones_norm;
             [0, 1, 2].map(|k| free[k] + excess * ones[k])

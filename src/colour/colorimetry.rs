@@ -3,15 +3,17 @@
 use crate::colour::grid::VisibleGrid;
 use crate::colour::illuminant::d65;
 use crate::colour::observer::Cmf;
+use crate::colour::value::Xyz;
 
 /// An observer under D65 tabulated at 1 nm over the [`VisibleGrid`], normalised so that a perfect
 /// white reflector has Y = 1.
 #[derive(Debug, Clone)]
 pub struct Colorimetry {
-    /// CMF(λ)·D65(λ) / Σ ȳ·D65 at 380, 381, …, 780 nm.
-    pub weights: Vec<[f64; 3]>,
+    /// CMF(λ)·D65(λ) / Σ ȳ·D65 at 380, 381, …, 780 nm: the XYZ each
+    /// wavelength adds per unit of reflectance.
+    pub weights: Vec<Xyz>,
     /// XYZ of a perfect reflector.
-    pub white: [f64; 3],
+    pub white: Xyz,
 }
 
 impl Colorimetry {
@@ -21,25 +23,18 @@ impl Colorimetry {
             .map(|l| cmf.sample(l).map(|v| v * d65(l)))
             .collect();
         let y: f64 = raw.iter().map(|w| w[1]).sum();
-        let weights: Vec<[f64; 3]> = raw.iter().map(|w| w.map(|v| v / y)).collect();
-        let mut white = [0.0; 3];
-        for w in &weights {
-            for k in 0..3 {
-                white[k] += w[k];
-            }
-        }
+        let weights: Vec<Xyz> = raw.iter().map(|w| Xyz(w.map(|v| v / y))).collect();
+        let white = weights.iter().copied().sum();
         Colorimetry { weights, white }
     }
 
     /// XYZ of a reflectance tabulated at 1 nm over 380–780 nm.
-    pub fn xyz(&self, reflectance: &[f64]) -> [f64; 3] {
-        let mut out = [0.0; 3];
-        for (w, r) in self.weights.iter().zip(reflectance) {
-            for k in 0..3 {
-                out[k] += w[k] * r;
-            }
-        }
-        out
+    pub fn xyz(&self, reflectance: &[f64]) -> Xyz {
+        self.weights
+            .iter()
+            .zip(reflectance)
+            .map(|(&w, &r)| w * r)
+            .sum()
     }
 }
 

@@ -50,8 +50,8 @@ pub(crate) fn sources() -> Vec<(String, f64, f64)> {
 /// clipped into Rec.2020 and scaled as the module describes.
 pub(crate) fn wide_gamut() -> Vec<(String, Vec<f64>)> {
     let colorimetry = Colorimetry::new(Cmf::Cie1931);
-    let to_rgb = ColourSpace::Rec2020.from_xyz();
-    let rgb = |r: &[f64]| to_rgb.apply(colorimetry.xyz(r));
+    let rec2020 = ColourSpace::Rec2020.matrices();
+    let rgb = |r: &[f64]| rec2020.rgb_of(colorimetry.xyz(r)).0;
     let white = rgb(&[1.0; VisibleGrid::LEN]);
     sources()
         .into_iter()
@@ -87,12 +87,12 @@ mod tests {
         for (name, r) in &all {
             assert!(r.iter().all(|v| *v >= 0.0), "{name}");
             let xyz = colorimetry.xyz(r);
-            let c = ColourSpace::Rec2020.from_xyz().apply(xyz);
+            let c = ColourSpace::Rec2020.matrices().rgb_of(xyz).0;
             let max = c.iter().copied().fold(f64::MIN, f64::max);
             assert!((max - 1.0).abs() < 1e-12, "{name}: {c:?}");
             // Inside Rec.2020, by about the margin.
             assert!(c.iter().all(|&v| v > 0.5 * MARGIN), "{name}: {c:?}");
-            let s = ColourSpace::Srgb.from_xyz().apply(xyz);
+            let s = ColourSpace::Srgb.matrices().rgb_of(xyz).0;
             if s.iter().any(|&v| v < 0.0) {
                 outside_srgb += 1;
             }

@@ -17,4 +17,5 @@ pub(crate) mod observer;
 pub(crate) mod reflectance;
 pub(crate) mod space;
 pub(crate) mod spectra;
+pub(crate) mod value;
 pub(crate) mod working_space;

@@ -12,8 +12,8 @@
 //! engines' colour pipelines do (Unreal's working-colour-space conversions,
 //! OpenColorIO's ACES configurations): D65 white becomes RGB (1, 1, 1), and
 //! the operator K_n that specgen writes for the space is the sRGB operator seen
-//! through that conversion. [`ColourSpace::from_xyz`] is the whole map from
-//! D65-relative XYZ into the space's RGB.
+//! through that conversion. [`SpaceMatrices::xyz_to_rgb`] is the whole map
+//! from D65-relative XYZ into the space's RGB.
 //!
 //! `srgb` keeps the rounded published matrices of [`crate::colour::space`] (the
 //! reference tool's), so that its output is unchanged.
@@ -21,6 +21,7 @@
 use crate::colour::adaptation::{bradford, xy_to_xyz};
 use crate::colour::matrix::Mat3;
 use crate::colour::space::{SRGB_TO_XYZ, XYZ_TO_SRGB, srgb_to_xyz_exact};
+use crate::colour::value::{Rgb, Xyz};
 pub(crate) use crate::error::PrimariesProblem;
 use crate::error::{Error, Setting};
 use serde::Serialize;
@@ -86,7 +87,7 @@ impl Primaries {
         let scale = p
             .inverse()
             .expect("checked primaries are not collinear")
-            .apply(white);
+            .apply(white.0);
         Mat3(p.0.map(|row| [0, 1, 2].map(|c| row[c] * scale[c])))
     }
 
@@ -206,67 +207,36 @@ impl ColourSpace {
         }
     }
 
-    /// The space's own RGB → XYZ (relative to its white, Y = 1): the normalised
-    /// primary matrix, or for sRGB the reference tool's rounded matrix.
-    pub fn npm(&self) -> Mat3 {
+    /// Every matrix of the space, computed together; see [`SpaceMatrices`]
+    /// for which are the reference tool's rounded sRGB pair and which exact.
+    pub fn matrices(&self) -> SpaceMatrices {
         match self {
-            ColourSpace::Srgb => SRGB_TO_XYZ,
-            _ => self.primaries().npm(),
-        }
-    }
-
-    /// D65-relative XYZ → the space's RGB: the inverse NPM after, for a white
-    /// other than D65, the Bradford adaptation from D65 to that white. For sRGB
-    /// the reference tool's rounded [`XYZ_TO_SRGB`].
-    pub fn from_xyz(&self) -> Mat3 {
-        match self {
-            ColourSpace::Srgb => XYZ_TO_SRGB,
+            ColourSpace::Srgb => SpaceMatrices {
+                xyz_to_rgb: XYZ_TO_SRGB,
+                rgb_to_xyz: SRGB_TO_XYZ,
+                rgb_to_xyz_exact: srgb_to_xyz_exact(),
+                srgb_to_rgb: Mat3::IDENTITY,
+                rgb_to_srgb: Mat3::IDENTITY,
+            },
             _ => {
                 let p = self.primaries();
                 let inverse = p.npm().inverse().expect("checked primaries are invertible");
-                if p.is_d65() {
+                let xyz_to_rgb = if p.is_d65() {
                     inverse
                 } else {
                     inverse * bradford(xy_to_xyz(D65_XY), xy_to_xyz(p.white))
+                };
+                let exact = xyz_to_rgb
+                    .inverse()
+                    .expect("checked primaries are invertible");
+                SpaceMatrices {
+                    xyz_to_rgb,
+                    rgb_to_xyz: exact,
+                    rgb_to_xyz_exact: exact,
+                    srgb_to_rgb: xyz_to_rgb * srgb_to_xyz_exact(),
+                    rgb_to_srgb: XYZ_TO_SRGB * exact,
                 }
             }
-        }
-    }
-
-    /// The space's RGB → D65-relative XYZ, the matrix the diagonal method and
-    /// scoring read colours with: for sRGB the reference tool's rounded
-    /// [`SRGB_TO_XYZ`] (whose product with [`XYZ_TO_SRGB`] is the identity to
-    /// about 1e-7), otherwise the exact inverse of [`ColourSpace::from_xyz`].
-    pub(crate) fn to_xyz(self) -> Mat3 {
-        match self {
-            ColourSpace::Srgb => SRGB_TO_XYZ,
-            _ => self.to_xyz_exact(),
-        }
-    }
-
-    /// The exact inverse of [`ColourSpace::from_xyz`], for round trips that must
-    /// return what they were given (evaluation, previews).
-    pub(crate) fn to_xyz_exact(self) -> Mat3 {
-        // For sRGB this is srgb_to_xyz_exact(): from_xyz is the rounded XYZ_TO_SRGB.
-        self.from_xyz()
-            .inverse()
-            .expect("checked primaries are invertible")
-    }
-
-    /// Linear sRGB → this space (A), through D65-relative XYZ: the identity for
-    /// sRGB. An engine brings sRGB textures into the space with this matrix.
-    pub fn from_srgb(&self) -> Mat3 {
-        match self {
-            ColourSpace::Srgb => Mat3::IDENTITY,
-            _ => self.from_xyz() * srgb_to_xyz_exact(),
-        }
-    }
-
-    /// This space → linear sRGB (A⁻¹): the identity for sRGB.
-    pub fn to_srgb(&self) -> Mat3 {
-        match self {
-            ColourSpace::Srgb => Mat3::IDENTITY,
-            _ => XYZ_TO_SRGB * self.to_xyz_exact(),
         }
     }
 
@@ -288,6 +258,46 @@ impl ColourSpace {
             xy(p.rgb[2]),
             xy(p.white),
         )
+    }
+}
+
+/// The matrices of a working space, each under one name ([`ColourSpace::matrices`]).
+///
+/// "XYZ" is D65-relative: a space whose white is not D65 (the ACES spaces)
+/// receives D65 content through a Bradford adaptation to its white, so that
+/// D65 white becomes RGB (1, 1, 1). sRGB keeps the reference tool's rounded published pair
+/// (Lindbloom's sRGB matrices), which are inverses of each other only to about
+/// 1e-7, so that its output stays the reference tool's; every other space's
+/// matrices are computed in full double precision.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpaceMatrices {
+    /// D65-relative XYZ → the space's RGB: the inverse normalised primary
+    /// matrix after any adaptation; for sRGB the rounded published XYZ → sRGB.
+    pub xyz_to_rgb: Mat3,
+    /// The space's RGB → D65-relative XYZ as the diagonal method reads colours:
+    /// for sRGB the rounded published sRGB → XYZ, otherwise the same as
+    /// [`rgb_to_xyz_exact`](SpaceMatrices::rgb_to_xyz_exact).
+    pub rgb_to_xyz: Mat3,
+    /// The exact inverse of [`xyz_to_rgb`](SpaceMatrices::xyz_to_rgb), for
+    /// round trips that must return what they were given (scoring, previews).
+    pub rgb_to_xyz_exact: Mat3,
+    /// Linear sRGB → the space (A), through D65-relative XYZ: the identity for
+    /// sRGB. An engine brings sRGB textures into the space with this matrix.
+    pub srgb_to_rgb: Mat3,
+    /// The space → linear sRGB (A⁻¹): the identity for sRGB.
+    pub rgb_to_srgb: Mat3,
+}
+
+impl SpaceMatrices {
+    /// The space's RGB of D65-relative `xyz` ([`SpaceMatrices::xyz_to_rgb`]).
+    pub(crate) fn rgb_of(&self, xyz: Xyz) -> Rgb {
+        Rgb(self.xyz_to_rgb.apply(xyz.0))
+    }
+
+    /// D65-relative XYZ of `rgb` by the exact inverse
+    /// ([`SpaceMatrices::rgb_to_xyz_exact`]): what scoring reads colours back with.
+    pub(crate) fn xyz_of(&self, rgb: Rgb) -> Xyz {
+        Xyz(self.rgb_to_xyz_exact.apply(rgb.0))
     }
 }
 
@@ -323,12 +333,18 @@ mod tests {
     #[test]
     fn srgb_keeps_the_reference_matrices() {
         let s = ColourSpace::Srgb;
-        assert_eq!(s.from_xyz(), XYZ_TO_SRGB);
-        assert_eq!(s.to_xyz(), SRGB_TO_XYZ);
-        assert_eq!(s.npm(), SRGB_TO_XYZ);
+        let m = s.matrices();
+        assert_eq!(m.xyz_to_rgb, XYZ_TO_SRGB);
+        assert_eq!(m.rgb_to_xyz, SRGB_TO_XYZ);
+        assert_eq!(m.rgb_to_xyz_exact, XYZ_TO_SRGB.inverse().unwrap());
+        assert_ne!(m.rgb_to_xyz_exact, SRGB_TO_XYZ);
         assert_ne!(s.primaries().npm(), SRGB_TO_XYZ);
-        assert_eq!(s.from_srgb(), Mat3::IDENTITY);
-        assert_eq!(s.to_srgb(), Mat3::IDENTITY);
+        assert_eq!(m.srgb_to_rgb, Mat3::IDENTITY);
+        assert_eq!(m.rgb_to_srgb, Mat3::IDENTITY);
+        // Elsewhere the exact inverse is the only one.
+        let p3 = ColourSpace::DisplayP3.matrices();
+        assert_eq!(p3.rgb_to_xyz, p3.rgb_to_xyz_exact);
+        assert_eq!(p3.rgb_to_xyz_exact, p3.xyz_to_rgb.inverse().unwrap());
         // The NPM of the BT.709 primaries agrees with the rounded matrix (whose
         // white is the tabulated D65, not the rounded chromaticity).
         assert!(s.primaries().npm().max_abs_diff(&SRGB_TO_XYZ) < 3e-4);

@@ -2,37 +2,17 @@
 //!
 //! The ΔE formula is palette's implementation of CIEDE2000 (Sharma, Wu & Dalal,
 //! "The CIEDE2000 color-difference formula", Color Res. Appl. 30(1), 2005); Lab
-//! is computed here so that the reference white is exactly the white the scene
-//! was integrated with.
+//! ([`Xyz::to_lab`](crate::Xyz::to_lab)) is computed by specgen so that the
+//! reference white is exactly the white the scene was integrated with.
 
-use palette::Lab;
+use crate::colour::value::Lab;
 use palette::color_difference::Ciede2000;
 use palette::white_point::D65;
 
-/// CIE 1976 L*a*b* of `xyz` relative to `white` (CIE 015:2018, eq. 8.8–8.11).
-pub fn lab(xyz: [f64; 3], white: [f64; 3]) -> [f64; 3] {
-    const EPSILON: f64 = 216.0 / 24389.0;
-    const KAPPA: f64 = 24389.0 / 27.0;
-    let f = |t: f64| {
-        if t > EPSILON {
-            t.cbrt()
-        } else {
-            (KAPPA * t + 16.0) / 116.0
-        }
-    };
-    let (fx, fy, fz) = (
-        f(xyz[0] / white[0]),
-        f(xyz[1] / white[1]),
-        f(xyz[2] / white[2]),
-    );
-    [116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz)]
-}
-
 /// CIEDE2000 colour difference of two Lab colours.
-pub fn ciede2000(a: [f64; 3], b: [f64; 3]) -> f64 {
-    let a: Lab<D65, f64> = Lab::new(a[0], a[1], a[2]);
-    let b: Lab<D65, f64> = Lab::new(b[0], b[1], b[2]);
-    a.difference(b)
+pub fn ciede2000(a: Lab, b: Lab) -> f64 {
+    let lab = |c: Lab| palette::Lab::<D65, f64>::new(c.0[0], c.0[1], c.0[2]);
+    lab(a).difference(lab(b))
 }
 
 #[cfg(test)]
@@ -203,6 +183,7 @@ mod tests {
     #[test]
     fn all_of_sharmas_pairs_to_the_published_four_decimals() {
         for (i, (a, b, expected)) in SHARMA_2005_TABLE_1.into_iter().enumerate() {
+            let (a, b) = (Lab(a), Lab(b));
             for (got, order) in [(ciede2000(a, b), "1-2"), (ciede2000(b, a), "2-1")] {
                 // The table rounds to 4 decimals: within half a unit of the last.
                 assert!(
@@ -212,65 +193,7 @@ mod tests {
                 );
             }
         }
-        assert_eq!(ciede2000([50.0, 2.5, 0.0], [50.0, 2.5, 0.0]), 0.0);
-    }
-
-    const D65: [f64; 3] = [0.95047, 1.0, 1.08883];
-
-    fn assert_lab(got: [f64; 3], want: [f64; 3], tolerance: f64) {
-        for k in 0..3 {
-            assert!(
-                (got[k] - want[k]).abs() <= tolerance,
-                "{got:?} where {want:?} is expected"
-            );
-        }
-    }
-
-    #[test]
-    fn lab_of_known_colours() {
-        // 18 % grey: L* = 116 · 0.18^(1/3) − 16.
-        assert_lab(
-            lab(D65.map(|w| 0.18 * w), D65),
-            [49.496_107_610, 0.0, 0.0],
-            1e-9,
-        );
-        // Below (216/24389) the cube root gives way to the straight line:
-        // L* = (24389/27) · Y.
-        assert_lab(
-            lab(D65.map(|w| 0.005 * w), D65),
-            [4.516_481_481, 0.0, 0.0],
-            1e-9,
-        );
-        // The sRGB primaries red and blue (their XYZ are the columns of the
-        // sRGB matrix), as Lindbloom's calculator gives them, D65.
-        assert_lab(
-            lab([0.4124564, 0.2126729, 0.0193339], D65),
-            [53.2408, 80.0925, 67.2032],
-            1e-4,
-        );
-        assert_lab(
-            lab([0.1804375, 0.0721750, 0.9503041], D65),
-            [32.2970, 79.1875, -107.8601],
-            1e-4,
-        );
-        // One channel on each branch: X and Z on the line, Y on the cube root.
-        assert_lab(
-            lab([0.001 * D65[0], 0.5, 0.002 * D65[2]], D65),
-            [76.069_261_014, -323.991_227_232, 128.039_083_485],
-            1e-8,
-        );
-        // The white is relative: any white maps to L* = 100.
-        assert_lab(
-            lab([2.0, 4.0, 8.0], [2.0, 4.0, 8.0]),
-            [100.0, 0.0, 0.0],
-            1e-12,
-        );
-    }
-
-    #[test]
-    fn white_is_l100() {
-        let w = [0.95047, 1.0, 1.08883];
-        let l = lab(w, w);
-        assert!((l[0] - 100.0).abs() < 1e-12 && l[1].abs() < 1e-12 && l[2].abs() < 1e-12);
+        let same = Lab([50.0, 2.5, 0.0]);
+        assert_eq!(ciede2000(same, same), 0.0);
     }
 }

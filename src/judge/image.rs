@@ -28,7 +28,7 @@ pub fn space_to_srgb8(image: &Image, space: &ColourSpace) -> Vec<[u8; 3]> {
     if space.is_srgb() {
         return to_srgb8(image);
     }
-    let to_srgb = space.to_srgb();
+    let to_srgb = space.matrices().rgb_to_srgb;
     image
         .pixels
         .iter()

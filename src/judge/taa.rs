@@ -26,6 +26,7 @@
 use super::difference::ciede2000;
 use super::preview::render::rows_mut;
 use crate::Choice;
+use crate::colour::value::{Lab, Rgb, Xyz};
 use crate::interleave::{Interleave, ign_frame};
 use crate::judge::scene::Scene;
 use crate::judge::stats::Stats;
@@ -155,7 +156,7 @@ pub struct Model<'a> {
     /// Where in the pixel frame f samples: `phases[f mod len]`.
     phases: Vec<f64>,
     /// CIELAB of each column's reference.
-    reference: Vec<[f64; 3]>,
+    reference: Vec<Lab>,
 }
 
 /// Above this many cached colours (16 bytes… 24 bytes each) the frames'
@@ -176,15 +177,13 @@ impl<'a> Model<'a> {
             let phases: Vec<f64> = (1..=JITTER_FRAMES)
                 .map(|i| truth.phase + halton(i, 2) - 0.5)
                 .collect();
-            let mut sum = vec![[0.0; 3]; scene.width()];
+            let mut sum = vec![Xyz::default(); scene.width()];
             for &phase in &phases {
                 for (s, xyz) in
                     sum.iter_mut()
                         .zip(truth_xyz(scene, observer, medium, truth.spread_px, phase))
                 {
-                    for k in 0..3 {
-                        s[k] += xyz[k] / JITTER_FRAMES as f64;
-                    }
+                    *s += Xyz(xyz.0.map(|v| v / JITTER_FRAMES as f64));
                 }
             }
             let reference = sum.into_iter().map(|xyz| truth.lab_of_xyz(xyz)).collect();
@@ -235,8 +234,9 @@ impl<'a> Model<'a> {
             .iter()
             .map(|t| self.truth.shader(std::slice::from_ref(t)))
             .collect();
+        // The history holds bare numbers (an engine's buffer): the RGB's array.
         let colour =
-            |set: usize, phase: f64, x: usize| self.truth.shade(&shaders[set], x as f64 + phase);
+            |set: usize, phase: f64, x: usize| self.truth.shade(&shaders[set], x as f64 + phase).0;
         let ior_jitter = self.options.ior_jitter * self.truth.spread_px;
         let cached = ior_jitter == 0.0 && self.phases.len() * sets * width <= CACHE_LIMIT;
         // cache[(phase · sets + set) · width + x]
@@ -296,15 +296,15 @@ impl<'a> Model<'a> {
         let window = self.options.window(frames.len());
         let mut error = vec![0.0; rows * width];
         let mut flicker = vec![0.0; rows * width];
-        let mut previous = vec![[0.0; 3]; rows * width];
-        let mut lab = vec![[0.0; 3]; rows * width];
+        let mut previous = vec![Lab::default(); rows * width];
+        let mut lab = vec![Lab::default(); rows * width];
         self.run(frames, tile, warmup + window, |f, output| {
             if f + 1 < warmup {
                 return;
             }
             rows_mut(&mut lab, width).enumerate().for_each(|(y, row)| {
                 for (x, l) in row.iter_mut().enumerate() {
-                    *l = self.truth.lab_of(output[y * width + x]);
+                    *l = self.truth.lab_of(Rgb(output[y * width + x]));
                 }
             });
             if f >= warmup {
@@ -783,17 +783,17 @@ mod tests {
         let tile = Interleave::pattern(Pattern::Ign, 4);
         let rows = model.rows(&tile, 4);
         let width = scene.width();
-        let renders: Vec<Vec<[f64; 3]>> = tables
+        let renders: Vec<Vec<Rgb>> = tables
             .iter()
             .map(|t| truth.render(&scene, std::slice::from_ref(t)))
             .collect();
-        let mut sum = vec![[0.0; 3]; rows * width];
+        let mut sum = vec![Rgb::default(); rows * width];
         model.run(&tables, &tile, 7, |f, output| {
             for y in 0..rows {
                 for x in 0..width {
                     let set = tile.set(f, x, y, 4);
                     assert_eq!(
-                        output[y * width + x],
+                        Rgb(output[y * width + x]),
                         renders[set][x],
                         "frame {f} ({x}, {y})"
                     );
@@ -801,9 +801,7 @@ mod tests {
             }
             if f >= 3 {
                 for (s, o) in sum.iter_mut().zip(output) {
-                    for k in 0..3 {
-                        s[k] += o[k] / 4.0;
-                    }
+                    *s += Rgb(*o) * 0.25;
                 }
             }
         });
@@ -811,9 +809,8 @@ mod tests {
         // mean is the box average eval scores.
         let average = truth.render(&scene, &tables);
         for (i, s) in sum.iter().enumerate() {
-            for k in 0..3 {
-                assert!((s[k] - average[i % width][k]).abs() < 1e-12, "{i}");
-            }
+            let error = *s - average[i % width];
+            assert!(error.0.iter().all(|e| e.abs() < 1e-12), "{i}: {error:?}");
         }
         // The settled error is then each frame's own, averaged.
         let settled = model.settle(&tables[..1], &tile);
@@ -859,7 +856,7 @@ mod tests {
             &truth,
             options(alpha, Rectify::None),
         );
-        let renders: Vec<Vec<[f64; 3]>> = tables
+        let renders: Vec<Vec<Rgb>> = tables
             .iter()
             .map(|t| truth.render(&scene, std::slice::from_ref(t)))
             .collect();
@@ -871,10 +868,9 @@ mod tests {
             }
             let (a, b) = (&renders[f % 2], &renders[(f + 1) % 2]);
             for x in 0..width {
-                for k in 0..3 {
-                    let want = (a[x][k] + (1.0 - alpha) * b[x][k]) / (2.0 - alpha);
-                    assert!((output[x][k] - want).abs() < 1e-12, "frame {f}, x {x}");
-                }
+                let want = (a[x] + b[x] * (1.0 - alpha)) * (1.0 / (2.0 - alpha));
+                let error = Rgb(output[x]) - want;
+                assert!(error.0.iter().all(|e| e.abs() < 1e-12), "frame {f}, x {x}");
             }
             checked += 1;
         });

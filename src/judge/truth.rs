@@ -14,11 +14,13 @@
 
 use crate::colour::colorimetry::Colorimetry;
 use crate::colour::matrix::Mat3;
-use crate::colour::working_space::ColourSpace;
-use crate::judge::difference::{ciede2000, lab};
+use crate::colour::value::{Lab, Rgb, Xyz};
+use crate::colour::working_space::{ColourSpace, SpaceMatrices};
+use crate::judge::difference::ciede2000;
 use crate::judge::scene::{Layout, Patch, Scene};
 use crate::judge::stats::Stats;
 use crate::table::Table;
+use std::ops::AddAssign;
 
 /// The observer and light the truth is integrated with: CIE 1931 2° at 1 nm
 /// times D65, normalised so a perfect white has Y = 1.
@@ -32,14 +34,16 @@ pub struct Truth {
     /// Where in each pixel it is sampled (0.5: the centre).
     pub phase: f64,
     /// CIELAB of each pixel.
-    pub lab: Vec<[f64; 3]>,
+    pub lab: Vec<Lab>,
     /// Each patch's colour in the working space (what the approximation is given).
-    patch_rgb: Vec<[f64; 3]>,
+    patch_rgb: Vec<Rgb>,
     /// The scene as one row of regions.
     layout: Layout,
     /// Observer white, for Lab.
-    white: [f64; 3],
-    to_xyz: Mat3,
+    white: Xyz,
+    /// The working space's matrices: the approximation is read back to XYZ
+    /// with the exact inverse of the one that gave it its colours.
+    matrices: SpaceMatrices,
 }
 
 impl Truth {
@@ -79,15 +83,15 @@ impl Truth {
         phase: f64,
         space: &ColourSpace,
     ) -> Truth {
-        let to_rgb = space.from_xyz();
+        let matrices = space.matrices();
         let lab = truth_xyz(scene, observer, medium, spread_px, phase)
             .into_iter()
-            .map(|xyz| lab(xyz, observer.white))
+            .map(|xyz| xyz.to_lab(observer.white))
             .collect();
         let patch_rgb = scene
             .patches
             .iter()
-            .map(|p| to_rgb.apply(observer.xyz(&p.reflectance)))
+            .map(|p| matrices.rgb_of(observer.xyz(&p.reflectance)))
             .collect();
         Truth {
             spread_px,
@@ -96,18 +100,19 @@ impl Truth {
             patch_rgb,
             layout: scene.layout(),
             white: observer.white,
-            to_xyz: space.to_xyz_exact(),
+            matrices,
         }
     }
 
-    /// CIELAB of a colour in the working space, against the scene's white.
-    pub(super) fn lab_of_xyz(&self, xyz: [f64; 3]) -> [f64; 3] {
-        lab(xyz, self.white)
+    /// CIELAB of an XYZ colour, against the scene's white.
+    pub(super) fn lab_of_xyz(&self, xyz: Xyz) -> Lab {
+        xyz.to_lab(self.white)
     }
 
-    /// Linear sRGB of each pixel of the frame average of `frames`:
+    /// The working-space RGB (linear sRGB by default) of each pixel of the
+    /// frame average of `frames`:
     /// `Σ_f Σ_n K_{f,n} · c(x + s·offset_{f,n}) / M`, no clamping.
-    pub fn render(&self, scene: &Scene, frames: &[Table]) -> Vec<[f64; 3]> {
+    pub fn render(&self, scene: &Scene, frames: &[Table]) -> Vec<Rgb> {
         let shader = self.shader(frames);
         (0..scene.width())
             .map(|px| self.shade(&shader, px as f64 + self.phase))
@@ -120,15 +125,15 @@ impl Truth {
     }
 
     /// What `shader` gives at position `x`, pixels, at this truth's spread.
-    pub(super) fn shade(&self, shader: &ShaderRuns, x: f64) -> [f64; 3] {
+    pub(super) fn shade(&self, shader: &ShaderRuns, x: f64) -> Rgb {
         shader.at(&self.layout, x, self.spread_px)
     }
 
-    /// CIELAB of a rendered linear-sRGB colour, against the scene's white.
-    pub(super) fn lab_of(&self, rgb: [f64; 3]) -> [f64; 3] {
+    /// CIELAB of a rendered working-space colour, against the scene's white.
+    pub(super) fn lab_of(&self, rgb: Rgb) -> Lab {
         // No clamp: the truth itself leaves the sRGB gamut at saturated
         // fringes, and the score compares colours, not displays.
-        lab(self.to_xyz.apply(rgb), self.white)
+        self.matrices.xyz_of(rgb).to_lab(self.white)
     }
 
     /// Per-pixel CIEDE2000 of the frame average of `frames` against the truth.
@@ -149,7 +154,7 @@ impl Truth {
     /// frames of the CIEDE2000 between that frame's image and the frame
     /// average; summarised over the pixels. Zero for a single frame.
     pub fn flicker(&self, scene: &Scene, frames: &[Table]) -> Stats {
-        let average: Vec<[f64; 3]> = self
+        let average: Vec<Lab> = self
             .render(scene, frames)
             .into_iter()
             .map(|rgb| self.lab_of(rgb))
@@ -176,7 +181,7 @@ pub(super) fn truth_xyz(
     medium: &[f64],
     spread_px: f64,
     phase: f64,
-) -> Vec<[f64; 3]> {
+) -> Vec<Xyz> {
     let (layout, spectral) = (
         scene.layout(),
         SpectralRuns::new(&scene.patches, observer, medium),
@@ -192,15 +197,18 @@ pub(super) fn truth_xyz(
 /// (the samples, [`ShaderRuns`]), for the judging strip and the preview's
 /// pictures alike.
 pub(crate) trait Runs: Sync {
+    /// What the sum is: XYZ for the truth, working-space RGB for the shader.
+    /// The array is what an [`Image`](crate::judge::preview::Image) stores.
+    type Value: Copy + Default + AddAssign + Into<[f64; 3]>;
     /// The displacement coefficient of each contribution, ascending.
     fn coeff(&self) -> &[f64];
     /// The whole sum for a pixel that sees palette entry `patch` with every contribution.
-    fn total(&self, patch: usize) -> [f64; 3];
+    fn total(&self, patch: usize) -> Self::Value;
     /// Contributions `from..to` seeing `patch`.
-    fn run(&self, patch: usize, from: usize, to: usize) -> [f64; 3];
+    fn run(&self, patch: usize, from: usize, to: usize) -> Self::Value;
 
     /// Σ over contributions j of what j sees at `x + s·coeff[j]` in `layout`.
-    fn at(&self, layout: &Layout, x: f64, s: f64) -> [f64; 3] {
+    fn at(&self, layout: &Layout, x: f64, s: f64) -> Self::Value {
         let coeff = self.coeff();
         let m = coeff.len();
         let at = |i: usize| x + s * coeff[i];
@@ -209,7 +217,7 @@ pub(crate) trait Runs: Sync {
         if at(m - 1) < right {
             return self.total(layout.patches[k]);
         }
-        let mut out = [0.0; 3];
+        let mut out = Self::Value::default();
         let mut j = 0;
         loop {
             // Runs are short where regions are narrow: gallop from j, then bisect.
@@ -227,10 +235,7 @@ pub(crate) trait Runs: Sync {
                 step *= 2;
             };
             let next = lo + coeff[lo..hi].partition_point(|&a| x + s * a < right);
-            let part = self.run(layout.patches[k], j, next);
-            for c in 0..3 {
-                out[c] += part[c];
-            }
+            out += self.run(layout.patches[k], j, next);
             if next == m {
                 return out;
             }
@@ -246,8 +251,8 @@ pub(crate) trait Runs: Sync {
 pub(crate) struct SpectralRuns {
     coeff: Vec<f64>,
     stride: usize,
-    prefix: Vec<[f64; 3]>,
-    totals: Vec<[f64; 3]>,
+    prefix: Vec<Xyz>,
+    totals: Vec<Xyz>,
 }
 
 impl SpectralRuns {
@@ -258,13 +263,10 @@ impl SpectralRuns {
         let mut prefix = Vec::with_capacity(palette.len() * stride);
         let mut totals = Vec::with_capacity(palette.len());
         for patch in palette {
-            let mut acc = [0.0; 3];
+            let mut acc = Xyz::default();
             prefix.push(acc);
             for &i in &order {
-                let (w, r) = (observer.weights[i], patch.reflectance[i]);
-                for k in 0..3 {
-                    acc[k] += w[k] * r;
-                }
+                acc += observer.weights[i] * patch.reflectance[i];
                 prefix.push(acc);
             }
             // Summed in wavelength order, so an undispersed pixel is bit for
@@ -281,20 +283,18 @@ impl SpectralRuns {
 }
 
 impl Runs for SpectralRuns {
+    type Value = Xyz;
+
     fn coeff(&self) -> &[f64] {
         &self.coeff
     }
 
-    fn total(&self, patch: usize) -> [f64; 3] {
+    fn total(&self, patch: usize) -> Xyz {
         self.totals[patch]
     }
 
-    fn run(&self, patch: usize, from: usize, to: usize) -> [f64; 3] {
-        let (a, b) = (
-            self.prefix[patch * self.stride + from],
-            self.prefix[patch * self.stride + to],
-        );
-        [b[0] - a[0], b[1] - a[1], b[2] - a[2]]
+    fn run(&self, patch: usize, from: usize, to: usize) -> Xyz {
+        self.prefix[patch * self.stride + to] - self.prefix[patch * self.stride + from]
     }
 }
 
@@ -303,14 +303,14 @@ impl Runs for SpectralRuns {
 pub(crate) struct ShaderRuns {
     coeff: Vec<f64>,
     prefix: Vec<Mat3>,
-    colours: Vec<[f64; 3]>,
-    totals: Vec<[f64; 3]>,
+    colours: Vec<Rgb>,
+    totals: Vec<Rgb>,
 }
 
 impl ShaderRuns {
     /// The frame average of `frames` (not empty) over palette entries of
     /// `colours` (in the tables' working space).
-    pub(crate) fn new(colours: Vec<[f64; 3]>, frames: &[Table]) -> ShaderRuns {
+    pub(crate) fn new(colours: Vec<Rgb>, frames: &[Table]) -> ShaderRuns {
         let weight = 1.0 / frames.len() as f64;
         let samples: Vec<(f64, Mat3)> = frames
             .iter()
@@ -329,14 +329,10 @@ impl ShaderRuns {
         let totals = colours
             .iter()
             .map(|&c| {
-                let mut rgb = [0.0; 3];
-                for table in frames {
-                    let frame = table.combine(&vec![c; table.samples.len()]);
-                    for k in 0..3 {
-                        rgb[k] += weight * frame[k];
-                    }
-                }
-                rgb
+                frames
+                    .iter()
+                    .map(|table| table.combine(&vec![c; table.samples.len()]) * weight)
+                    .sum()
             })
             .collect();
         ShaderRuns {
@@ -349,16 +345,18 @@ impl ShaderRuns {
 }
 
 impl Runs for ShaderRuns {
+    type Value = Rgb;
+
     fn coeff(&self) -> &[f64] {
         &self.coeff
     }
 
-    fn total(&self, patch: usize) -> [f64; 3] {
+    fn total(&self, patch: usize) -> Rgb {
         self.totals[patch]
     }
 
-    fn run(&self, patch: usize, from: usize, to: usize) -> [f64; 3] {
-        (self.prefix[to] - self.prefix[from]).apply(self.colours[patch])
+    fn run(&self, patch: usize, from: usize, to: usize) -> Rgb {
+        Rgb((self.prefix[to] - self.prefix[from]).apply(self.colours[patch].0))
     }
 }
 

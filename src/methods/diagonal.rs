@@ -11,6 +11,7 @@
 //! sRGB. For sRGB the matrices are the reference tool's rounded ones.
 
 use crate::colour::matrix::Mat3;
+use crate::colour::value::Weights;
 use crate::config::Config;
 use crate::error::Error;
 use crate::methods::{Diagonal, Method};
@@ -23,21 +24,17 @@ use crate::table::{Sample, Table};
 pub(crate) const MIN_RESPONSE: f64 = 1e-6;
 
 /// ∫ x̄, ȳ, z̄ over the visible grid (1 nm steps), nm.
-fn visible_integral(cmf: crate::colour::observer::Cmf) -> [f64; 3] {
+fn visible_integral(cmf: crate::colour::observer::Cmf) -> Weights {
     use crate::colour::grid::VisibleGrid;
-    let mut total = [0.0; 3];
-    for i in 0..VisibleGrid::LEN {
-        let v = cmf.sample(VisibleGrid::wavelength(i));
-        for k in 0..3 {
-            total[k] += v[k];
-        }
-    }
-    total
+    (0..VisibleGrid::LEN)
+        .map(|i| Weights(cmf.sample(VisibleGrid::wavelength(i))))
+        .sum()
 }
 
 /// The first component whose samples see at most [`MIN_RESPONSE`] of its
 /// matching function's visible integral (or a non-finite sum), if any.
-fn unresponsive(weight_sum: [f64; 3], visible: [f64; 3]) -> Option<usize> {
+fn unresponsive(weight_sum: Weights, visible: Weights) -> Option<usize> {
+    let (weight_sum, visible) = (weight_sum.0, visible.0);
     (0..3).find(|&k| !weight_sum[k].is_finite() || weight_sum[k] <= MIN_RESPONSE * visible[k])
 }
 
@@ -51,16 +48,11 @@ pub(crate) fn generate(config: &Config) -> Result<Table, Error> {
     };
     let quadrature = sampling::place(settings.mode, config.samples, settings.range)?;
 
-    let mut weights: Vec<[f64; 3]> = Vec::with_capacity(quadrature.len());
-    let mut weight_sum = [0.0; 3];
-    for q in &quadrature {
-        let cmf = config.cmf.sample(q.wavelength_nm);
-        let w = [cmf[0] * q.weight, cmf[1] * q.weight, cmf[2] * q.weight];
-        for k in 0..3 {
-            weight_sum[k] += w[k];
-        }
-        weights.push(w);
-    }
+    let mut weights: Vec<Weights> = quadrature
+        .iter()
+        .map(|q| Weights(config.cmf.sample(q.wavelength_nm)) * q.weight)
+        .collect();
+    let mut weight_sum: Weights = weights.iter().copied().sum();
     if settings.correct {
         if let Some(k) = unresponsive(weight_sum, visible_integral(config.cmf)) {
             return Err(Error::NoResponse {
@@ -70,36 +62,31 @@ pub(crate) fn generate(config: &Config) -> Result<Table, Error> {
             });
         }
         // Multiplying by the reciprocal (not dividing) matches the reference tool's rounding.
-        let correction = weight_sum.map(|s| 1.0 / s);
+        let correction = Weights(weight_sum.0.map(|s| 1.0 / s));
         for w in &mut weights {
-            for k in 0..3 {
-                w[k] *= correction[k];
-            }
+            *w = *w * correction;
         }
-        weight_sum = [0.0; 3];
-        for w in &weights {
-            for k in 0..3 {
-                weight_sum[k] += w[k];
-            }
-        }
+        weight_sum = weights.iter().copied().sum();
     }
 
-    let (to_rgb, to_xyz) = (config.colour_space.from_xyz(), config.colour_space.to_xyz());
+    // The reference tool's rounded pair for sRGB (see `SpaceMatrices`).
+    let matrices = config.colour_space.matrices();
+    let (to_rgb, to_xyz) = (matrices.xyz_to_rgb, matrices.rgb_to_xyz);
     let mut sum = Mat3::ZERO;
     let mut samples = Vec::with_capacity(quadrature.len());
     for (index, (q, w)) in quadrature.iter().zip(&weights).enumerate() {
-        let matrix = to_rgb.sandwich_diagonal(*w, &to_xyz);
+        let matrix = to_rgb.sandwich_diagonal(w.0, &to_xyz);
         sum = sum + matrix;
         samples.push(Sample {
             index,
             wavelength_nm: q.wavelength_nm,
             weight: q.weight,
-            xyz_weight: *w,
+            xyz_weight: w.0,
             offset: config.offset_at(q.wavelength_nm),
             matrix,
         });
     }
-    Ok(Table::assemble(config, samples, sum, weight_sum))
+    Ok(Table::assemble(config, samples, sum, weight_sum.0))
 }
 
 #[cfg(test)]
@@ -233,7 +220,7 @@ mod tests {
         // CIE 1931 scales x̄, ȳ and z̄ so that the equal-energy illuminant E has
         // X = Y = Z, and Σ ȳ over the 1 nm table's 360–830 nm is 106.857 (CIE
         // 015:2018); 380–780 nm leaves out under 0.01 of it.
-        let [x, y, z] = visible_integral(Cmf::Cie1931);
+        let Weights([x, y, z]) = visible_integral(Cmf::Cie1931);
         assert!((y - 106.857).abs() < 0.01, "∫ȳ = {y}");
         assert!(
             (x / y - 1.0).abs() < 1e-3 && (z / y - 1.0).abs() < 1e-3,
@@ -243,14 +230,14 @@ mod tests {
 
     #[test]
     fn the_response_threshold_is_a_millionth_of_the_visible_integral() {
-        let visible = [100.0, 200.0, 300.0];
-        let just_over = [1.01e-4, 2.02e-4, 3.03e-4];
-        assert_eq!(unresponsive(just_over, visible), None);
-        assert_eq!(unresponsive([0.99e-4, 2.02e-4, 3.03e-4], visible), Some(0));
-        assert_eq!(unresponsive([1.01e-4, 2.02e-4, 2.97e-4], visible), Some(2));
-        assert_eq!(unresponsive([1.01e-4, 1.98e-4, 3.03e-4], visible), Some(1));
-        assert_eq!(unresponsive([f64::NAN, 1.0, 1.0], visible), Some(0));
-        assert_eq!(unresponsive([1.0, f64::INFINITY, 1.0], visible), Some(1));
+        let visible = Weights([100.0, 200.0, 300.0]);
+        let at = |sum: [f64; 3]| unresponsive(Weights(sum), visible);
+        assert_eq!(at([1.01e-4, 2.02e-4, 3.03e-4]), None);
+        assert_eq!(at([0.99e-4, 2.02e-4, 3.03e-4]), Some(0));
+        assert_eq!(at([1.01e-4, 2.02e-4, 2.97e-4]), Some(2));
+        assert_eq!(at([1.01e-4, 1.98e-4, 3.03e-4]), Some(1));
+        assert_eq!(at([f64::NAN, 1.0, 1.0]), Some(0));
+        assert_eq!(at([1.0, f64::INFINITY, 1.0]), Some(1));
     }
 
     #[test]

@@ -112,7 +112,8 @@ pub(crate) fn probe_inputs(n: usize) -> Vec<[f64; 3]> {
 /// `ior(1.5, V = 40, n = 1) + iorGltf(1.6, dispersion = 0.5, n = N - 1)`.
 pub(crate) fn probe_expected(table: &Table) -> [f64; 4] {
     let n = table.samples.len();
-    let c = table.combine(&probe_inputs(n));
+    let inputs: Vec<specgen::Rgb> = probe_inputs(n).into_iter().map(specgen::Rgb).collect();
+    let c = table.combine(&inputs).0;
     let o = table.offsets();
     let ior = 1.5 + (0.5 / 40.0) * o[1] + 1.6 + 0.6 * (0.5 / 20.0) * o[n - 1];
     [c[0].max(0.0), c[1].max(0.0), c[2].max(0.0), ior]

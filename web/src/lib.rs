@@ -275,7 +275,7 @@ impl Playground {
     /// The working space → linear sRGB, row by row (9 floats): what the
     /// display pass applies before encoding (the identity for sRGB).
     pub fn display_matrix(&self) -> Vec<f32> {
-        let m = self.settings.config.colour_space.to_srgb();
+        let m = self.settings.config.colour_space.matrices().rgb_to_srgb;
         m.0.iter().flatten().map(|&v| v as f32).collect()
     }
 
@@ -481,11 +481,12 @@ impl Playground {
         let mut texture = Texture::of_picture(&self.picture, &self.observer);
         let space = self.settings.config.colour_space;
         if !space.is_srgb() {
-            let m = space.from_srgb();
+            let m = space.matrices().srgb_to_rgb;
             for texel in texture.rgba.chunks_mut(4) {
                 let c = m.apply([texel[0], texel[1], texel[2]].map(f64::from));
-                for k in 0..3 {
-                    texel[k] = c[k] as f32;
+                // RGB into the first three of the texel's four floats.
+                for (t, v) in texel.iter_mut().zip(c) {
+                    *t = v as f32;
                 }
             }
         }

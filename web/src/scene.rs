@@ -19,12 +19,12 @@
 
 use crate::query::{Accumulate, Background, Scene};
 use specgen::Material;
-use specgen::Table;
 use specgen::interleave::Interleave;
 use specgen::judge::preview::{self, Picture};
 use specgen::judge::scene::{DEFAULT_PATCH_PX, SceneSet};
 use specgen::judge::taa::History;
 use specgen::judge::truth::Observer;
+use specgen::{Rgb, Table};
 
 /// Side of the live render, pixels.
 pub const SIZE: usize = 512;
@@ -291,15 +291,16 @@ pub fn shader_model(
     let (width, height) = (view.width, view.height);
     let colour = |table: &Table, i: usize| {
         let (entry, power) = (f64::from(view.entry[i]), f64::from(view.power[i]));
-        let seen: Vec<[f64; 3]> = table
+        // The texture holds the working space's RGB.
+        let seen: Vec<Rgb> = table
             .samples
             .iter()
             .map(|s| {
                 let p = entry + power * (optics.ior_of(s.offset) - 1.0);
-                texture.fetch(p, i / width, linear)
+                Rgb(texture.fetch(p, i / width, linear))
             })
             .collect();
-        table.combine(&seen).map(|c| c.max(0.0))
+        table.combine(&seen).0.map(|c| c.max(0.0))
     };
     let sets = frames.len();
     let colours: Vec<[f64; 3]> = match accumulate {
@@ -331,14 +332,8 @@ pub fn shader_model(
             let weight = 1.0 / sets as f64;
             (0..width * height)
                 .map(|i| {
-                    let mut sum = [0.0; 3];
-                    for table in frames {
-                        let c = colour(table, i);
-                        for k in 0..3 {
-                            sum[k] += weight * c[k];
-                        }
-                    }
-                    sum
+                    let sum: Rgb = frames.iter().map(|t| Rgb(colour(t, i)) * weight).sum();
+                    sum.0
                 })
                 .collect()
         }

@@ -4,13 +4,13 @@
 //! checks and every refusal's wording are the command line's own
 //! ([`specgen::cli::options`]).
 
-use specgen::ColourSpace;
 use specgen::cli::{TableRequest, describe, options};
 use specgen::emit::write_frames;
-use specgen::judge::difference::{ciede2000, lab};
+use specgen::judge::difference::ciede2000;
 use specgen::judge::preview::{Picture, input};
 use specgen::judge::scene::SceneSet;
 use specgen::judge::truth::Observer;
+use specgen::{ColourSpace, Xyz};
 use wasm_bindgen::prelude::*;
 
 /// What `specgen` prints for these flags (`keys[i]` = `values[i]`, keys the
@@ -69,9 +69,10 @@ pub fn delta_e_2000(truth: &[f32], approx: &[f32]) -> Result<Vec<f32>, String> {
             approx.len()
         ));
     }
-    let to_xyz = ColourSpace::Srgb.npm();
+    // The rounded published sRGB → XYZ (see `SpaceMatrices::rgb_to_xyz`).
+    let to_xyz = ColourSpace::Srgb.matrices().rgb_to_xyz;
     let white = Observer::default().white;
-    let lab_of = |p: &[f32]| lab(to_xyz.apply([p[0], p[1], p[2]].map(f64::from)), white);
+    let lab_of = |p: &[f32]| Xyz(to_xyz.apply([p[0], p[1], p[2]].map(f64::from))).to_lab(white);
     Ok(truth
         .chunks_exact(4)
         .zip(approx.chunks_exact(4))

@@ -3,8 +3,9 @@
 //! CIEDE2000 pixel by pixel.
 
 use super::scene::Picture;
+use crate::colour::value::{Rgb, Xyz};
 use crate::colour::working_space::ColourSpace;
-use crate::judge::difference::{ciede2000, lab};
+use crate::judge::difference::ciede2000;
 
 use crate::judge::truth::{Observer, Runs, ShaderRuns, SpectralRuns};
 use crate::table::Table;
@@ -31,7 +32,8 @@ pub struct Image {
     pub width: usize,
     /// Height, pixels.
     pub height: usize,
-    /// Row-major pixels.
+    /// Row-major pixels: CIE XYZ for a truth, the tables' working-space RGB
+    /// for an approximation (bare numbers, as a buffer holds them).
     pub pixels: Vec<[f64; 3]>,
 }
 
@@ -81,7 +83,7 @@ fn render(
             let layout = picture.layout(y);
             for (px, out) in row.iter_mut().enumerate() {
                 let (x, s) = (view.at)(px, y);
-                *out = runs.at(layout, x, s);
+                *out = runs.at(layout, x, s).into();
             }
             progress(1);
         });
@@ -130,21 +132,17 @@ pub(crate) fn truth_rows(
 }
 
 /// The linear sRGB of each palette entry (what the approximation is given).
-pub(crate) fn palette_rgb(picture: &Picture, observer: &Observer) -> Vec<[f64; 3]> {
+pub(crate) fn palette_rgb(picture: &Picture, observer: &Observer) -> Vec<Rgb> {
     palette_in(picture, observer, &ColourSpace::Srgb)
 }
 
 /// Each palette entry's colour in `space` (what a table for that space is given).
-pub(crate) fn palette_in(
-    picture: &Picture,
-    observer: &Observer,
-    space: &ColourSpace,
-) -> Vec<[f64; 3]> {
-    let to_rgb = space.from_xyz();
+pub(crate) fn palette_in(picture: &Picture, observer: &Observer, space: &ColourSpace) -> Vec<Rgb> {
+    let matrices = space.matrices();
     picture
         .palette
         .iter()
-        .map(|p| to_rgb.apply(observer.xyz(&p.reflectance)))
+        .map(|p| matrices.rgb_of(observer.xyz(&p.reflectance)))
         .collect()
 }
 
@@ -153,7 +151,7 @@ pub fn input(picture: &Picture, observer: &Observer) -> Image {
     let colours = palette_rgb(picture, observer);
     let pixels = (0..picture.height)
         .flat_map(|y| (0..picture.width).map(move |x| (x, y)))
-        .map(|(x, y)| colours[picture.patch_at(x, y)])
+        .map(|(x, y)| colours[picture.patch_at(x, y)].0)
         .collect();
     Image {
         width: picture.width,
@@ -211,7 +209,7 @@ fn shader_runs(picture: &Picture, observer: &Observer, frames: &[Table]) -> Shad
 pub fn delta_e(
     truth: &Image,
     approx: &Image,
-    white: [f64; 3],
+    white: Xyz,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Vec<f64> {
     delta_e_in(truth, approx, white, &ColourSpace::Srgb, progress)
@@ -221,19 +219,21 @@ pub fn delta_e(
 pub fn delta_e_in(
     truth: &Image,
     approx: &Image,
-    white: [f64; 3],
+    white: Xyz,
     space: &ColourSpace,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Vec<f64> {
-    let to_xyz = space.to_xyz_exact();
+    let matrices = space.matrices();
     let mut out = vec![0.0; truth.pixels.len()];
     rows_mut(&mut out, truth.width)
         .enumerate()
         .for_each(|(y, row)| {
             let start = y * truth.width;
             for (x, d) in row.iter_mut().enumerate() {
-                let (t, a) = (truth.pixels[start + x], approx.pixels[start + x]);
-                *d = ciede2000(lab(t, white), lab(to_xyz.apply(a), white));
+                // The images' pixels are bare numbers: say which each is.
+                let truth = Xyz(truth.pixels[start + x]);
+                let approx = matrices.xyz_of(Rgb(approx.pixels[start + x]));
+                *d = ciede2000(truth.to_lab(white), approx.to_lab(white));
             }
             progress(1);
         });

@@ -6,6 +6,7 @@ use super::placement::{Placement, exponents_for};
 use super::response::{Response, STEP_NM};
 use crate::colour::grid::VisibleGrid;
 use crate::colour::matrix::Mat3;
+use crate::colour::value::Xyz;
 use crate::config::Config;
 use crate::error::Error;
 use crate::methods::{Method, Spectral};
@@ -196,7 +197,7 @@ struct Cumulative {
     weight: Vec<f64>,
     weighted_offset: Vec<f64>,
     matrix: Vec<Mat3>,
-    white: Vec<[f64; 3]>,
+    white: Vec<Xyz>,
 }
 
 impl Cumulative {
@@ -208,7 +209,7 @@ impl Cumulative {
             matrix: Vec::with_capacity(n + 1),
             white: Vec::with_capacity(n + 1),
         };
-        let (mut w, mut wu, mut m, mut white) = (0.0, 0.0, Mat3::ZERO, [0.0; 3]);
+        let (mut w, mut wu, mut m, mut white) = (0.0, 0.0, Mat3::ZERO, Xyz::default());
         for i in 0..=n {
             c.weight.push(w);
             c.weighted_offset.push(wu);
@@ -219,9 +220,7 @@ impl Cumulative {
                 w += s;
                 wu += s * response.offset[i];
                 m = m + response.cell[i];
-                for k in 0..3 {
-                    white[k] += response.white_xyz[i][k];
-                }
+                white += response.white_xyz[i];
             }
         }
         c
@@ -251,9 +250,9 @@ impl Cumulative {
         self.matrix[i] + (self.matrix[i + 1] - self.matrix[i]) * f
     }
 
-    fn white_at(&self, t: f64) -> [f64; 3] {
+    fn white_at(&self, t: f64) -> Xyz {
         let (i, f) = self.split(t);
-        std::array::from_fn(|k| self.white[i][k] + f * (self.white[i + 1][k] - self.white[i][k]))
+        self.white[i] + (self.white[i + 1] - self.white[i]) * f
     }
 }
 
@@ -450,7 +449,7 @@ impl<'a> Sequence<'a> {
         let matrices = self.correct(&raw);
         let mut samples = Vec::with_capacity(bins);
         let mut sum = Mat3::ZERO;
-        let mut white_sum = [0.0; 3];
+        let mut white_sum = Xyz::default();
         for n in 0..bins {
             let (t0, t1) = strata[n];
             let w = c.weight_at(t1) - c.weight_at(t0);
@@ -460,24 +459,20 @@ impl<'a> Sequence<'a> {
             } else {
                 self.response.offset_at_wavelength(0.5 * (lo + hi))
             };
-            let white = {
-                let (a, b) = (c.white_at(self.edge_t[n + 1]), c.white_at(self.edge_t[n]));
-                std::array::from_fn(|k| a[k] - b[k])
-            };
-            for k in 0..3 {
-                white_sum[k] += white[k];
-            }
+            let white = c.white_at(self.edge_t[n + 1]) - c.white_at(self.edge_t[n]);
+            white_sum += white;
             sum = sum + matrices[n];
             samples.push(Sample {
                 index: n,
                 wavelength_nm: self.response.wavelength_at_offset(offset, lo, hi),
                 weight: self.edges[n + 1] - self.edges[n],
-                xyz_weight: white,
+                // The table's serialised weights: the stratum's XYZ response to white.
+                xyz_weight: white.0,
                 offset,
                 matrix: matrices[n],
             });
         }
-        Table::assemble(config, samples, sum, white_sum)
+        Table::assemble(config, samples, sum, white_sum.0)
     }
 
     /// The frame's stratum matrices `raw`, made to sum to I.

@@ -5,6 +5,7 @@ use crate::colour::basis::Basis;
 use crate::colour::grid::VisibleGrid;
 use crate::colour::illuminant;
 use crate::colour::matrix::Mat3;
+use crate::colour::value::Xyz;
 use crate::config::Config;
 use crate::error::Error;
 use crate::methods::Method;
@@ -31,7 +32,7 @@ pub struct Response {
     /// Each cell's contribution to K: M·CMF·D65·bᵀ·Δλ / ∫ȳ·D65 (sums to ≈ I).
     pub cell: Vec<Mat3>,
     /// Each cell's XYZ response to white (ρ = 1), normalised so Y sums to 1.
-    pub white_xyz: Vec<[f64; 3]>,
+    pub white_xyz: Vec<Xyz>,
     /// Observer sensitivity w = (x̄ + ȳ + z̄)·D65 per cell (unnormalised).
     pub sensitivity: Vec<f64>,
     /// Normalised IOR offset u(λ) per cell.
@@ -47,7 +48,7 @@ impl Response {
             .map(|i| VisibleGrid::RANGE_NM.0 + (i as f64 + 0.5) * STEP_NM)
             .collect();
         // The working space's RGB, and the basis reading that RGB as a spectrum.
-        let to_rgb = config.colour_space.from_xyz();
+        let matrices = config.colour_space.matrices();
         let basis = basis_of(config).in_space(&config.colour_space);
         let mut y_norm = 0.0;
         let mut raw = Vec::with_capacity(cells);
@@ -61,17 +62,12 @@ impl Response {
         let mut white_xyz = Vec::with_capacity(cells);
         let mut sensitivity = Vec::with_capacity(cells);
         for (xyz, b) in &raw {
-            let xyz = xyz.map(|v| v / y_norm);
-            let rgb = to_rgb.apply(xyz);
-            let mut m = [[0.0; 3]; 3];
-            for r in 0..3 {
-                for c in 0..3 {
-                    m[r][c] = rgb[r] * b[c];
-                }
-            }
-            cell.push(Mat3(m));
+            let xyz = Xyz(xyz.map(|v| v / y_norm));
+            let rgb = matrices.rgb_of(xyz);
+            cell.push(Mat3::outer(rgb.0, *b));
             white_xyz.push(xyz);
-            sensitivity.push(xyz[0] + xyz[1] + xyz[2]);
+            let [x, y, z] = xyz.0;
+            sensitivity.push(x + y + z);
         }
         let offset = lambda.iter().map(|&l| config.offset_at(l)).collect();
         Ok(Response {
@@ -133,7 +129,7 @@ impl Response {
     pub fn table_at(&self, config: &Config, edges: &[f64], wavelengths: Option<&[f64]>) -> Table {
         let bins = edges.len() - 1;
         let mut matrices = vec![Mat3::ZERO; bins];
-        let mut white = vec![[0.0; 3]; bins];
+        let mut white = vec![Xyz::default(); bins];
         let mut weight_sum = vec![0.0; bins];
         let mut offset_sum = vec![0.0; bins];
         let mut bin = 0;
@@ -142,9 +138,7 @@ impl Response {
                 bin += 1;
             }
             matrices[bin] = matrices[bin] + self.cell[i];
-            for k in 0..3 {
-                white[bin][k] += self.white_xyz[i][k];
-            }
+            white[bin] += self.white_xyz[i];
             weight_sum[bin] += self.sensitivity[i];
             offset_sum[bin] += self.sensitivity[i] * self.offset[i];
         }
@@ -153,7 +147,7 @@ impl Response {
         let correction = total.inverse().unwrap_or(Mat3::IDENTITY);
         let mut samples = Vec::with_capacity(bins);
         let mut sum = Mat3::ZERO;
-        let mut white_sum = [0.0; 3];
+        let mut white_sum = Xyz::default();
         for n in 0..bins {
             let matrix = matrices[n] * correction;
             sum = sum + matrix;
@@ -171,19 +165,18 @@ impl Response {
                     )
                 }
             };
-            for k in 0..3 {
-                white_sum[k] += white[n][k];
-            }
+            white_sum += white[n];
             samples.push(Sample {
                 index: n,
                 wavelength_nm,
                 weight: edges[n + 1] - edges[n],
-                xyz_weight: white[n],
+                // The table's serialised weights: the bin's XYZ response to white.
+                xyz_weight: white[n].0,
                 offset,
                 matrix,
             });
         }
-        Table::assemble(config, samples, sum, white_sum)
+        Table::assemble(config, samples, sum, white_sum.0)
     }
 
     /// The wavelength in [lo, hi) below which fraction `q` of the bin's observer
