@@ -176,10 +176,7 @@ fn every_space_sums_to_the_identity_in_every_frame() {
                 ..Config::spectral(8)
             };
             for table in specgen::generate_frames(&config).unwrap().iter() {
-                let sum = table
-                    .samples
-                    .iter()
-                    .fold(Mat3::ZERO, |acc, s| acc + s.matrix);
+                let sum: Mat3 = table.samples.iter().map(|s| s.matrix).sum();
                 assert!(
                     sum.max_abs_diff(&Mat3::IDENTITY) < 1e-12,
                     "{} {}: {sum:?}",

@@ -80,7 +80,7 @@ proptest! {
             return Ok(());
         };
         prop_assert_eq!(table.samples.len(), config.samples);
-        let sum = table.samples.iter().fold(Mat3::ZERO, |acc, s| acc + s.matrix);
+        let sum: Mat3 = table.samples.iter().map(|s| s.matrix).sum();
         // Σ W_n = (1, 1, 1), so Σ K_n is the product of the published sRGB
         // matrices, which misses the identity by their rounding (1.9e-7).
         let product = XYZ_TO_SRGB * SRGB_TO_XYZ;

@@ -44,7 +44,7 @@ fn matrices_sum_to_the_identity_in_every_frame() {
             assert_eq!(tables.len(), frames);
             for table in &tables {
                 assert_eq!(table.samples.len(), n);
-                let sum = table.samples.iter().fold(Mat3::ZERO, |a, s| a + s.matrix);
+                let sum: Mat3 = table.samples.iter().map(|s| s.matrix).sum();
                 assert!(
                     sum.max_abs_diff(&Mat3::IDENTITY) < 1e-12,
                     "N = {n}: {sum:?}"
@@ -219,7 +219,7 @@ fn every_scheme_keeps_the_identity_and_the_single_frame() {
                 let config = with_frames(5, 6);
                 let tables = spectral::generate_frames_with(&config, scheme).unwrap();
                 for (f, table) in tables.iter().enumerate() {
-                    let sum = table.samples.iter().fold(Mat3::ZERO, |a, s| a + s.matrix);
+                    let sum: Mat3 = table.samples.iter().map(|s| s.matrix).sum();
                     assert!(
                         sum.max_abs_diff(&Mat3::IDENTITY) < 1e-12,
                         "{scheme:?} frame {f}"
@@ -398,7 +398,7 @@ fn the_fitted_basis_gives_other_matrices_that_still_sum_to_the_identity() {
         })
     ));
     assert_eq!(fitted.samples.len(), 6);
-    let sum = fitted.samples.iter().fold(Mat3::ZERO, |a, s| a + s.matrix);
+    let sum: Mat3 = fitted.samples.iter().map(|s| s.matrix).sum();
     assert!(sum.max_abs_diff(&Mat3::IDENTITY) < 1e-12, "{sum:?}");
     for (f, m) in fitted.samples.iter().zip(&mallett.samples) {
         assert!(f.matrix.max_abs_diff(&m.matrix) > 1e-4, "K{}", f.index);

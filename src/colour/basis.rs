@@ -271,10 +271,7 @@ fn fit_basis() -> Vec<[f64; 3]> {
         })
         .collect();
     // Normal equations: A = Σ c cᵀ is shared by every wavelength.
-    let mut a = Mat3::ZERO;
-    for (_, c) in &samples {
-        a = a + Mat3::outer(c.0, c.0);
-    }
+    let a: Mat3 = samples.iter().map(|(_, c)| Mat3::outer(c.0, c.0)).sum();
     let a_inv = a.inverse().expect("the training colours span RGB");
     let ones = a_inv.apply([1.0; 3]);
     let ones_norm = ones[0] + ones[1] + ones[2];

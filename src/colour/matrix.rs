@@ -1,7 +1,7 @@
 //! The 3×3 matrix type used throughout: K_n, colour-space conversions.
 
 use serde::Serialize;
-use std::ops::{Add, Mul, Neg, Sub};
+use std::ops::{Add, AddAssign, Mul, Neg, Sub};
 
 /// A 3×3 matrix stored row-major: `m.0[r][c]` is row `r`, column `c`.
 ///
@@ -94,6 +94,19 @@ impl Add for Mat3 {
     }
 }
 
+impl AddAssign for Mat3 {
+    fn add_assign(&mut self, rhs: Mat3) {
+        *self = *self + rhs;
+    }
+}
+
+/// Summed in the iterator's order, from zero (as a running `acc + m` is).
+impl std::iter::Sum for Mat3 {
+    fn sum<I: Iterator<Item = Mat3>>(iter: I) -> Mat3 {
+        iter.fold(Mat3::ZERO, |acc, m| acc + m)
+    }
+}
+
 impl Sub for Mat3 {
     type Output = Mat3;
     fn sub(self, rhs: Mat3) -> Mat3 {
@@ -181,6 +194,11 @@ mod tests {
                 .inverse()
                 .is_none()
         );
+        // Sums run in order from zero, as the running sums they replace.
+        assert_eq!([A, B].into_iter().sum::<Mat3>(), Mat3::ZERO + A + B);
+        let mut c = A;
+        c += B;
+        assert_eq!(c, A + B);
         // The largest entry of A − B: 6 − (−4).
         assert_eq!(A.max_abs_diff(&B), 10.0);
     }

@@ -226,7 +226,7 @@ impl<'a> Model<'a> {
         frames: &[Table],
         tile: &Interleave,
         count: usize,
-        mut each: impl FnMut(usize, &[[f64; 3]]),
+        mut each: impl FnMut(usize, &[Rgb]),
     ) {
         let (width, sets) = (self.scene.width(), frames.len());
         let rows = self.rows(tile, sets);
@@ -234,14 +234,13 @@ impl<'a> Model<'a> {
             .iter()
             .map(|t| self.truth.shader(std::slice::from_ref(t)))
             .collect();
-        // The history holds bare numbers (an engine's buffer): the RGB's array.
         let colour =
-            |set: usize, phase: f64, x: usize| self.truth.shade(&shaders[set], x as f64 + phase).0;
+            |set: usize, phase: f64, x: usize| self.truth.shade(&shaders[set], x as f64 + phase);
         let ior_jitter = self.options.ior_jitter * self.truth.spread_px;
         let cached = ior_jitter == 0.0 && self.phases.len() * sets * width <= CACHE_LIMIT;
         // cache[(phase · sets + set) · width + x]
-        let cache: Vec<[f64; 3]> = if cached {
-            let mut cache = vec![[0.0; 3]; self.phases.len() * sets * width];
+        let cache: Vec<Rgb> = if cached {
+            let mut cache = vec![Rgb::default(); self.phases.len() * sets * width];
             rows_mut(&mut cache, width)
                 .enumerate()
                 .for_each(|(i, row)| {
@@ -256,7 +255,7 @@ impl<'a> Model<'a> {
         };
         // Each offset below M, so that a set is one conditional subtraction.
         let offsets: Vec<usize> = tile.offsets.iter().map(|&o| o as usize % sets).collect();
-        let mut current = vec![[0.0; 3]; rows * width];
+        let mut current = vec![Rgb::default(); rows * width];
         let mut history = History::new(width, rows, self.options);
         for f in 0..count {
             let (p, shift) = (f % self.phases.len(), f % sets);
@@ -304,7 +303,7 @@ impl<'a> Model<'a> {
             }
             rows_mut(&mut lab, width).enumerate().for_each(|(y, row)| {
                 for (x, l) in row.iter_mut().enumerate() {
-                    *l = self.truth.lab_of(Rgb(output[y * width + x]));
+                    *l = self.truth.lab_of(output[y * width + x]);
                 }
             });
             if f >= warmup {
@@ -338,10 +337,11 @@ pub struct History {
     options: TaaOptions,
     width: usize,
     started: bool,
-    colours: Vec<[f64; 3]>,
+    colours: Vec<Rgb>,
+    /// The current frame in YCoCg, where rectification works.
     ycocg: Vec<[f64; 3]>,
     boxes: Vec<Moments>,
-    next: Vec<[f64; 3]>,
+    next: Vec<Rgb>,
 }
 
 impl History {
@@ -352,19 +352,19 @@ impl History {
             options,
             width,
             started: false,
-            colours: vec![[0.0; 3]; len],
+            colours: vec![Rgb::default(); len],
             ycocg: vec![[0.0; 3]; len],
             boxes: match options.rectify {
                 Rectify::None => Vec::new(),
                 _ => vec![[[0.0; 3]; 2]; len],
             },
-            next: vec![[0.0; 3]; len],
+            next: vec![Rgb::default(); len],
         }
     }
 
     /// Take frame `current` (row-major, the history's size, in the working
     /// space) into the history.
-    pub fn push(&mut self, current: &[[f64; 3]]) {
+    pub fn push(&mut self, current: &[Rgb]) {
         assert_eq!(
             current.len(),
             self.colours.len(),
@@ -397,15 +397,14 @@ impl History {
                             options.gamma,
                         )),
                     };
-                    let c = current[i];
-                    *out = [0, 1, 2].map(|k| (1.0 - alpha) * h[k] + alpha * c[k]);
+                    *out = h * (1.0 - alpha) + current[i] * alpha;
                 }
             });
         std::mem::swap(&mut self.colours, &mut self.next);
     }
 
     /// The history so far (zeros before the first frame).
-    pub fn colours(&self) -> &[[f64; 3]] {
+    pub fn colours(&self) -> &[Rgb] {
         &self.colours
     }
 }
@@ -439,7 +438,9 @@ fn zip_rows(
         .for_each(f);
 }
 
-fn to_ycocg([r, g, b]: [f64; 3]) -> [f64; 3] {
+/// YCoCg is neither XYZ nor a working space's RGB: the channels rectification
+/// bounds, kept as bare numbers inside the model.
+fn to_ycocg(Rgb([r, g, b]): Rgb) -> [f64; 3] {
     [
         0.25 * r + 0.5 * g + 0.25 * b,
         0.5 * r - 0.5 * b,
@@ -447,8 +448,8 @@ fn to_ycocg([r, g, b]: [f64; 3]) -> [f64; 3] {
     ]
 }
 
-fn from_ycocg([y, co, cg]: [f64; 3]) -> [f64; 3] {
-    [y + co - cg, y + cg, y - co - cg]
+fn from_ycocg([y, co, cg]: [f64; 3]) -> Rgb {
+    Rgb([y + co - cg, y + cg, y - co - cg])
 }
 
 /// What rectification needs of a run of pixels: per YCoCg channel the
@@ -571,8 +572,8 @@ mod tests {
     #[test]
     fn a_history_clips_toward_the_wrapped_neighbourhood_then_mixes() {
         // A 3×3 picture: every pixel's wrapped neighbourhood is the whole picture.
-        let still: Vec<[f64; 3]> = (0..9)
-            .map(|i| [0.1 * i as f64, 0.5, 0.05 * (9 - i) as f64])
+        let still: Vec<Rgb> = (0..9)
+            .map(|i| Rgb([0.1 * i as f64, 0.5, 0.05 * (9 - i) as f64]))
             .collect();
         let options = TaaOptions::default();
         let mut history = History::new(3, 3, options);
@@ -580,10 +581,8 @@ mod tests {
         let m = moments(still.iter().map(|&c| to_ycocg(c)), Rectify::Variance);
         for (i, (&h, &c)) in history.colours().iter().zip(&still).enumerate() {
             let clipped = from_ycocg(rectified(to_ycocg(c), &m, Rectify::Variance, 1.0));
-            for k in 0..3 {
-                let want = 0.9 * clipped[k] + 0.1 * c[k];
-                assert!((h[k] - want).abs() < 1e-15, "pixel {i}");
-            }
+            let error = h - (clipped * 0.9 + c * 0.1);
+            assert!(error.0.iter().all(|e| e.abs() < 1e-15), "pixel {i}");
         }
         // α = 1 without rectification is the current frame itself.
         let mut plain = History::new(
@@ -596,18 +595,16 @@ mod tests {
             },
         );
         plain.push(&still);
-        let flat = vec![[0.25; 3]; 9];
+        let flat = vec![Rgb([0.25; 3]); 9];
         plain.push(&flat);
         assert_eq!(plain.colours(), &flat[..]);
     }
 
     #[test]
     fn ycocg_round_trips() {
-        for c in [[1.0, 0.0, 0.0], [0.2, 0.7, 0.1], [-0.1, 2.0, 0.5]] {
-            let back = from_ycocg(to_ycocg(c));
-            for k in 0..3 {
-                assert!((back[k] - c[k]).abs() < 1e-15);
-            }
+        for c in [[1.0, 0.0, 0.0], [0.2, 0.7, 0.1], [-0.1, 2.0, 0.5]].map(Rgb) {
+            let error = from_ycocg(to_ycocg(c)) - c;
+            assert!(error.0.iter().all(|e| e.abs() < 1e-15), "{c:?}");
         }
     }
 
@@ -793,7 +790,7 @@ mod tests {
                 for x in 0..width {
                     let set = tile.set(f, x, y, 4);
                     assert_eq!(
-                        Rgb(output[y * width + x]),
+                        output[y * width + x],
                         renders[set][x],
                         "frame {f} ({x}, {y})"
                     );
@@ -801,7 +798,7 @@ mod tests {
             }
             if f >= 3 {
                 for (s, o) in sum.iter_mut().zip(output) {
-                    *s += Rgb(*o) * 0.25;
+                    *s += *o * 0.25;
                 }
             }
         });
@@ -869,7 +866,7 @@ mod tests {
             let (a, b) = (&renders[f % 2], &renders[(f + 1) % 2]);
             for x in 0..width {
                 let want = (a[x] + b[x] * (1.0 - alpha)) * (1.0 / (2.0 - alpha));
-                let error = Rgb(output[x]) - want;
+                let error = output[x] - want;
                 assert!(error.0.iter().all(|e| e.abs() < 1e-12), "frame {f}, x {x}");
             }
             checked += 1;

@@ -322,7 +322,7 @@ impl ShaderRuns {
         let mut acc = Mat3::ZERO;
         prefix.push(acc);
         for &i in &order {
-            acc = acc + samples[i].1 * weight;
+            acc += samples[i].1 * weight;
             prefix.push(acc);
         }
         // Undispersed pixels are summed frame by frame, as a shader would.

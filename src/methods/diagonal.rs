@@ -76,7 +76,7 @@ pub(crate) fn generate(config: &Config) -> Result<Table, Error> {
     let mut samples = Vec::with_capacity(quadrature.len());
     for (index, (q, w)) in quadrature.iter().zip(&weights).enumerate() {
         let matrix = to_rgb.sandwich_diagonal(w.0, &to_xyz);
-        sum = sum + matrix;
+        sum += matrix;
         samples.push(Sample {
             index,
             wavelength_nm: q.wavelength_nm,
@@ -186,7 +186,7 @@ mod tests {
             for k in 0..3 {
                 assert!((table.xyz_weight_sum[k] - 1.0).abs() < 1e-15);
             }
-            let sum = table.samples.iter().fold(Mat3::ZERO, |a, s| a + s.matrix);
+            let sum: Mat3 = table.samples.iter().map(|s| s.matrix).sum();
             assert_eq!(sum, table.sum);
             assert!(sum.max_abs_diff(&product) < 1e-15, "N = {samples}");
             // Each matrix is the sandwich of its own weights.

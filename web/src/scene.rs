@@ -300,13 +300,13 @@ pub fn shader_model(
                 Rgb(texture.fetch(p, i / width, linear))
             })
             .collect();
-        table.combine(&seen).0.map(|c| c.max(0.0))
+        Rgb(table.combine(&seen).0.map(|c| c.max(0.0)))
     };
     let sets = frames.len();
-    let colours: Vec<[f64; 3]> = match accumulate {
+    let colours: Vec<Rgb> = match accumulate {
         Accumulate::Taa(options) if sets > 1 => {
             let pixels = width * height;
-            let cache: Vec<Vec<[f64; 3]>> = if sets * pixels <= CACHE_LIMIT {
+            let cache: Vec<Vec<Rgb>> = if sets * pixels <= CACHE_LIMIT {
                 frames
                     .iter()
                     .map(|t| (0..pixels).map(|i| colour(t, i)).collect())
@@ -315,7 +315,7 @@ pub fn shader_model(
                 Vec::new()
             };
             let mut history = History::new(width, height, options);
-            let mut current = vec![[0.0; 3]; pixels];
+            let mut current = vec![Rgb::default(); pixels];
             for f in 0..drawn_frames(accumulate, sets) {
                 for (i, c) in current.iter_mut().enumerate() {
                     let set = tile.set(f, i % width, i / width, sets);
@@ -331,16 +331,14 @@ pub fn shader_model(
         _ => {
             let weight = 1.0 / sets as f64;
             (0..width * height)
-                .map(|i| {
-                    let sum: Rgb = frames.iter().map(|t| Rgb(colour(t, i)) * weight).sum();
-                    sum.0
-                })
+                .map(|i| frames.iter().map(|t| colour(t, i) * weight).sum())
                 .collect()
         }
     };
+    // RGBA f32, as the GPU's float target holds it.
     colours
         .iter()
-        .flat_map(|c| [c[0] as f32, c[1] as f32, c[2] as f32, 1.0])
+        .flat_map(|&Rgb([r, g, b])| [r as f32, g as f32, b as f32, 1.0])
         .collect()
 }
 
@@ -486,10 +484,10 @@ mod tests {
         };
         let mut history = History::new(32, 24, options);
         for f in 0..drawn_frames(taa, 4) {
-            let current: Vec<[f64; 3]> = (0..32 * 24)
+            let current: Vec<Rgb> = (0..32 * 24)
                 .map(|i| {
                     let p = &pictures[tile.set(f, i % 32, i / 32, 4)];
-                    [0, 1, 2].map(|k| f64::from(p[4 * i + k]))
+                    Rgb([0, 1, 2].map(|k| f64::from(p[4 * i + k])))
                 })
                 .collect();
             history.push(&current);
@@ -497,12 +495,9 @@ mod tests {
         let mut differs = 0.0f64;
         let boxed = shader_model(&frames, tile, Accumulate::Box, &o, &view, &tex, true);
         for (i, h) in history.colours().iter().enumerate() {
-            for k in 0..3 {
+            for (k, &v) in h.0.iter().enumerate() {
                 // The single-set pictures were rounded to f32 once.
-                assert!(
-                    (f64::from(model[4 * i + k]) - h[k]).abs() < 1e-6,
-                    "pixel {i}"
-                );
+                assert!((f64::from(model[4 * i + k]) - v).abs() < 1e-6, "pixel {i}");
                 differs = differs.max((model[4 * i + k] - boxed[4 * i + k]).abs().into());
             }
         }

@@ -219,7 +219,7 @@ impl Cumulative {
                 let s = response.sensitivity[i].max(0.0);
                 w += s;
                 wu += s * response.offset[i];
-                m = m + response.cell[i];
+                m += response.cell[i];
                 white += response.white_xyz[i];
             }
         }
@@ -461,7 +461,7 @@ impl<'a> Sequence<'a> {
             };
             let white = c.white_at(self.edge_t[n + 1]) - c.white_at(self.edge_t[n]);
             white_sum += white;
-            sum = sum + matrices[n];
+            sum += matrices[n];
             samples.push(Sample {
                 index: n,
                 wavelength_nm: self.response.wavelength_at_offset(offset, lo, hi),
@@ -478,7 +478,7 @@ impl<'a> Sequence<'a> {
     /// The frame's stratum matrices `raw`, made to sum to I.
     fn correct(&self, raw: &[Mat3]) -> Vec<Mat3> {
         let bins = raw.len();
-        let total = raw.iter().fold(Mat3::ZERO, |a, m| a + *m);
+        let total: Mat3 = raw.iter().copied().sum();
         let inverse = || total.inverse().unwrap_or(Mat3::IDENTITY);
         let residual: Vec<Mat3> = (0..bins).map(|n| raw[n] - self.bin_matrix[n]).collect();
         let spread = |n: usize, weight: &dyn Fn(usize, usize) -> f64| -> Mat3 {

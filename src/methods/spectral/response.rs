@@ -137,20 +137,20 @@ impl Response {
             while bin + 1 < bins && l >= edges[bin + 1] {
                 bin += 1;
             }
-            matrices[bin] = matrices[bin] + self.cell[i];
+            matrices[bin] += self.cell[i];
             white[bin] += self.white_xyz[i];
             weight_sum[bin] += self.sensitivity[i];
             offset_sum[bin] += self.sensitivity[i] * self.offset[i];
         }
         // Divide out the basis's residual so that Σ K_n = I exactly.
-        let total = matrices.iter().fold(Mat3::ZERO, |acc, m| acc + *m);
+        let total: Mat3 = matrices.iter().copied().sum();
         let correction = total.inverse().unwrap_or(Mat3::IDENTITY);
         let mut samples = Vec::with_capacity(bins);
         let mut sum = Mat3::ZERO;
         let mut white_sum = Xyz::default();
         for n in 0..bins {
             let matrix = matrices[n] * correction;
-            sum = sum + matrix;
+            sum += matrix;
             let (offset, wavelength_nm) = match wavelengths {
                 Some(w) => (self.offset_at_wavelength(w[n]), w[n]),
                 None => {
