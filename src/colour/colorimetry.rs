@@ -19,11 +19,11 @@ pub struct Colorimetry {
 impl Colorimetry {
     /// Tabulate `cmf` under D65.
     pub fn new(cmf: Cmf) -> Colorimetry {
-        let raw: Vec<[f64; 3]> = VisibleGrid::wavelengths()
-            .map(|l| cmf.sample(l).map(|v| v * d65(l)))
+        let raw: Vec<Xyz> = VisibleGrid::wavelengths()
+            .map(|l| cmf.sample(l) * d65(l))
             .collect();
-        let y: f64 = raw.iter().map(|w| w[1]).sum();
-        let weights: Vec<Xyz> = raw.iter().map(|w| Xyz(w.map(|v| v / y))).collect();
+        let y: f64 = raw.iter().map(|w| w.0[1]).sum();
+        let weights: Vec<Xyz> = raw.iter().map(|w| Xyz(w.0.map(|v| v / y))).collect();
         let white = weights.iter().copied().sum();
         Colorimetry { weights, white }
     }

@@ -71,13 +71,8 @@ impl Mat3 {
 
     /// Largest absolute entry of `self − other`.
     pub fn max_abs_diff(&self, other: &Mat3) -> f64 {
-        let mut worst: f64 = 0.0;
-        for r in 0..3 {
-            for c in 0..3 {
-                worst = worst.max((self.0[r][c] - other.0[r][c]).abs());
-            }
-        }
-        worst
+        let entries = self.0.iter().flatten().zip(other.0.iter().flatten());
+        entries.map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)
     }
 }
 

@@ -7,6 +7,7 @@ use crate::colour::data::cie1964_1nm::CIE1964_10DEG_1NM;
 use crate::colour::data::cie2015_2deg_1nm::CIE2015_2DEG_1NM;
 use crate::colour::data::cie2015_10deg_1nm::CIE2015_10DEG_1NM;
 use crate::colour::interpolate::interpolate_row;
+use crate::colour::value::Xyz;
 use serde::Serialize;
 
 /// Which colour matching functions weight the samples.
@@ -65,12 +66,12 @@ impl Cmf {
         self.table().map(|t| (t[0][0], t[t.len() - 1][0]))
     }
 
-    /// x̄, ȳ, z̄ at `lambda_nm`.
-    pub fn sample(self, lambda_nm: f64) -> [f64; 3] {
-        match self.table() {
+    /// x̄, ȳ, z̄ at `lambda_nm`: the XYZ of unit spectral radiance there.
+    pub fn sample(self, lambda_nm: f64) -> Xyz {
+        Xyz(match self.table() {
             None => wyman_1931(lambda_nm),
             Some(table) => interpolate(table, lambda_nm),
-        }
+        })
     }
 
     /// The tabulated rows (λ, x̄, ȳ, z̄); `None` for analytic fits.
@@ -123,20 +124,20 @@ mod tests {
     #[test]
     fn table_is_exact_at_its_nodes_and_zero_outside() {
         assert_eq!(
-            Cmf::Cie1931Table5nm.sample(555.0),
+            Cmf::Cie1931Table5nm.sample(555.0).0,
             [0.5120501, 1.0, 0.005749999]
         );
         assert_eq!(
-            Cmf::Cie1931Table5nm.sample(380.0),
+            Cmf::Cie1931Table5nm.sample(380.0).0,
             [0.001368, 0.000039, 0.006450001]
         );
         assert_eq!(
-            Cmf::Cie1931Table5nm.sample(780.0),
+            Cmf::Cie1931Table5nm.sample(780.0).0,
             [4.150994e-5, 1.499e-5, 0.0]
         );
-        assert_eq!(Cmf::Cie1931Table5nm.sample(379.9), [0.0; 3]);
-        assert_eq!(Cmf::Cie1931Table5nm.sample(780.1), [0.0; 3]);
-        let mid = Cmf::Cie1931Table5nm.sample(557.5);
+        assert_eq!(Cmf::Cie1931Table5nm.sample(379.9).0, [0.0; 3]);
+        assert_eq!(Cmf::Cie1931Table5nm.sample(780.1).0, [0.0; 3]);
+        let mid = Cmf::Cie1931Table5nm.sample(557.5).0;
         assert!((mid[0] - 0.5 * (0.5120501 + 0.5945)).abs() < 1e-15);
     }
 
@@ -144,13 +145,14 @@ mod tests {
     fn wyman_fit_follows_the_table() {
         // The fit's published error is a few per cent of the peak; check it tracks the table.
         for lambda in (400..=700).step_by(5) {
-            let fit = Cmf::Wyman.sample(lambda as f64);
-            let table = Cmf::Cie1931Table5nm.sample(lambda as f64);
-            for k in 0..3 {
-                assert!((fit[k] - table[k]).abs() < 0.06, "{lambda} nm channel {k}");
-            }
+            let error =
+                Cmf::Wyman.sample(lambda as f64) - Cmf::Cie1931Table5nm.sample(lambda as f64);
+            assert!(
+                error.0.iter().all(|e| e.abs() < 0.06),
+                "{lambda} nm: {error:?}"
+            );
         }
-        let peak = Cmf::Wyman.sample(555.0)[1];
+        let peak = Cmf::Wyman.sample(555.0).0[1];
         assert!((peak - 1.0).abs() < 0.01, "ȳ(555) = {peak}");
     }
 
@@ -193,31 +195,31 @@ mod tests {
     #[test]
     fn cie1931_1nm_matches_the_5nm_table_at_its_nodes() {
         for row in CIE1931_2DEG_5NM {
-            assert_eq!(Cmf::Cie1931.sample(row[0]), [row[1], row[2], row[3]]);
+            assert_eq!(Cmf::Cie1931.sample(row[0]).0, [row[1], row[2], row[3]]);
         }
     }
 
     #[test]
     fn published_values_at_the_nodes() {
         // CIE 015:2018 tables: ȳ peaks at 1 at 555 nm (2°) and 557 nm (10°).
-        assert_eq!(Cmf::Cie1931.sample(555.0), [0.5120501, 1.0, 0.005749999]);
-        assert_eq!(Cmf::Cie1931.sample(599.0)[0], 1.0629096);
+        assert_eq!(Cmf::Cie1931.sample(555.0).0, [0.5120501, 1.0, 0.005749999]);
+        assert_eq!(Cmf::Cie1931.sample(599.0).0[0], 1.0629096);
         assert_eq!(
-            Cmf::Cie1931.sample(360.0),
+            Cmf::Cie1931.sample(360.0).0,
             [0.0001299, 3.917e-06, 0.0006061]
         );
-        assert_eq!(Cmf::Cie1964.sample(555.0), [0.616053, 0.99911, 0.001091]);
-        assert_eq!(Cmf::Cie1964.sample(557.0)[1], 1.0);
-        assert_eq!(Cmf::Cie1964.sample(595.0)[0], 1.1343);
-        assert_eq!(Cmf::Cie1964.sample(600.0)[0], 1.12399);
+        assert_eq!(Cmf::Cie1964.sample(555.0).0, [0.616053, 0.99911, 0.001091]);
+        assert_eq!(Cmf::Cie1964.sample(557.0).0[1], 1.0);
+        assert_eq!(Cmf::Cie1964.sample(595.0).0[0], 1.1343);
+        assert_eq!(Cmf::Cie1964.sample(600.0).0[0], 1.12399);
         // CIE 170-2:2015 (CVRL): ȳ peaks just under 1 at 556 nm.
-        assert_eq!(Cmf::Cie2015TwoDegree.sample(556.0)[1], 0.999993);
-        assert_eq!(Cmf::Cie2015TwoDegree.sample(599.0)[0], 1.151326);
-        assert_eq!(Cmf::Cie2015TenDegree.sample(556.0)[1], 0.999944);
-        assert_eq!(Cmf::Cie2015TenDegree.sample(595.0)[0], 1.160477);
-        assert_eq!(Cmf::Cie2015TwoDegree.sample(389.9), [0.0; 3]);
-        assert_eq!(Cmf::Cie1964.sample(830.1), [0.0; 3]);
-        assert_eq!(Cmf::Cie1931.sample(f64::NAN), [0.0; 3]);
+        assert_eq!(Cmf::Cie2015TwoDegree.sample(556.0).0[1], 0.999993);
+        assert_eq!(Cmf::Cie2015TwoDegree.sample(599.0).0[0], 1.151326);
+        assert_eq!(Cmf::Cie2015TenDegree.sample(556.0).0[1], 0.999944);
+        assert_eq!(Cmf::Cie2015TenDegree.sample(595.0).0[0], 1.160477);
+        assert_eq!(Cmf::Cie2015TwoDegree.sample(389.9).0, [0.0; 3]);
+        assert_eq!(Cmf::Cie1964.sample(830.1).0, [0.0; 3]);
+        assert_eq!(Cmf::Cie1931.sample(f64::NAN).0, [0.0; 3]);
     }
 
     #[test]
@@ -246,12 +248,12 @@ mod tests {
     fn cie2015_equal_energy_white_is_achromatic() {
         // CIE 170-2 scales x̄ and z̄ so that the equal-energy spectrum has x = y = 1/3.
         for cmf in [Cmf::Cie2015TwoDegree, Cmf::Cie2015TenDegree] {
-            let mut sum = [0.0; 3];
-            for row in cmf.table().unwrap() {
-                for k in 0..3 {
-                    sum[k] += row[k + 1];
-                }
-            }
+            let Xyz(sum) = cmf
+                .table()
+                .unwrap()
+                .iter()
+                .map(|row| Xyz([row[1], row[2], row[3]]))
+                .sum();
             for k in [0, 2] {
                 assert!((sum[k] / sum[1] - 1.0).abs() < 1e-6, "{cmf:?}: {sum:?}");
             }
@@ -261,9 +263,7 @@ mod tests {
     #[test]
     fn interpolates_linearly_between_1nm_rows() {
         let (a, b) = (Cmf::Cie1964.sample(500.0), Cmf::Cie1964.sample(501.0));
-        let mid = Cmf::Cie1964.sample(500.25);
-        for k in 0..3 {
-            assert!((mid[k] - (0.75 * a[k] + 0.25 * b[k])).abs() < 1e-15);
-        }
+        let error = Cmf::Cie1964.sample(500.25) - (a * 0.75 + b * 0.25);
+        assert!(error.0.iter().all(|e| e.abs() < 1e-15), "{error:?}");
     }
 }

@@ -15,8 +15,10 @@
 use crate::colour::matrix::Mat3;
 use std::ops::{Add, AddAssign, Mul, Sub};
 
-/// CIE 1931 XYZ tristimulus values (X, Y, Z), relative to D65 unless the
-/// holder says otherwise; a perfect white reflector has Y = 1.
+/// CIE XYZ tristimulus values (X, Y, Z). The colours the judge compares are
+/// D65-relative with a perfect white reflector at Y = 1; a colour matching
+/// function's x̄, ȳ, z̄ at one wavelength ([`Cmf::sample`](crate::Cmf::sample))
+/// are XYZ too, of unit radiance there.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Xyz(pub [f64; 3]);
 

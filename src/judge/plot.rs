@@ -187,7 +187,7 @@ fn matching_functions<DB: DrawingBackend>(
     font: f64,
 ) -> DrawResult<DB> {
     let cmf: Vec<Vec<(f64, f64)>> = (0..3)
-        .map(|k| curve(range, |l| config.cmf.sample(l)[k]))
+        .map(|k| curve(range, |l| config.cmf.sample(l).0[k]))
         .collect();
     let basis: Vec<Vec<(f64, f64)>> = if let Method::Spectral(spectral) = config.method {
         let space_basis = spectral.basis.in_space(&config.colour_space);

@@ -27,7 +27,7 @@ pub(crate) const MIN_RESPONSE: f64 = 1e-6;
 fn visible_integral(cmf: crate::colour::observer::Cmf) -> Weights {
     use crate::colour::grid::VisibleGrid;
     (0..VisibleGrid::LEN)
-        .map(|i| Weights(cmf.sample(VisibleGrid::wavelength(i))))
+        .map(|i| Weights(cmf.sample(VisibleGrid::wavelength(i)).0))
         .sum()
 }
 
@@ -50,7 +50,7 @@ pub(crate) fn generate(config: &Config) -> Result<Table, Error> {
 
     let mut weights: Vec<Weights> = quadrature
         .iter()
-        .map(|q| Weights(config.cmf.sample(q.wavelength_nm)) * q.weight)
+        .map(|q| Weights(config.cmf.sample(q.wavelength_nm).0) * q.weight)
         .collect();
     let mut weight_sum: Weights = weights.iter().copied().sum();
     if settings.correct {
@@ -183,9 +183,8 @@ mod tests {
             (17, Mode::Linear),
         ] {
             let table = generate(&Config::diagonal(samples, mode)).unwrap();
-            for k in 0..3 {
-                assert!((table.xyz_weight_sum[k] - 1.0).abs() < 1e-15);
-            }
+            let sum = table.xyz_weight_sum;
+            assert!(sum.iter().all(|w| (w - 1.0).abs() < 1e-15), "{sum:?}");
             let sum: Mat3 = table.samples.iter().map(|s| s.matrix).sum();
             assert_eq!(sum, table.sum);
             assert!(sum.max_abs_diff(&product) < 1e-15, "N = {samples}");
@@ -201,15 +200,12 @@ mod tests {
     fn uncorrected_weights_are_the_observer_times_the_quadrature() {
         let config = linear(5, 400.0, 700.0, false);
         let table = generate(&config).unwrap();
-        let mut sum = [0.0; 3];
         for s in &table.samples {
             assert_eq!(s.weight, 75.0);
             let cmf = config.cmf.sample(s.wavelength_nm);
-            for k in 0..3 {
-                assert_eq!(s.xyz_weight[k], cmf[k] * 75.0);
-                sum[k] += s.xyz_weight[k];
-            }
+            assert_eq!(s.xyz_weight, (cmf * 75.0).0);
         }
+        let Weights(sum) = table.samples.iter().map(|s| Weights(s.xyz_weight)).sum();
         assert_eq!(table.xyz_weight_sum, sum);
         // The Wyman fit integrates to about 106.9 (ȳ) over 400-700 nm at 75 nm steps.
         assert!(sum.iter().all(|&s| s > 50.0 && s < 150.0), "{sum:?}");

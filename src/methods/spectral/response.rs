@@ -55,14 +55,14 @@ impl Response {
         for &l in &lambda {
             let cmf = config.cmf.sample(l);
             let e = illuminant::d65(l);
-            y_norm += cmf[1] * e * STEP_NM;
-            raw.push((cmf.map(|v| v * e * STEP_NM), basis.at(l)));
+            y_norm += cmf.0[1] * e * STEP_NM;
+            raw.push((cmf * e * STEP_NM, basis.at(l)));
         }
         let mut cell = Vec::with_capacity(cells);
         let mut white_xyz = Vec::with_capacity(cells);
         let mut sensitivity = Vec::with_capacity(cells);
         for (xyz, b) in &raw {
-            let xyz = Xyz(xyz.map(|v| v / y_norm));
+            let xyz = Xyz(xyz.0.map(|v| v / y_norm));
             let rgb = matrices.rgb_of(xyz);
             cell.push(Mat3::outer(rgb.0, *b));
             white_xyz.push(xyz);
