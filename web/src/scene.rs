@@ -223,16 +223,18 @@ impl Texture {
         (w, self.height * pieces, out)
     }
 
-    fn texel(&self, x: i64, y: usize) -> [f64; 3] {
+    /// The texel's RGB (the working space's: what the tables act on); its
+    /// fourth float is alpha.
+    fn texel(&self, x: i64, y: usize) -> Rgb {
         let x = x.rem_euclid(self.width as i64) as usize;
         let i = 4 * (y * self.width + x);
-        [0, 1, 2].map(|k| f64::from(self.rgba[i + k]))
+        Rgb([0, 1, 2].map(|k| f64::from(self.rgba[i + k])))
     }
 
     /// Row `y` at `p` pixels, as the page's shader fetches it: the texel at
     /// ⌊p⌋ (`linear` false) or the two nearest texel centres mixed, the row
     /// repeating across the width.
-    pub fn fetch(&self, p: f64, y: usize, linear: bool) -> [f64; 3] {
+    pub fn fetch(&self, p: f64, y: usize, linear: bool) -> Rgb {
         if !linear {
             return self.texel(p.floor() as i64, y);
         }
@@ -240,7 +242,7 @@ impl Texture {
         let i = t.floor();
         let f = t - i;
         let (a, b) = (self.texel(i as i64, y), self.texel(i as i64 + 1, y));
-        [0, 1, 2].map(|k| a[k] + (b[k] - a[k]) * f)
+        a + (b - a) * f
     }
 }
 
@@ -291,13 +293,12 @@ pub fn shader_model(
     let (width, height) = (view.width, view.height);
     let colour = |table: &Table, i: usize| {
         let (entry, power) = (f64::from(view.entry[i]), f64::from(view.power[i]));
-        // The texture holds the working space's RGB.
         let seen: Vec<Rgb> = table
             .samples
             .iter()
             .map(|s| {
                 let p = entry + power * (optics.ior_of(s.offset) - 1.0);
-                Rgb(texture.fetch(p, i / width, linear))
+                texture.fetch(p, i / width, linear)
             })
             .collect();
         Rgb(table.combine(&seen).0.map(|c| c.max(0.0)))
@@ -393,11 +394,8 @@ mod tests {
         assert_eq!(t.fetch(3.2, 1, false), t.texel(3, 1));
         assert_eq!(t.fetch(-0.5, 0, false), t.texel(7, 0));
         assert_eq!(t.fetch(3.5, 0, true), t.texel(3, 0));
-        let mid = t.fetch(4.0, 0, true);
-        let (a, b) = (t.texel(3, 0), t.texel(4, 0));
-        for k in 0..3 {
-            assert!((mid[k] - (a[k] + b[k]) / 2.0).abs() < 1e-12);
-        }
+        let error = t.fetch(4.0, 0, true) - (t.texel(3, 0) + t.texel(4, 0)) * 0.5;
+        assert!(error.0.iter().all(|e| e.abs() < 1e-12), "{error:?}");
         assert_eq!(t.fetch(8.5, 0, true), t.texel(0, 0));
     }
 
@@ -431,9 +429,10 @@ mod tests {
                 &tex,
                 true,
             );
+            // The model's RGBA f32 against the texel.
             let c = tex.fetch(0.5, 0, true);
-            for k in 0..3 {
-                assert!((f64::from(out[k]) - c[k]).abs() < 1e-6);
+            for (got, want) in out.iter().zip(c.0) {
+                assert!((f64::from(*got) - want).abs() < 1e-6);
             }
         }
     }
