@@ -22,14 +22,6 @@ pub const XYZ_TO_SRGB: Mat3 = Mat3([
     [0.0556434, -0.2040259, 1.0572252],
 ]);
 
-/// Linear sRGB → XYZ as the exact inverse of [`XYZ_TO_SRGB`], for round trips that
-/// must return what they were given (evaluation, previews).
-pub(crate) fn srgb_to_xyz_exact() -> Mat3 {
-    XYZ_TO_SRGB
-        .inverse()
-        .expect("the sRGB matrix is invertible")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -20,7 +20,7 @@
 
 use crate::colour::adaptation::{bradford, xy_to_xyz};
 use crate::colour::matrix::Mat3;
-use crate::colour::space::{SRGB_TO_XYZ, XYZ_TO_SRGB, srgb_to_xyz_exact};
+use crate::colour::space::{SRGB_TO_XYZ, XYZ_TO_SRGB};
 use crate::colour::value::{Rgb, Xyz};
 pub(crate) use crate::error::PrimariesProblem;
 use crate::error::{Error, Setting};
@@ -210,6 +210,12 @@ impl ColourSpace {
     /// Every matrix of the space, computed together; see [`SpaceMatrices`]
     /// for which are the reference tool's rounded sRGB pair and which exact.
     pub fn matrices(&self) -> SpaceMatrices {
+        // Linear sRGB → XYZ as the exact inverse of the rounded XYZ → sRGB.
+        let srgb_to_xyz_exact = || {
+            XYZ_TO_SRGB
+                .inverse()
+                .expect("the sRGB matrix is invertible")
+        };
         match self {
             ColourSpace::Srgb => SpaceMatrices {
                 xyz_to_rgb: XYZ_TO_SRGB,

@@ -1,6 +1,6 @@
 //! Linear colours to 8-bit sRGB pixels, the ΔE heat-map palette, and PNG encoding.
 
-use crate::colour::space::XYZ_TO_SRGB;
+use crate::colour::value::Xyz;
 use crate::colour::working_space::ColourSpace;
 use crate::error::PictureError;
 use crate::judge::preview::render::Image;
@@ -38,10 +38,12 @@ pub fn space_to_srgb8(image: &Image, space: &ColourSpace) -> Vec<[u8; 3]> {
 
 /// An image of CIE XYZ as 8-bit sRGB (out-of-gamut colours clamped per channel).
 pub fn xyz_to_srgb8(image: &Image) -> Vec<[u8; 3]> {
+    // sRGB's own XYZ → RGB: the rounded published matrix.
+    let srgb = ColourSpace::Srgb.matrices();
     image
         .pixels
         .iter()
-        .map(|&p| XYZ_TO_SRGB.apply(p).map(encode_srgb))
+        .map(|&p| srgb.rgb_of(Xyz(p)).0.map(encode_srgb))
         .collect()
 }
 
