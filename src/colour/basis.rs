@@ -163,7 +163,7 @@ impl GamutBands {
                 blue_green_nm: bg,
                 green_red_nm: gr,
             };
-            // The XYZ of each band, as a reflectance of 1 inside it.
+            // The XYZ of each band read as a reflectance.
             let mut xyz = [Xyz::default(); 3];
             for (i, &w) in colorimetry.weights.iter().enumerate() {
                 let b = bands.at(VisibleGrid::wavelength(i));

@@ -271,10 +271,15 @@ impl ColourSpace {
 ///
 /// "XYZ" is D65-relative: a space whose white is not D65 (the ACES spaces)
 /// receives D65 content through a Bradford adaptation to its white, so that
-/// D65 white becomes RGB (1, 1, 1). sRGB keeps the reference tool's rounded published pair
-/// (Lindbloom's sRGB matrices), which are inverses of each other only to about
-/// 1e-7, so that its output stays the reference tool's; every other space's
-/// matrices are computed in full double precision.
+/// D65 white becomes RGB (1, 1, 1).
+///
+/// sRGB keeps the reference tool's rounded published pair (Lindbloom's sRGB
+/// matrices, [`xyz_to_rgb`](SpaceMatrices::xyz_to_rgb) and
+/// [`rgb_to_xyz`](SpaceMatrices::rgb_to_xyz)), which are inverses of each
+/// other only to about 1e-7, so that its output stays the reference tool's;
+/// [`rgb_to_xyz_exact`](SpaceMatrices::rgb_to_xyz_exact) is the exact inverse
+/// for round trips. Every other space's matrices are computed in full double
+/// precision, and its `rgb_to_xyz` is the exact one.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SpaceMatrices {
     /// D65-relative XYZ → the space's RGB: the inverse normalised primary
