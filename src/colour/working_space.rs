@@ -307,6 +307,7 @@ impl SpaceMatrices {
 
     /// D65-relative XYZ of `rgb` by the exact inverse
     /// ([`SpaceMatrices::rgb_to_xyz_exact`]): what scoring reads colours back with.
+    #[cfg(feature = "judge")]
     pub(crate) fn xyz_of(&self, rgb: Rgb) -> Xyz {
         Xyz(self.rgb_to_xyz_exact.apply(rgb.0))
     }
