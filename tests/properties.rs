@@ -80,7 +80,7 @@ proptest! {
             return Ok(());
         };
         prop_assert_eq!(table.samples.len(), config.samples);
-        let sum = table.samples.iter().fold(Mat3::ZERO, |acc, s| acc + s.matrix);
+        let sum: Mat3 = table.samples.iter().map(|s| s.matrix).sum();
         // Σ W_n = (1, 1, 1), so Σ K_n is the product of the published sRGB
         // matrices, which misses the identity by their rounding (1.9e-7).
         let product = XYZ_TO_SRGB * SRGB_TO_XYZ;
@@ -91,8 +91,8 @@ proptest! {
             prop_assert!((table.xyz_weight_sum[k] - 1.0).abs() < 1e-12);
         }
         // White in, white out (to the same rounding).
-        let white = table.combine(&vec![[1.0; 3]; config.samples]);
-        for (r, v) in white.iter().enumerate() {
+        let white = table.combine(&vec![specgen::Rgb([1.0; 3]); config.samples]);
+        for (r, v) in white.0.iter().enumerate() {
             let want: f64 = product.0[r].iter().sum();
             prop_assert!((v - want).abs() < 1e-14, "{} vs {}", v, want);
             prop_assert!((v - 1.0).abs() < 2e-7);
@@ -132,7 +132,7 @@ proptest! {
             Err(e) => return Err(TestCaseError::fail(format!("{e} for {config:?}"))),
         };
         for (r, n) in raw.samples.iter().zip(&normalised.samples) {
-            let cmf = config.cmf.sample(r.wavelength_nm);
+            let cmf = config.cmf.sample(r.wavelength_nm).0;
             for k in 0..3 {
                 prop_assert!((r.xyz_weight[k] - cmf[k] * r.weight).abs() < 1e-12);
                 let scaled = r.xyz_weight[k] / raw.xyz_weight_sum[k];

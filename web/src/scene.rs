@@ -19,12 +19,12 @@
 
 use crate::query::{Accumulate, Background, Scene};
 use specgen::Material;
-use specgen::Table;
 use specgen::interleave::Interleave;
 use specgen::judge::preview::{self, Picture};
 use specgen::judge::scene::{DEFAULT_PATCH_PX, SceneSet};
 use specgen::judge::taa::History;
 use specgen::judge::truth::Observer;
+use specgen::{Rgb, Table};
 
 /// Side of the live render, pixels.
 pub const SIZE: usize = 512;
@@ -223,16 +223,18 @@ impl Texture {
         (w, self.height * pieces, out)
     }
 
-    fn texel(&self, x: i64, y: usize) -> [f64; 3] {
+    /// The texel's RGB (the working space's: what the tables act on); its
+    /// fourth float is alpha.
+    fn texel(&self, x: i64, y: usize) -> Rgb {
         let x = x.rem_euclid(self.width as i64) as usize;
         let i = 4 * (y * self.width + x);
-        [0, 1, 2].map(|k| f64::from(self.rgba[i + k]))
+        Rgb([0, 1, 2].map(|k| f64::from(self.rgba[i + k])))
     }
 
     /// Row `y` at `p` pixels, as the page's shader fetches it: the texel at
     /// ⌊p⌋ (`linear` false) or the two nearest texel centres mixed, the row
     /// repeating across the width.
-    pub fn fetch(&self, p: f64, y: usize, linear: bool) -> [f64; 3] {
+    pub fn fetch(&self, p: f64, y: usize, linear: bool) -> Rgb {
         if !linear {
             return self.texel(p.floor() as i64, y);
         }
@@ -240,7 +242,7 @@ impl Texture {
         let i = t.floor();
         let f = t - i;
         let (a, b) = (self.texel(i as i64, y), self.texel(i as i64 + 1, y));
-        [0, 1, 2].map(|k| a[k] + (b[k] - a[k]) * f)
+        a + (b - a) * f
     }
 }
 
@@ -291,7 +293,7 @@ pub fn shader_model(
     let (width, height) = (view.width, view.height);
     let colour = |table: &Table, i: usize| {
         let (entry, power) = (f64::from(view.entry[i]), f64::from(view.power[i]));
-        let seen: Vec<[f64; 3]> = table
+        let seen: Vec<Rgb> = table
             .samples
             .iter()
             .map(|s| {
@@ -299,13 +301,13 @@ pub fn shader_model(
                 texture.fetch(p, i / width, linear)
             })
             .collect();
-        table.combine(&seen).map(|c| c.max(0.0))
+        Rgb(table.combine(&seen).0.map(|c| c.max(0.0)))
     };
     let sets = frames.len();
-    let colours: Vec<[f64; 3]> = match accumulate {
+    let colours: Vec<Rgb> = match accumulate {
         Accumulate::Taa(options) if sets > 1 => {
             let pixels = width * height;
-            let cache: Vec<Vec<[f64; 3]>> = if sets * pixels <= CACHE_LIMIT {
+            let cache: Vec<Vec<Rgb>> = if sets * pixels <= CACHE_LIMIT {
                 frames
                     .iter()
                     .map(|t| (0..pixels).map(|i| colour(t, i)).collect())
@@ -314,7 +316,7 @@ pub fn shader_model(
                 Vec::new()
             };
             let mut history = History::new(width, height, options);
-            let mut current = vec![[0.0; 3]; pixels];
+            let mut current = vec![Rgb::default(); pixels];
             for f in 0..drawn_frames(accumulate, sets) {
                 for (i, c) in current.iter_mut().enumerate() {
                     let set = tile.set(f, i % width, i / width, sets);
@@ -330,22 +332,14 @@ pub fn shader_model(
         _ => {
             let weight = 1.0 / sets as f64;
             (0..width * height)
-                .map(|i| {
-                    let mut sum = [0.0; 3];
-                    for table in frames {
-                        let c = colour(table, i);
-                        for k in 0..3 {
-                            sum[k] += weight * c[k];
-                        }
-                    }
-                    sum
-                })
+                .map(|i| frames.iter().map(|t| colour(t, i) * weight).sum())
                 .collect()
         }
     };
+    // RGBA f32, as the GPU's float target holds it.
     colours
         .iter()
-        .flat_map(|c| [c[0] as f32, c[1] as f32, c[2] as f32, 1.0])
+        .flat_map(|&Rgb([r, g, b])| [r as f32, g as f32, b as f32, 1.0])
         .collect()
 }
 
@@ -400,11 +394,8 @@ mod tests {
         assert_eq!(t.fetch(3.2, 1, false), t.texel(3, 1));
         assert_eq!(t.fetch(-0.5, 0, false), t.texel(7, 0));
         assert_eq!(t.fetch(3.5, 0, true), t.texel(3, 0));
-        let mid = t.fetch(4.0, 0, true);
-        let (a, b) = (t.texel(3, 0), t.texel(4, 0));
-        for k in 0..3 {
-            assert!((mid[k] - (a[k] + b[k]) / 2.0).abs() < 1e-12);
-        }
+        let error = t.fetch(4.0, 0, true) - (t.texel(3, 0) + t.texel(4, 0)) * 0.5;
+        assert!(error.0.iter().all(|e| e.abs() < 1e-12), "{error:?}");
         assert_eq!(t.fetch(8.5, 0, true), t.texel(0, 0));
     }
 
@@ -438,9 +429,10 @@ mod tests {
                 &tex,
                 true,
             );
+            // The model's RGBA f32 against the texel.
             let c = tex.fetch(0.5, 0, true);
-            for k in 0..3 {
-                assert!((f64::from(out[k]) - c[k]).abs() < 1e-6);
+            for (got, want) in out.iter().zip(c.0) {
+                assert!((f64::from(*got) - want).abs() < 1e-6);
             }
         }
     }
@@ -491,10 +483,10 @@ mod tests {
         };
         let mut history = History::new(32, 24, options);
         for f in 0..drawn_frames(taa, 4) {
-            let current: Vec<[f64; 3]> = (0..32 * 24)
+            let current: Vec<Rgb> = (0..32 * 24)
                 .map(|i| {
                     let p = &pictures[tile.set(f, i % 32, i / 32, 4)];
-                    [0, 1, 2].map(|k| f64::from(p[4 * i + k]))
+                    Rgb([0, 1, 2].map(|k| f64::from(p[4 * i + k])))
                 })
                 .collect();
             history.push(&current);
@@ -502,12 +494,9 @@ mod tests {
         let mut differs = 0.0f64;
         let boxed = shader_model(&frames, tile, Accumulate::Box, &o, &view, &tex, true);
         for (i, h) in history.colours().iter().enumerate() {
-            for k in 0..3 {
+            for (k, &v) in h.0.iter().enumerate() {
                 // The single-set pictures were rounded to f32 once.
-                assert!(
-                    (f64::from(model[4 * i + k]) - h[k]).abs() < 1e-6,
-                    "pixel {i}"
-                );
+                assert!((f64::from(model[4 * i + k]) - v).abs() < 1e-6, "pixel {i}");
                 differs = differs.max((model[4 * i + k] - boxed[4 * i + k]).abs().into());
             }
         }
