@@ -50,9 +50,8 @@ pub fn general(value: f64) -> String {
     let (mantissa, exp) = exponent.split_once('e').expect("exponent form has an 'e'");
     let exp: i32 = exp.parse().expect("exponent is an integer");
     if !(-4..6).contains(&exp) {
-        let mantissa = trim_zeros(mantissa);
-        let sign = if exp < 0 { '-' } else { '+' };
-        return format!("{mantissa}e{sign}{:02}", exp.abs());
+        // A signed exponent of at least two digits, as printf writes it.
+        return format!("{}e{exp:+03}", trim_zeros(mantissa));
     }
     let decimals = (5 - exp).max(0) as usize;
     trim_zeros(&format!("{value:.decimals$}")).to_string()
@@ -95,6 +94,30 @@ mod tests {
         assert_eq!(general(f64::NAN), "NaN");
         assert_eq!(general(f64::INFINITY), "inf");
         assert_eq!(general(f64::NEG_INFINITY), "-inf");
+    }
+
+    #[test]
+    fn f64_literals_are_the_shortest_round_trip_with_a_point_or_exponent() {
+        assert_eq!(f64_literal(1.0), "1.0");
+        assert_eq!(f64_literal(-2.0), "-2.0");
+        assert_eq!(f64_literal(0.1), "0.1");
+        assert_eq!(f64_literal(1.0 / 3.0), "0.3333333333333333");
+        assert_eq!(f64_literal(-1e-300), "-1e-300");
+        assert_eq!(f64_literal(6.02214076e23), "6.02214076e23");
+        // Zero of either sign is written without one.
+        assert_eq!(f64_literal(0.0), "0.0");
+        assert_eq!(f64_literal(-0.0), "0.0");
+        for v in [0.005_816_370_2, -0.117_822_36, 1e-9, 123_456_789.125] {
+            assert_eq!(f64_literal(v).parse::<f64>().unwrap(), v);
+        }
+    }
+
+    #[test]
+    fn general_writes_two_digit_exponents_of_either_sign() {
+        assert_eq!(general(1.5e100), "1.5e+100");
+        assert_eq!(general(-2.5e-7), "-2.5e-07");
+        assert_eq!(general(1e6), "1e+06");
+        assert_eq!(general(1e-5), "1e-05");
     }
 
     #[test]
