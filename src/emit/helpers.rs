@@ -8,7 +8,7 @@
 use std::io::{self, Write};
 
 /// The comment above the Abbe-number IOR helper.
-pub(super) const IOR_COMMENT: &str =
+const IOR_COMMENT: &str =
     "// Index of refraction of sample n, from the base IOR and the Abbe number V.\n";
 /// The comment above the glTF IOR helper.
 const IOR_GLTF_COMMENT: &str = "// The same from glTF KHR_materials_dispersion's `dispersion` (= 20 / V; \
@@ -112,6 +112,26 @@ pub(super) fn write(
     } else {
         String::new()
     };
+    out.write_all(helpers.preface.as_bytes())?;
+    write_ior(out, framed, &frame, helpers)?;
+    writeln!(
+        out,
+        "{COMBINE_COMMENT}{}{}",
+        helpers.combine_note,
+        (helpers.function)(
+            helpers.colour,
+            helpers.names[2],
+            &format!("{frame}{}", (helpers.seen)(samples))
+        ),
+    )?;
+    write_combine_body(out, samples, framed, helpers)?;
+    out.write_all(set_helper(frames, helpers.set).as_bytes())
+}
+
+/// The two IOR helpers: ior + (ior − 1)/V · offset, and the same with
+/// (ior − 1)/V = (ior − 1) · dispersion / 20. `frame` is the frame parameter
+/// with its separator, or nothing.
+fn write_ior(out: &mut dyn Write, framed: bool, frame: &str, helpers: &Helpers) -> io::Result<()> {
     let n = (helpers.parameter)(helpers.index, "n");
     let index = if framed {
         first_entry(helpers, true, "") + " + n"
@@ -120,43 +140,39 @@ pub(super) fn write(
     };
     let read = (helpers.offset)(&index);
     let [base, abbe, dispersion] = helpers.ior_parameters;
-    let [ior, ior_gltf, combine] = helpers.names;
     let scalar = |name| (helpers.parameter)(helpers.scalar, name);
     let one = format!("1.0{}", helpers.float_suffix);
     let twenty = format!("20.0{}", helpers.float_suffix);
-    write!(
-        out,
-        "{}{IOR_COMMENT}{}\n    {}\n}}\n",
-        helpers.preface,
+    let function = |name, second| {
         (helpers.function)(
             helpers.scalar,
-            ior,
-            &format!("{}, {}, {frame}{n}", scalar(base), scalar(abbe))
-        ),
+            name,
+            &format!("{}, {}, {frame}{n}", scalar(base), scalar(second)),
+        )
+    };
+    write!(
+        out,
+        "{IOR_COMMENT}{}\n    {}\n}}\n",
+        function(helpers.names[0], abbe),
         (helpers.result)(&format!("{base} + ({base} - {one}) / {abbe} * {read}")),
     )?;
     write!(
         out,
         "{IOR_GLTF_COMMENT}{}\n    {}\n}}\n",
-        (helpers.function)(
-            helpers.scalar,
-            ior_gltf,
-            &format!("{}, {}, {frame}{n}", scalar(base), scalar(dispersion))
-        ),
+        function(helpers.names[1], dispersion),
         (helpers.result)(&format!(
             "{base} + ({base} - {one}) * ({dispersion} / {twenty}) * {read}"
         )),
-    )?;
-    writeln!(
-        out,
-        "{COMBINE_COMMENT}{}{}",
-        helpers.combine_note,
-        (helpers.function)(
-            helpers.colour,
-            combine,
-            &format!("{frame}{}", (helpers.seen)(samples))
-        ),
-    )?;
+    )
+}
+
+/// The combination's body after its opening line, through its closing brace.
+fn write_combine_body(
+    out: &mut dyn Write,
+    samples: usize,
+    framed: bool,
+    helpers: &Helpers,
+) -> io::Result<()> {
     match helpers.combine {
         Combine::Unrolled {
             first,
@@ -172,11 +188,10 @@ pub(super) fn write(
             for i in 1..samples {
                 writeln!(out, "    c += {};", term(&matrix(framed, i), i))?;
             }
-            writeln!(out, "    return {clamp};\n}}")?;
+            writeln!(out, "    return {clamp};\n}}")
         }
-        Combine::Loop(body) => out.write_all(body(samples, framed).as_bytes())?,
+        Combine::Loop(body) => out.write_all(body(samples, framed).as_bytes()),
     }
-    out.write_all(set_helper(frames, helpers.set).as_bytes())
 }
 
 /// How one language spells the per-pixel set helper of a sequence.
