@@ -230,6 +230,30 @@ mod tests {
     }
 
     #[test]
+    fn the_r2_tile_and_the_animated_noise_follow_their_published_formulas() {
+        // Roberts's fract(½ + x/φ₂ + y/φ₂²), φ₂ = 1.324717957244746, times 16,
+        // worked out by hand.
+        let r2 = Interleave::pattern(Pattern::R2, 16);
+        for (x, y, set) in [(3, 5, 9), (17, 2, 7), (63, 63, 15)] {
+            assert_eq!(r2.offset(x, y), set, "({x}, {y})");
+        }
+        // Jimenez's noise read at (x, y) + 5.588238·(f mod 64)·(1, 1) (Wolfe 2022),
+        // worked out by hand; frame 65 is frame 1 again.
+        for (x, y, f, value) in [
+            (3, 7, 1, 0.4304674395417649),
+            (10, 2, 5, 0.20204752175540364),
+            (0, 0, 2, 0.19688530140212634),
+            (3, 7, 65, 0.4304674395417649),
+        ] {
+            assert!(
+                (ign_frame(x, y, f) - value).abs() < 1e-12,
+                "({x}, {y}, {f})"
+            );
+        }
+        assert_eq!(ign_frame(5, 3, 0), ign(5, 3));
+    }
+
+    #[test]
     fn a_single_set_is_the_whole_screen() {
         assert_eq!(Interleave::for_sets(1), Interleave::screen());
         assert_eq!(Interleave::screen().offsets, [0]);
