@@ -251,7 +251,8 @@ impl ColourSpace {
     pub fn describe(&self) -> String {
         let p = self.primaries();
         let xy = |c: [f64; 2]| format!("{} {}", c[0], c[1]);
-        let adaptation = if self.is_srgb() || p.is_d65() {
+        // sRGB's white is D65 too.
+        let adaptation = if p.is_d65() {
             ""
         } else {
             ", D65 content Bradford-adapted to this white"
@@ -329,6 +330,35 @@ impl Serialize for ColourSpace {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_white_must_lie_inside_by_more_than_a_billionth_of_the_area() {
+        // Primaries (0, 0), (1, 0), (0, 1): twice the area is 1, and the white's
+        // weight against the blue-red side is its x exactly.
+        let at = |x: f64| {
+            Primaries {
+                rgb: [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]],
+                white: [x, 0.3],
+            }
+            .check()
+        };
+        assert_eq!(at(1e-9), Err(PrimariesProblem::WhiteOutside));
+        assert_eq!(at(2e-9), Ok(()));
+    }
+
+    #[test]
+    fn descriptions_name_the_adaptation_only_for_another_white() {
+        let line = |s: ColourSpace| s.describe();
+        assert!(!line(ColourSpace::Srgb).contains("Bradford"));
+        assert!(!line(ColourSpace::DisplayP3).contains("Bradford"));
+        assert!(line(ColourSpace::DisplayP3).starts_with(
+            "colour space display-p3 (primaries xy R 0.68 0.32, G 0.265 0.69, B 0.15 0.06; white 0.3127 0.329"
+        ));
+        assert!(
+            line(ColourSpace::AcesCg)
+                .ends_with("white 0.32168 0.33767, D65 content Bradford-adapted to this white)")
+        );
+    }
 
     #[test]
     fn names_round_trip() {
