@@ -3,10 +3,12 @@
 //!
 //! ```sh
 //! cargo run --release --example fit_taa            # N = 4 and 8, M = 16
+//! cargo run --release --example fit_taa -- --scene judging --strata sensitivity \
+//!     --orders golden,shared --tiles bayer,lattice
 //! ```
 //!
 //! For every stratum cut and order (with the default correction), with the
-//! 8×8 Bayer tile, it prints the mean CIEDE2000 of the settled output at 2 / 8
+//! 8×8 Bayer tile (or those of `--tiles`), it prints the mean CIEDE2000 of the settled output at 2 / 8
 //! / 32 px (α = 0.1, variance clipping γ = 1, no jitter), the output's flicker
 //! at 8 px and the box average at 8 px; the score that ranks them is the mean
 //! over N and spreads of log(mean).
@@ -23,7 +25,29 @@ use specgen::{Config, Method, Spectral};
 const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
 const SETS: usize = 16;
 
+/// The comma-separated values of `--flag` among `all`, or `unset`.
+fn list<T: Copy + std::fmt::Debug>(args: &[String], flag: &str, all: &[T], unset: &[T]) -> Vec<T> {
+    let Some(at) = args.iter().position(|a| a == flag) else {
+        return unset.to_vec();
+    };
+    let wanted = args.get(at + 1).expect("a value after the flag");
+    wanted
+        .split(',')
+        .map(|w| {
+            *all.iter()
+                .find(|t| format!("{t:?}").eq_ignore_ascii_case(w))
+                .unwrap_or_else(|| panic!("{flag} {w}: one of {all:?}"))
+        })
+        .collect()
+}
+
 fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let scenes = [SceneSet::Training, SceneSet::Judging];
+    let scene_set = list(&args, "--scene", &scenes, &scenes[..1])[0];
+    let stratas = list(&args, "--strata", &Strata::ALL, &Strata::ALL);
+    let orders = list(&args, "--orders", &Order::ALL, &Order::ALL);
+    let patterns = list(&args, "--tiles", Pattern::ALL, &[Pattern::Bayer]);
     let medium = Material::find("N-BK7").expect("N-BK7 is catalogued");
     let base = Config {
         material: Some(medium),
@@ -31,7 +55,7 @@ fn main() {
     };
     let observer = Observer::default();
     let offsets = medium_offsets(medium, &base.reference_line.lines());
-    let scene = Scene::standard(SceneSet::Training, DEFAULT_PATCH_PX);
+    let scene = Scene::standard(scene_set, DEFAULT_PATCH_PX);
     let truths: Vec<Truth> = SPREADS
         .iter()
         .map(|&s| Truth::new(&scene, &observer, &offsets, s))
@@ -41,11 +65,12 @@ fn main() {
         .map(|t| Model::new(&scene, &observer, &offsets, t, TaaOptions::default()))
         .collect();
     let mut ranked = Vec::new();
-    for strata in Strata::ALL {
-        for order in Order::ALL {
-            // The tiles were compared with `eval --taa --scene training`; ign and
-            // r2 need 64 rows where the 8×8 Bayer tile needs 8.
-            for pattern in [Pattern::Bayer] {
+    for &strata in &stratas {
+        for &order in &orders {
+            // Ign and r2 need 64 rows where the 8×8 Bayer tile needs 8: only the
+            // Bayer tile unless `--tiles` says otherwise (`fit_lattice` fits
+            // the lattice tile).
+            for &pattern in &patterns {
                 let scheme = FrameScheme {
                     strata,
                     order,

@@ -43,10 +43,20 @@ pub enum Pattern {
     Bayer,
     /// Roberts's R2 low-discrepancy lattice (2018) over 64×64 pixels.
     R2,
+    /// The rank-1 lattice (x + 6y) mod M: every 3×3 neighbourhood holds the
+    /// same offsets, {dx + 6·dy} (nine different ones for M = 16), up to a
+    /// shift; M by M / gcd(6, M) pixels (each at most [`MAX_SIDE`]).
+    Lattice,
 }
 
 impl Choice for Pattern {
-    const ALL: &'static [Pattern] = &[Pattern::Screen, Pattern::Ign, Pattern::Bayer, Pattern::R2];
+    const ALL: &'static [Pattern] = &[
+        Pattern::Screen,
+        Pattern::Ign,
+        Pattern::Bayer,
+        Pattern::R2,
+        Pattern::Lattice,
+    ];
 
     fn name(self) -> &'static str {
         match self {
@@ -54,6 +64,7 @@ impl Choice for Pattern {
             Pattern::Ign => "ign",
             Pattern::Bayer => "bayer",
             Pattern::R2 => "r2",
+            Pattern::Lattice => "lattice",
         }
     }
 }
@@ -61,8 +72,11 @@ impl Choice for Pattern {
 impl Pattern {
     /// The tile the output carries and `eval --taa` judges by default: the
     /// one that scored best through the engine model on the training scene.
-    pub const DEFAULT: Pattern = Pattern::Bayer;
+    pub const DEFAULT: Pattern = Pattern::Lattice;
 }
+
+/// The steps of [`Pattern::Lattice`] along x and y.
+const LATTICE: (usize, usize) = (1, 6);
 
 /// Side of the noise tiles: wide enough that a 3×3 neighbourhood sees no
 /// repeat, small enough to embed in a shader.
@@ -84,6 +98,7 @@ impl Interleave {
         let sets = sets.max(1);
         let (side, value): (usize, fn(usize, usize) -> f64) = match pattern {
             Pattern::Screen => return Interleave::screen(),
+            Pattern::Lattice => return Interleave::lattice(sets, LATTICE),
             Pattern::Ign => (NOISE_SIDE, ign),
             Pattern::Bayer => (8, bayer),
             Pattern::R2 => (NOISE_SIDE, r2),
@@ -97,6 +112,27 @@ impl Interleave {
         Interleave {
             width: side,
             height: side,
+            offsets,
+        }
+    }
+
+    /// The tile (a·x + b·y) mod `sets` over one period of each axis, at most
+    /// [`MAX_SIDE`].
+    fn lattice(sets: usize, (a, b): (usize, usize)) -> Interleave {
+        let gcd = |mut p: usize, mut q: usize| {
+            while q != 0 {
+                (p, q) = (q, p % q);
+            }
+            p
+        };
+        let period = |step: usize| (sets / gcd(step % sets, sets)).clamp(1, MAX_SIDE);
+        let (width, height) = (period(a), period(b));
+        let offsets = (0..width * height)
+            .map(|i| ((a * (i % width) + b * (i / width)) % sets) as u32)
+            .collect();
+        Interleave {
+            width,
+            height,
             offsets,
         }
     }
@@ -194,8 +230,8 @@ mod tests {
 
     #[test]
     fn every_tile_uses_every_set_and_stays_below_m() {
-        for pattern in [Pattern::Ign, Pattern::Bayer, Pattern::R2] {
-            for sets in [1, 4, 16, 64] {
+        for pattern in [Pattern::Ign, Pattern::Bayer, Pattern::R2, Pattern::Lattice] {
+            for sets in [1, 2, 4, 16, 64] {
                 let tile = Interleave::pattern(pattern, sets);
                 assert_eq!(tile.offsets.len(), tile.width * tile.height);
                 let mut seen = vec![0usize; sets];
@@ -208,6 +244,31 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn every_lattice_neighbourhood_holds_the_same_offsets() {
+        let tile = Interleave::pattern(Pattern::Lattice, 16);
+        assert_eq!((tile.width, tile.height), (16, 8));
+        let around = |x: usize, y: usize| {
+            let mut o: Vec<usize> = (0..9)
+                .map(|i| {
+                    let (dx, dy) = (x + 15 + i % 3, y + 15 + i / 3);
+                    (tile.offset(dx, dy) + 16 - tile.offset(x, y)) % 16
+                })
+                .collect();
+            o.sort();
+            o
+        };
+        let first = around(0, 0);
+        // Nine different sets in every neighbourhood.
+        assert!(first.windows(2).all(|w| w[0] < w[1]), "{first:?}");
+        for (x, y) in [(1, 0), (5, 9), (15, 15), (40, 3)] {
+            assert_eq!(around(x, y), first);
+        }
+        let large = Interleave::pattern(Pattern::Lattice, 1024);
+        assert_eq!((large.width, large.height), (MAX_SIDE, MAX_SIDE));
+        assert_eq!(Interleave::pattern(Pattern::Lattice, 1).offsets, [0]);
     }
 
     #[test]

@@ -241,7 +241,7 @@ fn taa_reports_the_engine_model_beside_the_box_average_and_the_single_table() {
     assert_eq!(setup["warmup"], 256);
     assert_eq!(row0_window(&taa), 16);
     // The tile the model judges by default is the one the output carries.
-    assert_eq!(setup["interleave"], "bayer");
+    assert_eq!(setup["interleave"], "lattice");
     assert_eq!(
         setup["interleave"],
         specgen::interleave::Pattern::DEFAULT.name()

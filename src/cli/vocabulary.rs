@@ -686,11 +686,12 @@ pub static FLAGS: &[Flag] = &[
         key: "interleave",
         kind: Kind::Choice,
         value_name: "TILE",
-        default: Some("bayer"),
+        default: Some("lattice"),
         label: "Set per pixel",
         help: "Which set each pixel of --taa shows, (frame + tile[y][x]) mod M: screen (the \
-               whole screen switches together), bayer (the 8x8 ordered dither, the tile the \
-               output carries), ign (interleaved gradient noise) or r2 (Roberts's R2 lattice).",
+               whole screen switches together), lattice ((x + 6y) mod M, the tile the output \
+               carries), bayer (the 8x8 ordered dither), ign (interleaved gradient noise) or \
+               r2 (Roberts's R2 lattice).",
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",

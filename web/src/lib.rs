@@ -640,9 +640,10 @@ mod tests {
         assert_eq!(taa["drawn_frames"], 21, "0.8^21 < 1 % < 0.8^20");
         assert_eq!(
             (&taa["tile_width"], &taa["tile_height"]),
-            (&8.into(), &8.into())
+            (&4.into(), &2.into()),
+            "(x + 6y) mod 4"
         );
-        assert_eq!(p.tile().len(), 8 * 8 * 4);
+        assert_eq!(p.tile().len(), 4 * 2 * 4);
         let boxed: serde_json::Value =
             serde_json::from_str(&p.update("method=spectral&frames=4&box")).unwrap();
         assert_eq!(
