@@ -49,7 +49,10 @@ fn main() {
     } else {
         SceneSet::Training
     };
-    let mut tiles = vec![("bayer".to_string(), Interleave::pattern(Pattern::Bayer, SETS))];
+    let mut tiles = vec![(
+        "bayer".to_string(),
+        Interleave::pattern(Pattern::Bayer, SETS),
+    )];
     for arg in &args {
         if let Some((a, b)) = arg.split_once(',') {
             let (a, b) = (a.parse().expect("a"), b.parse().expect("b"));
@@ -82,7 +85,10 @@ fn main() {
                 }),
                 ..base.clone()
             };
-            (n, generate_frames_with(&config, FrameScheme::DEFAULT).expect("valid"))
+            (
+                n,
+                generate_frames_with(&config, FrameScheme::DEFAULT).expect("valid"),
+            )
         })
         .into();
     let mut baseline = None;
