@@ -45,7 +45,8 @@ pub enum Pattern {
     R2,
     /// The rank-1 lattice (x + 6y) mod M: every 3×3 neighbourhood holds the
     /// same offsets, {dx + 6·dy} (nine different ones for M = 16), up to a
-    /// shift; M by M / gcd(6, M) pixels (each at most [`MAX_SIDE`]).
+    /// shift; M by M / gcd(6, M) pixels, each side at most 64 (beyond M = 64
+    /// the tile wraps with a seam, as small as the noise tiles).
     Lattice,
 }
 
@@ -117,7 +118,7 @@ impl Interleave {
     }
 
     /// The tile (a·x + b·y) mod `sets` over one period of each axis, at most
-    /// [`MAX_SIDE`].
+    /// `NOISE_SIDE` a side.
     fn lattice(sets: usize, (a, b): (usize, usize)) -> Interleave {
         let gcd = |mut p: usize, mut q: usize| {
             while q != 0 {
@@ -125,7 +126,7 @@ impl Interleave {
             }
             p
         };
-        let period = |step: usize| (sets / gcd(step % sets, sets)).clamp(1, MAX_SIDE);
+        let period = |step: usize| (sets / gcd(step % sets, sets)).clamp(1, NOISE_SIDE);
         let (width, height) = (period(a), period(b));
         let offsets = (0..width * height)
             .map(|i| ((a * (i % width) + b * (i / width)) % sets) as u32)
@@ -267,7 +268,9 @@ mod tests {
             assert_eq!(around(x, y), first);
         }
         let large = Interleave::pattern(Pattern::Lattice, 1024);
-        assert_eq!((large.width, large.height), (MAX_SIDE, MAX_SIDE));
+        assert_eq!((large.width, large.height), (NOISE_SIDE, NOISE_SIDE));
+        let tile = Interleave::pattern(Pattern::Lattice, 64);
+        assert_eq!((tile.width, tile.height), (64, 32));
         assert_eq!(Interleave::pattern(Pattern::Lattice, 1).offsets, [0]);
     }
 
