@@ -298,39 +298,48 @@ fn the_output_is_checked_before_any_work_in_every_command() {
 fn a_signal_during_the_write_removes_the_temporary_file() {
     let dir = tempfile::tempdir().unwrap();
     let target = dir.path().join("big.json");
+    let temporary = || {
+        fs::read_dir(dir.path()).unwrap().any(|e| {
+            e.unwrap()
+                .file_name()
+                .to_string_lossy()
+                .starts_with(".specgen-")
+        })
+    };
     for (signal, status) in [("TERM", 143), ("INT", 130)] {
-        let mut child = Command::new(bin())
-            .args([
-                "-n", "256", "--method", "spectral", "--frames", "64", "-f", "json", "-o",
-            ])
-            .arg(&target)
-            .spawn()
-            .unwrap();
-        // Wait for the temporary file to appear: the write has begun.
-        let temporary = || {
-            fs::read_dir(dir.path()).unwrap().any(|e| {
-                e.unwrap()
-                    .file_name()
-                    .to_string_lossy()
-                    .starts_with(".specgen-")
-            })
-        };
-        let start = std::time::Instant::now();
-        while !temporary() {
-            assert!(
-                child.try_wait().unwrap().is_none(),
-                "finished before the signal"
-            );
-            assert!(start.elapsed().as_secs() < 300);
-            std::thread::sleep(std::time::Duration::from_millis(2));
-        }
-        let kill = Command::new("kill")
-            .args([&format!("-{signal}"), &child.id().to_string()])
-            .status()
-            .unwrap();
-        assert!(kill.success());
-        assert_eq!(child.wait().unwrap().code(), Some(status), "SIG{signal}");
-        assert!(!temporary(), "SIG{signal} left the temporary file");
-        assert!(!target.exists());
+        // The signal can land after the rename (the write is then whole and
+        // stays, as it should); try again until one lands during the write.
+        let interrupted = (0..20).any(|_| {
+            let mut child = Command::new(bin())
+                .args([
+                    "-n", "256", "--method", "spectral", "--frames", "64", "-f", "json", "-o",
+                ])
+                .arg(&target)
+                .spawn()
+                .unwrap();
+            // Wait for the temporary file to appear: the write has begun.
+            let start = std::time::Instant::now();
+            while !temporary() && child.try_wait().unwrap().is_none() {
+                assert!(start.elapsed().as_secs() < 300);
+                std::thread::sleep(std::time::Duration::from_millis(1));
+            }
+            let kill = Command::new("kill")
+                .args([&format!("-{signal}"), &child.id().to_string()])
+                .status()
+                .unwrap();
+            let code = child.wait().unwrap().code();
+            assert!(!temporary(), "SIG{signal} left the temporary file");
+            if target.exists() {
+                // Finished first: the file is the whole table.
+                let text = fs::read_to_string(&target).unwrap();
+                serde_json::from_str::<serde_json::Value>(&text).unwrap();
+                fs::remove_file(&target).unwrap();
+                return false;
+            }
+            assert!(kill.success());
+            assert_eq!(code, Some(status), "SIG{signal}");
+            true
+        });
+        assert!(interrupted, "SIG{signal} never landed during the write");
     }
 }
