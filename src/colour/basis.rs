@@ -355,4 +355,106 @@ mod tests {
             assert!((mallett2019_reflectance([0.5; 3], lambda) - 0.5 * rho).abs() < 1e-15);
         }
     }
+
+    #[test]
+    fn the_srgb_basis_reads_the_published_table_between_its_rows() {
+        let at550 = [0.00640057277462412, 0.973351115544369, 0.0202483113888087];
+        let at555 = [0.00744952868340878, 0.972261079731725, 0.0202893914512066];
+        assert_eq!(Basis::Mallett2019.at(550.0), at550);
+        let mid = Basis::Mallett2019.at(552.5);
+        for k in 0..3 {
+            assert!((mid[k] - (at550[k] + at555[k]) / 2.0).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn another_space_reads_its_colours_through_the_published_conversion_to_srgb() {
+        // Display P3 to linear sRGB, from the CSS Color 4 matrices (D65 both);
+        // specgen's XYZ to sRGB is the reference tool's (Lindbloom's, rounded to
+        // 7 digits), 5e-4 from CSS's, while no conjugation would be 0.05 off.
+        let p3_to_srgb = [
+            [1.2249401762805598, -0.22494017628055996, 0.0],
+            [-0.042056954709688163, 1.0420569547096881, 0.0],
+            [
+                -0.019637554590334432,
+                -0.07863604555063188,
+                1.0982736001409663,
+            ],
+        ];
+        for basis in [Basis::Mallett2019, Basis::Fitted] {
+            let p3 = basis.in_space(&ColourSpace::DisplayP3);
+            let srgb = basis.in_space(&ColourSpace::Srgb);
+            for lambda in [450.0, 550.0, 612.5] {
+                let b = srgb.at(lambda);
+                assert_eq!(b, basis.at(lambda));
+                // ρ = b·c_sRGB = b·(M c_P3): column c of the P3 basis is b·M[.][c].
+                let expected: [f64; 3] =
+                    [0, 1, 2].map(|c| (0..3).map(|k| b[k] * p3_to_srgb[k][c]).sum());
+                let got = p3.at(lambda);
+                for c in 0..3 {
+                    assert!(
+                        (got[c] - expected[c]).abs() < 2e-3,
+                        "{basis:?} {lambda}: {got:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_fitted_basis_estimates_the_training_spectra_better_than_mallett() {
+        // It is their least-squares estimate under b·(1, 1, 1) = 1, a constraint
+        // the Mallett–Yuksel table meets to 2e-5: its residual must be smaller.
+        let colorimetry = Colorimetry::new(Cmf::Cie1931);
+        let srgb = ColourSpace::Srgb.matrices();
+        let residual = |basis: Basis| {
+            let mut sum = 0.0;
+            for r in spectra::training_sets().iter().flat_map(|set| set.iter()) {
+                let values = r.resample(380.0, 780.0, 1.0);
+                let c = srgb.rgb_of(colorimetry.xyz(&values)).0;
+                for (i, rho) in values.iter().enumerate().step_by(5) {
+                    let b = basis.at(380.0 + i as f64);
+                    sum += (rho - (b[0] * c[0] + b[1] * c[1] + b[2] * c[2])).powi(2);
+                }
+            }
+            sum
+        };
+        let (fitted, mallett) = (residual(Basis::Fitted), residual(Basis::Mallett2019));
+        assert!(fitted < 0.9 * mallett, "{fitted} against {mallett}");
+        for lambda in [380.0, 500.0, 780.0] {
+            let b = Basis::Fitted.at(lambda);
+            assert!(
+                (b.iter().sum::<f64>() - 1.0).abs() < 1e-12,
+                "{lambda}: {b:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn gamut_bands_are_logistic_edges_that_sum_to_one() {
+        let bands = GamutBands {
+            blue_green_nm: 480.0,
+            green_red_nm: 580.0,
+        };
+        // At the blue-green edge: b_b = ½, b_r = σ(−100/10) = 1/(1 + e¹⁰).
+        let tail = 1.0 / (1.0 + 22026.465794806718);
+        let b = bands.at(480.0);
+        let expected = [tail, 0.5 - tail, 0.5];
+        for k in 0..3 {
+            assert!((b[k] - expected[k]).abs() < 1e-15, "{b:?}");
+        }
+        let b = bands.at(580.0);
+        assert!(
+            (b[0] - 0.5).abs() < 1e-15 && (b[2] - tail).abs() < 1e-15,
+            "{b:?}"
+        );
+        assert_eq!(bands.at(379.0), [0.0; 3]);
+        assert_eq!(bands.at(f64::NAN), [0.0; 3]);
+        assert!(bands.at(780.0)[0] > 0.999);
+        let space = Basis::Gamut.in_space(&ColourSpace::Srgb);
+        assert_eq!(
+            space.at(530.0),
+            GamutBands::fit(&ColourSpace::Srgb).at(530.0)
+        );
+    }
 }
