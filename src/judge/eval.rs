@@ -218,36 +218,24 @@ pub fn report_with_progress(
         },
         ..config.clone()
     })?;
-    // The shorter sequences of the curve; the requested one is `frames`.
-    let shorter: Vec<Frames> = if let Method::Spectral(spectral) = config.method {
-        curve_frames(spectral.frames)
-            .into_iter()
-            .filter(|&m| m < spectral.frames)
-            .map(|m| {
-                crate::generate_frames(&Config {
-                    method: Method::Spectral(Spectral {
-                        frames: m,
-                        ..spectral
-                    }),
-                    ..config.clone()
-                })
-            })
-            .collect::<Result<_, _>>()?
-    } else {
-        Vec::new()
-    };
-    // The single table of the same N, for the engine model's comparison.
-    let single = match (options.taa, config.method) {
-        (Some(_), Method::Spectral(spectral)) if spectral.frames > 1 => {
-            Some(crate::generate(&Config {
-                method: Method::Spectral(Spectral {
-                    frames: 1,
-                    ..spectral
-                }),
-                ..config.clone()
-            })?)
+    let (shorter, single) = match config.method {
+        Method::Spectral(spectral) => {
+            // The shorter sequences of the curve; the requested one is `frames`.
+            let shorter = curve_frames(spectral.frames)
+                .into_iter()
+                .filter(|&m| m < spectral.frames)
+                .map(|m| crate::generate_frames(&with_frames(config, spectral, m)))
+                .collect::<Result<_, _>>()?;
+            // The single table of the same N, for the engine model's comparison.
+            let single = match options.taa {
+                Some(_) if spectral.frames > 1 => {
+                    Some(crate::generate(&with_frames(config, spectral, 1))?)
+                }
+                _ => None,
+            };
+            (shorter, single)
         }
-        _ => None,
+        Method::Diagonal(_) => (Vec::new(), None),
     };
     let scene = Scene::standard(options.scene, options.patch_px);
     let observer = Observer::default();
@@ -274,14 +262,8 @@ pub fn report_with_progress(
                 .min_by(|a, b| a.1.mean.total_cmp(&b.1.mean))
                 .expect("there is always a candidate mode");
             let stats = truth.score(&scene, &frames);
-            let (convergence, flicker) = if config.method.frames() > 1 {
-                let mut curve: Vec<Point> = shorter
-                    .iter()
-                    .map(|f| Point {
-                        frames: f.len(),
-                        stats: truth.score(&scene, f),
-                    })
-                    .collect();
+            let (convergence, flicker) = if frames.len() > 1 {
+                let mut curve = convergence(&truth, &scene, &shorter);
                 curve.push(Point {
                     frames: frames.len(),
                     stats,
@@ -292,33 +274,13 @@ pub fn report_with_progress(
             };
             progress(frames.len() as u64);
             let taa = options.taa.map(|taa| {
-                let model = TaaModel::new(&scene, &observer, &offsets, &truth, taa.options);
-                let tile = Interleave::pattern(taa.interleave, frames.len());
-                let sets = model.settle(&frames, &tile);
-                progress(1);
-                let one = single.as_ref().map_or(&frames[..1], std::slice::from_ref);
-                let single = match &single {
-                    Some(table) => model.settle(std::slice::from_ref(table), &tile),
-                    None => sets,
+                let judge = TaaJudge {
+                    scene: &scene,
+                    observer: &observer,
+                    offsets: &offsets,
+                    truth: &truth,
                 };
-                progress(1);
-                let filament = TaaModel::new(
-                    &scene,
-                    &observer,
-                    &offsets,
-                    &truth,
-                    TaaOptions {
-                        ior_jitter: FILAMENT_IOR_JITTER,
-                        ..taa.options
-                    },
-                )
-                .settle(one, &tile);
-                progress(1);
-                TaaRow {
-                    sets,
-                    single,
-                    filament,
-                }
+                judge.row(taa, &frames, single.as_ref(), progress)
             });
             Row {
                 taa,
@@ -341,4 +303,70 @@ pub fn report_with_progress(
         rows,
         taa: options.taa,
     })
+}
+
+/// `config` with its spectral sequence cut to `frames` sets.
+fn with_frames(config: &Config, spectral: Spectral, frames: usize) -> Config {
+    Config {
+        method: Method::Spectral(Spectral { frames, ..spectral }),
+        ..config.clone()
+    }
+}
+
+/// The convergence curve's points for the sequences shorter than the one judged.
+fn convergence(truth: &Truth, scene: &Scene, shorter: &[Frames]) -> Vec<Point> {
+    shorter
+        .iter()
+        .map(|f| Point {
+            frames: f.len(),
+            stats: truth.score(scene, f),
+        })
+        .collect()
+}
+
+/// What the engine model is run over at one spread.
+struct TaaJudge<'a> {
+    scene: &'a Scene,
+    observer: &'a Observer,
+    offsets: &'a [f64],
+    truth: &'a Truth,
+}
+
+impl TaaJudge<'_> {
+    fn model(&self, options: TaaOptions) -> TaaModel<'_> {
+        TaaModel::new(self.scene, self.observer, self.offsets, self.truth, options)
+    }
+
+    /// The sets, the single table of the same N and the baseline with
+    /// Filament's IOR jitter, each settled through the model.
+    fn row(
+        &self,
+        taa: Taa,
+        frames: &[Table],
+        single: Option<&Table>,
+        progress: &dyn Fn(u64),
+    ) -> TaaRow {
+        let model = self.model(taa.options);
+        let tile = Interleave::pattern(taa.interleave, frames.len());
+        let sets = model.settle(frames, &tile);
+        progress(1);
+        let one = single.map_or(&frames[..1], std::slice::from_ref);
+        let single = match single {
+            Some(table) => model.settle(std::slice::from_ref(table), &tile),
+            None => sets,
+        };
+        progress(1);
+        let filament = self
+            .model(TaaOptions {
+                ior_jitter: FILAMENT_IOR_JITTER,
+                ..taa.options
+            })
+            .settle(one, &tile);
+        progress(1);
+        TaaRow {
+            sets,
+            single,
+            filament,
+        }
+    }
 }
