@@ -211,7 +211,18 @@ mod tests {
         assert_eq!(r + s, Rgb([4.0; 3]));
         assert_eq!(r - s, Rgb([-2.0, 0.0, 2.0]));
         assert_eq!(r * 0.5, Rgb([0.5, 1.0, 1.5]));
+        let mut t = r;
+        t += s;
+        assert_eq!(t, Rgb([4.0; 3]));
+        assert_eq!([r, s, s].into_iter().sum::<Rgb>(), Rgb([7.0, 6.0, 5.0]));
+        assert_eq!(<[f64; 3]>::from(r), [1.0, 2.0, 3.0]);
+        assert_eq!(<[f64; 3]>::from(b), [0.5, -1.0, 4.0]);
         let w = Weights([1.0, 2.0, 4.0]);
+        assert_eq!(w + Weights([1.0, -1.0, 0.5]), Weights([2.0, 1.0, 4.5]));
+        let mut v = w;
+        v += Weights([0.5; 3]);
+        assert_eq!(v, Weights([1.5, 2.5, 4.5]));
+        assert_eq!(w * 3.0, Weights([3.0, 6.0, 12.0]));
         assert_eq!(w * Weights([0.5; 3]), Weights([0.5, 1.0, 2.0]));
         assert_eq!([w, w].into_iter().sum::<Weights>(), w * 2.0);
         assert_eq!(
