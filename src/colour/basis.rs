@@ -457,4 +457,39 @@ mod tests {
             GamutBands::fit(&ColourSpace::Srgb).at(530.0)
         );
     }
+
+    #[test]
+    fn gamut_bands_are_fitted_to_the_least_miss_of_the_unit_vectors() {
+        // Σ_k ‖RGB(b_k) − e_k‖², each band integrated as a reflectance at 1 nm.
+        let colorimetry = Colorimetry::new(Cmf::Cie1931);
+        let miss = |space: &ColourSpace, bg: f64, gr: f64| {
+            let bands = GamutBands {
+                blue_green_nm: bg,
+                green_red_nm: gr,
+            };
+            let to_rgb = space.matrices().xyz_to_rgb;
+            (0..3)
+                .map(|k| {
+                    let r: Vec<f64> = (380..=780).map(|l| bands.at(f64::from(l))[k]).collect();
+                    let c = to_rgb.apply(colorimetry.xyz(&r).0);
+                    (0..3)
+                        .map(|j| (c[j] - f64::from(u8::from(j == k))).powi(2))
+                        .sum::<f64>()
+                })
+                .sum::<f64>()
+        };
+        for space in [ColourSpace::Srgb, ColourSpace::Rec2020] {
+            let fit = GamutBands::fit(&space);
+            let best = miss(&space, fit.blue_green_nm, fit.green_red_nm);
+            for step in [0.005, 0.05, 1.0, 10.0] {
+                for (dbg, dgr) in [(step, 0.0), (-step, 0.0), (0.0, step), (0.0, -step)] {
+                    let other = miss(&space, fit.blue_green_nm + dbg, fit.green_red_nm + dgr);
+                    assert!(
+                        best <= other + 1e-12,
+                        "{space:?} {fit:?} moved ({dbg}, {dgr})"
+                    );
+                }
+            }
+        }
+    }
 }
