@@ -421,6 +421,12 @@ mod tests {
         };
         let (fitted, mallett) = (residual(Basis::Fitted), residual(Basis::Mallett2019));
         assert!(fitted < 0.9 * mallett, "{fitted} against {mallett}");
+        // Tabulated at 1 nm over 380–780 nm, zero past either end.
+        assert_eq!(Basis::Fitted.at(380.0), super::fitted()[0]);
+        assert_eq!(Basis::Fitted.at(780.0), super::fitted()[400]);
+        for outside in [379.5, 780.5, 781.0, 782.0, f64::NAN] {
+            assert_eq!(Basis::Fitted.at(outside), [0.0; 3], "{outside}");
+        }
         for lambda in [380.0, 500.0, 780.0] {
             let b = Basis::Fitted.at(lambda);
             assert!(
