@@ -188,7 +188,8 @@ impl GamutBands {
                 for j in 0..=steps {
                     let bg = centre.0 - half + i as f64 * step;
                     let gr = centre.1 - half + j as f64 * step;
-                    if gr <= bg + 1.0 {
+                    // Crossed edges would make the green band negative.
+                    if gr <= bg {
                         continue;
                     }
                     let c = cost(bg, gr);
