@@ -128,7 +128,7 @@ impl Interleave {
             }
             p
         };
-        let period = |step: usize| (sets / gcd(step % sets, sets)).clamp(1, NOISE_SIDE);
+        let period = |step: usize| (sets / gcd(step, sets)).clamp(1, NOISE_SIDE);
         let (width, height) = (period(a), period(b));
         let offsets = (0..width * height)
             .map(|i| ((a * (i % width) + b * (i / width)) % sets) as u32)
@@ -308,6 +308,17 @@ mod tests {
     fn every_lattice_neighbourhood_holds_the_same_offsets() {
         let tile = Interleave::pattern(Pattern::Lattice, 16);
         assert_eq!((tile.width, tile.height), (16, 8));
+        // (x + 6y) mod 16, worked out by hand.
+        for (x, y, offset) in [
+            (0, 0, 0),
+            (1, 0, 1),
+            (0, 1, 6),
+            (3, 2, 15),
+            (5, 2, 1),
+            (15, 7, 9),
+        ] {
+            assert_eq!(tile.offset(x, y), offset, "({x}, {y})");
+        }
         let around = |x: usize, y: usize| {
             let mut o: Vec<usize> = (0..9)
                 .map(|i| {

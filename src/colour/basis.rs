@@ -428,7 +428,10 @@ mod tests {
         let (a, b) = (super::fitted()[120], super::fitted()[121]);
         let mid = Basis::Fitted.at(500.25);
         for k in 0..3 {
-            assert!((mid[k] - (0.75 * a[k] + 0.25 * b[k])).abs() < 1e-15, "{mid:?}");
+            assert!(
+                (mid[k] - (0.75 * a[k] + 0.25 * b[k])).abs() < 1e-15,
+                "{mid:?}"
+            );
         }
         for outside in [379.5, 780.5, 781.0, 782.0, f64::NAN] {
             assert_eq!(Basis::Fitted.at(outside), [0.0; 3], "{outside}");
