@@ -141,12 +141,9 @@ impl Interleave {
     }
 
     /// The tile a sequence of `sets` sets is emitted with: [`Pattern::DEFAULT`]
-    /// (the whole screen for a single set).
+    /// (whose tile for a single set is the whole screen's).
     pub(crate) fn for_sets(sets: usize) -> Interleave {
-        match sets {
-            0 | 1 => Interleave::screen(),
-            _ => Interleave::pattern(Pattern::DEFAULT, sets),
-        }
+        Interleave::pattern(Pattern::DEFAULT, sets)
     }
 
     /// The offset of pixel (x, y).
@@ -337,6 +334,8 @@ mod tests {
         }
         let large = Interleave::pattern(Pattern::Lattice, 1024);
         assert_eq!((large.width, large.height), (NOISE_SIDE, NOISE_SIDE));
+        // Cut at 64 a side, below the period: x + 6y itself.
+        assert_eq!((large.offset(63, 63), large.offset(5, 1)), (441, 11));
         let tile = Interleave::pattern(Pattern::Lattice, 64);
         assert_eq!((tile.width, tile.height), (64, 32));
         assert_eq!(Interleave::pattern(Pattern::Lattice, 1).offsets, [0]);
