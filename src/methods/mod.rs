@@ -134,3 +134,35 @@ impl MethodKind {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_the_diagonal_method_can_leave_the_weights_uncorrected() {
+        let raw = Method::Diagonal(Diagonal {
+            correct: false,
+            ..Diagonal::default()
+        });
+        assert!(!raw.corrected());
+        assert!(Method::default().corrected());
+        assert!(Method::Spectral(Spectral::default()).corrected());
+    }
+
+    #[test]
+    fn a_method_names_its_kind_and_counts_its_frames() {
+        let spectral = Method::Spectral(Spectral {
+            frames: 16,
+            ..Spectral::default()
+        });
+        assert_eq!(spectral.kind(), MethodKind::Spectral);
+        assert_eq!(spectral.name(), "spectral");
+        assert_eq!(spectral.frames(), 16);
+        assert_eq!(Method::default().kind(), MethodKind::Diagonal);
+        assert_eq!(Method::default().name(), "diagonal");
+        assert_eq!(Method::default().frames(), 1);
+        assert_eq!(MethodKind::Diagonal.default_cmf(), Cmf::Wyman);
+        assert_eq!(MethodKind::Spectral.default_cmf(), Cmf::Cie1931);
+    }
+}

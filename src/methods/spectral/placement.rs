@@ -46,3 +46,46 @@ pub(crate) fn exponents_for(n: usize) -> (f64, f64) {
         .min_by(|a, b| distance(a.0).total_cmp(&distance(b.0)))
         .map_or((0.5, 0.25), |&(_, alpha, beta)| (alpha, beta))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Config;
+
+    #[test]
+    fn a_size_takes_the_exponents_of_the_nearest_fitted_size_by_ratio() {
+        // EXPONENTS: 12 (½, ¼), 16 (½, 0), 24 (¼, ¼), 32 (½, ¼), 64 (¼, ¼). The
+        // boundaries are the geometric means: √(12·16) = 13.9, √(16·24) = 19.6,
+        // √(24·32) = 27.7, √(32·64) = 45.3.
+        let cases = [
+            (9, (0.5, 0.25)),
+            (13, (0.5, 0.25)),
+            (14, (0.5, 0.0)), // as far from 12 as from 16 in nm, nearer 16 by ratio
+            (16, (0.5, 0.0)),
+            (19, (0.5, 0.0)),
+            (20, (0.25, 0.25)),
+            (27, (0.25, 0.25)),
+            (28, (0.5, 0.25)),
+            (45, (0.5, 0.25)),
+            (46, (0.25, 0.25)),
+            (1000, (0.25, 0.25)),
+        ];
+        for (n, want) in cases {
+            assert_eq!(exponents_for(n), want, "N = {n}");
+        }
+    }
+
+    #[test]
+    fn small_sizes_take_the_fitted_placement_and_larger_ones_the_density() {
+        let config = Config::spectral(8);
+        let response = Response::new(&config).unwrap();
+        let fitted = Placement::default_for(&response, 8);
+        assert_eq!(fitted.edges.len(), 9);
+        assert_eq!(fitted.edges[1], 433.30);
+        assert_eq!(fitted.wavelengths.as_ref().unwrap()[0], 423.55);
+        let density = Placement::default_for(&response, 16);
+        assert_eq!(density.wavelengths, None);
+        assert_eq!(density.edges, response.bin_edges(16, 0.5, 0.0));
+        assert_eq!(density.edges.len(), 17);
+    }
+}
