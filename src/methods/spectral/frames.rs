@@ -575,3 +575,564 @@ fn owen_scramble(mut x: u32, seed: u32) -> u32 {
     x ^= x.wrapping_mul(0x8d22_f6e6);
     x
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64, tolerance: f64) -> bool {
+        (a - b).abs() <= tolerance
+    }
+
+    fn with_frames(samples: usize, frames: usize) -> Config {
+        Config {
+            method: Method::Spectral(Spectral {
+                frames,
+                ..Spectral::default()
+            }),
+            ..Config::spectral(samples)
+        }
+    }
+
+    fn scheme(strata: Strata, order: Order, correction: Correction) -> FrameScheme {
+        FrameScheme {
+            strata,
+            order,
+            correction,
+        }
+    }
+
+    /// The response and default bins of N = 4, and its sequence of `frames`.
+    fn fixture(frames: usize, scheme: FrameScheme) -> (Config, Response, Vec<f64>) {
+        let config = with_frames(4, frames);
+        let response = Response::new(&config).unwrap();
+        let edges = Placement::default_for(&response, 4).edges;
+        let _ = Sequence::new(&response, &edges, frames, scheme);
+        (config, response, edges)
+    }
+
+    #[test]
+    fn roberts_generators_are_the_inverse_powers_of_the_generalised_golden_ratio() {
+        // φ_d, the positive root of x^(d+1) = x + 1: the golden ratio, the plastic
+        // number 1.3247179572447460, 1.2207440846057595 and 1.1673039782614187.
+        let want: [&[f64]; 4] = [
+            &[1.0 / 1.618_033_988_749_895],
+            &[
+                1.0 / 1.324_717_957_244_746,
+                1.0 / 1.324_717_957_244_746_f64.powi(2),
+            ],
+            &[
+                1.0 / 1.220_744_084_605_759_5,
+                1.0 / 1.220_744_084_605_759_5_f64.powi(2),
+                1.0 / 1.220_744_084_605_759_5_f64.powi(3),
+            ],
+            &[
+                0.856_674_883_854_503,
+                0.733_891_856_627_126,
+                0.628_706_721_037_809,
+                0.538_597_257_223_610,
+            ],
+        ];
+        for (d, want) in want.iter().enumerate() {
+            let got = golden_generators(d + 1);
+            assert_eq!(got.len(), d + 1);
+            for (g, w) in got.iter().zip(*want) {
+                assert!(close(*g, *w, 1e-12), "d = {}: {got:?}", d + 1);
+            }
+        }
+        assert!(close(GOLDEN, (5.0_f64.sqrt() - 1.0) / 2.0, 1e-15));
+    }
+
+    #[test]
+    fn the_radical_inverse_reverses_the_binary_digits() {
+        let cases = [
+            (0, 0.0),
+            (1, 0.5),
+            (2, 0.25),
+            (3, 0.75),
+            (6, 0.375),
+            (11, 0.8125),
+        ];
+        for (i, want) in cases {
+            assert_eq!(van_der_corput(i), want, "{i}");
+        }
+        assert!(van_der_corput(u32::MAX) < 1.0);
+    }
+
+    #[test]
+    fn the_hashes_are_the_published_ones() {
+        // lowbias32 and the Laine–Karras permutation, computed apart from this code
+        // (Python, with the constants of Wellons and of Burley 2020).
+        assert_eq!(hash(0), 0);
+        assert_eq!(hash(1), 0x6889_90c0);
+        assert_eq!(hash(2), 0xd113_2181);
+        assert_eq!(hash(0x9e37_79b9), 0x01fc_e552);
+        assert_eq!(owen_scramble(0, 0x1234_5678), 0xf3e3_ac58);
+        assert_eq!(owen_scramble(1, 0x1234_5678), 0xd05f_889d);
+        assert_eq!(owen_scramble(5, 0x1234_5678), 0xe70c_4d49);
+        // A nested scramble keeps van der Corput's strata: the first 2^k points,
+        // bit reversed, fall one in each of 2^k equal intervals.
+        for seed in [0, 0x1234_5678, hash(7)] {
+            let mut top: Vec<u32> = (0..32)
+                .map(|f| owen_scramble(f, seed).reverse_bits() >> 27)
+                .collect();
+            top.sort_unstable();
+            assert_eq!(top, (0..32).collect::<Vec<u32>>(), "seed {seed:#x}");
+        }
+    }
+
+    #[test]
+    fn running_sums_are_read_linearly_within_a_cell() {
+        let sum = [0.0, 1.0, 3.0, 6.0];
+        assert_eq!(running_at(&sum, 1.5), 2.0);
+        assert_eq!(running_at(&sum, 2.25), 3.75);
+        assert_eq!(running_at(&sum, -1.0), 0.0);
+        assert_eq!(running_at(&sum, 3.0), 6.0);
+        assert_eq!(running_at(&sum, 5.0), 6.0);
+        assert_eq!(position_of(&sum, 2.0), 1.5);
+        assert_eq!(position_of(&sum, 3.75), 2.25);
+        assert_eq!(position_of(&sum, 0.0), 0.0);
+        assert_eq!(position_of(&sum, 0.5), 0.5);
+        assert_eq!(position_of(&sum, 6.0), 3.0);
+        assert_eq!(position_of(&sum, 7.0), 3.0);
+        assert_eq!(position_of(&sum, -1.0), 0.0);
+        // A cell that adds nothing is not crossed.
+        assert_eq!(position_of(&[0.0, 1.0, 1.0], 1.5), 1.0);
+        assert_eq!(position_of(&[0.0, 1.0, 1.0, 2.0], 1.5), 2.5);
+    }
+
+    #[test]
+    fn the_cumulative_sums_spread_a_cell_evenly_over_its_width() {
+        let config = with_frames(4, 1);
+        let mut response = Response::new(&config).unwrap();
+        for (i, s) in response.sensitivity.iter_mut().enumerate() {
+            *s = if i == 10 { -1.0 } else { 2.0 };
+        }
+        for (i, u) in response.offset.iter_mut().enumerate() {
+            *u = i as f64;
+        }
+        let c = Cumulative::new(&response);
+        assert_eq!(c.cells(), 4000);
+        // A negative sensitivity counts as none.
+        assert_eq!(c.weight_at(10.0), 20.0);
+        assert_eq!(c.weight_at(11.0), 20.0);
+        assert_eq!(c.weight_at(12.5), 23.0);
+        assert_eq!(c.weight_at(4000.0), 2.0 * 3999.0);
+        // Σ w·u over cells 0 and 1, then half of cell 2.
+        assert_eq!(c.weighted_offset_at(2.5), 2.0 + 0.5 * 4.0);
+        let m = c.matrix_at(1.5);
+        let want = response.cell[0] + response.cell[1] * 0.5;
+        assert!(m.max_abs_diff(&want) < 1e-15);
+        let w = c.white_at(1.25);
+        let want = response.white_xyz[0] + response.white_xyz[1] * 0.25;
+        for k in 0..3 {
+            assert!(close(w.0[k], want.0[k], 1e-15));
+        }
+        assert_eq!(c.split(-2.0), (0, 0.0));
+        assert_eq!(c.split(3.75), (3, 0.75));
+        assert_eq!(c.split(4000.0), (3999, 1.0));
+    }
+
+    #[test]
+    fn every_order_visits_every_stratum_once_per_cycle() {
+        // Ranks of the orders' values, worked out apart from this code.
+        let cases: [(Order, usize, [&[usize]; 4]); 5] = [
+            (Order::Shared, 4, [&[0, 2, 1, 3]; 4]),
+            (
+                Order::Rotated,
+                4,
+                [&[0, 2, 1, 3], &[2, 0, 3, 1], &[0, 2, 1, 3], &[3, 1, 0, 2]],
+            ),
+            (
+                Order::Golden,
+                4,
+                [&[3, 2, 1, 0], &[1, 0, 3, 2], &[2, 0, 3, 1], &[2, 0, 3, 1]],
+            ),
+            (
+                Order::Golden,
+                5,
+                [
+                    &[3, 2, 1, 0, 4],
+                    &[2, 0, 4, 3, 1],
+                    &[3, 1, 4, 2, 0],
+                    &[2, 0, 3, 1, 4],
+                ],
+            ),
+            (
+                Order::Scrambled,
+                5,
+                [
+                    &[1, 4, 0, 3, 2],
+                    &[1, 3, 2, 4, 0],
+                    &[2, 4, 0, 3, 1],
+                    &[1, 3, 2, 4, 0],
+                ],
+            ),
+        ];
+        for (order, frames, want) in cases {
+            let s = scheme(Strata::Sensitivity, order, Correction::Others);
+            let (_, response, edges) = fixture(frames, s);
+            let sequence = Sequence::new(&response, &edges, frames, s);
+            let all = sequence.all_slots();
+            for n in 0..4 {
+                assert_eq!(all[n], want[n], "{order:?} M = {frames}, bin {n}");
+                for f in 0..frames {
+                    assert_eq!(
+                        sequence.slot(n, f),
+                        all[n][f],
+                        "{order:?} bin {n} frame {f}"
+                    );
+                }
+            }
+        }
+        let s = scheme(Strata::Sensitivity, Order::Shared, Correction::Others);
+        let (_, response, edges) = fixture(8, s);
+        let sequence = Sequence::new(&response, &edges, 8, s);
+        assert_eq!(sequence.all_slots()[0], [0, 4, 2, 6, 1, 5, 3, 7]);
+    }
+
+    #[test]
+    fn strata_cut_each_bin_into_equal_shares() {
+        let frames = 5;
+        for strata in Strata::ALL {
+            let s = scheme(strata, Order::Golden, Correction::Others);
+            let (_, response, edges) = fixture(frames, s);
+            let sequence = Sequence::new(&response, &edges, frames, s);
+            let (alpha, beta) = exponents_for(4 * frames);
+            let density = response.placement_density(alpha, beta);
+            for n in 0..4 {
+                let (a, b) = (sequence.edge_t[n], sequence.edge_t[n + 1]);
+                let share = |(t0, t1): (f64, f64)| -> f64 {
+                    match strata {
+                        Strata::Sensitivity => {
+                            let c = &sequence.cumulative;
+                            (c.weight_at(t1) - c.weight_at(t0)) / (c.weight_at(b) - c.weight_at(a))
+                        }
+                        Strata::Width => (t1 - t0) / (b - a),
+                        Strata::Density => {
+                            // Σ of the density over the cells, fractions at the ends.
+                            let part = |t: f64| -> f64 {
+                                let whole = t.floor() as usize;
+                                density[..whole].iter().sum::<f64>()
+                                    + density.get(whole).map_or(0.0, |d| d * t.fract())
+                            };
+                            (part(t1) - part(t0)) / (part(b) - part(a))
+                        }
+                    }
+                };
+                let mut start = a;
+                for j in 0..frames {
+                    let (t0, t1) = sequence.stratum(n, j);
+                    assert!(close(t0, start, 1e-9), "{strata:?} bin {n} stratum {j}");
+                    let got = share((t0, t1));
+                    assert!(
+                        close(got, 0.2, 1e-9),
+                        "{strata:?} bin {n} stratum {j}: {got}"
+                    );
+                    start = t1;
+                }
+                assert!(close(start, b, 1e-9));
+            }
+        }
+        // Equal-sensitivity bounds are the bin's sensitivity quantiles (to a cell).
+        let s = FrameScheme::DEFAULT;
+        let (_, response, edges) = fixture(frames, s);
+        let sequence = Sequence::new(&response, &edges, frames, s);
+        for j in 1..frames {
+            let (t, _) = sequence.stratum(2, j);
+            let q = response.sensitivity_quantile(edges[2], edges[3], j as f64 / 5.0);
+            assert!(close(Sequence::nm(t), q, 0.1), "{} {q}", Sequence::nm(t));
+        }
+    }
+
+    #[test]
+    fn a_bin_that_sees_nothing_is_cut_into_equal_widths() {
+        let config = with_frames(3, 4);
+        let mut response = Response::new(&config).unwrap();
+        for (l, s) in response.lambda.iter().zip(&mut response.sensitivity) {
+            if (480.0..580.0).contains(l) {
+                *s = 0.0;
+            }
+        }
+        let edges = [380.0, 480.0, 580.0, 780.0];
+        let sequence = Sequence::new(&response, &edges, 4, FrameScheme::DEFAULT);
+        assert_eq!(sequence.stratum(1, 0), (1000.0, 1250.0));
+        assert_eq!(sequence.stratum(1, 1), (1250.0, 1500.0));
+        assert_eq!(sequence.stratum(1, 3), (1750.0, 2000.0));
+        // Its samples sit at the middle of their strata.
+        let frame = sequence.frame(&config, &[0, 1, 0]);
+        let s = &frame.samples[1];
+        let middle = response.offset_at_wavelength(517.5);
+        assert!(close(s.offset, middle, 1e-12), "{s:?}");
+        assert!((505.0..=530.0).contains(&s.wavelength_nm), "{s:?}");
+    }
+
+    #[test]
+    fn each_correction_makes_a_frame_sum_to_the_identity_as_designed() {
+        let (_, response, edges) = fixture(4, FrameScheme::DEFAULT);
+        // Frame matrices equal to the bins' but for a residual d in bin 1.
+        let d = Mat3([
+            [0.01, -0.02, 0.003],
+            [0.0, 0.015, -0.01],
+            [0.004, 0.0, -0.02],
+        ]);
+        for correction in [
+            Correction::Fixed,
+            Correction::Right,
+            Correction::Left,
+            Correction::Shared,
+            Correction::Others,
+            Correction::Neighbours,
+        ] {
+            let s = scheme(Strata::Sensitivity, Order::Golden, correction);
+            let sequence = Sequence::new(&response, &edges, 4, s);
+            let bin = &sequence.bin_matrix;
+            let share = &sequence.share;
+            let mut raw = bin.clone();
+            raw[1] += d;
+            let out = sequence.correct(&raw);
+            let total: Mat3 = out.iter().copied().sum();
+            assert!(
+                total.max_abs_diff(&Mat3::IDENTITY) < 1e-12,
+                "{correction:?}"
+            );
+            let inverse = (Mat3::IDENTITY + d).inverse().unwrap();
+            let want: Vec<Mat3> = match correction {
+                Correction::Fixed => bin.clone(),
+                Correction::Right => raw.iter().map(|k| *k * inverse).collect(),
+                Correction::Left => raw.iter().map(|k| inverse * *k).collect(),
+                Correction::Shared => (0..4).map(|n| raw[n] - d * share[n]).collect(),
+                Correction::Others => (0..4)
+                    .map(|n| match n {
+                        1 => raw[1],
+                        _ => raw[n] - d * (share[n] / (1.0 - share[1])),
+                    })
+                    .collect(),
+                Correction::Neighbours => (0..4)
+                    .map(|n| match n {
+                        0 | 2 => raw[n] - d * (share[n] / (share[0] + share[2])),
+                        _ => raw[n],
+                    })
+                    .collect(),
+            };
+            for n in 0..4 {
+                assert!(
+                    out[n].max_abs_diff(&want[n]) < 1e-12,
+                    "{correction:?} bin {n}"
+                );
+            }
+        }
+        // The last bin's only neighbour takes all of its residual.
+        let s = scheme(Strata::Sensitivity, Order::Golden, Correction::Neighbours);
+        let sequence = Sequence::new(&response, &edges, 4, s);
+        let mut raw = sequence.bin_matrix.clone();
+        raw[3] += d;
+        let out = sequence.correct(&raw);
+        assert!(out[2].max_abs_diff(&(raw[2] - d)) < 1e-12);
+        assert!(out[0].max_abs_diff(&raw[0]) < 1e-15);
+    }
+
+    #[test]
+    fn the_bins_share_the_sensitivity_and_their_matrices_sum_to_the_identity() {
+        let (_, response, edges) = fixture(4, FrameScheme::DEFAULT);
+        let sequence = Sequence::new(&response, &edges, 4, FrameScheme::DEFAULT);
+        let total: f64 = sequence.share.iter().sum();
+        assert!(close(total, 1.0, 1e-12));
+        // The fitted N = 4 bins, 380–479.24–540.12–584.95–780 nm, from the response.
+        let weight = |lo: f64, hi: f64| -> f64 {
+            let cells = response.lambda.iter().zip(&response.sensitivity);
+            cells
+                .filter(|(l, _)| **l >= lo && **l < hi)
+                .map(|c| c.1)
+                .sum()
+        };
+        let all = weight(380.0, 780.0);
+        let first = weight(380.0, 479.24) / all;
+        assert!(
+            close(sequence.share[0], first, 2e-4),
+            "{:?} {first}",
+            sequence.share
+        );
+        let bins: Mat3 = sequence.bin_matrix.iter().copied().sum();
+        assert!(bins.max_abs_diff(&Mat3::IDENTITY) < 1e-12);
+        let single = response.table(&with_frames(4, 1), &edges);
+        for (m, s) in sequence.bin_matrix.iter().zip(&single.samples) {
+            assert!(m.max_abs_diff(&s.matrix) < 1e-3, "{m:?} {:?}", s.matrix);
+        }
+    }
+
+    #[test]
+    fn frames_sum_to_the_identity_and_average_to_the_bins() {
+        let frames = 4;
+        for correction in [
+            Correction::Shared,
+            Correction::Others,
+            Correction::Neighbours,
+        ] {
+            let s = scheme(Strata::Sensitivity, Order::Golden, correction);
+            let config = with_frames(4, frames);
+            let tables = generate_frames_with(&config, s).unwrap();
+            assert_eq!(tables.len(), frames);
+            let response = Response::new(&config).unwrap();
+            let edges = Placement::default_for(&response, 4).edges;
+            let sequence = Sequence::new(&response, &edges, frames, s);
+            let white: Xyz = response.white_xyz.iter().copied().sum();
+            for table in &tables {
+                assert!(
+                    table.sum.max_abs_diff(&Mat3::IDENTITY) < 1e-12,
+                    "{correction:?}"
+                );
+                let sum: Mat3 = table.samples.iter().map(|s| s.matrix).sum();
+                assert!(sum.max_abs_diff(&Mat3::IDENTITY) < 1e-12, "{correction:?}");
+                for k in 0..3 {
+                    assert!(close(table.xyz_weight_sum[k], white.0[k], 1e-9));
+                }
+            }
+            for n in 0..4 {
+                let mean = tables.iter().map(|t| t.samples[n].matrix).sum::<Mat3>() * 0.25;
+                let bin = sequence.bin_matrix[n];
+                assert!(mean.max_abs_diff(&bin) < 1e-12, "{correction:?} bin {n}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_frames_samples_sit_in_their_strata() {
+        let frames = 4;
+        let config = with_frames(4, frames);
+        let response = Response::new(&config).unwrap();
+        let edges = Placement::default_for(&response, 4).edges;
+        let sequence = Sequence::new(&response, &edges, frames, FrameScheme::DEFAULT);
+        let slots = [3, 1, 0, 2];
+        let frame = sequence.frame(&config, &slots);
+        for (n, s) in frame.samples.iter().enumerate() {
+            let (t0, t1) = sequence.stratum(n, slots[n]);
+            let (lo, hi) = (Sequence::nm(t0), Sequence::nm(t1));
+            assert_eq!(s.index, n);
+            assert!(lo >= edges[n] - 1e-9 && hi <= edges[n + 1] + 1e-9);
+            assert!(
+                (lo..=hi).contains(&s.wavelength_nm),
+                "bin {n}: {s:?} in {lo}–{hi}"
+            );
+            // The offset is the stratum's sensitivity-weighted mean of u, the
+            // cells at its ends counted by the part of them it covers.
+            let (mut w, mut wu) = (0.0, 0.0);
+            for i in 0..response.lambda.len() {
+                let cover = (t1.min(i as f64 + 1.0) - t0.max(i as f64)).max(0.0);
+                w += cover * response.sensitivity[i];
+                wu += cover * response.sensitivity[i] * response.offset[i];
+            }
+            assert!(
+                close(s.offset, wu / w, 1e-12),
+                "bin {n}: {} {}",
+                s.offset,
+                wu / w
+            );
+            assert!(close(
+                response.offset_at_wavelength(s.wavelength_nm),
+                s.offset,
+                1e-9
+            ));
+            // The weight is the bin's width, the XYZ weight the bin's white.
+            assert!(close(s.weight, edges[n + 1] - edges[n], 1e-12));
+            let single = response.table(&config, &edges);
+            for k in 0..3 {
+                assert!(close(
+                    s.xyz_weight[k],
+                    single.samples[n].xyz_weight[k],
+                    1e-3
+                ));
+            }
+        }
+        // The stratum's matrix stands for the whole bin: M times its share.
+        let s = scheme(Strata::Sensitivity, Order::Golden, Correction::Right);
+        let sequence = Sequence::new(&response, &edges, frames, s);
+        let frame = sequence.frame(&config, &[0, 0, 0, 0]);
+        let c = &sequence.cumulative;
+        let (t0, t1) = sequence.stratum(0, 0);
+        let raw: Vec<Mat3> = (0..4)
+            .map(|n| {
+                let (a, b) = sequence.stratum(n, 0);
+                (c.matrix_at(b) - c.matrix_at(a)) * 4.0 * sequence.correction
+            })
+            .collect();
+        let inverse = raw.iter().copied().sum::<Mat3>().inverse().unwrap();
+        assert!(frame.samples[0].matrix.max_abs_diff(&(raw[0] * inverse)) < 1e-12);
+        assert!(t1 > t0);
+    }
+
+    #[test]
+    fn fixed_frames_keep_the_bins_matrices_and_move_the_sample() {
+        let frames = 4;
+        let config = with_frames(4, frames);
+        for strata in [Strata::Sensitivity, Strata::Width] {
+            let s = scheme(strata, Order::Shared, Correction::Fixed);
+            let tables = generate_frames_with(&config, s).unwrap();
+            let response = Response::new(&config).unwrap();
+            let edges = Placement::default_for(&response, 4).edges;
+            let single = response.table(&config, &edges);
+            // Frame 1 samples stratum 2 of every bin (van der Corput's ranks 0 2 1 3):
+            // the quantile 5/8 of its sensitivity, or of its width.
+            for (n, s) in tables[1].samples.iter().enumerate() {
+                assert!(s.matrix.max_abs_diff(&single.samples[n].matrix) < 1e-12);
+                let (lo, hi) = (edges[n], edges[n + 1]);
+                let want = match strata {
+                    Strata::Width => lo + 0.625 * (hi - lo),
+                    _ => response.sensitivity_quantile(lo, hi, 0.625),
+                };
+                assert!(close(s.wavelength_nm, want, 1e-9), "{strata:?} bin {n}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_frame_is_its_place_in_the_sequence_and_one_frame_is_the_single_set() {
+        let config = with_frames(4, 3);
+        let all = generate_frames(&config).unwrap();
+        for f in 0..7 {
+            let one = generate_frame(&config, f).unwrap();
+            assert_eq!(one.samples, all[f % 3].samples, "frame {f}");
+        }
+        assert_ne!(all[0].samples, all[1].samples);
+        let single = with_frames(4, 1);
+        let table = generate_frame(&single, 5).unwrap();
+        let response = Response::new(&single).unwrap();
+        let placement = Placement::default_for(&response, 4);
+        let want = response.table_at(&single, &placement.edges, placement.wavelengths.as_deref());
+        assert_eq!(table.samples, want.samples);
+        assert_eq!(generate_frames(&single).unwrap()[0].samples, want.samples);
+        // Both refuse what validation refuses.
+        let bad = with_frames(0, 3);
+        assert!(generate_frame(&bad, 0).is_err());
+        assert!(generate_frames(&bad).is_err());
+    }
+
+    #[test]
+    fn the_per_nanometre_limit_has_a_bin_per_nanometre() {
+        let table = per_nanometre(&with_frames(4, 3)).unwrap();
+        assert_eq!(table.samples.len(), 400);
+        assert_eq!(table.config.samples, 400);
+        assert_eq!(table.config.method.frames(), 1);
+        for (i, s) in table.samples.iter().enumerate() {
+            assert!(close(s.weight, 1.0, 1e-9));
+            let lo = 380.0 + i as f64;
+            assert!((lo..=lo + 1.0).contains(&s.wavelength_nm), "{i}: {s:?}");
+        }
+        assert!(table.sum.max_abs_diff(&Mat3::IDENTITY) < 1e-12);
+        // The basis is the configuration's.
+        let fitted = Config {
+            method: Method::Spectral(Spectral {
+                basis: crate::colour::basis::Basis::Fitted,
+                frames: 1,
+            }),
+            ..Config::spectral(4)
+        };
+        let other = per_nanometre(&fitted).unwrap();
+        assert!(
+            other.samples[200]
+                .matrix
+                .max_abs_diff(&table.samples[200].matrix)
+                > 1e-4
+        );
+    }
+}
