@@ -102,16 +102,20 @@ impl Response {
         let mut cell = 0;
         for k in 1..bins {
             let target = k as f64 / bins as f64 * total;
-            while cell < density.len() && cumulative + density[cell] < target {
-                cumulative += density[cell];
+            // The cell where the running sum reaches the target (there is one: the
+            // target is below the total). Where the sum meets the target exactly at a
+            // cell's end, stopping there or at the next cell's start is the same edge.
+            while let Some(&d) = density.get(cell) {
+                if cumulative + d >= target {
+                    break;
+                }
+                cumulative += d;
                 cell += 1;
             }
             // Interpolate within the cell so edges move continuously with the target.
-            let frac = if cell < density.len() {
-                (target - cumulative) / density[cell]
-            } else {
-                1.0
-            };
+            let frac = density
+                .get(cell)
+                .map_or(1.0, |&d| (target - cumulative) / d);
             let edge = VisibleGrid::RANGE_NM.0 + (cell as f64 + frac.clamp(0.0, 1.0)) * STEP_NM;
             edges.push(edge.max(*edges.last().expect("edges start non-empty")));
         }
@@ -475,6 +479,12 @@ mod tests {
         );
         assert!(close(table.samples[1].wavelength_nm, 500.0, 1e-9));
         // Given wavelengths are kept, with the offset read there.
+        // Cells past the last edge belong to the last bin.
+        let short = r.table(&config, &[380.0, 450.0, 550.0, 700.0]);
+        let white: Xyz = r.white_xyz[1700..].iter().copied().sum();
+        for k in 0..3 {
+            assert!(close(short.samples[2].xyz_weight[k], white.0[k], 1e-12));
+        }
         let placed = r.table_at(
             &config,
             &[380.0, 450.0, 550.0, 780.0],
