@@ -420,4 +420,114 @@ mod tests {
             })
         );
     }
+
+    fn two_frames_of_three() -> Frames {
+        let config = crate::Config {
+            method: crate::Method::Spectral(crate::Spectral {
+                frames: 2,
+                ..crate::Spectral::default()
+            }),
+            ..crate::Config::spectral(3)
+        };
+        crate::generate_frames(&config).unwrap()
+    }
+
+    fn written(frames: &Frames, format: Format, snippet: bool) -> io::Result<String> {
+        let mut out = Vec::new();
+        let options = EmitOptions {
+            snippet,
+            ..EmitOptions::default()
+        };
+        write_buffer_frames(frames, format, options, &mut out)?;
+        Ok(String::from_utf8(out).unwrap())
+    }
+
+    #[test]
+    fn the_data_holds_each_matrix_by_columns_then_the_offsets() {
+        let frames = two_frames_of_three();
+        let bytes = data(&frames);
+        assert_eq!(bytes.len(), 16 * TEXELS_PER_ROW);
+        let floats: Vec<f32> = bytes
+            .chunks_exact(4)
+            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect();
+        let tables = frames.clone().into_tables();
+        for (f, table) in tables.iter().enumerate() {
+            for (n, sample) in table.samples.iter().enumerate() {
+                let i = 3 * f + n;
+                for c in 0..3 {
+                    let texel = &floats[4 * (3 * i + c)..4 * (3 * i + c) + 4];
+                    for r in 0..3 {
+                        assert_eq!(texel[r], sample.matrix.0[r][c] as f32, "K_{i}[{r}][{c}]");
+                    }
+                    assert_eq!(texel[3], 0.0);
+                }
+                // The offsets start at texel 3L = 18, byte 48L.
+                assert_eq!(floats[4 * 18 + i], sample.offset as f32, "offset {i}");
+            }
+        }
+        assert_ne!(floats[4 * 18 + 5], 0.0);
+        assert!(floats[4 * 18 + 6..].iter().all(|&v| v == 0.0));
+    }
+
+    #[test]
+    fn each_language_declares_the_counts_and_reads_the_data() {
+        let frames = two_frames_of_three();
+        let wgsl = written(&frames, Format::Wgsl, false).unwrap();
+        assert!(wgsl.contains("// Buffer form: the numbers are in the table's data"));
+        for line in [
+            "const SPECGEN_FRAMES: u32 = 2;",
+            "const SPECGEN_SAMPLES: u32 = 3;",
+            "const SPECGEN_ENTRIES: u32 = 6;",
+            "storage buffer of at least 52 * 6 bytes",
+            "K: array<mat3x3<f32>, 6>,",
+        ] {
+            assert!(wgsl.contains(line), "{line}");
+        }
+        // Without the snippet, the readers close the output.
+        assert!(
+            wgsl.trim_end()
+                .ends_with("return specgen_table.offsets[i];\n}")
+        );
+        let wgsl = written(&frames, Format::Wgsl, true).unwrap();
+        assert!(wgsl.contains("specgen_offset((frame % SPECGEN_FRAMES) * SPECGEN_SAMPLES + n)"));
+        assert!(wgsl.contains("c += specgen_k(first + n) * seen[n];"));
+        let glsl = written(&frames, Format::Glsl, true).unwrap();
+        for line in [
+            "const int SPECGEN_ENTRIES = 6;",
+            "const int SPECGEN_TEXELS_PER_ROW = 2048;",
+            "float specgenIor(float baseIor, float abbe, highp int frame, highp int n)",
+            "specgenOffset((frame % SPECGEN_FRAMES) * SPECGEN_SAMPLES + n)",
+            "c += specgenK(first + n) * s[n];",
+        ] {
+            assert!(glsl.contains(line), "{line}");
+        }
+        let hlsl = written(&frames, Format::Hlsl, true).unwrap();
+        for line in [
+            "static const int SPECGEN_ENTRIES = 6;",
+            "specgenOffset((frame % SPECGEN_FRAMES) * SPECGEN_SAMPLES + n)",
+            "c += mul(specgenK(first + n), s[n]);",
+        ] {
+            assert!(hlsl.contains(line), "{line}");
+        }
+    }
+
+    #[test]
+    fn a_format_without_a_buffer_form_or_a_table_past_f32_writes_nothing() {
+        let frames = two_frames_of_three();
+        let mut out = Vec::new();
+        let e = write_buffer_frames(&frames, Format::Cpp, EmitOptions::default(), &mut out);
+        let e = e.unwrap_err();
+        assert_eq!(e.kind(), io::ErrorKind::InvalidInput);
+        assert!(
+            e.to_string().contains("cpp format has no buffer form"),
+            "{e}"
+        );
+        let mut tables = frames.into_tables();
+        tables[1].samples[2].offset = f64::NAN;
+        let broken = Frames::new(tables).unwrap();
+        let e = write_buffer_frames(&broken, Format::Wgsl, EmitOptions::default(), &mut out);
+        assert_eq!(e.unwrap_err().kind(), io::ErrorKind::InvalidData);
+        assert!(out.is_empty());
+    }
 }
