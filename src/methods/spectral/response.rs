@@ -479,6 +479,24 @@ mod tests {
         );
         assert!(close(table.samples[1].wavelength_nm, 500.0, 1e-9));
         // Given wavelengths are kept, with the offset read there.
+        // A bin that sees nothing takes the offset at its middle too.
+        let dark = synthetic(
+            |l| {
+                if (600.0..700.0).contains(&l) {
+                    0.0
+                } else {
+                    1.0
+                }
+            },
+            |l| l,
+        );
+        r.sensitivity = dark.sensitivity;
+        let table = r.table(&config, &[380.0, 600.0, 700.0, 780.0]);
+        assert!(
+            close(table.samples[1].offset, 650.0, 1e-9),
+            "{:?}",
+            table.samples[1]
+        );
         // Cells past the last edge belong to the last bin.
         let short = r.table(&config, &[380.0, 450.0, 550.0, 700.0]);
         let white: Xyz = r.white_xyz[1700..].iter().copied().sum();
