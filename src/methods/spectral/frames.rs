@@ -357,7 +357,7 @@ impl<'a> Sequence<'a> {
             Order::Golden => (0.5 + f as f64 * self.alpha[n]).fract(),
             Order::Scrambled => {
                 let seed = hash(n as u32 ^ 0x9e37_79b9);
-                f64::from(owen_scramble(f as u32, seed).reverse_bits()) / 4_294_967_296.0
+                van_der_corput(owen_scramble(f as u32, seed))
             }
         }
     }

@@ -544,6 +544,17 @@ mod tests {
             475.0,
             1e-9
         ));
+        // A cell centred on the upper bound is not the bin's: 1000 cells, not 1001.
+        assert!(close(
+            flat.sensitivity_quantile(400.0, 500.05, 0.5),
+            450.0,
+            1e-9
+        ));
+        assert!(close(
+            flat.sensitivity_quantile(400.05, 500.0, 0.0),
+            400.05,
+            1e-9
+        ));
         // Nothing seen: the middle of the bin.
         let dark = synthetic(|l| if l < 600.0 { 0.0 } else { 1.0 }, |l| l);
         assert!(close(
