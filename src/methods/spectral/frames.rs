@@ -157,8 +157,10 @@ pub fn generate_frame_with(
         return Ok(response.table_at(config, &placement.edges, placement.wavelengths.as_deref()));
     }
     let sequence = Sequence::new(&response, &placement.edges, frames, scheme);
-    let slots: Vec<usize> = (0..config.samples)
-        .map(|n| sequence.slot(n, frame % frames))
+    let slots: Vec<usize> = sequence
+        .all_slots()
+        .iter()
+        .map(|bin| bin[frame % frames])
         .collect();
     Ok(sequence.frame(config, &slots))
 }
@@ -360,17 +362,6 @@ impl<'a> Sequence<'a> {
                 van_der_corput(owen_scramble(f as u32, seed))
             }
         }
-    }
-
-    /// The stratum of bin `n` that frame `f` samples.
-    fn slot(&self, n: usize, f: usize) -> usize {
-        let x = self.order_value(n, f);
-        (0..self.frames)
-            .filter(|&j| {
-                let y = self.order_value(n, j);
-                y < x || (y == x && j < f)
-            })
-            .count()
     }
 
     /// `slots[n][f]`: every frame's stratum of every bin.
@@ -776,13 +767,6 @@ mod tests {
             let all = sequence.all_slots();
             for n in 0..4 {
                 assert_eq!(all[n], want[n], "{order:?} M = {frames}, bin {n}");
-                for f in 0..frames {
-                    assert_eq!(
-                        sequence.slot(n, f),
-                        all[n][f],
-                        "{order:?} bin {n} frame {f}"
-                    );
-                }
             }
         }
         let s = scheme(Strata::Sensitivity, Order::Shared, Correction::Others);

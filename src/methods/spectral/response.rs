@@ -626,5 +626,12 @@ mod tests {
             500.065,
             1e-9
         ));
+        // Two centres equally near: the shorter wavelength.
+        let mut steps = synthetic(|_| 1.0, |_| 0.0);
+        for (i, u) in steps.offset.iter_mut().enumerate() {
+            *u = i as f64;
+        }
+        let between = steps.wavelength_of_offset(500.5, 380.0, 780.0);
+        assert!(close(between, 430.05, 1e-9), "{between}");
     }
 }
