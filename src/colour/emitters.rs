@@ -13,8 +13,9 @@
 //! Many of these lie outside Rec.2020 (the violet-blue LEDs below its blue-red
 //! edge, the cyan ones beyond its blue-green edge). Each is clipped into the
 //! gamut the way a physical source gets there: mixed with the least D65 white
-//! that makes every Rec.2020 channel at least [`MARGIN`] of the largest, which
-//! moves its chromaticity straight towards white. Each is then scaled so its
+//! that lifts every Rec.2020 channel to at least [`MARGIN`] of the source's
+//! largest channel before the mixing, which moves its chromaticity straight
+//! towards white. Each is then scaled so its
 //! largest Rec.2020 channel is 1, as bright as the white it sits next to in a
 //! scene.
 //!
@@ -98,5 +99,54 @@ mod tests {
             }
         }
         assert!(outside_srgb >= 30, "{outside_srgb} outside sRGB");
+    }
+
+    #[test]
+    fn each_source_is_its_gaussian_plus_the_least_white_then_scaled() {
+        // r = s·(g/D65 + t): s and t from the peak (g = 1) and from 100 nm past
+        // it, then g = ½ checked at half the FWHM on either side.
+        let colorimetry = Colorimetry::new(Cmf::Cie1931);
+        let rec2020 = ColourSpace::Rec2020.matrices();
+        let white = rec2020.rgb_of(colorimetry.xyz(&[1.0; VisibleGrid::LEN])).0;
+        let at = |l: f64| (l - VisibleGrid::wavelength(0)).round() as usize;
+        let mut clipped = 0;
+        for ((name, r), (_, peak, fwhm)) in wide_gamut().iter().zip(sources()) {
+            let far = if peak < 580.0 {
+                peak + 100.0
+            } else {
+                peak - 100.0
+            };
+            let g_far =
+                (-0.5 * (100.0 / (fwhm / (8.0 * std::f64::consts::LN_2).sqrt())).powi(2)).exp();
+            let (a, b) = (1.0 / d65(peak), g_far / d65(far));
+            let s = (r[at(peak)] - r[at(far)]) / (a - b);
+            let t = r[at(peak)] / s - a;
+            for l in [peak - fwhm / 2.0, peak + fwhm / 2.0] {
+                let want = s * (0.5 / d65(l) + t);
+                assert!(
+                    (r[at(l)] - want).abs() < 1e-9 * r[at(peak)],
+                    "{name} at {l}"
+                );
+            }
+            // Before the white and the scale, the source's own colour c₀; the white
+            // lifts its smallest channel to the margin of c₀'s largest.
+            let c = rec2020.rgb_of(colorimetry.xyz(r)).0;
+            let c0: Vec<f64> = (0..3).map(|k| c[k] / s - t * white[k]).collect();
+            let floor = MARGIN * c0.iter().copied().fold(f64::MIN, f64::max);
+            let lifted = (0..3)
+                .map(|k| c0[k] + t * white[k])
+                .fold(f64::MAX, f64::min);
+            assert!(t > -1e-12, "{name}: {t}");
+            if t > 1e-12 {
+                assert!(
+                    (lifted - floor).abs() < 1e-9 * floor,
+                    "{name}: {lifted} {floor}"
+                );
+                clipped += 1;
+            } else {
+                assert!(c0.iter().all(|&v| v >= floor), "{name}: {c0:?}");
+            }
+        }
+        assert!(clipped >= 10, "{clipped} clipped");
     }
 }

@@ -528,12 +528,13 @@ impl<'a> Sequence<'a> {
 const GOLDEN: f64 = 0.618_033_988_749_894_8;
 
 /// Roberts' generators of the R_d sequence, d = `dims`: α_n = φ_d^−(n+1), φ_d the
-/// positive root of x^(d+1) = x + 1.
+/// positive root of x^(d+1) = x + 1, found as Roberts does by the fixed point
+/// φ ← (1 + φ)^(1/(d+1)) (from 2 the map contracts by at least 1/(2φ) < 0.31 a
+/// step, so 64 steps reach it to the last bit).
 fn golden_generators(dims: usize) -> Vec<f64> {
-    let d = dims as i32;
     let mut phi: f64 = 2.0;
     for _ in 0..64 {
-        phi -= (phi.powi(d + 1) - phi - 1.0) / ((d + 1) as f64 * phi.powi(d) - 1.0);
+        phi = (1.0 + phi).powf(1.0 / (dims + 1) as f64);
     }
     (0..dims)
         .map(|n| phi.powi(-(n as i32 + 1)).fract())
