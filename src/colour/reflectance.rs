@@ -128,6 +128,13 @@ mod tests {
         assert_eq!(r.at(1e9), 0.8);
         assert!(r.at(f64::NAN).is_nan());
         assert_eq!(r.range_nm(), (400.0, 420.0));
-        assert_eq!(r.resample(400.0, 420.0, 5.0).len(), 5);
+        let resampled = r.resample(400.0, 420.0, 5.0);
+        let want = [0.2, 0.3, 0.4, 0.6, 0.8];
+        assert_eq!(resampled.len(), want.len());
+        for (got, want) in resampled.iter().zip(want) {
+            assert!((got - want).abs() < 1e-15, "{resampled:?}");
+        }
+        // The last wavelength is kept when rounding puts it a hair past the end.
+        assert_eq!(r.resample(400.0, 420.0, 20.0 / 3.0).len(), 4);
     }
 }
