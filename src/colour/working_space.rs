@@ -470,4 +470,80 @@ mod tests {
         };
         assert_eq!(outside.check(), Err(PrimariesProblem::WhiteOutside));
     }
+
+    #[test]
+    fn the_aces_primaries_give_the_published_matrices() {
+        // SMPTE ST 2065-1 (AP0) and Academy S-2014-004 (AP1): RGB → XYZ, to the
+        // ten decimals the documents print.
+        let ap0 = Mat3([
+            [0.952_552_395_9, 0.0, 0.000_093_678_6],
+            [0.343_966_449_8, 0.728_166_096_6, -0.072_132_546_4],
+            [0.0, 0.0, 1.008_825_184_4],
+        ]);
+        let ap1 = Mat3([
+            [0.662_454_181_1, 0.134_004_206_5, 0.156_187_687_0],
+            [0.272_228_716_8, 0.674_081_765_8, 0.053_689_517_4],
+            [-0.005_574_649_5, 0.004_060_733_5, 1.010_339_100_3],
+        ]);
+        let npm0 = ColourSpace::Aces2065_1.primaries().npm();
+        let npm1 = ColourSpace::AcesCg.primaries().npm();
+        assert!(npm0.max_abs_diff(&ap0) < 1e-9, "{npm0:?}");
+        assert!(npm1.max_abs_diff(&ap1) < 1e-9, "{npm1:?}");
+    }
+
+    #[test]
+    fn a_space_with_another_white_maps_d65_white_to_its_own() {
+        // XYZ is D65-relative: Bradford to the ACES white, then the space's inverse
+        // NPM, takes D65's white to (1, 1, 1).
+        let d65 = xy_to_xyz(D65_XY).0;
+        for space in [ColourSpace::AcesCg, ColourSpace::Aces2065_1] {
+            let white = space.matrices().xyz_to_rgb.apply(d65);
+            for v in white {
+                assert!((v - 1.0).abs() < 1e-12, "{space:?}: {white:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_conversions_from_and_to_srgb_are_inverses_and_the_published_ones() {
+        // ITU-R BT.2087-0: linear Rec.2020 → linear sRGB (BT.709), four decimals.
+        let bt2087 = Mat3([
+            [1.6605, -0.5876, -0.0728],
+            [-0.1246, 1.1329, -0.0083],
+            [-0.0182, -0.1006, 1.1187],
+        ]);
+        let m = ColourSpace::Rec2020.matrices();
+        assert!(
+            m.rgb_to_srgb.max_abs_diff(&bt2087) < 1e-3,
+            "{:?}",
+            m.rgb_to_srgb
+        );
+        for space in ColourSpace::NAMED {
+            let m = space.matrices();
+            let round = m.rgb_to_srgb * m.srgb_to_rgb;
+            assert!(round.max_abs_diff(&Mat3::IDENTITY) < 1e-12, "{space:?}");
+        }
+    }
+
+    #[test]
+    fn a_white_outside_or_without_luminance_is_the_whites_problem() {
+        let with_white = |white: [f64; 2]| {
+            ColourSpace::Custom(Primaries {
+                rgb: [[0.64, 0.33], [0.30, 0.60], [0.15, 0.06]],
+                white,
+            })
+        };
+        for white in [[0.9, 0.05], [0.3, 0.0]] {
+            let e = with_white(white).validate().unwrap_err();
+            assert_eq!(e.setting(), Setting::White, "{white:?}: {e}");
+        }
+        let collinear = ColourSpace::Custom(Primaries {
+            rgb: [[0.1, 0.1], [0.2, 0.2], [0.3, 0.3]],
+            white: D65_XY,
+        });
+        assert_eq!(
+            collinear.validate().unwrap_err().setting(),
+            Setting::Primaries
+        );
+    }
 }
