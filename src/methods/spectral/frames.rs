@@ -529,8 +529,8 @@ const GOLDEN: f64 = 0.618_033_988_749_894_8;
 
 /// Roberts' generators of the R_d sequence, d = `dims`: α_n = φ_d^−(n+1), φ_d the
 /// positive root of x^(d+1) = x + 1, found as Roberts does by the fixed point
-/// φ ← (1 + φ)^(1/(d+1)) (from 2 the map contracts by at least 1/(2φ) < 0.31 a
-/// step, so 64 steps reach it to the last bit).
+/// φ ← (1 + φ)^(1/(d+1)) (the map's slope is below 0.31 from 2 down to the root,
+/// so 64 steps reach it to the last bit).
 fn golden_generators(dims: usize) -> Vec<f64> {
     let mut phi: f64 = 2.0;
     for _ in 0..64 {
@@ -594,13 +594,11 @@ mod tests {
         }
     }
 
-    /// The response and default bins of N = 4, and its sequence of `frames`.
-    fn fixture(frames: usize, scheme: FrameScheme) -> (Config, Response, Vec<f64>) {
-        let config = with_frames(4, frames);
-        let response = Response::new(&config).unwrap();
+    /// The response and default bins of N = 4 with `frames` frames.
+    fn fixture(frames: usize) -> (Response, Vec<f64>) {
+        let response = Response::new(&with_frames(4, frames)).unwrap();
         let edges = Placement::default_for(&response, 4).edges;
-        let _ = Sequence::new(&response, &edges, frames, scheme);
-        (config, response, edges)
+        (response, edges)
     }
 
     #[test]
@@ -763,7 +761,7 @@ mod tests {
         ];
         for (order, frames, want) in cases {
             let s = scheme(Strata::Sensitivity, order, Correction::Others);
-            let (_, response, edges) = fixture(frames, s);
+            let (response, edges) = fixture(frames);
             let sequence = Sequence::new(&response, &edges, frames, s);
             let all = sequence.all_slots();
             for n in 0..4 {
@@ -771,7 +769,7 @@ mod tests {
             }
         }
         let s = scheme(Strata::Sensitivity, Order::Shared, Correction::Others);
-        let (_, response, edges) = fixture(8, s);
+        let (response, edges) = fixture(8);
         let sequence = Sequence::new(&response, &edges, 8, s);
         assert_eq!(sequence.all_slots()[0], [0, 4, 2, 6, 1, 5, 3, 7]);
     }
@@ -781,7 +779,7 @@ mod tests {
         let frames = 5;
         for strata in Strata::ALL {
             let s = scheme(strata, Order::Golden, Correction::Others);
-            let (_, response, edges) = fixture(frames, s);
+            let (response, edges) = fixture(frames);
             let sequence = Sequence::new(&response, &edges, frames, s);
             let (alpha, beta) = exponents_for(4 * frames);
             let density = response.placement_density(alpha, beta);
@@ -821,7 +819,7 @@ mod tests {
         }
         // Equal-sensitivity bounds are the bin's sensitivity quantiles (to a cell).
         let s = FrameScheme::DEFAULT;
-        let (_, response, edges) = fixture(frames, s);
+        let (response, edges) = fixture(frames);
         let sequence = Sequence::new(&response, &edges, frames, s);
         for j in 1..frames {
             let (t, _) = sequence.stratum(2, j);
@@ -854,7 +852,7 @@ mod tests {
 
     #[test]
     fn each_correction_makes_a_frame_sum_to_the_identity_as_designed() {
-        let (_, response, edges) = fixture(4, FrameScheme::DEFAULT);
+        let (response, edges) = fixture(4);
         // Frame matrices equal to the bins' but for a residual d in bin 1.
         let d = Mat3([
             [0.01, -0.02, 0.003],
@@ -919,7 +917,7 @@ mod tests {
 
     #[test]
     fn the_bins_share_the_sensitivity_and_their_matrices_sum_to_the_identity() {
-        let (_, response, edges) = fixture(4, FrameScheme::DEFAULT);
+        let (response, edges) = fixture(4);
         let sequence = Sequence::new(&response, &edges, 4, FrameScheme::DEFAULT);
         let total: f64 = sequence.share.iter().sum();
         assert!(close(total, 1.0, 1e-12));
