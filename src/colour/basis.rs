@@ -154,8 +154,22 @@ impl GamutBands {
         [rise_r, rise_g - rise_r, 1.0 - rise_g]
     }
 
-    /// The bands fitted to `space`'s primaries (see [`GamutBands`]).
+    /// The bands fitted to `space`'s primaries (see [`GamutBands`]). A named
+    /// space's fit is kept for the life of the process: the search integrates
+    /// a few thousand candidate bands, and every table, eval and preview of that
+    /// space and basis asks for it again.
     pub fn fit(space: &ColourSpace) -> GamutBands {
+        static NAMED: [OnceLock<GamutBands>; ColourSpace::NAMED.len()] =
+            [const { OnceLock::new() }; ColourSpace::NAMED.len()];
+        match ColourSpace::NAMED.iter().position(|named| named == space) {
+            Some(i) => *NAMED[i].get_or_init(|| Self::search(space)),
+            None => Self::search(space),
+        }
+    }
+
+    /// The least-miss edges for `space`, by a coarse grid search refined three
+    /// times around its best point.
+    fn search(space: &ColourSpace) -> GamutBands {
         let colorimetry = Colorimetry::new(Cmf::Cie1931);
         let matrices = space.matrices();
         let cost = |bg: f64, gr: f64| {
@@ -495,6 +509,16 @@ mod tests {
         };
         for space in [ColourSpace::Srgb, ColourSpace::Rec2020] {
             let fit = GamutBands::fit(&space);
+            // A named space's kept fit is the one its primaries give afresh
+            // (sRGB's matrices are the reference tool's rounded ones, not its
+            // primaries' own).
+            assert_eq!(GamutBands::fit(&space), fit);
+            if space == ColourSpace::Rec2020 {
+                assert_eq!(
+                    GamutBands::fit(&ColourSpace::Custom(space.primaries())),
+                    fit
+                );
+            }
             let best = miss(&space, fit.blue_green_nm, fit.green_red_nm);
             for step in [0.005, 0.05, 1.0, 10.0] {
                 for (dbg, dgr) in [(step, 0.0), (-step, 0.0), (0.0, step), (0.0, -step)] {
