@@ -149,9 +149,16 @@ impl GamutBands {
         if !(lo..=hi).contains(&lambda_nm) {
             return [0.0; 3];
         }
-        let sigma = |edge: f64| 1.0 / (1.0 + (-(lambda_nm - edge) / Self::WIDTH_NM).exp());
-        let (rise_g, rise_r) = (sigma(self.blue_green_nm), sigma(self.green_red_nm));
+        let (rise_g, rise_r) = (
+            Self::rise(lambda_nm, self.blue_green_nm),
+            Self::rise(lambda_nm, self.green_red_nm),
+        );
         [rise_r, rise_g - rise_r, 1.0 - rise_g]
+    }
+
+    /// σ((λ − edge)/w): 0 well below the edge, ½ on it, 1 well above.
+    fn rise(lambda_nm: f64, edge_nm: f64) -> f64 {
+        1.0 / (1.0 + (-(lambda_nm - edge_nm) / Self::WIDTH_NM).exp())
     }
 
     /// The bands fitted to `space`'s primaries (see [`GamutBands`]). A named
@@ -169,22 +176,31 @@ impl GamutBands {
 
     /// The least-miss edges for `space`, by a coarse grid search refined three
     /// times around its best point.
+    ///
+    /// Every band is a difference of rises (b_r = σ_gr, b_g = σ_bg − σ_gr,
+    /// b_b = 1 − σ_bg), so each band's XYZ is one of R(e) = Σ w(λ)·σ((λ − e)/w)
+    /// at the two edges, or the total: a grid of n × n edge pairs integrates
+    /// 2n rises rather than n² band sets.
     fn search(space: &ColourSpace) -> GamutBands {
         let colorimetry = Colorimetry::new(Cmf::Cie1931);
         let matrices = space.matrices();
-        let cost = |bg: f64, gr: f64| {
-            let bands = GamutBands {
-                blue_green_nm: bg,
-                green_red_nm: gr,
-            };
-            // The XYZ of each band read as a reflectance.
-            let mut xyz = [Xyz::default(); 3];
-            for (i, &w) in colorimetry.weights.iter().enumerate() {
-                let b = bands.at(VisibleGrid::wavelength(i));
-                for (band, share) in xyz.iter_mut().zip(b) {
-                    *band += w * share;
-                }
-            }
+        let (lo, hi) = VisibleGrid::RANGE_NM;
+        let seen: Vec<(f64, Xyz)> = colorimetry
+            .weights
+            .iter()
+            .enumerate()
+            .map(|(i, &w)| (VisibleGrid::wavelength(i), w))
+            .filter(|(lambda, _)| (lo..=hi).contains(lambda))
+            .collect();
+        let total: Xyz = seen.iter().map(|&(_, w)| w).sum();
+        let rise = |edge: f64| -> Xyz {
+            seen.iter()
+                .map(|&(lambda, w)| w * Self::rise(lambda, edge))
+                .sum()
+        };
+        // Σ_k ‖RGB(b_k) − e_k‖² from the rises at the two edges.
+        let cost = |rise_bg: Xyz, rise_gr: Xyz| {
+            let xyz = [rise_gr, rise_bg - rise_gr, total - rise_bg];
             (0..3)
                 .map(|k| {
                     let rgb = matrices.rgb_of(xyz[k]).0;
@@ -198,15 +214,20 @@ impl GamutBands {
         let mut best = (f64::INFINITY, 480.0, 580.0);
         let search = |centre: (f64, f64), half: f64, step: f64, best: &mut (f64, f64, f64)| {
             let steps = (2.0 * half / step).round() as i32;
-            for i in 0..=steps {
-                for j in 0..=steps {
-                    let bg = centre.0 - half + i as f64 * step;
-                    let gr = centre.1 - half + j as f64 * step;
+            let edges = |centre: f64| -> Vec<(f64, Xyz)> {
+                (0..=steps)
+                    .map(|i| centre - half + f64::from(i) * step)
+                    .map(|edge| (edge, rise(edge)))
+                    .collect()
+            };
+            let greens_reds = edges(centre.1);
+            for (bg, rise_bg) in edges(centre.0) {
+                for &(gr, rise_gr) in &greens_reds {
                     // Crossed edges would make the green band negative.
                     if gr <= bg {
                         continue;
                     }
-                    let c = cost(bg, gr);
+                    let c = cost(rise_bg, rise_gr);
                     if c < best.0 {
                         *best = (c, bg, gr);
                     }
