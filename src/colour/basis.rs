@@ -509,6 +509,25 @@ mod tests {
     }
 
     #[test]
+    fn each_named_space_keeps_its_own_fit() {
+        for space in ColourSpace::NAMED {
+            let fresh = GamutBands::search(&space);
+            assert_eq!(GamutBands::fit(&space), fresh, "{space:?}");
+            assert_eq!(GamutBands::fit(&space), fresh, "{space:?}");
+        }
+        // A custom space is fitted afresh; with Rec.2020's primaries it is
+        // Rec.2020 (sRGB's matrices are the reference tool's rounded ones, not
+        // its primaries' own).
+        let custom = ColourSpace::Custom(ColourSpace::Rec2020.primaries());
+        assert_eq!(
+            GamutBands::fit(&custom),
+            GamutBands::fit(&ColourSpace::Rec2020)
+        );
+        let fits: Vec<GamutBands> = ColourSpace::NAMED.iter().map(GamutBands::fit).collect();
+        assert!(fits.windows(2).all(|w| w[0] != w[1]), "{fits:?}");
+    }
+
+    #[test]
     fn gamut_bands_are_fitted_to_the_least_miss_of_the_unit_vectors() {
         // Σ_k ‖RGB(b_k) − e_k‖², each band integrated as a reflectance at 1 nm.
         let colorimetry = Colorimetry::new(Cmf::Cie1931);
@@ -530,16 +549,6 @@ mod tests {
         };
         for space in [ColourSpace::Srgb, ColourSpace::Rec2020] {
             let fit = GamutBands::fit(&space);
-            // A named space's kept fit is the one its primaries give afresh
-            // (sRGB's matrices are the reference tool's rounded ones, not its
-            // primaries' own).
-            assert_eq!(GamutBands::fit(&space), fit);
-            if space == ColourSpace::Rec2020 {
-                assert_eq!(
-                    GamutBands::fit(&ColourSpace::Custom(space.primaries())),
-                    fit
-                );
-            }
             let best = miss(&space, fit.blue_green_nm, fit.green_red_nm);
             for step in [0.005, 0.05, 1.0, 10.0] {
                 for (dbg, dgr) in [(step, 0.0), (-step, 0.0), (0.0, step), (0.0, -step)] {
