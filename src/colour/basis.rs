@@ -193,7 +193,7 @@ impl GamutBands {
             .filter(|(lambda, _)| (lo..=hi).contains(lambda))
             .collect();
         let total: Xyz = seen.iter().map(|&(_, w)| w).sum();
-        let rise = |edge: f64| -> Xyz {
+        let rise_xyz = |edge: f64| -> Xyz {
             seen.iter()
                 .map(|&(lambda, w)| w * Self::rise(lambda, edge))
                 .sum()
@@ -212,12 +212,12 @@ impl GamutBands {
         };
         // A coarse grid, then finer ones around the best point.
         let mut best = (f64::INFINITY, 480.0, 580.0);
-        let search = |centre: (f64, f64), half: f64, step: f64, best: &mut (f64, f64, f64)| {
+        let grid = |centre: (f64, f64), half: f64, step: f64, best: &mut (f64, f64, f64)| {
             let steps = (2.0 * half / step).round() as i32;
             let edges = |centre: f64| -> Vec<(f64, Xyz)> {
                 (0..=steps)
                     .map(|i| centre - half + f64::from(i) * step)
-                    .map(|edge| (edge, rise(edge)))
+                    .map(|edge| (edge, rise_xyz(edge)))
                     .collect()
             };
             let greens_reds = edges(centre.1);
@@ -234,10 +234,10 @@ impl GamutBands {
                 }
             }
         };
-        search((500.0, 580.0), 100.0, 4.0, &mut best);
+        grid((500.0, 580.0), 100.0, 4.0, &mut best);
         for (half, step) in [(4.0, 0.5), (0.5, 0.05), (0.05, 0.005)] {
             let centre = (best.1, best.2);
-            search(centre, half, step, &mut best);
+            grid(centre, half, step, &mut best);
         }
         GamutBands {
             blue_green_nm: best.1,
