@@ -2,7 +2,6 @@
 //! `cargo bench --bench preview`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use specgen::experimental::colour::VisibleGrid;
 use specgen::judge::preview::{self, Picture};
 use specgen::judge::scene::medium_offsets;
 use specgen::judge::truth::Observer;
@@ -20,7 +19,9 @@ fn truth(c: &mut Criterion) {
     let (w, h) = preview::DEFAULT_SIZE;
     for spread in [8.0, preview::DEFAULT_SPREAD_PX] {
         let picture = Picture::glass(w, h, spread);
-        group.throughput(Throughput::Elements((w * h * VisibleGrid::LEN) as u64));
+        group.throughput(Throughput::Elements(
+            (w * h * observer.weights.len()) as u64,
+        ));
         group.bench_function(format!("glass {w}x{h}, spread 0-{spread} px"), |b| {
             b.iter(|| preview::truth(black_box(&picture), &observer, &u, &|_| {}))
         });

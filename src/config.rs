@@ -11,19 +11,16 @@ use crate::sampling::{Mode, WavelengthRange};
 use serde::Serialize;
 
 /// Fewest samples a table can have.
-pub const MIN_SAMPLES: usize = 3;
+pub(crate) const MIN_SAMPLES: usize = 3;
 /// Most samples a table can have (a shader loop of more is no longer real-time).
-pub const MAX_SAMPLES: usize = 1024;
+pub(crate) const MAX_SAMPLES: usize = 1024;
 /// Most frames a temporal sequence can have.
-pub const MAX_FRAMES: usize = 1024;
+pub(crate) const MAX_FRAMES: usize = 1024;
 /// Shortest wavelength bound accepted, nm (far ultraviolet; below it the
 /// dispersion models leave any physical meaning and their offsets overflow).
-pub const MIN_WAVELENGTH_NM: f64 = 1.0;
+pub(crate) const MIN_WAVELENGTH_NM: f64 = 1.0;
 /// Longest wavelength bound accepted, nm (0.1 mm, far infrared).
-pub const MAX_WAVELENGTH_NM: f64 = 100_000.0;
-/// Every catalogued formula is checked smooth and monotonic over this range,
-/// so a material holds over it as well as over its published range.
-pub(crate) const MATERIAL_CHECKED_NM: (f64, f64) = (380.0, 780.0);
+pub(crate) const MAX_WAVELENGTH_NM: f64 = 100_000.0;
 
 /// Which spectral lines the base IOR and the Abbe number refer to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -181,7 +178,7 @@ impl Config {
         }
         let uses_range = diagonal.mode.uses_range();
         if let (true, Some(material)) = (uses_range, self.material) {
-            let (valid_min, valid_max) = material_range(material);
+            let (valid_min, valid_max) = material.accepted_nm();
             if min_nm < valid_min || max_nm > valid_max {
                 return Err(Error::MaterialRange {
                     material: material.name,
@@ -217,15 +214,6 @@ impl Config {
             None => self.dispersion.offset(lambda_nm, &lines),
         }
     }
-}
-
-/// The wavelengths over which `material`'s formula is used: its published
-/// range joined with `MATERIAL_CHECKED_NM`.
-pub fn material_range(material: &Material) -> (f64, f64) {
-    (
-        material.valid_nm.0.min(MATERIAL_CHECKED_NM.0),
-        material.valid_nm.1.max(MATERIAL_CHECKED_NM.1),
-    )
 }
 
 #[cfg(test)]
@@ -385,13 +373,13 @@ mod tests {
         // Sultanova et al. publish polycarbonate for 436.8-1052 nm, SCHOTT N-BK7
         // for 300-2500 nm and Peter's diamond for 226-644 nm.
         let pc = Material::find("polycarbonate").unwrap();
-        assert_eq!(material_range(pc), (380.0, 1052.0));
+        assert_eq!(pc.accepted_nm(), (380.0, 1052.0));
         assert_eq!(
-            material_range(Material::find("N-BK7").unwrap()),
+            Material::find("N-BK7").unwrap().accepted_nm(),
             (300.0, 2500.0)
         );
         assert_eq!(
-            material_range(Material::find("diamond").unwrap()),
+            Material::find("diamond").unwrap().accepted_nm(),
             (226.0, 780.0)
         );
         let with_pc = |min, max| Config {

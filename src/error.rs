@@ -108,8 +108,8 @@ pub enum Error {
         /// The requested count.
         got: usize,
     },
-    /// A wavelength bound is NaN, infinite or outside
-    /// [`MIN_WAVELENGTH_NM`](crate::MIN_WAVELENGTH_NM)..=[`MAX_WAVELENGTH_NM`](crate::MAX_WAVELENGTH_NM).
+    /// A wavelength bound is NaN, infinite or outside the accepted
+    /// `lowest..=highest` (1 nm to 0.1 mm).
     #[error(
         "a wavelength must be a number of nanometres from {} to {}, got {}",
         Num(*lowest),

@@ -147,7 +147,7 @@ impl Interleave {
     }
 
     /// The offset of pixel (x, y).
-    pub fn offset(&self, x: usize, y: usize) -> usize {
+    pub(crate) fn offset(&self, x: usize, y: usize) -> usize {
         self.offsets[(y % self.height) * self.width + x % self.width] as usize
     }
 

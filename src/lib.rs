@@ -35,7 +35,7 @@
 //! };
 //! assert_eq!(config.method.kind(), MethodKind::Spectral);
 //! let frames = specgen::generate_frames(&config)?;
-//! let table = frames.first();
+//! let table = &frames[0];
 //! assert_eq!(table.samples.len(), 8);
 //! // Σ K_n = I: an undispersed white stays white.
 //! assert!(table.sum.max_abs_diff(&specgen::Mat3::IDENTITY) < 1e-12);
@@ -120,10 +120,7 @@ pub use colour::matrix::Mat3;
 pub use colour::observer::Cmf;
 pub use colour::value::{Lab, Rgb, Xyz};
 pub use colour::working_space::{ColourSpace, Primaries, SpaceMatrices};
-pub use config::{
-    Config, MAX_FRAMES, MAX_SAMPLES, MAX_WAVELENGTH_NM, MIN_SAMPLES, MIN_WAVELENGTH_NM,
-    ReferenceLine,
-};
+pub use config::{Config, ReferenceLine};
 pub use error::{Error, PictureError, PrimariesProblem, Setting};
 pub use methods::{Diagonal, Method, MethodKind, Spectral};
 pub use optics::dispersion::{DispersionModel, ReferenceLines};

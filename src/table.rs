@@ -51,16 +51,6 @@ impl Frames {
         &self.1
     }
 
-    /// The first frame (the only one when the sequence has one).
-    pub fn first(&self) -> &Table {
-        &self.0[0]
-    }
-
-    /// The configuration the sequence was built from.
-    pub fn config(&self) -> &Config {
-        &self.0[0].config
-    }
-
     /// Samples per frame, N.
     pub fn samples_per_frame(&self) -> usize {
         self.0[0].samples.len()
@@ -217,10 +207,10 @@ mod tests {
         let (config, frames) = two_frames();
         assert_eq!(frames.len(), 2);
         assert_eq!(frames.samples_per_frame(), 6);
-        assert_eq!(frames.config(), &config);
+        assert_eq!(frames[1].config, config);
         assert_eq!((&frames).into_iter().count(), 2);
         assert!(frames.iter().all(|t| t.samples.len() == 6));
-        assert_eq!(frames.first(), &frames[0]);
+        assert_eq!(frames.first(), Some(&frames[0]));
         let tables = frames.into_tables();
         assert_eq!(tables.len(), 2);
         assert_ne!(tables[0], tables[1], "each frame has its own bins");

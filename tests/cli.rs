@@ -213,8 +213,8 @@ fn json_carries_the_same_numbers_as_text() {
     }
     // Σ W_n = (1, 1, 1), so Σ K_n is the product of the two published sRGB
     // matrices, which misses the identity by their rounding (about 1.9e-7).
-    let product =
-        specgen::experimental::colour::XYZ_TO_SRGB * specgen::experimental::colour::SRGB_TO_XYZ;
+    let srgb = specgen::ColourSpace::Srgb.matrices();
+    let product = srgb.xyz_to_rgb * srgb.rgb_to_xyz;
     let sum = &json["sum"];
     for r in 0..3 {
         for c in 0..3 {

@@ -4,13 +4,12 @@
 mod common;
 
 use common::{refused, specgen};
+use specgen::Basis;
 use specgen::Choice;
 use specgen::emit::{EmitOptions, Format, emit_frames};
-use specgen::experimental::colour::{bradford, xy_to_xyz};
 use specgen::judge::eval::{self, EvalOptions};
 use specgen::judge::scene::SceneSet;
-use specgen::{Basis, experimental::colour::GamutBands};
-use specgen::{ColourSpace, Primaries, Xyz};
+use specgen::{ColourSpace, Primaries};
 use specgen::{Config, Diagonal, Mat3, Method, Mode, Spectral, WavelengthRange};
 
 const ALL_SPACES: [ColourSpace; 5] = ColourSpace::NAMED;
@@ -67,40 +66,6 @@ fn normalised_primary_matrices_match_the_published_ones() {
         (rec2020 * REC2020_TO_XYZ).max_abs_diff(&Mat3::IDENTITY) < 1e-14,
         "{rec2020:?}"
     );
-}
-
-#[test]
-fn bradford_matches_published_matrices() {
-    // Lindbloom, "Chromatic Adaptation": Bradford D65 → D50 for his whites.
-    let d65 = Xyz([0.95047, 1.0, 1.08883]);
-    let d50 = Xyz([0.96422, 1.0, 0.82521]);
-    let published = Mat3([
-        [1.0478112, 0.0228866, -0.0501270],
-        [0.0295424, 0.9904844, -0.0170491],
-        [-0.0092345, 0.0150436, 0.7521316],
-    ]);
-    assert!(bradford(d65, d50).max_abs_diff(&published) < 1e-7);
-    // Linear sRGB → ACEScg with Bradford from D65 to the ACES white, as
-    // OpenColorIO's ACES 1.x configurations and colour-science publish it.
-    let srgb_to_acescg = Mat3([
-        [0.6130974024, 0.3395231462, 0.0473794514],
-        [0.0701937225, 0.9163538791, 0.0134523985],
-        [0.0206155929, 0.1095697729, 0.8698146342],
-    ]);
-    let srgb_npm = ColourSpace::Srgb.primaries().npm();
-    let ours = ColourSpace::AcesCg.matrices().xyz_to_rgb * srgb_npm;
-    assert!(ours.max_abs_diff(&srgb_to_acescg) < 1e-9, "{ours:?}");
-    // D65 white becomes RGB (1, 1, 1) in the ACES spaces.
-    for space in [ColourSpace::AcesCg, ColourSpace::Aces2065_1, custom()] {
-        let w = space
-            .matrices()
-            .xyz_to_rgb
-            .apply(xy_to_xyz([0.3127, 0.3290]).0);
-        assert!(
-            w.iter().all(|v| (v - 1.0).abs() < 1e-12),
-            "{space:?}: {w:?}"
-        );
-    }
 }
 
 fn diagonal_configs(space: ColourSpace) -> Vec<Config> {
@@ -227,41 +192,6 @@ fn both_methods_conjugate_the_srgb_operator() {
             assert!(s2.matrix.max_abs_diff(&(a * s.matrix * a_inv)) < 1e-5);
         }
     }
-}
-
-#[test]
-fn gamut_bands_are_a_smooth_non_negative_partition_of_unity() {
-    for space in every_space() {
-        let bands = GamutBands::fit(&space);
-        assert!(
-            430.0 < bands.blue_green_nm && bands.blue_green_nm < bands.green_red_nm,
-            "{bands:?}"
-        );
-        assert!(bands.green_red_nm < 650.0, "{bands:?}");
-        let basis = Basis::Gamut.in_space(&space);
-        for l in (380..=780).map(f64::from) {
-            let b = basis.at(l);
-            assert!(b.iter().all(|v| (0.0..=1.0).contains(v)), "{l}: {b:?}");
-            assert!((b.iter().sum::<f64>() - 1.0).abs() < 1e-12);
-        }
-    }
-    // Each band's colour comes closer to its unit vector in Rec.2020 than the
-    // sRGB fit's bands do there.
-    let miss = |fit_for: ColourSpace| {
-        let bands = GamutBands::fit(&fit_for);
-        let observer = specgen::experimental::colour::Colorimetry::new(specgen::Cmf::Cie1931);
-        let to_rgb = ColourSpace::Rec2020.matrices().xyz_to_rgb;
-        (0..3)
-            .map(|k| {
-                let r: Vec<f64> = (380..=780).map(|l| bands.at(f64::from(l))[k]).collect();
-                let c = to_rgb.apply(observer.xyz(&r).0);
-                (0..3)
-                    .map(|j| (c[j] - f64::from(u8::from(j == k))).powi(2))
-                    .sum::<f64>()
-            })
-            .sum::<f64>()
-    };
-    assert!(miss(ColourSpace::Rec2020) < miss(ColourSpace::Srgb));
 }
 
 #[test]

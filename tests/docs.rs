@@ -383,3 +383,43 @@ fn the_architecture_tree_is_the_tree() {
     assert!(count > 40, "only {count} entries read");
     assert!(problems.is_empty(), "the tree names: {problems:#?}");
 }
+
+// --- The public API's size ----------------------------------------------------
+
+/// The `pub` declarations of the library's own files, outside `judge/`, `cli/` and
+/// the binary: lines that start (after indentation) with `pub fn`, `pub struct`,
+/// `pub enum`, `pub const`, `pub static`, `pub type`, `pub trait`, `pub mod` or
+/// `pub use`, as the architecture guide counts them with grep.
+fn public_declarations() -> usize {
+    let mut files = Vec::new();
+    all_files(&root().join("src"), &mut files);
+    let skipped = ["judge", "cli", "bin"].map(|d| root().join("src").join(d));
+    let kinds = [
+        "fn", "struct", "enum", "const", "static", "type", "trait", "mod", "use",
+    ];
+    files
+        .iter()
+        .filter(|f| f.extension().is_some_and(|e| e == "rs"))
+        .filter(|f| !skipped.iter().any(|d| f.starts_with(d)))
+        .flat_map(|f| read(f).lines().map(str::to_string).collect::<Vec<_>>())
+        .filter(|line| {
+            let words: Vec<&str> = line.trim_start().splitn(3, ' ').collect();
+            words.len() >= 2 && words[0] == "pub" && kinds.iter().any(|k| words[1].starts_with(k))
+        })
+        .count()
+}
+
+#[test]
+fn the_public_api_is_the_size_the_architecture_guide_says() {
+    let guide = read(&root().join("docs/architecture.md"));
+    let stated: usize = guide
+        .split_once("and `cli/` declares ")
+        .and_then(|(_, rest)| rest.split_whitespace().next())
+        .and_then(|n| n.parse().ok())
+        .expect("docs/architecture.md states the library's `pub` count");
+    assert_eq!(public_declarations(), stated, "update docs/architecture.md");
+    assert!(
+        stated <= 137,
+        "the library declares {stated} `pub` items, over its 137"
+    );
+}

@@ -2,7 +2,6 @@
 
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
-use specgen::experimental::colour::{SRGB_TO_XYZ, XYZ_TO_SRGB};
 use specgen::{
     Cmf, Config, Diagonal, DispersionModel, Mat3, Method, Mode, ReferenceLine, WavelengthRange,
 };
@@ -83,7 +82,8 @@ proptest! {
         let sum: Mat3 = table.samples.iter().map(|s| s.matrix).sum();
         // Σ W_n = (1, 1, 1), so Σ K_n is the product of the published sRGB
         // matrices, which misses the identity by their rounding (1.9e-7).
-        let product = XYZ_TO_SRGB * SRGB_TO_XYZ;
+        let srgb = specgen::ColourSpace::Srgb.matrices();
+        let product = srgb.xyz_to_rgb * srgb.rgb_to_xyz;
         prop_assert!(sum.max_abs_diff(&product) < 1e-14, "{:?}", sum);
         prop_assert!(sum.max_abs_diff(&Mat3::IDENTITY) < 2e-7, "{:?}", sum);
         prop_assert!(table.sum.max_abs_diff(&sum) < 1e-15);

@@ -301,7 +301,9 @@ fn flicker_is_zero_for_identical_frames_and_the_fast_render_is_exact() {
             for s in &t.samples {
                 let p = (x + 8.0 * s.offset).rem_euclid(scene.width() as f64);
                 let patch = &scene.patches[(p / scene.patch_px as f64) as usize];
-                let c = specgen::experimental::colour::XYZ_TO_SRGB
+                let c = specgen::ColourSpace::Srgb
+                    .matrices()
+                    .xyz_to_rgb
                     .apply(observer.xyz(&patch.reflectance).0);
                 direct += specgen::Rgb(s.matrix.apply(c)) * (1.0 / 3.0);
             }
@@ -371,7 +373,8 @@ fn material_offsets_follow_the_measured_dispersion() {
 
 #[test]
 fn frame_counts_outside_the_range_are_refused() {
-    for frames in [0, specgen::MAX_FRAMES + 1] {
+    // 1024 frames is the most accepted.
+    for frames in [0, 1025] {
         assert!(matches!(
             specgen::generate_frames(&with_frames(4, frames)),
             Err(specgen::Error::FrameCount { .. })

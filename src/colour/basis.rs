@@ -33,7 +33,7 @@ pub enum Basis {
     /// the best linear estimate of measured spectra, not confined to [0, 1].
     /// Built for sRGB, conjugated into other spaces like [`Basis::Mallett2019`].
     Fitted,
-    /// Three smooth bands built for the working space ([`GamutBands`]): a
+    /// Three smooth bands built for the working space (`GamutBands`): a
     /// non-negative partition of unity whose edges are fitted so that each band's
     /// colour in the space comes as close as it can to that primary's unit vector.
     Gamut,
@@ -60,12 +60,13 @@ impl Basis {
     }
 
     /// (b_r, b_g, b_b) at `lambda_nm`, for linear sRGB.
-    pub fn at(self, lambda_nm: f64) -> [f64; 3] {
+    #[cfg(test)]
+    pub(crate) fn at(self, lambda_nm: f64) -> [f64; 3] {
         self.in_space(&ColourSpace::Srgb).at(lambda_nm)
     }
 
     /// The basis reading colours of `space` (which must be valid).
-    pub fn in_space(self, space: &ColourSpace) -> SpaceBasis {
+    pub(crate) fn in_space(self, space: &ColourSpace) -> SpaceBasis {
         let kind = match self {
             Basis::Gamut => SpaceBasisKind::Gamut(GamutBands::fit(space)),
             srgb_basis => SpaceBasisKind::Srgb {
@@ -81,7 +82,7 @@ impl Basis {
 /// A [`Basis`] in the coordinates of one working space: (b_r, b_g, b_b)(λ)
 /// with ρ(λ) = b(λ)·c for a colour c of that space.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SpaceBasis {
+pub(crate) struct SpaceBasis {
     kind: SpaceBasisKind,
 }
 
@@ -97,7 +98,7 @@ enum SpaceBasisKind {
 
 impl SpaceBasis {
     /// (b_r, b_g, b_b) at `lambda_nm`.
-    pub fn at(&self, lambda_nm: f64) -> [f64; 3] {
+    pub(crate) fn at(&self, lambda_nm: f64) -> [f64; 3] {
         match &self.kind {
             SpaceBasisKind::Srgb { basis, to_srgb } => {
                 let b = match basis {
@@ -132,11 +133,11 @@ impl SpaceBasis {
 /// spectral locus (Rec.2020) or outside it (ACES), so the fit is a best
 /// approach, and the spectral method divides out what remains.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct GamutBands {
+pub(crate) struct GamutBands {
     /// Blue-green edge λ_bg, nm.
-    pub blue_green_nm: f64,
+    pub(crate) blue_green_nm: f64,
     /// Green-red edge λ_gr, nm.
-    pub green_red_nm: f64,
+    pub(crate) green_red_nm: f64,
 }
 
 impl GamutBands {
@@ -144,7 +145,7 @@ impl GamutBands {
     pub(crate) const WIDTH_NM: f64 = 10.0;
 
     /// (b_r, b_g, b_b) at `lambda_nm`; zero outside 380–780 nm and for NaN.
-    pub fn at(&self, lambda_nm: f64) -> [f64; 3] {
+    pub(crate) fn at(&self, lambda_nm: f64) -> [f64; 3] {
         let (lo, hi) = VisibleGrid::RANGE_NM;
         if !(lo..=hi).contains(&lambda_nm) {
             return [0.0; 3];
@@ -165,7 +166,7 @@ impl GamutBands {
     /// space's fit is kept for the life of the process: the search integrates
     /// a few thousand candidate bands, and every table, eval and preview of that
     /// space and basis asks for it again.
-    pub fn fit(space: &ColourSpace) -> GamutBands {
+    pub(crate) fn fit(space: &ColourSpace) -> GamutBands {
         static NAMED: [OnceLock<GamutBands>; ColourSpace::NAMED.len()] =
             [const { OnceLock::new() }; ColourSpace::NAMED.len()];
         match ColourSpace::NAMED.iter().position(|named| named == space) {
@@ -560,5 +561,44 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn gamut_bands_are_a_smooth_non_negative_partition_of_unity() {
+        let adobe_rgb_d50 = ColourSpace::Custom(crate::colour::working_space::Primaries {
+            rgb: [[0.64, 0.33], [0.21, 0.71], [0.15, 0.06]],
+            white: [0.3457, 0.3585],
+        });
+        for space in ColourSpace::NAMED.into_iter().chain([adobe_rgb_d50]) {
+            let bands = GamutBands::fit(&space);
+            assert!(
+                430.0 < bands.blue_green_nm && bands.blue_green_nm < bands.green_red_nm,
+                "{bands:?}"
+            );
+            assert!(bands.green_red_nm < 650.0, "{bands:?}");
+            let basis = Basis::Gamut.in_space(&space);
+            for l in (380..=780).map(f64::from) {
+                let b = basis.at(l);
+                assert!(b.iter().all(|v| (0.0..=1.0).contains(v)), "{l}: {b:?}");
+                assert!((b.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+            }
+        }
+        // Each band's colour comes closer to its unit vector in Rec.2020 than the
+        // sRGB fit's bands do there.
+        let miss = |fit_for: ColourSpace| {
+            let bands = GamutBands::fit(&fit_for);
+            let observer = Colorimetry::new(Cmf::Cie1931);
+            let to_rgb = ColourSpace::Rec2020.matrices().xyz_to_rgb;
+            (0..3)
+                .map(|k| {
+                    let r: Vec<f64> = (380..=780).map(|l| bands.at(f64::from(l))[k]).collect();
+                    let c = to_rgb.apply(observer.xyz(&r).0);
+                    (0..3)
+                        .map(|j| (c[j] - f64::from(u8::from(j == k))).powi(2))
+                        .sum::<f64>()
+                })
+                .sum::<f64>()
+        };
+        assert!(miss(ColourSpace::Rec2020) < miss(ColourSpace::Srgb));
     }
 }

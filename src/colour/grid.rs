@@ -7,7 +7,7 @@
 /// integral in the crate runs over it, so the bins of the spectral method tile
 /// exactly the wavelengths the truth is rendered at.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct VisibleGrid;
+pub(crate) struct VisibleGrid;
 
 impl VisibleGrid {
     /// First wavelength, nm.
@@ -15,17 +15,17 @@ impl VisibleGrid {
     /// Last wavelength, nm.
     pub(crate) const LAST_NM: usize = 780;
     /// Number of wavelengths (1 nm apart).
-    pub const LEN: usize = Self::LAST_NM - Self::FIRST_NM + 1;
+    pub(crate) const LEN: usize = Self::LAST_NM - Self::FIRST_NM + 1;
     /// The range as (first, last) in nm.
     pub(crate) const RANGE_NM: (f64, f64) = (Self::FIRST_NM as f64, Self::LAST_NM as f64);
 
     /// The wavelength of grid point `i`, nm.
-    pub fn wavelength(i: usize) -> f64 {
+    pub(crate) fn wavelength(i: usize) -> f64 {
         (Self::FIRST_NM + i) as f64
     }
 
     /// Every grid wavelength in increasing order.
-    pub fn wavelengths() -> impl ExactSizeIterator<Item = f64> {
+    pub(crate) fn wavelengths() -> impl ExactSizeIterator<Item = f64> {
         (0..Self::LEN).map(Self::wavelength)
     }
 }

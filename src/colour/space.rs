@@ -9,14 +9,14 @@
 use crate::colour::matrix::Mat3;
 
 /// Linear sRGB → CIE XYZ, D65 white (rounded published values).
-pub const SRGB_TO_XYZ: Mat3 = Mat3([
+pub(crate) const SRGB_TO_XYZ: Mat3 = Mat3([
     [0.4124564, 0.3575761, 0.1804375],
     [0.2126729, 0.7151522, 0.0721750],
     [0.0193339, 0.1191920, 0.9503041],
 ]);
 
 /// CIE XYZ → linear sRGB, D65 white (rounded published values).
-pub const XYZ_TO_SRGB: Mat3 = Mat3([
+pub(crate) const XYZ_TO_SRGB: Mat3 = Mat3([
     [3.2404542, -1.5371385, -0.4985314],
     [-0.9692660, 1.8760108, 0.0415560],
     [0.0556434, -0.2040259, 1.0572252],

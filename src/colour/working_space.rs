@@ -43,7 +43,7 @@ pub struct Primaries {
 
 impl Primaries {
     /// Check that the primaries span a gamut containing the white point.
-    pub fn check(&self) -> Result<(), PrimariesProblem> {
+    pub(crate) fn check(&self) -> Result<(), PrimariesProblem> {
         let all = self.rgb.iter().flatten().chain(&self.white);
         if all.clone().any(|v| !v.is_finite()) {
             return Err(PrimariesProblem::NonFinite);
@@ -73,7 +73,7 @@ impl Primaries {
     }
 
     /// The normalised primary matrix (SMPTE RP 177): RGB → XYZ with the white at
-    /// Y = 1. Assumes [`Primaries::check`] passed.
+    /// Y = 1. Assumes valid primaries ([`ColourSpace::validate`]).
     pub fn npm(&self) -> Mat3 {
         // Columns x, y, z = 1 − x − y of each primary (any scale: the white fixes it).
         let mut p = [[0.0; 3]; 3];

@@ -121,7 +121,7 @@ pub(crate) fn has_buffer_form(format: Format) -> bool {
 
 /// The number of 16-byte texels of the data of `entries` matrices, padding
 /// included.
-pub fn texels(entries: usize) -> usize {
+pub(crate) fn texels(entries: usize) -> usize {
     let used = 3 * entries + entries.div_ceil(4);
     used.div_ceil(TEXELS_PER_ROW) * TEXELS_PER_ROW
 }

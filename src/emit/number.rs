@@ -3,7 +3,7 @@
 /// Fixed, 8 decimals, a space where a minus sign would stand (C++'s
 /// `std::fixed << std::showpos` with the `+` blanked, as the reference tool prints
 /// matrix entries). Negative zero keeps its sign, as it does there.
-pub fn fixed_signed(value: f64) -> String {
+pub(crate) fn fixed_signed(value: f64) -> String {
     if value.is_sign_negative() {
         format!("{value:.8}")
     } else {
@@ -16,7 +16,7 @@ pub fn fixed_signed(value: f64) -> String {
 /// float, and never `-0` (a zero's sign carries no meaning here and `-0.0` reads
 /// as a negated literal in some languages). `value` is rounded to f32 first;
 /// the writers only pass values that are finite as f32.
-pub fn f32_literal(value: f64) -> String {
+pub(crate) fn f32_literal(value: f64) -> String {
     let v = value as f32;
     if v == 0.0 {
         return "0.0".to_string();
@@ -28,7 +28,7 @@ pub fn f32_literal(value: f64) -> String {
 
 /// The shortest decimal that reads back as the same f64, with a `.` or an
 /// exponent and never `-0` (C++'s doubles).
-pub fn f64_literal(value: f64) -> String {
+pub(crate) fn f64_literal(value: f64) -> String {
     if value == 0.0 {
         return "0.0".to_string();
     }
@@ -36,13 +36,13 @@ pub fn f64_literal(value: f64) -> String {
 }
 
 /// Fixed, 8 decimals, sign only when negative.
-pub fn fixed(value: f64) -> String {
+pub(crate) fn fixed(value: f64) -> String {
     format!("{value:.8}")
 }
 
 /// C's `%g`: 6 significant digits, trailing zeros dropped, exponent form for
 /// very small or large magnitudes (as `std::cout` prints a double by default).
-pub fn general(value: f64) -> String {
+pub(crate) fn general(value: f64) -> String {
     if value == 0.0 || !value.is_finite() {
         return format!("{value}");
     }
@@ -68,6 +68,70 @@ fn trim_zeros(s: &str) -> &str {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    /// Every writer reads back to the value it wrote: the shortest f32 and f64
+    /// literals exactly (and they are float literals), the fixed 8-decimal
+    /// forms to half a unit of the 8th decimal, %g to 6 significant digits.
+    fn reads_back(v: f64) {
+        if !v.is_finite() {
+            return;
+        }
+        let f = v as f32;
+        if f.is_finite() {
+            let text = f32_literal(v);
+            assert!(text.contains('.') || text.contains('e'), "{text}");
+            assert!(!text.starts_with("-0.0") || f != 0.0, "{text}");
+            assert_eq!(text.parse::<f32>().unwrap(), f, "{text} for {v:e}");
+        }
+        let text = f64_literal(v);
+        assert!(text.contains('.') || text.contains('e'), "{text}");
+        let want = if v == 0.0 { 0.0 } else { v };
+        assert_eq!(text.parse::<f64>().unwrap(), want, "{text}");
+        if v.abs() < 1e12 {
+            for text in [fixed(v), fixed_signed(v).trim_start().to_string()] {
+                let back: f64 = text.parse().unwrap();
+                let ulp = v.abs() * f64::EPSILON * 4.0;
+                assert!((back - v).abs() <= 5e-9 + ulp, "{text} for {v:e}");
+                let decimals = text.split_once('.').map(|(_, d)| d.len());
+                assert_eq!(decimals, Some(8), "{text}");
+            }
+        }
+        let g = general(v);
+        let back: f64 = g.parse().unwrap();
+        assert!((back - v).abs() <= 5e-6 * v.abs(), "{g} for {v:e}");
+    }
+
+    #[test]
+    fn edge_values_read_back() {
+        let f32_max = f64::from(f32::MAX);
+        for v in [
+            0.1,
+            -0.0,
+            f32_max,
+            -f32_max,
+            f32_max * 1.5,
+            5e-324,
+            1e-310,
+            0.5e-8,
+        ] {
+            reads_back(v);
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(4096))]
+
+        #[test]
+        fn any_bit_pattern_reads_back(bits in any::<u64>()) {
+            reads_back(f64::from_bits(bits));
+        }
+
+        #[test]
+        fn values_of_table_size_read_back(v in -1e3f64..1e3) {
+            reads_back(v);
+        }
+    }
 
     #[test]
     fn signed_fixed_pads_positive_values() {

@@ -211,7 +211,7 @@ pub fn report_with_progress(
         .zip(diagonal_candidates(config))
         .map(|(&mode, c)| crate::generate(&c).map(|t| (mode, t)))
         .collect::<Result<_, _>>()?;
-    let limit = crate::methods::spectral::per_nanometre(&Config {
+    let limit = crate::methods::spectral::frames::per_nanometre(&Config {
         cmf: match config.method {
             Method::Spectral(_) => config.cmf,
             Method::Diagonal(_) => MethodKind::Spectral.default_cmf(),

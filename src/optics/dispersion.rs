@@ -35,7 +35,7 @@ impl Choice for DispersionModel {
 
 impl DispersionModel {
     /// The normalised offset at `lambda_nm` relative to `lines`.
-    pub fn offset(self, lambda_nm: f64, lines: &ReferenceLines) -> f64 {
+    pub(crate) fn offset(self, lambda_nm: f64, lines: &ReferenceLines) -> f64 {
         match self {
             DispersionModel::Linear => (lambda_nm - lines.reference) / (lines.f - lines.c),
             DispersionModel::Cauchy => {

@@ -35,6 +35,10 @@ impl Formula {
     }
 }
 
+/// Every catalogued formula is checked smooth and monotonic over this range,
+/// so a material holds over it as well as over its published range.
+pub(crate) const MATERIAL_CHECKED_NM: (f64, f64) = (380.0, 780.0);
+
 /// A catalogued material.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Material {
@@ -82,6 +86,16 @@ impl Material {
     pub fn normalised_offset(&self, lambda_nm: f64, lines: &ReferenceLines) -> f64 {
         (self.refractive_index(lambda_nm) - self.reference_index(lines))
             / self.principal_dispersion(lines)
+    }
+
+    /// The wavelengths over which the formula is used, nm: its published range
+    /// joined with the visible 380–780 nm, over which every catalogued formula is
+    /// checked smooth and monotonic.
+    pub fn accepted_nm(&self) -> (f64, f64) {
+        (
+            self.valid_nm.0.min(MATERIAL_CHECKED_NM.0),
+            self.valid_nm.1.max(MATERIAL_CHECKED_NM.1),
+        )
     }
 
     /// Whether `query` names this material (see [`Material::find`]).

@@ -6,13 +6,7 @@
 /// cos(π(i + ¾)/(n + ½)), iterated until the step is below 1e-14. The steps and
 /// their order follow the reference tool exactly, so its wavelengths and
 /// weights are reproduced to the last bit.
-///
-/// ```
-/// let (x, w) = specgen::experimental::gauss_legendre(2);
-/// assert!((x[1] - 1.0 / 3f64.sqrt()).abs() < 1e-15);
-/// assert!((w[0] - 1.0).abs() < 1e-15);
-/// ```
-pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
+pub(crate) fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
     const EPS: f64 = 1e-14;
     const MAX_STEPS: usize = 100;
     let mut x = vec![0.0; n];
@@ -55,6 +49,13 @@ mod tests {
 
     fn close(a: f64, b: f64) -> bool {
         (a - b).abs() < 1e-14
+    }
+
+    #[test]
+    fn two_points_are_plus_and_minus_one_over_root_three() {
+        let (x, w) = gauss_legendre(2);
+        assert!((x[1] - 1.0 / 3f64.sqrt()).abs() < 1e-15 && (x[0] + x[1]).abs() < 1e-15);
+        assert!((w[0] - 1.0).abs() < 1e-15 && (w[1] - 1.0).abs() < 1e-15);
     }
 
     #[test]

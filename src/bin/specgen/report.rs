@@ -168,7 +168,7 @@ pub(crate) fn materials_json() -> String {
     let list: Vec<serde_json::Value> = Material::all()
         .iter()
         .map(|m| {
-            let (lo, hi) = specgen::experimental::material_range(m);
+            let (lo, hi) = m.accepted_nm();
             serde_json::json!({
                 "name": m.name,
                 "aliases": m.aliases,

@@ -42,15 +42,10 @@
 //! conversion from linear sRGB, so K_n = A·K_n(sRGB)·A⁻¹: the same light
 //! transport as in sRGB. The `gamut` basis is built for the space instead.
 
-mod frames;
-mod placement;
-mod response;
+// The tuning knobs are public through `crate::experimental`, from these modules.
+pub(crate) mod frames;
+pub(crate) mod placement;
+pub(crate) mod response;
 
-pub use super::spectral_fit::{EXPONENTS, FITTED};
-pub use frames::{
-    Correction, FrameScheme, Order, Strata, generate_frame_with, generate_frames_with,
-    per_nanometre,
-};
 pub(crate) use frames::{generate_frame, generate_frames};
-pub use placement::{FITTED_MAX_SAMPLES, Placement};
-pub use response::{Response, basis_of};
+pub(crate) use response::basis_of;

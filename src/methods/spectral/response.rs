@@ -338,7 +338,9 @@ mod tests {
             for k in 0..3 {
                 assert!(close(seen[k], rgb[k], 1e-12), "cell {i}: {seen:?} {rgb:?}");
             }
-            let b = Basis::Mallett2019.at(r.lambda[i]);
+            let b = Basis::Mallett2019
+                .in_space(&crate::ColourSpace::Srgb)
+                .at(r.lambda[i]);
             let red = r.cell[i].apply([1.0, 0.0, 0.0]);
             for k in 0..3 {
                 assert!(close(red[k], rgb[k] * b[0], 1e-12), "cell {i}");
