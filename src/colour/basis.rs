@@ -327,6 +327,21 @@ fn fit_basis() -> Vec<[f64; 3]> {
 mod tests {
     use super::*;
 
+    /// Σ_k ‖RGB(b_k) − e_k‖² in `space`, each band integrated as a
+    /// reflectance at 1 nm: how far the bands' colours are from the unit vectors.
+    fn unit_vector_miss(bands: &GamutBands, space: &ColourSpace, colorimetry: &Colorimetry) -> f64 {
+        let to_rgb = space.matrices().xyz_to_rgb;
+        (0..3)
+            .map(|k| {
+                let r: Vec<f64> = (380..=780).map(|l| bands.at(f64::from(l))[k]).collect();
+                let c = to_rgb.apply(colorimetry.xyz(&r).0);
+                (0..3)
+                    .map(|j| (c[j] - f64::from(u8::from(j == k))).powi(2))
+                    .sum::<f64>()
+            })
+            .sum::<f64>()
+    }
+
     #[test]
     fn basis_is_a_partition_of_unity_in_the_unit_interval() {
         for row in MALLETT2019_SRGB {
@@ -530,23 +545,14 @@ mod tests {
 
     #[test]
     fn gamut_bands_are_fitted_to_the_least_miss_of_the_unit_vectors() {
-        // Σ_k ‖RGB(b_k) − e_k‖², each band integrated as a reflectance at 1 nm.
+        // The miss is computed apart from the fit's own cost.
         let colorimetry = Colorimetry::new(Cmf::Cie1931);
         let miss = |space: &ColourSpace, bg: f64, gr: f64| {
             let bands = GamutBands {
                 blue_green_nm: bg,
                 green_red_nm: gr,
             };
-            let to_rgb = space.matrices().xyz_to_rgb;
-            (0..3)
-                .map(|k| {
-                    let r: Vec<f64> = (380..=780).map(|l| bands.at(f64::from(l))[k]).collect();
-                    let c = to_rgb.apply(colorimetry.xyz(&r).0);
-                    (0..3)
-                        .map(|j| (c[j] - f64::from(u8::from(j == k))).powi(2))
-                        .sum::<f64>()
-                })
-                .sum::<f64>()
+            unit_vector_miss(&bands, space, &colorimetry)
         };
         for space in [ColourSpace::Srgb, ColourSpace::Rec2020] {
             let fit = GamutBands::fit(&space);
@@ -585,19 +591,9 @@ mod tests {
         }
         // Each band's colour comes closer to its unit vector in Rec.2020 than the
         // sRGB fit's bands do there.
+        let observer = Colorimetry::new(Cmf::Cie1931);
         let miss = |fit_for: ColourSpace| {
-            let bands = GamutBands::fit(&fit_for);
-            let observer = Colorimetry::new(Cmf::Cie1931);
-            let to_rgb = ColourSpace::Rec2020.matrices().xyz_to_rgb;
-            (0..3)
-                .map(|k| {
-                    let r: Vec<f64> = (380..=780).map(|l| bands.at(f64::from(l))[k]).collect();
-                    let c = to_rgb.apply(observer.xyz(&r).0);
-                    (0..3)
-                        .map(|j| (c[j] - f64::from(u8::from(j == k))).powi(2))
-                        .sum::<f64>()
-                })
-                .sum::<f64>()
+            unit_vector_miss(&GamutBands::fit(&fit_for), &ColourSpace::Rec2020, &observer)
         };
         assert!(miss(ColourSpace::Rec2020) < miss(ColourSpace::Srgb));
     }
