@@ -15,11 +15,19 @@
 //! exponential history and its neighbourhood clip see.
 
 use specgen::Material;
+use specgen::experimental::spectral::{FrameScheme, Order, generate_frames_with};
 use specgen::interleave::{Interleave, Pattern};
 use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, TaaOptions};
 use specgen::judge::truth::{Observer, Truth};
-use specgen::{Config, Mat3, Method, Spectral, Table, generate_frames};
+use specgen::{Config, Mat3, Method, Spectral, Table};
+
+/// The plain Golden sequence the figures in docs/spectral.md were measured
+/// with (the default moves it for an engine's TAA: `fit_strata`).
+const PLAIN: FrameScheme = FrameScheme {
+    order: Order::Golden,
+    ..FrameScheme::DEFAULT
+};
 
 const SETS: usize = 16;
 
@@ -70,7 +78,7 @@ fn main() {
     let offsets = medium_offsets(medium, &config.reference_line.lines());
     let scene = Scene::standard(set, DEFAULT_PATCH_PX);
     let truth = Truth::new(&scene, &observer, &offsets, spread);
-    let frames = generate_frames(&config).expect("valid").into_tables();
+    let frames = generate_frames_with(&config, PLAIN).expect("valid");
     let tile = Interleave::pattern(Pattern::DEFAULT, SETS);
     let model = Model::new(&scene, &observer, &offsets, &truth, TaaOptions::default());
     for pair in &args[3..] {

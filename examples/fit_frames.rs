@@ -14,7 +14,9 @@
 //! spread's curve falls monotonically, and the flicker (mean CIEDE2000 of each
 //! frame against the average) of 16 frames at 8 px. The score that ranks the
 //! schemes is the mean over N and spreads of log(mean) at 16 and 256 frames.
-//! `FrameScheme::DEFAULT` is the scheme that ranked first.
+//! `FrameScheme::DEFAULT`'s strata and correction ranked first, with
+//! `Order::Golden`; its `Order::Fitted` moves the Golden sequences for an
+//! engine's TAA (`fit_strata`).
 
 use specgen::Material;
 use specgen::experimental::spectral::{

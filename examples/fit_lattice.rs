@@ -14,12 +14,19 @@
 //! `Pattern::Lattice` is the best (a, b) of those tried on the training scene.
 
 use specgen::Material;
-use specgen::experimental::spectral::{FrameScheme, generate_frames_with};
+use specgen::experimental::spectral::{FrameScheme, Order, generate_frames_with};
 use specgen::interleave::{Interleave, Pattern};
 use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, TaaOptions};
 use specgen::judge::truth::{Observer, Truth};
 use specgen::{Config, Method, Spectral};
+
+/// The plain Golden sequence the figures in docs/spectral.md were measured
+/// with (the default moves it for an engine's TAA: `fit_strata`).
+const PLAIN: FrameScheme = FrameScheme {
+    order: Order::Golden,
+    ..FrameScheme::DEFAULT
+};
 
 const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
 const SETS: usize = 16;
@@ -85,10 +92,7 @@ fn main() {
                 }),
                 ..base.clone()
             };
-            (
-                n,
-                generate_frames_with(&config, FrameScheme::DEFAULT).expect("valid"),
-            )
+            (n, generate_frames_with(&config, PLAIN).expect("valid"))
         })
         .into();
     let mut baseline = None;

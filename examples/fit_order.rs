@@ -20,12 +20,19 @@
 //! both scenes: the figures are in docs/spectral.md.
 
 use specgen::Material;
-use specgen::experimental::spectral::{FrameScheme, generate_frames_with};
+use specgen::experimental::spectral::{FrameScheme, Order, generate_frames_with};
 use specgen::interleave::{Interleave, Pattern};
 use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, Rectify, TaaOptions};
 use specgen::judge::truth::{Observer, Truth};
 use specgen::{Config, Method, Rgb, Spectral, Table};
+
+/// The plain Golden sequence the figures in docs/spectral.md were measured
+/// with (the default moves it for an engine's TAA: `fit_strata`).
+const PLAIN: FrameScheme = FrameScheme {
+    order: Order::Golden,
+    ..FrameScheme::DEFAULT
+};
 
 const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
 const SETS: usize = 16;
@@ -184,7 +191,7 @@ fn main() {
             }),
             ..base.clone()
         };
-        let frames = generate_frames_with(&config, FrameScheme::DEFAULT).expect("valid");
+        let frames = generate_frames_with(&config, PLAIN).expect("valid");
         let d = deviations(&scenes[0].1, &truths[0], &frames);
         let identity: Vec<usize> = (0..SETS).collect();
         let start_cost = cost(&d, &identity, &weights);

@@ -10,7 +10,7 @@
 pub mod spectral {
     pub use crate::methods::{
         spectral::frames::{
-            Correction, FrameScheme, Order, Strata, generate_frame_with, generate_frames_with,
+            Correction, FrameScheme, Order, Strata, frames_with_slots, generate_frames_with,
             per_nanometre,
         },
         spectral::placement::{FITTED_MAX_SAMPLES, Placement},

@@ -224,11 +224,6 @@ fn every_scheme_keeps_the_identity_and_the_single_frame() {
                         sum.max_abs_diff(&Mat3::IDENTITY) < 1e-12,
                         "{scheme:?} frame {f}"
                     );
-                    // A frame built alone is the same frame.
-                    assert_eq!(
-                        &spectral::generate_frame_with(&config, f, scheme).unwrap(),
-                        table
-                    );
                 }
             }
         }

@@ -66,15 +66,59 @@ pub enum Order {
     Golden,
     /// Van der Corput with an independent nested (Owen) scramble per bin.
     Scrambled,
+    /// [`Order::Golden`], with each bin's sequence started a fitted number of
+    /// frames later and, where the fit says so, mirrored in the bin
+    /// (stratum j ↦ M − 1 − j): the shifts change which strata of different
+    /// bins share a frame, and so what an engine's exponential history and
+    /// its 3×3 clip see. Fitted through the TAA model on the training scene
+    /// (`cargo run --release --example fit_strata -- shifts 3 N 1`) for M = 16
+    /// at N = 4 and 8; the same as `Golden` for every other N and M.
+    Fitted,
 }
+
+/// One fitted sequence of [`Order::Fitted`]: for N bins and M frames, the
+/// frames each bin's Golden sequence is moved by and whether it is mirrored.
+pub(crate) struct FittedStarts {
+    bins: usize,
+    frames: usize,
+    starts: &'static [(usize, bool)],
+}
+
+/// The fitted starts of [`Order::Fitted`], found by coordinate descent over
+/// every bin's 2·M choices, judged by the TAA model (α = 0.1, variance clip
+/// γ = 1, the `lattice` tile) at 2, 8 and 32 px on the training scene, keeping
+/// the box average within 1 % of Golden's at every spread: `cargo run
+/// --release --example fit_strata -- shifts 3 N 1`.
+pub(crate) const FITTED_STARTS: [FittedStarts; 2] = [
+    FittedStarts {
+        bins: 4,
+        frames: 16,
+        starts: &[(11, false), (0, false), (13, true), (0, true)],
+    },
+    FittedStarts {
+        bins: 8,
+        frames: 16,
+        starts: &[
+            (2, false),
+            (8, false),
+            (0, true),
+            (4, false),
+            (0, false),
+            (7, true),
+            (15, true),
+            (10, false),
+        ],
+    },
+];
 
 impl Order {
     /// Every order.
-    pub const ALL: [Order; 4] = [
+    pub const ALL: [Order; 5] = [
         Order::Shared,
         Order::Rotated,
         Order::Golden,
         Order::Scrambled,
+        Order::Fitted,
     ];
 }
 
@@ -103,7 +147,7 @@ impl FrameScheme {
     /// What `--frames M > 1` uses (chosen on the training scene).
     pub const DEFAULT: FrameScheme = FrameScheme {
         strata: Strata::Sensitivity,
-        order: Order::Golden,
+        order: Order::Fitted,
         correction: Correction::Others,
     };
 
@@ -144,7 +188,7 @@ pub(crate) fn generate_frame(config: &Config, frame: usize) -> Result<Table, Err
 
 /// Frame `frame` of `config`'s temporal sequence built with `scheme`; a single
 /// frame is the single-set table whatever the scheme.
-pub fn generate_frame_with(
+pub(crate) fn generate_frame_with(
     config: &Config,
     frame: usize,
     scheme: FrameScheme,
@@ -191,6 +235,32 @@ pub fn generate_frames_with(config: &Config, scheme: FrameScheme) -> Result<Vec<
             sequence.frame(config, &frame)
         })
         .collect())
+}
+
+/// The frames of `config`'s temporal sequence when bin n samples stratum
+/// `slots[n][f]` in frame f (`slots` one row of [`Method::frames`] values per
+/// bin, each row a permutation of 0…M − 1), built with `scheme`'s strata and
+/// correction: for searching orders that no [`Order`] generates. The first
+/// value of the pair is every bin's slots under `scheme`'s own order.
+pub fn frames_with_slots(
+    config: &Config,
+    scheme: FrameScheme,
+    slots: Option<&[Vec<usize>]>,
+) -> Result<(Vec<Vec<usize>>, Vec<Table>), Error> {
+    config.validate()?;
+    let response = Response::new(config)?;
+    let placement = Placement::default_for(&response, config.samples);
+    let frames = config.method.frames().max(2);
+    let sequence = Sequence::new(&response, &placement.edges, frames, scheme);
+    let own = sequence.all_slots();
+    let slots = slots.unwrap_or(&own);
+    let tables = (0..frames)
+        .map(|f| {
+            let frame: Vec<usize> = slots.iter().map(|bin| bin[f] % frames).collect();
+            sequence.frame(config, &frame)
+        })
+        .collect();
+    Ok((own, tables))
 }
 
 /// Running sums of the response over the grid cells, read at fractional cell
@@ -356,7 +426,7 @@ impl<'a> Sequence<'a> {
         match self.scheme.order {
             Order::Shared => van_der_corput(f as u32),
             Order::Rotated => (van_der_corput(f as u32) + n as f64 * GOLDEN).fract(),
-            Order::Golden => (0.5 + f as f64 * self.alpha[n]).fract(),
+            Order::Golden | Order::Fitted => (0.5 + f as f64 * self.alpha[n]).fract(),
             Order::Scrambled => {
                 let seed = hash(n as u32 ^ 0x9e37_79b9);
                 van_der_corput(owen_scramble(f as u32, seed))
@@ -376,9 +446,29 @@ impl<'a> Sequence<'a> {
                 for (slot, &(_, f)) in order.iter().enumerate() {
                     slots[f] = slot;
                 }
-                slots
+                match self.fitted_shift(n) {
+                    Some((start, mirrored)) => (0..self.frames)
+                        .map(|f| {
+                            let s = slots[(f + start) % self.frames];
+                            if mirrored { self.frames - 1 - s } else { s }
+                        })
+                        .collect(),
+                    None => slots,
+                }
             })
             .collect()
+    }
+
+    /// Bin n's start and mirror under [`Order::Fitted`], where fitted.
+    fn fitted_shift(&self, n: usize) -> Option<(usize, bool)> {
+        if self.scheme.order != Order::Fitted {
+            return None;
+        }
+        let bins = self.edges.len() - 1;
+        FITTED_STARTS
+            .iter()
+            .find(|f| f.bins == bins && f.frames == self.frames)
+            .map(|f| f.starts[n])
     }
 
     /// Stratum `slot` of bin `n`, as grid positions.
@@ -596,8 +686,12 @@ mod tests {
 
     /// The response and default bins of N = 4 with `frames` frames.
     fn fixture(frames: usize) -> (Response, Vec<f64>) {
-        let response = Response::new(&with_frames(4, frames)).unwrap();
-        let edges = Placement::default_for(&response, 4).edges;
+        fixture_bins(4, frames)
+    }
+
+    fn fixture_bins(bins: usize, frames: usize) -> (Response, Vec<f64>) {
+        let response = Response::new(&with_frames(bins, frames)).unwrap();
+        let edges = Placement::default_for(&response, bins).edges;
         (response, edges)
     }
 
@@ -721,6 +815,55 @@ mod tests {
         assert_eq!(c.split(-2.0), (0, 0.0));
         assert_eq!(c.split(3.75), (3, 0.75));
         assert_eq!(c.split(4000.0), (3999, 1.0));
+    }
+
+    #[test]
+    fn a_frame_built_alone_is_the_same_frame_of_the_sequence() {
+        let config = with_frames(4, 16);
+        for order in Order::ALL {
+            for correction in [Correction::Fixed, Correction::Others] {
+                let s = scheme(Strata::Sensitivity, order, correction);
+                let tables = generate_frames_with(&config, s).unwrap();
+                assert_eq!(tables.len(), 16);
+                for (f, table) in tables.iter().enumerate() {
+                    assert_eq!(
+                        &generate_frame_with(&config, f, s).unwrap(),
+                        table,
+                        "{s:?} {f}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_fitted_order_moves_and_mirrors_the_golden_sequences() {
+        let golden = scheme(Strata::Sensitivity, Order::Golden, Correction::Others);
+        let fitted = scheme(Strata::Sensitivity, Order::Fitted, Correction::Others);
+        for fit in &FITTED_STARTS {
+            let (bins, frames, shifts) = (fit.bins, fit.frames, fit.starts);
+            let (response, edges) = fixture_bins(bins, frames);
+            let g = Sequence::new(&response, &edges, frames, golden).all_slots();
+            let f = Sequence::new(&response, &edges, frames, fitted).all_slots();
+            for n in 0..bins {
+                let (start, mirrored) = shifts[n];
+                for t in 0..frames {
+                    let s = g[n][(t + start) % frames];
+                    assert_eq!(f[n][t], if mirrored { frames - 1 - s } else { s });
+                }
+                let mut visited = f[n].clone();
+                visited.sort_unstable();
+                assert_eq!(visited, (0..frames).collect::<Vec<_>>());
+            }
+        }
+        // Elsewhere it is Golden.
+        for (bins, frames) in [(4, 8), (5, 16), (8, 64)] {
+            let (response, edges) = fixture_bins(bins, frames);
+            assert_eq!(
+                Sequence::new(&response, &edges, frames, fitted).all_slots(),
+                Sequence::new(&response, &edges, frames, golden).all_slots()
+            );
+        }
     }
 
     #[test]

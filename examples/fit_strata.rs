@@ -1,0 +1,373 @@
+//! Search the stratum each bin samples in each frame of a temporal sequence
+//! (the per-bin orders) for an engine's TAA, judged through `specgen eval
+//! --taa`'s engine model (α = 0.1, variance clip γ = 1, no jitter) on the
+//! training scene, then measured on both scenes at 2 / 8 / 32 px.
+//!
+//! ```sh
+//! cargo run --release --example fit_strata -- shifts 3 4 1 # N = 4 (8: N = 8), box within 1 %
+//! cargo run --release --example fit_strata -- starts 24 4  # 24 random starts
+//! cargo run --release --example fit_strata -- sobol 6 4    # Sobol' dimensions, 5 shifts
+//! cargo run --release --example fit_strata -- classes 0 4 LAG HALVES STEP
+//! ```
+//!
+//! - `shifts`: every bin's Golden sequence started t frames later and, or,
+//!   mirrored in the bin; coordinate descent over the 2·M choices of each bin
+//!   in turn (at most as many passes as the first number), a choice kept when
+//!   it lowers the mean log error of the three spreads (the model with a
+//!   64-frame warm-up) and keeps the box average within the third number's
+//!   per cent (3 unless given) of Golden's at every spread. What
+//!   `Order::Fitted` uses.
+//! - `starts`: every bin's Golden sequence started a random number of frames
+//!   later, for as many draws as the first number.
+//! - `sobol`: bin n the ranks of Sobol' dimension n (Joe and Kuo's direction
+//!   numbers), as they are (seed 0) or with a random digital shift.
+//! - `classes`: two classes of M/2 sets, the even and the odd frames, each
+//!   visiting one stratum of every pair (2j, 2j + 1) of every bin (the Golden
+//!   order of M/2 frames), with the tile 2·((x + 3y) mod 8), whose every 3×3
+//!   window holds a whole class: the neighbourhood the clip sees is then a
+//!   complete set of M/2 strata. LAG and STEP place bin n's odd frames
+//!   LAG + n·STEP frames after its even ones; HALVES picks which half of each
+//!   pair the even frames take.
+
+use specgen::Material;
+use specgen::experimental::spectral::{FrameScheme, Order, frames_with_slots};
+use specgen::interleave::{Interleave, Pattern};
+use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
+use specgen::judge::taa::{Model, TaaOptions};
+use specgen::judge::truth::{Observer, Truth};
+use specgen::{Config, Method, Spectral, Table};
+
+const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
+const SETS: usize = 16;
+const GOLDEN: FrameScheme = FrameScheme {
+    order: Order::Golden,
+    ..FrameScheme::DEFAULT
+};
+
+/// A 64-bit linear congruential generator (Knuth's MMIX constants): the
+/// random choices of `starts` and `sobol`.
+struct Lcg(u64);
+
+impl Lcg {
+    fn next(&mut self) -> u32 {
+        self.0 = self
+            .0
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (self.0 >> 32) as u32
+    }
+}
+
+/// Each frame's rank among `values`: the stratum it samples.
+fn ranks(values: &[u32]) -> Vec<usize> {
+    let mut v: Vec<(u32, usize)> = values.iter().copied().zip(0..).collect();
+    v.sort();
+    let mut slots = vec![0; values.len()];
+    for (rank, &(_, f)) in v.iter().enumerate() {
+        slots[f] = rank;
+    }
+    slots
+}
+
+/// Joe and Kuo's direction numbers (new-joe-kuo-6.21201, dimensions 2–8):
+/// (s, a, m_1…m_s); dimension 1 is the van der Corput sequence.
+const JOE_KUO: [(usize, u32, &[u32]); 7] = [
+    (1, 0, &[1]),
+    (2, 1, &[1, 3]),
+    (3, 1, &[1, 3, 1]),
+    (3, 2, &[1, 1, 1]),
+    (4, 1, &[1, 1, 3, 3]),
+    (4, 4, &[1, 3, 5, 13]),
+    (5, 2, &[1, 1, 5, 5, 17]),
+];
+
+/// The first 32 direction numbers of Sobol' dimension `dim` (0-based).
+fn directions(dim: usize) -> [u32; 32] {
+    let mut v = [0u32; 32];
+    if dim == 0 {
+        for (k, d) in v.iter_mut().enumerate() {
+            *d = 1 << (31 - k);
+        }
+        return v;
+    }
+    let (s, a, m0) = JOE_KUO[dim - 1];
+    let mut m: Vec<u32> = m0.to_vec();
+    for k in s..32 {
+        let mut x = m[k - s] ^ (m[k - s] << s);
+        for i in 1..s {
+            if (a >> (s - 1 - i)) & 1 == 1 {
+                x ^= m[k - i] << i;
+            }
+        }
+        m.push(x);
+    }
+    for (k, d) in v.iter_mut().enumerate() {
+        *d = m[k] << (31 - k);
+    }
+    v
+}
+
+/// Bin n's slots: the ranks of Sobol' dimension n, each dimension XORed with
+/// a random digital shift unless `seed` is 0.
+fn sobol(bins: usize, seed: u32) -> Vec<Vec<usize>> {
+    let mut random = Lcg(u64::from(seed));
+    (0..bins)
+        .map(|n| {
+            let v = directions(n);
+            let shift = if seed == 0 { 0 } else { random.next() };
+            let values: Vec<u32> = (0..SETS)
+                .map(|f| {
+                    (0..32)
+                        .filter(|k| (f >> k) & 1 == 1)
+                        .fold(shift, |x, k| x ^ v[k])
+                })
+                .collect();
+            ranks(&values)
+        })
+        .collect()
+}
+
+/// One scene's models at the three spreads.
+struct Judge<'a> {
+    scene: &'a Scene,
+    truths: &'a [Truth],
+    models: Vec<Model<'a>>,
+}
+
+impl Judge<'_> {
+    fn errors(&self, frames: &[Table], tile: &Interleave) -> Vec<f64> {
+        self.models
+            .iter()
+            .map(|m| m.settle(frames, tile).error.mean)
+            .collect()
+    }
+
+    fn boxes(&self, frames: &[Table]) -> Vec<f64> {
+        self.truths
+            .iter()
+            .map(|t| t.score(self.scene, frames).mean)
+            .collect()
+    }
+
+    fn line(&self, frames: &[Table], tile: &Interleave) -> String {
+        let settled: Vec<_> = self.models.iter().map(|m| m.settle(frames, tile)).collect();
+        let errors: Vec<String> = settled
+            .iter()
+            .map(|s| format!("{:.3}", s.error.mean))
+            .collect();
+        format!(
+            "{} flicker {:.3} box {:.3}",
+            errors.join(" / "),
+            settled[1].flicker.mean,
+            self.truths[1].score(self.scene, frames).mean
+        )
+    }
+}
+
+/// The mean log error over the spreads: what the searches lower.
+fn score(errors: &[f64]) -> f64 {
+    errors.iter().map(|e| e.ln()).sum::<f64>() / errors.len() as f64
+}
+
+/// Bin n's Golden sequence `golden[n]` started `choice[n].0` frames later,
+/// mirrored where `choice[n].1`.
+fn shifted(golden: &[Vec<usize>], choice: &[(usize, bool)]) -> Vec<Vec<usize>> {
+    golden
+        .iter()
+        .zip(choice)
+        .map(|(bin, &(t, mirror))| {
+            (0..SETS)
+                .map(|f| {
+                    let s = bin[(f + t) % SETS];
+                    if mirror { SETS - 1 - s } else { s }
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// The two-class sequence of `classes` from the Golden slots of M/2 frames.
+fn classes(half: &[Vec<usize>], lag: usize, step: usize, halves: usize) -> Vec<Vec<usize>> {
+    let k = SETS / 2;
+    let side = |n: usize, i: usize| -> usize {
+        match halves {
+            0 => 0,
+            1 => (i + n) % 2,
+            _ => (i / 2 + n) % 2,
+        }
+    };
+    half.iter()
+        .enumerate()
+        .map(|(n, bin)| {
+            let mut s = vec![0; SETS];
+            for i in 0..k {
+                s[2 * i] = 2 * bin[i] + side(n, i);
+                s[2 * ((i + lag + n * step) % k) + 1] = 2 * bin[i] + 1 - side(n, i);
+            }
+            s
+        })
+        .collect()
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let number = |i: usize, unset: usize| -> usize {
+        args.get(i).map_or(unset, |a| a.parse().expect("a number"))
+    };
+    let mode = args.first().map_or("shifts", String::as_str);
+    let count = number(1, 3);
+    let n = number(2, 4);
+    let medium = Material::find("N-BK7").expect("N-BK7 is catalogued");
+    let observer = Observer::default();
+    let config = Config {
+        material: Some(medium),
+        samples: n,
+        method: Method::Spectral(Spectral {
+            frames: SETS,
+            ..Spectral::default()
+        }),
+        ..Config::spectral(n)
+    };
+    let offsets = medium_offsets(medium, &config.reference_line.lines());
+    let scenes: Vec<Scene> = [SceneSet::Training, SceneSet::Judging]
+        .into_iter()
+        .map(|s| Scene::standard(s, DEFAULT_PATCH_PX))
+        .collect();
+    let truths: Vec<Vec<Truth>> = scenes
+        .iter()
+        .map(|scene| {
+            SPREADS
+                .iter()
+                .map(|&s| Truth::new(scene, &observer, &offsets, s))
+                .collect()
+        })
+        .collect();
+    let judge = |i: usize, warmup: usize| Judge {
+        scene: &scenes[i],
+        truths: &truths[i],
+        models: truths[i]
+            .iter()
+            .map(|t| {
+                let options = TaaOptions {
+                    warmup,
+                    ..TaaOptions::default()
+                };
+                Model::new(&scenes[i], &observer, &offsets, t, options)
+            })
+            .collect(),
+    };
+    let warmup = TaaOptions::default().warmup;
+    let (training, judging, fast) = (judge(0, warmup), judge(1, warmup), judge(0, 64));
+    let lattice = Interleave::pattern(Pattern::DEFAULT, SETS);
+    let build = |slots: &[Vec<usize>]| {
+        frames_with_slots(&config, GOLDEN, Some(slots))
+            .expect("valid")
+            .1
+    };
+    let (golden, frames) = frames_with_slots(&config, GOLDEN, None).expect("valid");
+    let report = |name: &str, frames: &[Table], tile: &Interleave| {
+        println!("N = {n} {name}");
+        println!("  training {}", training.line(frames, tile));
+        println!("  judging  {}", judging.line(frames, tile));
+    };
+    report("golden", &frames, &lattice);
+    match mode {
+        "starts" | "sobol" => {
+            let mut best = (score(&training.errors(&frames, &lattice)), golden.clone());
+            for seed in 0..count as u32 {
+                let slots = if mode == "starts" {
+                    let mut random = Lcg(u64::from(seed) + 1);
+                    let choice: Vec<(usize, bool)> = (0..n)
+                        .map(|_| (random.next() as usize % SETS, false))
+                        .collect();
+                    shifted(&golden, &choice)
+                } else {
+                    sobol(n, seed)
+                };
+                let e = training.errors(&build(&slots), &lattice);
+                println!(
+                    "  {mode} {seed}: training {:.3} / {:.3} / {:.3}",
+                    e[0], e[1], e[2]
+                );
+                if score(&e) < best.0 {
+                    best = (score(&e), slots);
+                }
+            }
+            report(
+                &format!("best {mode} {:?}", best.1),
+                &build(&best.1),
+                &lattice,
+            );
+        }
+        "classes" => {
+            let eight = Config {
+                method: Method::Spectral(Spectral {
+                    frames: SETS / 2,
+                    ..Spectral::default()
+                }),
+                ..config.clone()
+            };
+            let half = frames_with_slots(&eight, GOLDEN, None).expect("valid").0;
+            let (lag, halves, step) = (number(3, 4), number(4, 0), number(5, 0));
+            let tile = Interleave {
+                width: 8,
+                height: 8,
+                offsets: (0..64)
+                    .map(|i| (2 * ((i % 8 + 3 * (i / 8)) % 8)) as u32)
+                    .collect(),
+            };
+            let slots = classes(&half, lag, step, halves);
+            report(
+                &format!("classes lag {lag} halves {halves} step {step}"),
+                &build(&slots),
+                &tile,
+            );
+        }
+        _ => {
+            let allowed = 1.0 + number(3, 3) as f64 / 100.0;
+            let limit: Vec<f64> = training
+                .boxes(&frames)
+                .iter()
+                .map(|b| b * allowed)
+                .collect();
+            let mut choice = vec![(0, false); n];
+            let mut current = score(&fast.errors(&frames, &lattice));
+            for pass in 0..count {
+                let mut improved = false;
+                for bin in 0..n {
+                    for t in 0..SETS {
+                        for mirror in [false, true] {
+                            if (t, mirror) == choice[bin] {
+                                continue;
+                            }
+                            let mut c = choice.clone();
+                            c[bin] = (t, mirror);
+                            let frames = build(&shifted(&golden, &c));
+                            if training
+                                .boxes(&frames)
+                                .iter()
+                                .zip(&limit)
+                                .any(|(b, l)| b > l)
+                            {
+                                continue;
+                            }
+                            let s = score(&fast.errors(&frames, &lattice));
+                            if s < current - 1e-6 {
+                                (current, choice, improved) = (s, c, true);
+                                eprintln!("  pass {pass}: {s:.4} {choice:?}");
+                            }
+                        }
+                    }
+                }
+                if !improved {
+                    break;
+                }
+            }
+            report(
+                &format!("shifts {choice:?}"),
+                &build(&shifted(&golden, &choice)),
+                &lattice,
+            );
+        }
+    }
+}
