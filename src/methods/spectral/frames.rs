@@ -216,32 +216,21 @@ pub(crate) fn generate_frames(config: &Config) -> Result<Vec<Table>, Error> {
 
 /// Every frame of `config`'s temporal sequence built with `scheme`.
 pub fn generate_frames_with(config: &Config, scheme: FrameScheme) -> Result<Vec<Table>, Error> {
-    config.validate()?;
-    let response = Response::new(config)?;
-    let placement = Placement::default_for(&response, config.samples);
-    let frames = config.method.frames();
-    if frames <= 1 {
-        return Ok(vec![response.table_at(
-            config,
-            &placement.edges,
-            placement.wavelengths.as_deref(),
-        )]);
-    }
-    let sequence = Sequence::new(&response, &placement.edges, frames, scheme);
-    let slots = sequence.all_slots();
-    Ok((0..frames)
-        .map(|f| {
-            let frame: Vec<usize> = slots.iter().map(|bin| bin[f]).collect();
-            sequence.frame(config, &frame)
-        })
-        .collect())
+    Ok(frames_with_slots(config, scheme, None)?.1)
 }
 
 /// The frames of `config`'s temporal sequence when bin n samples stratum
-/// `slots[n][f]` in frame f (`slots` one row of [`Method::frames`] values per
-/// bin, each row a permutation of 0…M − 1), built with `scheme`'s strata and
-/// correction: for searching orders that no [`Order`] generates. The first
-/// value of the pair is every bin's slots under `scheme`'s own order.
+/// `slots[n][f]` in frame f, built with `scheme`'s strata and correction: for
+/// searching orders that no [`Order`] generates. `None` takes `scheme`'s own
+/// order. Returned with the frames: every bin's slots under that order (one
+/// row of M values per bin). A single frame is the single-set table whatever
+/// the slots.
+///
+/// # Panics
+///
+/// If `slots` has fewer rows than `config` has bins, or a row fewer than M
+/// values. A row should be a permutation of 0…M − 1, so that the frames
+/// visit every stratum once; values are read modulo M.
 pub fn frames_with_slots(
     config: &Config,
     scheme: FrameScheme,
@@ -250,13 +239,20 @@ pub fn frames_with_slots(
     config.validate()?;
     let response = Response::new(config)?;
     let placement = Placement::default_for(&response, config.samples);
-    let frames = config.method.frames().max(2);
+    let frames = config.method.frames();
+    if frames <= 1 {
+        let single = response.table_at(config, &placement.edges, placement.wavelengths.as_deref());
+        return Ok((vec![vec![0]; placement.edges.len() - 1], vec![single]));
+    }
     let sequence = Sequence::new(&response, &placement.edges, frames, scheme);
     let own = sequence.all_slots();
     let slots = slots.unwrap_or(&own);
     let tables = (0..frames)
         .map(|f| {
-            let frame: Vec<usize> = slots.iter().map(|bin| bin[f] % frames).collect();
+            let frame: Vec<usize> = slots[..own.len()]
+                .iter()
+                .map(|bin| bin[f] % frames)
+                .collect();
             sequence.frame(config, &frame)
         })
         .collect();
