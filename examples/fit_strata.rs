@@ -8,6 +8,8 @@
 //! cargo run --release --example fit_strata -- starts 24 4  # 24 random starts
 //! cargo run --release --example fit_strata -- sobol 6 4    # Sobol' dimensions, 5 shifts
 //! cargo run --release --example fit_strata -- classes 0 4 LAG HALVES STEP
+//! cargo run --release --example fit_strata -- swaps 3 4    # Order::Fitted's N = 4 table
+//! cargo run --release --example fit_strata -- box 3 4      # the box average alone
 //! ```
 //!
 //! - `shifts`: every bin's Golden sequence started t frames later and, or,
@@ -15,8 +17,15 @@
 //!   in turn (at most as many passes as the first number), a choice kept when
 //!   it lowers the mean log error of the three spreads (the model with a
 //!   64-frame warm-up) and keeps the box average within the third number's
-//!   per cent (3 unless given) of Golden's at every spread. What
-//!   `Order::Fitted` uses.
+//!   per cent (3 unless given) of Golden's at every spread.
+//! - `swaps`: from the starts `shifts` found (`STARTS`), swap the strata of
+//!   two frames within one bin, every pair of every bin in turn (at most as
+//!   many passes as the first number), keeping a swap that lowers the mean
+//!   log error of the three spreads (64-frame warm-up) and keeps the box
+//!   average at every spread at most the start's (plus the third number's
+//!   per mille, 0 unless given). What `Order::Fitted` uses.
+//! - `box`: the same swaps judged by the box average alone: how low the box
+//!   average of these strata goes, and what the TAA model makes of it.
 //! - `starts`: every bin's Golden sequence started a random number of frames
 //!   later, for as many draws as the first number.
 //! - `sobol`: bin n the ranks of Sobol' dimension n (Joe and Kuo's direction
@@ -39,6 +48,21 @@ use specgen::{Config, Method, Spectral, Table};
 
 const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
 const SETS: usize = 16;
+/// The starts and mirrors `shifts` found (`shifts 3 4 1` and `shifts 2 8 1`):
+/// where `swaps` and `box` begin.
+const STARTS: [&[(usize, bool)]; 2] = [
+    &[(11, false), (0, false), (13, true), (0, true)],
+    &[
+        (2, false),
+        (8, false),
+        (0, true),
+        (4, false),
+        (0, false),
+        (7, true),
+        (15, true),
+        (10, false),
+    ],
+];
 const GOLDEN: FrameScheme = FrameScheme {
     order: Order::Golden,
     ..FrameScheme::DEFAULT
@@ -186,6 +210,40 @@ fn shifted(golden: &[Vec<usize>], choice: &[(usize, bool)]) -> Vec<Vec<usize>> {
         .collect()
 }
 
+/// Swap the strata of two frames within one bin, every pair of every bin in
+/// turn, for at most `passes` passes, keeping a swap that lowers `objective`;
+/// `after_pass` sees the slots at the end of each pass.
+fn swap_search(
+    slots: &mut [Vec<usize>],
+    passes: usize,
+    objective: impl Fn(&[Vec<usize>]) -> f64,
+    mut after_pass: impl FnMut(usize, &[Vec<usize>]),
+) {
+    let mut current = objective(slots);
+    eprintln!("  start {current:.4}");
+    for pass in 0..passes {
+        let mut improved = false;
+        for bin in 0..slots.len() {
+            for a in 0..SETS {
+                for b in a + 1..SETS {
+                    slots[bin].swap(a, b);
+                    let s = objective(slots);
+                    if s < current - 1e-6 {
+                        (current, improved) = (s, true);
+                        eprintln!("  pass {pass} bin {bin} swap {a} {b}: {s:.4}");
+                    } else {
+                        slots[bin].swap(a, b);
+                    }
+                }
+            }
+        }
+        after_pass(pass, slots);
+        if !improved {
+            break;
+        }
+    }
+}
+
 /// The two-class sequence of `classes` from the Golden slots of M/2 frames.
 fn classes(half: &[Vec<usize>], lag: usize, step: usize, halves: usize) -> Vec<Vec<usize>> {
     let k = SETS / 2;
@@ -271,6 +329,13 @@ fn main() {
         println!("  judging  {}", judging.line(frames, tile));
     };
     report("golden", &frames, &lattice);
+    let start = || {
+        let choice = STARTS
+            .iter()
+            .find(|s| s.len() == n)
+            .expect("starts fitted for N = 4 and 8");
+        shifted(&golden, choice)
+    };
     match mode {
         "starts" | "sobol" => {
             let mut best = (score(&training.errors(&frames, &lattice)), golden.clone());
@@ -298,6 +363,44 @@ fn main() {
                 &build(&best.1),
                 &lattice,
             );
+        }
+        "box" => {
+            let mut slots = start();
+            report("fitted starts", &build(&slots), &lattice);
+            let objective = |slots: &[Vec<usize>]| score(&training.boxes(&build(slots)));
+            swap_search(&mut slots, count, objective, |_, _| {});
+            report(&format!("box {slots:?}"), &build(&slots), &lattice);
+        }
+        "swaps" => {
+            // Judged by the TAA model, keeping the box average at most the
+            // fitted starts' at every spread (plus the third number's per mille).
+            let mut slots = start();
+            let allowed = 1.0 + number(3, 0) as f64 / 1000.0;
+            let limit: Vec<f64> = training
+                .boxes(&build(&slots))
+                .iter()
+                .map(|b| b * allowed)
+                .collect();
+            let objective = |slots: &[Vec<usize>]| {
+                let frames = build(slots);
+                let fits = training
+                    .boxes(&frames)
+                    .iter()
+                    .zip(&limit)
+                    .all(|(b, l)| b <= l);
+                if fits {
+                    score(&fast.errors(&frames, &lattice))
+                } else {
+                    f64::INFINITY
+                }
+            };
+            swap_search(&mut slots, count, objective, |pass, slots| {
+                report(
+                    &format!("swaps pass {pass} {slots:?}"),
+                    &build(slots),
+                    &lattice,
+                );
+            });
         }
         "classes" => {
             let eight = Config {

@@ -66,49 +66,48 @@ pub enum Order {
     Golden,
     /// Van der Corput with an independent nested (Owen) scramble per bin.
     Scrambled,
-    /// [`Order::Golden`], with each bin's sequence started a fitted number of
-    /// frames later and, where the fit says so, mirrored in the bin
-    /// (stratum j ↦ M − 1 − j): the shifts change which strata of different
-    /// bins share a frame, and so what an engine's exponential history and
-    /// its 3×3 clip see. Fitted through the TAA model on the training scene
-    /// (`cargo run --release --example fit_strata -- shifts 3 N 1`) for M = 16
-    /// at N = 4 and 8; the same as `Golden` for every other N and M.
+    /// A table of every bin's stratum in every frame, fitted through the TAA
+    /// model on the training scene for M = 16 at N = 4 and 8 (below): which
+    /// strata of different bins share a frame, and the order a bin visits
+    /// its strata in, change what an engine's exponential history and its
+    /// 3×3 clip see. The same as `Golden` for every other N and M.
     Fitted,
 }
 
-/// One fitted sequence of [`Order::Fitted`]: for N bins and M frames, the
-/// frames each bin's Golden sequence is moved by and whether it is mirrored.
-pub(crate) struct FittedStarts {
-    bins: usize,
-    frames: usize,
-    starts: &'static [(usize, bool)],
-}
+/// The tables of [`Order::Fitted`], each for the M = 16 frames of its N
+/// bins: `table[n][f]` is the stratum bin n samples in frame f. The search
+/// starts from [`Order::Golden`] with each bin's sequence started t frames
+/// later and, or, mirrored in the bin (coordinate descent over every bin's
+/// 2·M choices), then swaps the strata of two frames within one bin wherever
+/// that lowers the mean log error at 2, 8 and 32 px through the TAA model
+/// (α = 0.1, variance clip γ = 1, the `lattice` tile) and keeps the box
+/// average at every spread at most the start's, all on the training scene:
+/// `cargo run --release --example fit_strata -- swaps PASSES N`.
+const FITTED_SLOTS: [&[[u8; FITTED_FRAMES]]; 2] = [&SLOTS_4, &SLOTS_8];
 
-/// The fitted starts of [`Order::Fitted`], found by coordinate descent over
-/// every bin's 2·M choices, judged by the TAA model (α = 0.1, variance clip
-/// γ = 1, the `lattice` tile) at 2, 8 and 32 px on the training scene, keeping
-/// the box average within 1 % of Golden's at every spread: `cargo run
-/// --release --example fit_strata -- shifts 3 N 1`.
-pub(crate) const FITTED_STARTS: [FittedStarts; 2] = [
-    FittedStarts {
-        bins: 4,
-        frames: 16,
-        starts: &[(11, false), (0, false), (13, true), (0, true)],
-    },
-    FittedStarts {
-        bins: 8,
-        frames: 16,
-        starts: &[
-            (2, false),
-            (8, false),
-            (0, true),
-            (4, false),
-            (0, false),
-            (7, true),
-            (15, true),
-            (10, false),
-        ],
-    },
+/// The number of frames of every table of [`FITTED_SLOTS`].
+const FITTED_FRAMES: usize = 16;
+
+/// N = 4: three passes of swaps (`fit_strata -- swaps 3 4`).
+#[rustfmt::skip]
+const SLOTS_4: [[u8; FITTED_FRAMES]; 4] = [
+    [14,  5,  7,  2, 13, 12, 11,  8,  1, 15,  6, 10,  3,  9,  4,  0],
+    [12,  3, 14,  7,  1, 10,  5, 11,  2, 13, 15,  8,  4,  0,  9,  6],
+    [ 8,  5,  0,  9,  6,  3, 10, 15,  4, 13,  1,  7, 12,  2, 11, 14],
+    [ 2, 13, 11,  9,  6,  4, 15,  1,  3, 12,  8, 10,  0,  7, 14,  5],
+];
+
+/// N = 8: one pass of swaps (`fit_strata -- swaps 1 8`).
+#[rustfmt::skip]
+const SLOTS_8: [[u8; FITTED_FRAMES]; 8] = [
+    [10,  7,  4,  3,  0, 12,  6,  9,  5, 14,  1,  8, 11,  2, 13, 15],
+    [ 7,  0,  4, 10, 12,  5, 14,  1,  8, 11,  3,  6,  9, 13, 15,  2],
+    [ 6,  3, 15,  2, 10,  7,  4, 12,  0,  9,  5, 14,  1, 11,  8, 13],
+    [ 2,  3, 15,  8,  5, 10, 13,  6,  1, 14,  7,  4,  9,  0, 11, 12],
+    [14,  0, 11,  6,  4, 15,  8,  2, 12,  5,  1, 10,  7,  3, 13,  9],
+    [ 0,  8, 12,  7, 13,  1, 15, 11,  2,  5, 10,  4,  9,  3,  6, 14],
+    [ 4,  7, 12,  5, 15,  0, 10,  1,  8, 11,  6, 14,  3, 13,  2,  9],
+    [ 3,  7,  8,  0, 15,  4, 11,  9,  6, 12,  1,  5, 14,  2, 13, 10],
 ];
 
 impl Order {
@@ -432,6 +431,9 @@ impl<'a> Sequence<'a> {
 
     /// `slots[n][f]`: every frame's stratum of every bin.
     fn all_slots(&self) -> Vec<Vec<usize>> {
+        if let Some(fitted) = self.fitted_slots() {
+            return fitted;
+        }
         (0..self.edges.len() - 1)
             .map(|n| {
                 let mut order: Vec<(f64, usize)> = (0..self.frames)
@@ -442,29 +444,26 @@ impl<'a> Sequence<'a> {
                 for (slot, &(_, f)) in order.iter().enumerate() {
                     slots[f] = slot;
                 }
-                match self.fitted_shift(n) {
-                    Some((start, mirrored)) => (0..self.frames)
-                        .map(|f| {
-                            let s = slots[(f + start) % self.frames];
-                            if mirrored { self.frames - 1 - s } else { s }
-                        })
-                        .collect(),
-                    None => slots,
-                }
+                slots
             })
             .collect()
     }
 
-    /// Bin n's start and mirror under [`Order::Fitted`], where fitted.
-    fn fitted_shift(&self, n: usize) -> Option<(usize, bool)> {
+    /// Every bin's strata under [`Order::Fitted`], where fitted.
+    fn fitted_slots(&self) -> Option<Vec<Vec<usize>>> {
         if self.scheme.order != Order::Fitted {
             return None;
         }
         let bins = self.edges.len() - 1;
-        FITTED_STARTS
+        FITTED_SLOTS
             .iter()
-            .find(|f| f.bins == bins && f.frames == self.frames)
-            .map(|f| f.starts[n])
+            .find(|table| table.len() == bins && self.frames == FITTED_FRAMES)
+            .map(|table| {
+                table
+                    .iter()
+                    .map(|bin| bin.iter().map(|&s| usize::from(s)).collect())
+                    .collect()
+            })
     }
 
     /// Stratum `slot` of bin `n`, as grid positions.
@@ -833,27 +832,25 @@ mod tests {
     }
 
     #[test]
-    fn the_fitted_order_moves_and_mirrors_the_golden_sequences() {
+    fn the_fitted_order_is_its_table_and_golden_elsewhere() {
         let golden = scheme(Strata::Sensitivity, Order::Golden, Correction::Others);
         let fitted = scheme(Strata::Sensitivity, Order::Fitted, Correction::Others);
-        for fit in &FITTED_STARTS {
-            let (bins, frames, shifts) = (fit.bins, fit.frames, fit.starts);
+        for table in FITTED_SLOTS {
+            let (bins, frames) = (table.len(), FITTED_FRAMES);
             let (response, edges) = fixture_bins(bins, frames);
-            let g = Sequence::new(&response, &edges, frames, golden).all_slots();
             let f = Sequence::new(&response, &edges, frames, fitted).all_slots();
             for n in 0..bins {
-                let (start, mirrored) = shifts[n];
-                for t in 0..frames {
-                    let s = g[n][(t + start) % frames];
-                    assert_eq!(f[n][t], if mirrored { frames - 1 - s } else { s });
-                }
+                let want: Vec<usize> = table[n].iter().map(|&s| usize::from(s)).collect();
+                assert_eq!(f[n], want, "bin {n} of N = {bins}");
                 let mut visited = f[n].clone();
                 visited.sort_unstable();
                 assert_eq!(visited, (0..frames).collect::<Vec<_>>());
             }
+            let g = Sequence::new(&response, &edges, frames, golden).all_slots();
+            assert_ne!(f, g);
         }
         // Elsewhere it is Golden.
-        for (bins, frames) in [(4, 8), (5, 16), (8, 64)] {
+        for (bins, frames) in [(4, 8), (5, 16), (8, 64), (16, 16)] {
             let (response, edges) = fixture_bins(bins, frames);
             assert_eq!(
                 Sequence::new(&response, &edges, frames, fitted).all_slots(),
