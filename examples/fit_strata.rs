@@ -8,8 +8,9 @@
 //! cargo run --release --example fit_strata -- starts 24 4  # 24 random starts
 //! cargo run --release --example fit_strata -- sobol 6 4    # Sobol' dimensions, 5 shifts
 //! cargo run --release --example fit_strata -- classes 0 4 LAG HALVES STEP
-//! cargo run --release --example fit_strata -- swaps 3 4    # Order::Fitted's N = 4 table
+//! cargo run --release --example fit_strata -- swaps 3 4    # where polish starts (N = 4)
 //! cargo run --release --example fit_strata -- box 3 4      # the box average alone
+//! cargo run --release --example fit_strata -- polish 1 4 1000 # Order::Fitted's table (8: N = 8)
 //! ```
 //!
 //! - `shifts`: every bin's Golden sequence started t frames later and, or,
@@ -23,7 +24,11 @@
 //!   many passes as the first number), keeping a swap that lowers the mean
 //!   log error of the three spreads (64-frame warm-up) and keeps the box
 //!   average at every spread at most the start's (plus the third number's
-//!   per mille, 0 unless given). What `Order::Fitted` uses.
+//!   per mille, 0 unless given).
+//! - `polish`: the same swaps from the tables `swaps` found (`SWAPPED`), under
+//!   the same box limit (the starts' box average), the objective the mean
+//!   log of the three errors and of the flicker at 8 px, the flicker weighted
+//!   by the third number in per mille (0 unless given: the errors alone).
 //! - `box`: the same swaps judged by the box average alone: how low the box
 //!   average of these strata goes, and what the TAA model makes of it.
 //! - `starts`: every bin's Golden sequence started a random number of frames
@@ -63,6 +68,29 @@ const STARTS: [&[(usize, bool)]; 2] = [
         (10, false),
     ],
 ];
+
+/// The tables `swaps` found from `STARTS` (`swaps 3 4` and `swaps 1 8`):
+/// where `polish` begins.
+#[rustfmt::skip]
+const SWAPPED: [&[[usize; SETS]]; 2] = [
+    &[
+        [14,  5,  7,  2, 13, 12, 11,  8,  1, 15,  6, 10,  3,  9,  4,  0],
+        [12,  3, 14,  7,  1, 10,  5, 11,  2, 13, 15,  8,  4,  0,  9,  6],
+        [ 8,  5,  0,  9,  6,  3, 10, 15,  4, 13,  1,  7, 12,  2, 11, 14],
+        [ 2, 13, 11,  9,  6,  4, 15,  1,  3, 12,  8, 10,  0,  7, 14,  5],
+    ],
+    &[
+        [10,  7,  4,  3,  0, 12,  6,  9,  5, 14,  1,  8, 11,  2, 13, 15],
+        [ 7,  0,  4, 10, 12,  5, 14,  1,  8, 11,  3,  6,  9, 13, 15,  2],
+        [ 6,  3, 15,  2, 10,  7,  4, 12,  0,  9,  5, 14,  1, 11,  8, 13],
+        [ 2,  3, 15,  8,  5, 10, 13,  6,  1, 14,  7,  4,  9,  0, 11, 12],
+        [14,  0, 11,  6,  4, 15,  8,  2, 12,  5,  1, 10,  7,  3, 13,  9],
+        [ 0,  8, 12,  7, 13,  1, 15, 11,  2,  5, 10,  4,  9,  3,  6, 14],
+        [ 4,  7, 12,  5, 15,  0, 10,  1,  8, 11,  6, 14,  3, 13,  2,  9],
+        [ 3,  7,  8,  0, 15,  4, 11,  9,  6, 12,  1,  5, 14,  2, 13, 10],
+    ],
+];
+
 const GOLDEN: FrameScheme = FrameScheme {
     order: Order::Golden,
     ..FrameScheme::DEFAULT
@@ -171,6 +199,11 @@ impl Judge<'_> {
             .iter()
             .map(|t| t.score(self.scene, frames).mean)
             .collect()
+    }
+
+    /// Whether the box average of `frames` is at most `limit` at every spread.
+    fn boxed(&self, frames: &[Table], limit: &[f64]) -> bool {
+        self.boxes(frames).iter().zip(limit).all(|(b, l)| b <= l)
     }
 
     fn line(&self, frames: &[Table], tile: &Interleave) -> String {
@@ -383,12 +416,7 @@ fn main() {
                 .collect();
             let objective = |slots: &[Vec<usize>]| {
                 let frames = build(slots);
-                let fits = training
-                    .boxes(&frames)
-                    .iter()
-                    .zip(&limit)
-                    .all(|(b, l)| b <= l);
-                if fits {
+                if training.boxed(&frames, &limit) {
                     score(&fast.errors(&frames, &lattice))
                 } else {
                     f64::INFINITY
@@ -397,6 +425,39 @@ fn main() {
             swap_search(&mut slots, count, objective, |pass, slots| {
                 report(
                     &format!("swaps pass {pass} {slots:?}"),
+                    &build(slots),
+                    &lattice,
+                );
+            });
+        }
+        "polish" => {
+            // Where `swaps` stopped, the box limit still the starts' own.
+            let mut slots: Vec<Vec<usize>> = SWAPPED
+                .iter()
+                .find(|s| s.len() == n)
+                .expect("swaps run for N = 4 and 8")
+                .iter()
+                .map(|bin| bin.to_vec())
+                .collect();
+            let limit = training.boxes(&build(&start()));
+            let weight = number(3, 0) as f64 / 1000.0;
+            report("swapped", &build(&slots), &lattice);
+            let objective = |slots: &[Vec<usize>]| {
+                let frames = build(slots);
+                if !training.boxed(&frames, &limit) {
+                    return f64::INFINITY;
+                }
+                let settled: Vec<_> = fast
+                    .models
+                    .iter()
+                    .map(|m| m.settle(&frames, &lattice))
+                    .collect();
+                let logs: f64 = settled.iter().map(|s| s.error.mean.ln()).sum();
+                (logs + weight * settled[1].flicker.mean.ln()) / (3.0 + weight)
+            };
+            swap_search(&mut slots, count, objective, |pass, slots| {
+                report(
+                    &format!("polish pass {pass} {slots:?}"),
                     &build(slots),
                     &lattice,
                 );
@@ -446,12 +507,7 @@ fn main() {
                             let mut c = choice.clone();
                             c[bin] = (t, mirror);
                             let frames = build(&shifted(&golden, &c));
-                            if training
-                                .boxes(&frames)
-                                .iter()
-                                .zip(&limit)
-                                .any(|(b, l)| b > l)
-                            {
+                            if !training.boxed(&frames, &limit) {
                                 continue;
                             }
                             let s = score(&fast.errors(&frames, &lattice));

@@ -82,32 +82,35 @@ pub enum Order {
 /// that lowers the mean log error at 2, 8 and 32 px through the TAA model
 /// (α = 0.1, variance clip γ = 1, the `lattice` tile) and keeps the box
 /// average at every spread at most the start's, all on the training scene:
-/// `cargo run --release --example fit_strata -- swaps PASSES N`.
+/// `cargo run --release --example fit_strata -- swaps PASSES N`, and a
+/// further pass of swaps (`polish`) that also weighs the flicker at 8 px.
 const FITTED_SLOTS: [&[[u8; FITTED_FRAMES]]; 2] = [&SLOTS_4, &SLOTS_8];
 
 /// The number of frames of every table of [`FITTED_SLOTS`].
 const FITTED_FRAMES: usize = 16;
 
-/// N = 4: three passes of swaps (`fit_strata -- swaps 3 4`).
+/// N = 4: three passes of swaps (`fit_strata -- swaps 3 4`), then one pass
+/// with the flicker weighed in (`fit_strata -- polish 1 4 1000`).
 #[rustfmt::skip]
 const SLOTS_4: [[u8; FITTED_FRAMES]; 4] = [
-    [14,  5,  7,  2, 13, 12, 11,  8,  1, 15,  6, 10,  3,  9,  4,  0],
-    [12,  3, 14,  7,  1, 10,  5, 11,  2, 13, 15,  8,  4,  0,  9,  6],
-    [ 8,  5,  0,  9,  6,  3, 10, 15,  4, 13,  1,  7, 12,  2, 11, 14],
-    [ 2, 13, 11,  9,  6,  4, 15,  1,  3, 12,  8, 10,  0,  7, 14,  5],
+    [15,  5,  8,  2, 14, 10,  3, 11,  1, 12,  4, 13,  7,  9,  6,  0],
+    [10,  3, 14,  7,  1,  5,  6, 13,  2, 11, 15,  9,  4,  0,  8, 12],
+    [ 8,  5,  0,  9,  6,  3, 11, 15,  4, 14,  1,  7, 12,  2, 10, 13],
+    [ 2,  7, 13,  9,  6,  4, 15,  1,  3, 12,  8, 11,  0, 10, 14,  5],
 ];
 
-/// N = 8: one pass of swaps (`fit_strata -- swaps 1 8`).
+/// N = 8: one pass of swaps (`fit_strata -- swaps 1 8`), then one pass
+/// with the flicker weighed in (`fit_strata -- polish 1 8 1000`).
 #[rustfmt::skip]
 const SLOTS_8: [[u8; FITTED_FRAMES]; 8] = [
-    [10,  7,  4,  3,  0, 12,  6,  9,  5, 14,  1,  8, 11,  2, 13, 15],
-    [ 7,  0,  4, 10, 12,  5, 14,  1,  8, 11,  3,  6,  9, 13, 15,  2],
-    [ 6,  3, 15,  2, 10,  7,  4, 12,  0,  9,  5, 14,  1, 11,  8, 13],
-    [ 2,  3, 15,  8,  5, 10, 13,  6,  1, 14,  7,  4,  9,  0, 11, 12],
-    [14,  0, 11,  6,  4, 15,  8,  2, 12,  5,  1, 10,  7,  3, 13,  9],
-    [ 0,  8, 12,  7, 13,  1, 15, 11,  2,  5, 10,  4,  9,  3,  6, 14],
-    [ 4,  7, 12,  5, 15,  0, 10,  1,  8, 11,  6, 14,  3, 13,  2,  9],
-    [ 3,  7,  8,  0, 15,  4, 11,  9,  6, 12,  1,  5, 14,  2, 13, 10],
+    [10, 15,  5,  4,  0, 14,  6,  9,  3, 12,  1,  8, 11,  2, 13,  7],
+    [ 8,  0,  5,  9,  6, 14, 13,  4,  1, 10,  3,  7, 11, 12, 15,  2],
+    [ 7,  1, 14,  4,  6,  8,  0, 12,  3, 10,  5, 15,  2,  9, 11, 13],
+    [ 2,  4, 15,  7,  8,  6, 14,  3,  0, 10,  5, 12,  9,  1, 11, 13],
+    [ 9,  0, 10,  3, 11, 15,  2,  5,  8,  4,  6, 14,  7,  1, 13, 12],
+    [ 1,  4,  9,  8, 13,  0, 15, 11,  2,  5, 10,  6, 12,  3,  7, 14],
+    [ 9,  7, 12,  6, 15,  1,  8,  0, 10, 11,  4, 13,  3, 14,  2,  5],
+    [ 5, 11,  0, 10, 15,  4,  8,  9,  3, 13,  6,  2, 14,  1, 12,  7],
 ];
 
 impl Order {
