@@ -11,6 +11,7 @@
 //! cargo run --release --example fit_strata -- swaps 3 4    # where polish starts (N = 4)
 //! cargo run --release --example fit_strata -- box 3 4      # the box average alone
 //! cargo run --release --example fit_strata -- polish 1 4 1000 # Order::Fitted's table (8: N = 8)
+//! cargo run --release --example fit_strata -- polish 1 4 1000 2000 1 # from it, 32 px weighed twice
 //! ```
 //!
 //! - `shifts`: every bin's Golden sequence started t frames later and, or,
@@ -28,7 +29,9 @@
 //! - `polish`: the same swaps from the tables `swaps` found (`SWAPPED`), under
 //!   the same box limit (the starts' box average), the objective the mean
 //!   log of the three errors and of the flicker at 8 px, the flicker weighted
-//!   by the third number in per mille (0 unless given: the errors alone).
+//!   by the third number in per mille (0 unless given: the errors alone)
+//!   and the error at 32 px by the fourth (1000 unless given). A fifth
+//!   number 1 starts from `Order::Fitted`'s own tables instead.
 //! - `box`: the same swaps judged by the box average alone: how low the box
 //!   average of these strata goes, and what the TAA model makes of it.
 //! - `starts`: every bin's Golden sequence started a random number of frames
@@ -432,16 +435,23 @@ fn main() {
         }
         "polish" => {
             // Where `swaps` stopped, the box limit still the starts' own.
-            let mut slots: Vec<Vec<usize>> = SWAPPED
-                .iter()
-                .find(|s| s.len() == n)
-                .expect("swaps run for N = 4 and 8")
-                .iter()
-                .map(|bin| bin.to_vec())
-                .collect();
+            let mut slots: Vec<Vec<usize>> = if number(5, 0) == 1 {
+                frames_with_slots(&config, FrameScheme::DEFAULT, None)
+                    .expect("valid")
+                    .0
+            } else {
+                SWAPPED
+                    .iter()
+                    .find(|s| s.len() == n)
+                    .expect("swaps run for N = 4 and 8")
+                    .iter()
+                    .map(|bin| bin.to_vec())
+                    .collect()
+            };
             let limit = training.boxes(&build(&start()));
             let weight = number(3, 0) as f64 / 1000.0;
-            report("swapped", &build(&slots), &lattice);
+            let spreads = [1.0, 1.0, number(4, 1000) as f64 / 1000.0];
+            report("polish start", &build(&slots), &lattice);
             let objective = |slots: &[Vec<usize>]| {
                 let frames = build(slots);
                 if !training.boxed(&frames, &limit) {
@@ -452,8 +462,13 @@ fn main() {
                     .iter()
                     .map(|m| m.settle(&frames, &lattice))
                     .collect();
-                let logs: f64 = settled.iter().map(|s| s.error.mean.ln()).sum();
-                (logs + weight * settled[1].flicker.mean.ln()) / (3.0 + weight)
+                let logs: f64 = settled
+                    .iter()
+                    .zip(spreads)
+                    .map(|(s, w)| w * s.error.mean.ln())
+                    .sum();
+                let total = spreads.iter().sum::<f64>() + weight;
+                (logs + weight * settled[1].flicker.mean.ln()) / total
             };
             swap_search(&mut slots, count, objective, |pass, slots| {
                 report(
