@@ -434,11 +434,14 @@ fn main() {
             });
         }
         "polish" => {
-            // Where `swaps` stopped, the box limit still the starts' own.
+            // Where `swaps` stopped (or the shipped tables), the box limit
+            // still the starts' own.
+            let fitted = FrameScheme {
+                order: Order::Fitted,
+                ..FrameScheme::DEFAULT
+            };
             let mut slots: Vec<Vec<usize>> = if number(5, 0) == 1 {
-                frames_with_slots(&config, FrameScheme::DEFAULT, None)
-                    .expect("valid")
-                    .0
+                frames_with_slots(&config, fitted, None).expect("valid").0
             } else {
                 SWAPPED
                     .iter()
