@@ -14,17 +14,19 @@
 //! `Pattern::Lattice` is the best (a, b) of those tried on the training scene.
 
 use specgen::Material;
-use specgen::experimental::spectral::{FrameScheme, Order, generate_frames_with};
+use specgen::experimental::spectral::{Correction, FrameScheme, Order, generate_frames_with};
 use specgen::interleave::{Interleave, Pattern};
 use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, TaaOptions};
 use specgen::judge::truth::{Observer, Truth};
 use specgen::{Config, Method, Spectral};
 
-/// The plain Golden sequence the figures in docs/spectral.md were measured
-/// with (the default moves it for an engine's TAA: `fit_strata`).
+/// The plain Golden sequence with the Others correction, the one the figures
+/// in docs/spectral.md were measured with (the default moves it and mixes its
+/// correction for an engine's TAA: `fit_strata`, `fit_taa`).
 const PLAIN: FrameScheme = FrameScheme {
     order: Order::Golden,
+    correction: Correction::Others,
     ..FrameScheme::DEFAULT
 };
 

@@ -20,17 +20,19 @@
 //! both scenes: the figures are in docs/spectral.md.
 
 use specgen::Material;
-use specgen::experimental::spectral::{FrameScheme, Order, generate_frames_with};
+use specgen::experimental::spectral::{Correction, FrameScheme, Order, generate_frames_with};
 use specgen::interleave::{Interleave, Pattern};
 use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, Rectify, TaaOptions};
 use specgen::judge::truth::{Observer, Truth};
 use specgen::{Config, Method, Rgb, Spectral, Table};
 
-/// The plain Golden sequence the figures in docs/spectral.md were measured
-/// with (the default moves it for an engine's TAA: `fit_strata`).
+/// The plain Golden sequence with the Others correction, the one the figures
+/// in docs/spectral.md were measured with (the default moves it and mixes its
+/// correction for an engine's TAA: `fit_strata`, `fit_taa`).
 const PLAIN: FrameScheme = FrameScheme {
     order: Order::Golden,
+    correction: Correction::Others,
     ..FrameScheme::DEFAULT
 };
 

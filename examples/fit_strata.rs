@@ -10,8 +10,10 @@
 //! cargo run --release --example fit_strata -- classes 0 4 LAG HALVES STEP
 //! cargo run --release --example fit_strata -- swaps 3 4    # where polish starts (N = 4)
 //! cargo run --release --example fit_strata -- box 3 4      # the box average alone
-//! cargo run --release --example fit_strata -- polish 1 4 1000 # Order::Fitted's table (8: N = 8)
+//! cargo run --release --example fit_strata -- polish 1 4 1000 # POLISHED (8: N = 8)
 //! cargo run --release --example fit_strata -- polish 1 4 1000 2000 1 # from it, 32 px weighed twice
+//! cargo run --release --example fit_strata -- mix 0 4                 # Others and Right mixed
+//! cargo run --release --example fit_strata -- polish 1 4 1000 1000 1 1 # Order::Fitted's table
 //! ```
 //!
 //! - `shifts`: every bin's Golden sequence started t frames later and, or,
@@ -31,7 +33,13 @@
 //!   log of the three errors and of the flicker at 8 px, the flicker weighted
 //!   by the third number in per mille (0 unless given: the errors alone)
 //!   and the error at 32 px by the fourth (1000 unless given). A fifth
-//!   number 1 starts from `Order::Fitted`'s own tables instead.
+//!   number 1 starts from the tables of that first polish (`POLISHED`), and a sixth
+//!   number 1 builds every frame with `Correction::Fitted` (the mean of the
+//!   Others and Right corrections) instead of Others.
+//! - `mix`: the tables of the first polish (`POLISHED`; with a first number
+//!   1 the plain sequence, for any N) with every frame's matrices
+//!   (1 − B)·Others + B·Right for B = 0, ¼, ⅜, ½, ⅝, ¾ and 1 (B = ½ is
+//!   `Correction::Mean`): how far to move from the additive correction.
 //! - `box`: the same swaps judged by the box average alone: how low the box
 //!   average of these strata goes, and what the TAA model makes of it.
 //! - `starts`: every bin's Golden sequence started a random number of frames
@@ -47,7 +55,7 @@
 //!   pair the even frames take.
 
 use specgen::Material;
-use specgen::experimental::spectral::{FrameScheme, Order, frames_with_slots};
+use specgen::experimental::spectral::{Correction, FrameScheme, Order, frames_with_slots};
 use specgen::interleave::{Interleave, Pattern};
 use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, TaaOptions};
@@ -94,8 +102,34 @@ const SWAPPED: [&[[usize; SETS]]; 2] = [
     ],
 ];
 
+/// The tables `polish` found from `SWAPPED` with the flicker weighed in
+/// (`polish 1 4 1000` and `polish 1 8 1000`): where a further `polish` begins
+/// with a fifth number 1.
+#[rustfmt::skip]
+const POLISHED: [&[[usize; SETS]]; 2] = [
+    &[
+        [15,  5,  8,  2, 14, 10,  3, 11,  1, 12,  4, 13,  7,  9,  6,  0],
+        [10,  3, 14,  7,  1,  5,  6, 13,  2, 11, 15,  9,  4,  0,  8, 12],
+        [ 8,  5,  0,  9,  6,  3, 11, 15,  4, 14,  1,  7, 12,  2, 10, 13],
+        [ 2,  7, 13,  9,  6,  4, 15,  1,  3, 12,  8, 11,  0, 10, 14,  5],
+    ],
+    &[
+        [10, 15,  5,  4,  0, 14,  6,  9,  3, 12,  1,  8, 11,  2, 13,  7],
+        [ 8,  0,  5,  9,  6, 14, 13,  4,  1, 10,  3,  7, 11, 12, 15,  2],
+        [ 7,  1, 14,  4,  6,  8,  0, 12,  3, 10,  5, 15,  2,  9, 11, 13],
+        [ 2,  4, 15,  7,  8,  6, 14,  3,  0, 10,  5, 12,  9,  1, 11, 13],
+        [ 9,  0, 10,  3, 11, 15,  2,  5,  8,  4,  6, 14,  7,  1, 13, 12],
+        [ 1,  4,  9,  8, 13,  0, 15, 11,  2,  5, 10,  6, 12,  3,  7, 14],
+        [ 9,  7, 12,  6, 15,  1,  8,  0, 10, 11,  4, 13,  3, 14,  2,  5],
+        [ 5, 11,  0, 10, 15,  4,  8,  9,  3, 13,  6,  2, 14,  1, 12,  7],
+    ],
+];
+
+/// The plain sequence with the Others correction, the tables were searched
+/// with; `polish` with a sixth number 1 takes `Correction::Fitted` instead.
 const GOLDEN: FrameScheme = FrameScheme {
     order: Order::Golden,
+    correction: Correction::Others,
     ..FrameScheme::DEFAULT
 };
 
@@ -215,11 +249,16 @@ impl Judge<'_> {
             .iter()
             .map(|s| format!("{:.3}", s.error.mean))
             .collect();
+        let boxes: Vec<String> = self
+            .boxes(frames)
+            .iter()
+            .map(|b| format!("{b:.3}"))
+            .collect();
         format!(
-            "{} flicker {:.3} box {:.3}",
+            "{} flicker {:.3} box {}",
             errors.join(" / "),
             settled[1].flicker.mean,
-            self.truths[1].score(self.scene, frames).mean
+            boxes.join(" / ")
         )
     }
 }
@@ -353,8 +392,16 @@ fn main() {
     let warmup = TaaOptions::default().warmup;
     let (training, judging, fast) = (judge(0, warmup), judge(1, warmup), judge(0, 64));
     let lattice = Interleave::pattern(Pattern::DEFAULT, SETS);
+    let scheme = if mode == "polish" && number(6, 0) == 1 {
+        FrameScheme {
+            correction: Correction::Fitted,
+            ..GOLDEN
+        }
+    } else {
+        GOLDEN
+    };
     let build = |slots: &[Vec<usize>]| {
-        frames_with_slots(&config, GOLDEN, Some(slots))
+        frames_with_slots(&config, scheme, Some(slots))
             .expect("valid")
             .1
     };
@@ -434,23 +481,16 @@ fn main() {
             });
         }
         "polish" => {
-            // Where `swaps` stopped (or the shipped tables), the box limit
+            // Where `swaps` (or the first `polish`) stopped, the box limit
             // still the starts' own.
-            let fitted = FrameScheme {
-                order: Order::Fitted,
-                ..FrameScheme::DEFAULT
-            };
-            let mut slots: Vec<Vec<usize>> = if number(5, 0) == 1 {
-                frames_with_slots(&config, fitted, None).expect("valid").0
-            } else {
-                SWAPPED
-                    .iter()
-                    .find(|s| s.len() == n)
-                    .expect("swaps run for N = 4 and 8")
-                    .iter()
-                    .map(|bin| bin.to_vec())
-                    .collect()
-            };
+            let from = if number(5, 0) == 1 { POLISHED } else { SWAPPED };
+            let mut slots: Vec<Vec<usize>> = from
+                .iter()
+                .find(|s| s.len() == n)
+                .expect("fitted for N = 4 and 8")
+                .iter()
+                .map(|bin| bin.to_vec())
+                .collect();
             let limit = training.boxes(&build(&start()));
             let weight = number(3, 0) as f64 / 1000.0;
             let spreads = [1.0, 1.0, number(4, 1000) as f64 / 1000.0];
@@ -480,6 +520,42 @@ fn main() {
                     &lattice,
                 );
             });
+        }
+        "mix" => {
+            // The first polish's tables (or the plain sequence), each frame's
+            // matrices mixed from the Others and Right corrections, the weight
+            // of Right in eighths.
+            let slots: Vec<Vec<usize>> = if count == 1 {
+                golden.clone()
+            } else {
+                POLISHED
+                    .iter()
+                    .find(|s| s.len() == n)
+                    .expect("fitted for N = 4 and 8")
+                    .iter()
+                    .map(|bin| bin.to_vec())
+                    .collect()
+            };
+            let with = |correction: Correction| {
+                let scheme = FrameScheme {
+                    correction,
+                    ..GOLDEN
+                };
+                frames_with_slots(&config, scheme, Some(&slots))
+                    .expect("valid")
+                    .1
+            };
+            let (others, right) = (with(Correction::Others), with(Correction::Right));
+            for eighths in [0, 2, 3, 4, 5, 6, 8] {
+                let b = f64::from(eighths) / 8.0;
+                let mut mixed = others.clone();
+                for (frame, r) in mixed.iter_mut().zip(&right) {
+                    for (sample, rs) in frame.samples.iter_mut().zip(&r.samples) {
+                        sample.matrix = sample.matrix * (1.0 - b) + rs.matrix * b;
+                    }
+                }
+                report(&format!("mix {eighths}/8 Right"), &mixed, &lattice);
+            }
         }
         "classes" => {
             let eight = Config {

@@ -7,15 +7,23 @@
 //!     --orders golden,shared --tiles bayer,lattice
 //! ```
 //!
-//! For every stratum cut and order (with the default correction), with the
-//! 8×8 Bayer tile (or those of `--tiles`), it prints the mean CIEDE2000 of the settled output at 2 / 8
-//! / 32 px (α = 0.1, variance clipping γ = 1, no jitter), the output's flicker
-//! at 8 px and the box average at 8 px; the score that ranks them is the mean
-//! over N and spreads of log(mean).
+//! For every stratum cut and order (with the default correction, or each of
+//! `--corrections`), with the 8×8 Bayer tile (or those of `--tiles`), it
+//! prints the mean CIEDE2000 of the settled output at 2 / 8 / 32 px (α = 0.1,
+//! variance clipping γ = 1, no jitter), the output's flicker at 8 px and the
+//! box average at 8 px; the score that ranks them is the mean over N and
+//! spreads of log(mean).
+//!
+//! ```sh
+//! cargo run --release --example fit_taa -- --strata sensitivity --orders golden \
+//!     --tiles lattice --corrections fixed,right,left,shared,others,neighbours,mean
+//! ```
 
 use specgen::Choice;
 use specgen::Material;
-use specgen::experimental::spectral::{FrameScheme, Order, Strata, generate_frames_with};
+use specgen::experimental::spectral::{
+    Correction, FrameScheme, Order, Strata, generate_frames_with,
+};
 use specgen::interleave::{Interleave, Pattern};
 use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, TaaOptions};
@@ -48,6 +56,12 @@ fn main() {
     let stratas = list(&args, "--strata", &Strata::ALL, &Strata::ALL);
     let orders = list(&args, "--orders", &Order::ALL, &Order::ALL);
     let patterns = list(&args, "--tiles", Pattern::ALL, &[Pattern::Bayer]);
+    let corrections = list(
+        &args,
+        "--corrections",
+        Correction::ALL,
+        &[FrameScheme::DEFAULT.correction],
+    );
     let medium = Material::find("N-BK7").expect("N-BK7 is catalogued");
     let base = Config {
         material: Some(medium),
@@ -70,15 +84,18 @@ fn main() {
             // Ign and r2 need 64 rows where the 8×8 Bayer tile needs 8: only the
             // Bayer tile unless `--tiles` says otherwise (`fit_lattice` fits
             // the lattice tile).
-            for &pattern in &patterns {
+            for (&pattern, &correction) in patterns
+                .iter()
+                .flat_map(|p| corrections.iter().map(move |c| (p, c)))
+            {
                 let scheme = FrameScheme {
                     strata,
                     order,
-                    ..FrameScheme::DEFAULT
+                    correction,
                 };
                 let tile = Interleave::pattern(pattern, SETS);
                 let mut score = 0.0;
-                let mut line = format!("{strata:?} {order:?} {}:", pattern.name());
+                let mut line = format!("{strata:?} {order:?} {correction:?} {}:", pattern.name());
                 for n in [4, 8] {
                     let config = Config {
                         samples: n,

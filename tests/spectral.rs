@@ -143,12 +143,20 @@ fn trained(frames: &[Table], spread: f64) -> f64 {
 
 #[test]
 fn frame_average_converges_to_the_per_nanometre_limit() {
+    // The plain sequence: the default's fitted M = 16 tables (below) are
+    // fitted for an engine's TAA and fall out of line.
+    use spectral::{Correction, FrameScheme, Order};
+    let plain = FrameScheme {
+        order: Order::Golden,
+        correction: Correction::Others,
+        ..FrameScheme::DEFAULT
+    };
     for n in [4, 8] {
         let limit = trained(&[spectral::per_nanometre(&spectral(n)).unwrap()], 8.0);
         let mut previous = f64::INFINITY;
         let mut last = 0.0;
         for frames in [1, 2, 4, 16, 64] {
-            let tables = specgen::generate_frames(&with_frames(n, frames)).unwrap();
+            let tables = spectral::generate_frames_with(&with_frames(n, frames), plain).unwrap();
             let mean = trained(&tables, 8.0);
             assert!(
                 mean < previous,
@@ -162,35 +170,66 @@ fn frame_average_converges_to_the_per_nanometre_limit() {
             last < 1.16 * limit,
             "N = {n}: 64 frames {last}, limit {limit}"
         );
+        // The fitted M = 16 table's box average stays at most the plain
+        // sequence's at every spread. Measured at 8 px: N = 4 0.867 against
+        // 1.006 (below the plain 64 frames' 0.880), N = 8 0.790 against 0.821.
+        let fitted = specgen::generate_frames(&with_frames(n, 16)).unwrap();
+        let same = spectral::generate_frames_with(&with_frames(n, 16), plain).unwrap();
+        for spread in [2.0, 8.0, 32.0] {
+            let (f, p) = (trained(&fitted, spread), trained(&same, spread));
+            assert!(f <= p, "N = {n} at {spread} px: fitted {f}, plain {p}");
+        }
     }
 }
 
 #[test]
 fn frame_matrices_average_to_the_bin_matrices() {
-    // Each bin visits each of its M strata once per cycle and the correction
-    // only moves residuals between bins, so the frames' matrices average to the
-    // bin's whole integral (the single table's, which counts whole 0.1 nm cells).
-    for n in [4, 8, 16] {
+    // Each bin visits each of its M strata once per cycle and the Others
+    // correction only moves residuals between bins, so the frames' matrices
+    // average to the bin's whole integral (the single table's, which counts
+    // whole 0.1 nm cells). The default takes half of each frame's residual out
+    // multiplicatively at M = 16 for N = 4 and 8 (`Correction::Fitted`): its
+    // average then strays further, as measured below.
+    use spectral::{Correction, FrameScheme};
+    let others = FrameScheme {
+        correction: Correction::Others,
+        ..FrameScheme::DEFAULT
+    };
+    let worst = |n: usize, frames: usize, scheme: FrameScheme| -> f64 {
         let single = specgen::generate(&spectral(n)).unwrap();
-        for frames in [3, 16] {
-            let tables = specgen::generate_frames(&with_frames(n, frames)).unwrap();
-            for (k, bin) in single.samples.iter().enumerate() {
+        let tables = spectral::generate_frames_with(&with_frames(n, frames), scheme).unwrap();
+        // Frames differ in their matrices, not only in their offsets.
+        assert!(
+            tables[0].samples[0]
+                .matrix
+                .max_abs_diff(&tables[1].samples[0].matrix)
+                > 1e-3
+        );
+        single
+            .samples
+            .iter()
+            .enumerate()
+            .map(|(k, bin)| {
                 let mean = tables.iter().fold(Mat3::ZERO, |a, t| {
                     a + Mat3(t.samples[k].matrix.0.map(|r| r.map(|v| v / frames as f64)))
                 });
-                assert!(
-                    mean.max_abs_diff(&bin.matrix) < 2e-3,
-                    "N = {n}, M = {frames}, bin {k}: {mean:?} vs {:?}",
-                    bin.matrix
-                );
+                mean.max_abs_diff(&bin.matrix)
+            })
+            .fold(0.0, f64::max)
+    };
+    for n in [4, 8, 16] {
+        for frames in [3, 16] {
+            let w = worst(n, frames, others);
+            assert!(w < 2e-3, "N = {n}, M = {frames}: {w}");
+            let fitted = n != 16 && frames == 16;
+            let d = worst(n, frames, FrameScheme::DEFAULT);
+            if fitted {
+                // Measured: 0.0177 (N = 4) and 0.0399 (N = 8), the largest
+                // entry's difference; Others keeps within 0.0009.
+                assert!((1e-2..5e-2).contains(&d), "N = {n}, M = {frames}: {d}");
+            } else {
+                assert_eq!(d, w, "N = {n}, M = {frames}");
             }
-            // Frames differ in their matrices, not only in their offsets.
-            assert!(
-                tables[0].samples[0]
-                    .matrix
-                    .max_abs_diff(&tables[1].samples[0].matrix)
-                    > 1e-3
-            );
         }
     }
 }
@@ -201,14 +240,7 @@ fn every_scheme_keeps_the_identity_and_the_single_frame() {
     let single = specgen::generate(&spectral(5)).unwrap();
     for strata in Strata::ALL {
         for order in Order::ALL {
-            for correction in [
-                Correction::Fixed,
-                Correction::Right,
-                Correction::Left,
-                Correction::Shared,
-                Correction::Others,
-                Correction::Neighbours,
-            ] {
+            for &correction in <Correction as specgen::Choice>::ALL {
                 let scheme = FrameScheme {
                     strata,
                     order,

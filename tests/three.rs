@@ -152,7 +152,7 @@ const PINNED_MEAN: [(&str, f64); 6] = [
     ("spectral N=4", 0.060),
     ("spectral N=8", 0.041),
     ("spectral N=16", 0.007),
-    ("spectral N=4, 16 frames, TAA", 0.023),
+    ("spectral N=4, 16 frames, TAA", 0.021),
 ];
 
 /// The figures of docs/engines.md: every configuration against the dense

@@ -4,6 +4,7 @@
 use super::basis_of;
 use super::placement::{Placement, exponents_for};
 use super::response::{Response, STEP_NM};
+use crate::choice::Choice;
 use crate::colour::grid::VisibleGrid;
 use crate::colour::matrix::Mat3;
 use crate::colour::value::Xyz;
@@ -82,35 +83,40 @@ pub enum Order {
 /// that lowers the mean log error at 2, 8 and 32 px through the TAA model
 /// (α = 0.1, variance clip γ = 1, the `lattice` tile) and keeps the box
 /// average at every spread at most the start's, all on the training scene:
-/// `cargo run --release --example fit_strata -- swaps PASSES N`, and a
-/// further pass of swaps (`polish`) that also weighs the flicker at 8 px.
+/// `cargo run --release --example fit_strata -- swaps PASSES N`, a further
+/// pass of swaps (`polish`) that also weighs the flicker at 8 px, and one
+/// more with the frames' matrices corrected as [`Correction::Fitted`] does.
 const FITTED_SLOTS: [&[[u8; FITTED_FRAMES]]; 2] = [&SLOTS_4, &SLOTS_8];
 
 /// The number of frames of every table of [`FITTED_SLOTS`].
 const FITTED_FRAMES: usize = 16;
 
-/// N = 4: three passes of swaps (`fit_strata -- swaps 3 4`), then one pass
-/// with the flicker weighed in (`fit_strata -- polish 1 4 1000`).
+/// N = 4: three passes of swaps (`fit_strata -- swaps 3 4`), one pass with
+/// the flicker weighed in (`fit_strata -- polish 1 4 1000`), then one more
+/// with every frame built with [`Correction::Fitted`] (`fit_strata -- polish
+/// 1 4 1000 1000 1 1`).
 #[rustfmt::skip]
 const SLOTS_4: [[u8; FITTED_FRAMES]; 4] = [
-    [15,  5,  8,  2, 14, 10,  3, 11,  1, 12,  4, 13,  7,  9,  6,  0],
-    [10,  3, 14,  7,  1,  5,  6, 13,  2, 11, 15,  9,  4,  0,  8, 12],
-    [ 8,  5,  0,  9,  6,  3, 11, 15,  4, 14,  1,  7, 12,  2, 10, 13],
-    [ 2,  7, 13,  9,  6,  4, 15,  1,  3, 12,  8, 11,  0, 10, 14,  5],
+    [14,  5, 10,  2, 15,  6,  7, 11,  1, 13,  4, 12,  3,  9,  8,  0],
+    [11,  3, 12,  8, 15,  4,  7, 13,  2, 10,  1,  9,  5,  0,  6, 14],
+    [13,  5,  1,  8,  6,  4, 12, 15,  3, 10,  0,  9, 11,  2,  7, 14],
+    [ 4,  7, 13, 10,  8,  2, 15,  1,  3, 12,  6, 11,  0,  9, 14,  5],
 ];
 
-/// N = 8: one pass of swaps (`fit_strata -- swaps 1 8`), then one pass
-/// with the flicker weighed in (`fit_strata -- polish 1 8 1000`).
+/// N = 8: one pass of swaps (`fit_strata -- swaps 1 8`), one pass with the
+/// flicker weighed in (`fit_strata -- polish 1 8 1000`), then one more with
+/// every frame built with [`Correction::Fitted`] (`fit_strata -- polish 1 8
+/// 1000 1000 1 1`).
 #[rustfmt::skip]
 const SLOTS_8: [[u8; FITTED_FRAMES]; 8] = [
-    [10, 15,  5,  4,  0, 14,  6,  9,  3, 12,  1,  8, 11,  2, 13,  7],
-    [ 8,  0,  5,  9,  6, 14, 13,  4,  1, 10,  3,  7, 11, 12, 15,  2],
-    [ 7,  1, 14,  4,  6,  8,  0, 12,  3, 10,  5, 15,  2,  9, 11, 13],
-    [ 2,  4, 15,  7,  8,  6, 14,  3,  0, 10,  5, 12,  9,  1, 11, 13],
-    [ 9,  0, 10,  3, 11, 15,  2,  5,  8,  4,  6, 14,  7,  1, 13, 12],
-    [ 1,  4,  9,  8, 13,  0, 15, 11,  2,  5, 10,  6, 12,  3,  7, 14],
-    [ 9,  7, 12,  6, 15,  1,  8,  0, 10, 11,  4, 13,  3, 14,  2,  5],
-    [ 5, 11,  0, 10, 15,  4,  8,  9,  3, 13,  6,  2, 14,  1, 12,  7],
+    [15,  7,  5,  4,  0, 12,  8,  9,  3, 13,  1,  6, 11,  2, 14, 10],
+    [12,  0, 10,  7,  1, 11, 13,  9,  3,  6,  8,  4, 15,  5, 14,  2],
+    [ 9,  0, 14,  2,  8,  7,  5, 13,  1, 10,  3, 15,  6,  4, 11, 12],
+    [ 3,  2, 14,  4, 10,  7, 12,  6,  1,  8,  5, 15,  9,  0, 11, 13],
+    [ 7,  0, 14,  4, 12, 15,  1,  5,  8,  3,  6, 13, 11,  2,  9, 10],
+    [ 1,  4, 10,  8, 15,  0, 13,  9,  2,  5, 11,  7, 12,  3,  6, 14],
+    [ 3,  5, 13,  7, 15,  1, 11,  0,  9, 10,  2, 12,  6, 14,  4,  8],
+    [ 3, 11,  5, 10, 14,  4,  8,  1,  9, 13,  6,  2, 15,  0, 12,  7],
 ];
 
 impl Order {
@@ -143,6 +149,45 @@ pub enum Correction {
     Others,
     /// As [`Correction::Others`], but only over bin m's neighbours.
     Neighbours,
+    /// The mean of [`Correction::Others`] and [`Correction::Right`]: half of
+    /// the residual spread over the other bins, half taken out by the inverse
+    /// of the frame's sum. Through an engine's TAA it lowers the fitted tables'
+    /// error at 8 and 32 px and their flicker below either correction alone
+    /// (at 2 px it lies between the two); with the plain sequence it is no
+    /// gain at every size (N = 4 and 6 × 16 lose box average at 32 and 2 px).
+    Mean,
+    /// [`Correction::Mean`] at the N and M that [`Order::Fitted`] has tables
+    /// for (M = 16, N = 4 and 8), [`Correction::Others`] at every other. The
+    /// weight ½ was the best of seven mixes of Others and Right through the TAA
+    /// model on the training scene, errors and flicker together, for N = 8
+    /// and the second best for N = 4 (`fit_strata -- mix 0 N`).
+    Fitted,
+}
+
+impl Choice for Correction {
+    const ALL: &'static [Correction] = &[
+        Correction::Fixed,
+        Correction::Right,
+        Correction::Left,
+        Correction::Shared,
+        Correction::Others,
+        Correction::Neighbours,
+        Correction::Mean,
+        Correction::Fitted,
+    ];
+
+    fn name(self) -> &'static str {
+        match self {
+            Correction::Fixed => "fixed",
+            Correction::Right => "right",
+            Correction::Left => "left",
+            Correction::Shared => "shared",
+            Correction::Others => "others",
+            Correction::Neighbours => "neighbours",
+            Correction::Mean => "mean",
+            Correction::Fitted => "fitted",
+        }
+    }
 }
 
 impl FrameScheme {
@@ -150,7 +195,7 @@ impl FrameScheme {
     pub const DEFAULT: FrameScheme = FrameScheme {
         strata: Strata::Sensitivity,
         order: Order::Fitted,
-        correction: Correction::Others,
+        correction: Correction::Fitted,
     };
 
     /// The scheme of earlier versions: fixed matrices, moving samples.
@@ -452,21 +497,26 @@ impl<'a> Sequence<'a> {
             .collect()
     }
 
+    /// The table of [`FITTED_SLOTS`] for this sequence's N and M, if any.
+    fn fitted_table(&self) -> Option<&'static [[u8; FITTED_FRAMES]]> {
+        let bins = self.edges.len() - 1;
+        FITTED_SLOTS
+            .iter()
+            .find(|table| table.len() == bins && self.frames == FITTED_FRAMES)
+            .copied()
+    }
+
     /// Every bin's strata under [`Order::Fitted`], where fitted.
     fn fitted_slots(&self) -> Option<Vec<Vec<usize>>> {
         if self.scheme.order != Order::Fitted {
             return None;
         }
-        let bins = self.edges.len() - 1;
-        FITTED_SLOTS
-            .iter()
-            .find(|table| table.len() == bins && self.frames == FITTED_FRAMES)
-            .map(|table| {
-                table
-                    .iter()
-                    .map(|bin| bin.iter().map(|&s| usize::from(s)).collect())
-                    .collect()
-            })
+        self.fitted_table().map(|table| {
+            table
+                .iter()
+                .map(|bin| bin.iter().map(|&s| usize::from(s)).collect())
+                .collect()
+        })
     }
 
     /// Stratum `slot` of bin `n`, as grid positions.
@@ -556,6 +606,11 @@ impl<'a> Sequence<'a> {
 
     /// The frame's stratum matrices `raw`, made to sum to I.
     fn correct(&self, raw: &[Mat3]) -> Vec<Mat3> {
+        self.correct_with(self.scheme.correction, raw)
+    }
+
+    /// `raw` made to sum to I by `correction`.
+    fn correct_with(&self, correction: Correction, raw: &[Mat3]) -> Vec<Mat3> {
         let bins = raw.len();
         let total: Mat3 = raw.iter().copied().sum();
         let inverse = || total.inverse().unwrap_or(Mat3::IDENTITY);
@@ -563,8 +618,21 @@ impl<'a> Sequence<'a> {
         let spread = |n: usize, weight: &dyn Fn(usize, usize) -> f64| -> Mat3 {
             (0..bins).fold(raw[n], |acc, m| acc - residual[m] * weight(n, m))
         };
-        match self.scheme.correction {
+        match correction {
             Correction::Fixed => self.bin_matrix.clone(),
+            Correction::Fitted if self.fitted_table().is_some() => {
+                self.correct_with(Correction::Mean, raw)
+            }
+            Correction::Fitted => self.correct_with(Correction::Others, raw),
+            Correction::Mean => {
+                let others = self.correct_with(Correction::Others, raw);
+                let right = self.correct_with(Correction::Right, raw);
+                others
+                    .iter()
+                    .zip(&right)
+                    .map(|(&a, &b)| (a + b) * 0.5)
+                    .collect()
+            }
             Correction::Right => {
                 let inv = inverse();
                 raw.iter().map(|k| *k * inv).collect()
@@ -863,6 +931,39 @@ mod tests {
     }
 
     #[test]
+    fn the_fitted_correction_is_the_mean_where_the_order_is_fitted_and_others_elsewhere() {
+        let at = |bins: usize, frames: usize, correction: Correction| {
+            let s = scheme(Strata::Sensitivity, Order::Fitted, correction);
+            generate_frames_with(&with_frames(bins, frames), s).unwrap()
+        };
+        for (bins, frames) in [(4, 16), (8, 16)] {
+            let fitted = at(bins, frames, Correction::Fitted);
+            assert_eq!(fitted, at(bins, frames, Correction::Mean));
+            let (others, right) = (
+                at(bins, frames, Correction::Others),
+                at(bins, frames, Correction::Right),
+            );
+            for f in 0..frames {
+                for n in 0..bins {
+                    let (a, b) = (others[f].samples[n].matrix, right[f].samples[n].matrix);
+                    let mean = fitted[f].samples[n].matrix;
+                    assert!(mean.max_abs_diff(&((a + b) * 0.5)) < 1e-15, "{f} {n}");
+                    // The two corrections differ, so the mean is neither.
+                    assert!(a.max_abs_diff(&b) > 1e-4, "{f} {n}");
+                    assert_eq!(fitted[f].samples[n].offset, others[f].samples[n].offset);
+                }
+            }
+        }
+        for (bins, frames) in [(4, 8), (5, 16), (8, 64), (16, 16)] {
+            assert_eq!(
+                at(bins, frames, Correction::Fitted),
+                at(bins, frames, Correction::Others),
+                "N = {bins}, M = {frames}"
+            );
+        }
+    }
+
+    #[test]
     fn every_order_visits_every_stratum_once_per_cycle() {
         // Ranks of the orders' values, worked out apart from this code.
         let cases: [(Order, usize, [&[usize]; 4]); 5] = [
@@ -998,14 +1099,7 @@ mod tests {
             [0.0, 0.015, -0.01],
             [0.004, 0.0, -0.02],
         ]);
-        for correction in [
-            Correction::Fixed,
-            Correction::Right,
-            Correction::Left,
-            Correction::Shared,
-            Correction::Others,
-            Correction::Neighbours,
-        ] {
+        for &correction in Correction::ALL {
             let s = scheme(Strata::Sensitivity, Order::Golden, correction);
             let sequence = Sequence::new(&response, &edges, 4, s);
             let bin = &sequence.bin_matrix;
@@ -1019,17 +1113,21 @@ mod tests {
                 "{correction:?}"
             );
             let inverse = (Mat3::IDENTITY + d).inverse().unwrap();
+            let right: Vec<Mat3> = raw.iter().map(|k| *k * inverse).collect();
+            let others: Vec<Mat3> = (0..4)
+                .map(|n| match n {
+                    1 => raw[1],
+                    _ => raw[n] - d * (share[n] / (1.0 - share[1])),
+                })
+                .collect();
             let want: Vec<Mat3> = match correction {
                 Correction::Fixed => bin.clone(),
-                Correction::Right => raw.iter().map(|k| *k * inverse).collect(),
+                Correction::Right => right,
                 Correction::Left => raw.iter().map(|k| inverse * *k).collect(),
                 Correction::Shared => (0..4).map(|n| raw[n] - d * share[n]).collect(),
-                Correction::Others => (0..4)
-                    .map(|n| match n {
-                        1 => raw[1],
-                        _ => raw[n] - d * (share[n] / (1.0 - share[1])),
-                    })
-                    .collect(),
+                // Four frames: no fitted table, so the fitted correction is Others.
+                Correction::Others | Correction::Fitted => others,
+                Correction::Mean => (0..4).map(|n| (others[n] + right[n]) * 0.5).collect(),
                 Correction::Neighbours => (0..4)
                     .map(|n| match n {
                         0 | 2 => raw[n] - d * (share[n] / (share[0] + share[2])),
