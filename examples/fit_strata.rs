@@ -263,6 +263,17 @@ impl Judge<'_> {
     }
 }
 
+/// The table of `tables` for N = `n` bins, one row of slots per bin.
+fn table_for(tables: [&[[usize; SETS]]; 2], n: usize) -> Vec<Vec<usize>> {
+    tables
+        .iter()
+        .find(|t| t.len() == n)
+        .expect("fitted for N = 4 and 8")
+        .iter()
+        .map(|bin| bin.to_vec())
+        .collect()
+}
+
 /// The mean log error over the spreads: what the searches lower.
 fn score(errors: &[f64]) -> f64 {
     errors.iter().map(|e| e.ln()).sum::<f64>() / errors.len() as f64
@@ -484,13 +495,7 @@ fn main() {
             // Where `swaps` (or the first `polish`) stopped, the box limit
             // still the starts' own.
             let from = if number(5, 0) == 1 { POLISHED } else { SWAPPED };
-            let mut slots: Vec<Vec<usize>> = from
-                .iter()
-                .find(|s| s.len() == n)
-                .expect("fitted for N = 4 and 8")
-                .iter()
-                .map(|bin| bin.to_vec())
-                .collect();
+            let mut slots = table_for(from, n);
             let limit = training.boxes(&build(&start()));
             let weight = number(3, 0) as f64 / 1000.0;
             let spreads = [1.0, 1.0, number(4, 1000) as f64 / 1000.0];
@@ -528,13 +533,7 @@ fn main() {
             let slots: Vec<Vec<usize>> = if count == 1 {
                 golden.clone()
             } else {
-                POLISHED
-                    .iter()
-                    .find(|s| s.len() == n)
-                    .expect("fitted for N = 4 and 8")
-                    .iter()
-                    .map(|bin| bin.to_vec())
-                    .collect()
+                table_for(POLISHED, n)
             };
             let with = |correction: Correction| {
                 let scheme = FrameScheme {
