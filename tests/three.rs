@@ -283,3 +283,109 @@ fn example_page() {
     readout_with(&mut b, "right: invalid value '0' for '--n");
     assert!(b.errors.is_empty(), "console: {:?}", b.errors);
 }
+
+/// Mean ΔE over the prisms of prisms.glb in model-viewer 4.4.0 (160 px,
+/// SwiftShader, its tone mapping and 8-bit canvas), as docs/engines.md
+/// reports them, held to 10 % + 0.01.
+const MODEL_VIEWER_MEAN: [(&str, f64); 3] = [
+    ("model-viewer (stock)", 2.121),
+    ("spectral N=4", 0.203),
+    ("spectral N=8", 0.101),
+];
+
+/// specgen-three/model-viewer in model-viewer's own build: the glTF values
+/// arrive, the per-channel table draws stock model-viewer's canvas, spectral
+/// tables measured against the dense render, a new `src` is followed, and
+/// bad input is refused.
+#[test]
+fn model_viewer() {
+    let Some((r, b)) = page("specgen-three/test/model-viewer.html") else {
+        return;
+    };
+    eprintln!("model-viewer: {r}");
+    let num = |v: &Value| v.as_f64().unwrap_or_else(|| panic!("{v} in {r}"));
+    let materials = r["materials"].as_array().unwrap();
+    let mut seen: Vec<(f64, f64)> = materials
+        .iter()
+        .map(|m| (num(&m["ior"]), num(&m["dispersion"])))
+        .collect();
+    seen.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    let mut written = Vec::new();
+    for ior in [1.5, 1.76, 2.42] {
+        for d in [1.0, 2.0, 5.0] {
+            written.push((ior, d));
+        }
+    }
+    assert_eq!(seen, written, "the glTF values as model-viewer's materials hold them");
+    for m in materials {
+        assert_eq!(num(&m["transmission"]), 1.0, "{m}");
+        assert!((num(&m["thickness"]) - 0.6).abs() < 1e-6, "{m}");
+    }
+    // Levels of the 8-bit canvas.
+    assert!(num(&r["stockDispersionEffect"]) >= 20.0, "{r}");
+    assert_eq!(num(&r["stockAgain"]), 0.0, "renders repeat exactly");
+    assert_eq!(num(&r["patched"]), 9.0);
+    assert_eq!(r["patchedDefines"], true);
+    assert!(num(&r["stockEquivalence"]) <= 1.0, "{r}");
+    for d in ["1", "2", "5"] {
+        assert!(num(&r["maskPixels"][d]) > 200.0, "{r}");
+    }
+    let results = r["results"].as_array().unwrap();
+    let mean = |name: &str, column: &str| {
+        let c = results.iter().find(|c| c["name"] == name).unwrap();
+        let stats = if column == "all" {
+            &c["all"]
+        } else {
+            &c["byColumn"][column]
+        };
+        num(&stats["mean"])
+    };
+    let mut table = String::from(
+        "| configuration | mean ΔE d=1 | d=2 | d=5 | all: mean | p99 | max |\n|---|---|---|---|---|---|---|\n",
+    );
+    for c in results {
+        table += &format!(
+            "| {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |\n",
+            c["name"].as_str().unwrap(),
+            mean(c["name"].as_str().unwrap(), "1"),
+            mean(c["name"].as_str().unwrap(), "2"),
+            mean(c["name"].as_str().unwrap(), "5"),
+            num(&c["all"]["mean"]),
+            num(&c["all"]["p99"]),
+            num(&c["all"]["max"]),
+        );
+    }
+    eprintln!("model-viewer at {} px:\n{table}", r["size"]);
+    for (name, pinned) in MODEL_VIEWER_MEAN {
+        let got = mean(name, "all");
+        assert!(
+            (got - pinned).abs() <= 0.1 * pinned + 0.01,
+            "{name}: mean ΔE {got}, pinned {pinned}"
+        );
+    }
+    let reload = &r["reload"];
+    assert_eq!(
+        reload["patched"],
+        serde_json::json!([{"dispersion": 3, "n": 8}]),
+        "{r}"
+    );
+    assert_eq!(reload["oldRestored"], true);
+    assert!(num(&reload["effect"]) >= 2.0, "{r}");
+    assert_eq!(reload["disposed"], true);
+    let refused = r["refused"].as_array().unwrap();
+    assert!(
+        refused[0]["message"]
+            .as_str()
+            .unwrap()
+            .contains("takes a <model-viewer> element"),
+        "{r}"
+    );
+    assert!(
+        refused[1]["message"]
+            .as_str()
+            .unwrap()
+            .starts_with("specgen-three: a table is"),
+        "{r}"
+    );
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+}

@@ -1,101 +1,19 @@
 // specgen-three: renders a three.js MeshPhysicalMaterial's dispersion with a
-// specgen table. three.js takes three samples, one IOR per channel; with a
-// table the material takes N, at ior_n = ior + (ior - 1) * (dispersion / 20) * offset_n,
-// each fetched and attenuated as three.js fetches and attenuates its three,
-// and combines them as max(sum_n K_n s_n, 0).
+// specgen table (chunk.js says how), in the three.js this module imports:
+// the table in a float texture, patched into ShaderChunk's transmission chunk.
 import { DataTexture, FloatType, NearestFilter, REVISION, RGBAFormat, ShaderChunk } from 'three';
+import { patchRefraction } from './chunk.js';
+import { defines, layout, read } from './table.js';
 
 /** The three.js releases whose transmission chunk this module patches. */
 export const SUPPORTED_THREE = 'r164 to r187 (tested: 0.164.0 and 0.187.0)';
 
-// Whitespace-collapsed, the dispersion branch of getIBLVolumeRefraction in
-// three.js r164 to r187 (src/renderers/shaders/ShaderChunk/transmission_pars_fragment.glsl.js).
-const STOCK_BRANCH = collapse(`#ifdef USE_DISPERSION
-  float halfSpread = ( ior - 1.0 ) * 0.025 * dispersion;
-  vec3 iors = vec3( ior - halfSpread, ior, ior + halfSpread );
-  for ( int i = 0; i < 3; i ++ ) {
-    vec3 transmissionRay = getVolumeTransmissionRay( n, v, thickness, iors[ i ], modelMatrix );
-    vec3 refractedRayExit = position + transmissionRay;
-    // Project refracted vector on the framebuffer, while mapping to normalized device coordinates.
-    vec4 ndcPos = projMatrix * viewMatrix * vec4( refractedRayExit, 1.0 );
-    vec2 refractionCoords = ndcPos.xy / ndcPos.w;
-    refractionCoords += 1.0;
-    refractionCoords /= 2.0;
-    // Sample framebuffer to get pixel the refracted ray hits.
-    vec4 transmissionSample = getTransmissionSample( refractionCoords, roughness, iors[ i ] );
-    transmittedLight[ i ] = transmissionSample[ i ];
-    transmittedLight.a += transmissionSample.a;
-    transmittance[ i ] = diffuseColor[ i ] * volumeAttenuation( length( transmissionRay ), attenuationColor, attenuationDistance )[ i ];
-  }
-  transmittedLight.a /= 3.0;
-#else`);
-
-const STOCK_COLOUR = 'vec3 attenuatedColor = transmittance * transmittedLight.rgb;';
-const FUNCTION = 'vec4 getIBLVolumeRefraction(';
-
-// The table: row m holds set m, sample n in texels 3n..3n+2 (K_n's rows in
-// rgb, offset_n in the first texel's alpha); with an interleave tile, row M
-// holds the tile's offsets in red, row-major from gl_FragCoord's origin
-// (bottom left).
-const DECLARATIONS = `
-#ifdef USE_DISPERSION
-	uniform highp sampler2D specgenTable;
-	uniform int specgenFrame;
-	int specgenSet() {
-		#if SPECGEN_M == 1
-			return 0;
-		#elif SPECGEN_TILE_WIDTH > 0
-			ivec2 p = ivec2( gl_FragCoord.xy );
-			int i = ( p.y % SPECGEN_TILE_HEIGHT ) * SPECGEN_TILE_WIDTH + p.x % SPECGEN_TILE_WIDTH;
-			int offset = int( texelFetch( specgenTable, ivec2( i, SPECGEN_M ), 0 ).r );
-			return ( specgenFrame + offset ) % SPECGEN_M;
-		#else
-			return specgenFrame % SPECGEN_M;
-		#endif
+// The float texture that holds the table, read by texel.
+const STORAGE = `	uniform highp sampler2D specgenTable;
+	vec4 specgenTexel( int x, int y ) {
+		return texelFetch( specgenTable, ivec2( x, y ), 0 );
 	}
-#endif
 `;
-
-const BRANCH = `#ifdef USE_DISPERSION
-			int specgenRow = specgenSet();
-			vec3 specgenColor = vec3( 0.0 );
-			transmittance = vec3( 0.0 );
-			transmittedLight = vec4( 0.0 );
-			for ( int i = 0; i < SPECGEN_N; i ++ ) {
-				vec4 k0 = texelFetch( specgenTable, ivec2( 3 * i, specgenRow ), 0 );
-				vec4 k1 = texelFetch( specgenTable, ivec2( 3 * i + 1, specgenRow ), 0 );
-				vec4 k2 = texelFetch( specgenTable, ivec2( 3 * i + 2, specgenRow ), 0 );
-				// Columns are K's rows, so (s * kRows) is K s.
-				mat3 kRows = mat3( k0.xyz, k1.xyz, k2.xyz );
-				float sampleIor = ior + ( ior - 1.0 ) * ( dispersion / 20.0 ) * k0.w;
-				vec3 transmissionRay = getVolumeTransmissionRay( n, v, thickness, sampleIor, modelMatrix );
-				vec3 refractedRayExit = position + transmissionRay;
-				vec4 ndcPos = projMatrix * viewMatrix * vec4( refractedRayExit, 1.0 );
-				vec2 refractionCoords = ndcPos.xy / ndcPos.w;
-				refractionCoords += 1.0;
-				refractionCoords /= 2.0;
-				vec4 transmissionSample = getTransmissionSample( refractionCoords, roughness, sampleIor );
-				vec3 sampleTransmittance = diffuseColor * volumeAttenuation( length( transmissionRay ), attenuationColor, attenuationDistance );
-				specgenColor += ( sampleTransmittance * transmissionSample.rgb ) * kRows;
-				// What the opacity below reads: for a per-channel table, three.js's own transmittance.
-				transmittance += sampleTransmittance * kRows;
-				transmittedLight.a += transmissionSample.a;
-			}
-			specgenColor = max( specgenColor, 0.0 );
-			transmittance = max( transmittance, 0.0 );
-			transmittedLight.rgb = specgenColor;
-			transmittedLight.a /= float( SPECGEN_N );
-		#else`;
-
-const COLOUR = `#ifdef USE_DISPERSION
-			vec3 attenuatedColor = specgenColor;
-		#else
-			${STOCK_COLOUR}
-		#endif`;
-
-function collapse(text) {
-  return text.replace(/\/\/[^\n]*/g, '').replace(/\s+/g, ' ').trim();
-}
 
 function unsupported(why) {
   return new Error(
@@ -115,85 +33,10 @@ export function specgenOf(material) {
 /** three.js's transmission_pars_fragment with the N-sample dispersion. */
 export function patchedChunk() {
   if (patched !== undefined) return patched;
-  const chunk = ShaderChunk.transmission_pars_fragment;
-  if (typeof chunk !== 'string') throw unsupported('has no transmission_pars_fragment chunk');
-  const fn = chunk.indexOf(FUNCTION);
-  const start = chunk.indexOf('#ifdef USE_DISPERSION', fn);
-  const end = chunk.indexOf('#else', start);
-  if (fn < 0 || start < 0 || end < 0 || collapse(chunk.slice(start, end + 5)) !== STOCK_BRANCH) {
-    throw unsupported("has another dispersion branch in getIBLVolumeRefraction");
-  }
-  const colour = chunk.indexOf(STOCK_COLOUR, end);
-  if (colour < 0 || chunk.indexOf(STOCK_COLOUR, colour + 1) >= 0) {
-    throw unsupported('combines the transmitted light differently');
-  }
-  patched =
-    chunk.slice(0, fn) +
-    DECLARATIONS +
-    chunk.slice(fn, start) +
-    BRANCH +
-    chunk.slice(end + 5, colour) +
-    COLOUR +
-    chunk.slice(colour + STOCK_COLOUR.length);
+  const result = patchRefraction(ShaderChunk.transmission_pars_fragment, STORAGE);
+  if (result.why) throw unsupported(result.why);
+  patched = result.text;
   return patched;
-}
-
-function tile(interleave, sets) {
-  if (interleave === undefined || interleave === null || sets === 1) return null;
-  const { width, height } = interleave;
-  const offsets = (interleave.offsets ?? []).flat();
-  const size = Number.isInteger(width) && Number.isInteger(height) && width > 0 && height > 0;
-  if (!size || offsets.length !== width * height || !offsets.every(Number.isInteger)) {
-    throw new TypeError('specgen-three: the table\'s "interleave" needs integer width, height and width x height integer offsets');
-  }
-  return { width, height, offsets: offsets.map((o) => ((o % sets) + sets) % sets) };
-}
-
-/** The sets of a table object (`generate` or `specgen -f json`), checked. */
-function read(table) {
-  const sets = Array.isArray(table?.frames) ? table.frames : [table];
-  const n = sets[0]?.samples?.length;
-  if (!Number.isInteger(n) || n < 1) {
-    throw new TypeError('specgen-three: a table is the object specgen -f json prints (samples, or frames of samples)');
-  }
-  for (const set of sets) {
-    const ok =
-      set?.samples?.length === n &&
-      set.samples.every(
-        (s) =>
-          Number.isFinite(s.offset) &&
-          s.matrix?.length === 3 &&
-          s.matrix.every((row) => row?.length === 3 && row.every(Number.isFinite)),
-      );
-    if (!ok) throw new TypeError(`specgen-three: every set of the table needs ${n} samples with an offset and a 3x3 matrix`);
-  }
-  return { n, sets, tile: tile(table.interleave, sets.length) };
-}
-
-function layout({ n, sets, tile }) {
-  const width = Math.max(3 * n, tile ? tile.width * tile.height : 1);
-  const height = sets.length + (tile ? 1 : 0);
-  const data = new Float32Array(width * height * 4);
-  sets.forEach((set, m) => {
-    set.samples.forEach((s, i) => {
-      for (let r = 0; r < 3; r++) {
-        const at = (m * width + 3 * i + r) * 4;
-        data.set(s.matrix[r], at);
-        if (r === 0) data[at + 3] = s.offset;
-      }
-    });
-  });
-  if (tile) tile.offsets.forEach((o, i) => (data[(sets.length * width + i) * 4] = o));
-  return { width, height, data };
-}
-
-function defines(t) {
-  return {
-    SPECGEN_N: t.n,
-    SPECGEN_M: t.sets.length,
-    SPECGEN_TILE_WIDTH: t.tile ? t.tile.width : 0,
-    SPECGEN_TILE_HEIGHT: t.tile ? t.tile.height : 0,
-  };
 }
 
 function texture({ width, height, data }) {

@@ -38,8 +38,9 @@ pub fn build_js(tools: Tools) -> Result<PathBuf, BuildError> {
     Ok(package)
 }
 
-/// The three.js version `packages/specgen-three/package.json` pins under
-/// `alias` (`three`, or `three-oldest` for the oldest supported).
+/// The version `packages/specgen-three/package.json` pins under `alias`
+/// (`three`, `three-oldest` for the oldest supported three.js, or one of the
+/// other [`PINNED`] packages).
 pub fn pinned_three(alias: &str) -> Result<String, BuildError> {
     let path = dir().join("specgen-three").join("package.json");
     let text = std::fs::read_to_string(&path)
@@ -64,11 +65,15 @@ pub fn installed_three(alias: &str) -> Option<String> {
     json["version"].as_str().map(str::to_string)
 }
 
-/// Check (and with [`Tools::Install`] run `npm ci` for) the pinned three.js
-/// versions in `packages/specgen-three/node_modules/`.
+/// The packages `packages/specgen-three`'s tests load from its
+/// `node_modules/`: three.js, the oldest supported three.js and model-viewer.
+pub const PINNED: [&str; 3] = ["three", "three-oldest", "@google/model-viewer"];
+
+/// Check (and with [`Tools::Install`] run `npm ci` for) the [`PINNED`]
+/// packages in `packages/specgen-three/node_modules/`.
 pub fn ensure_three(tools: Tools) -> Result<(), BuildError> {
     let ready = || -> Result<bool, BuildError> {
-        for alias in ["three", "three-oldest"] {
+        for alias in PINNED {
             if installed_three(alias) != Some(pinned_three(alias)?) {
                 return Ok(false);
             }
@@ -81,7 +86,7 @@ pub fn ensure_three(tools: Tools) -> Result<(), BuildError> {
     let folder = dir().join("specgen-three");
     match tools {
         Tools::Require => Err(BuildError::Missing(format!(
-            "three.js is not installed as pinned (cd {} && npm ci)",
+            "three.js and model-viewer are not installed as pinned (cd {} && npm ci)",
             folder.display()
         ))),
         Tools::Install => {
