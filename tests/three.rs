@@ -19,6 +19,15 @@
 //! how the light is combined), `applySpecgen` throws an Error naming the
 //! versions it expects.
 //!
+//! On packages/specgen-three/test/prisms.glb (written by make-prisms.mjs,
+//! checked byte for byte): model-viewer 4.4.0's own build with
+//! `specgen-three/model-viewer` (the glTF values arrive, the per-channel
+//! table draws stock model-viewer's canvas, ΔE against a dense render in
+//! model-viewer, a new `src` followed, bad input refused; in Node, the
+//! bundled r183 chunk takes the patch and an edited one is refused), and the
+//! same file through GLTFLoader in WebGLRenderer (test/gltf.html, one
+//! renderer kind per run, so that three.js's WebGPURenderer can join).
+//!
 //! Needs Chromium, Node, `npm ci` in packages/specgen-three and the `specgen`
 //! package's tools: with `CI` set a missing one fails the test, otherwise the
 //! test says what is missing and passes without running.
@@ -140,6 +149,78 @@ fn another_three_is_refused_by_name() {
                 "specgen-three expects three.js r164 to r187 (tested: 0.164.0 and 0.187.0)"
             ),
             "{edit}: {message}"
+        );
+    }
+}
+
+/// `node ARGS` once Node and the pinned packages are there: its stdout, or
+/// `None` (after saying why) outside CI.
+fn node(args: &[&str]) -> Option<String> {
+    let version = Command::new("node")
+        .arg("--version")
+        .output()
+        .map_err(|e| format!("Node.js (node on the PATH): {e}"));
+    ready(version)?;
+    let out = Command::new("node").args(args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "node {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    Some(String::from_utf8(out.stdout).unwrap())
+}
+
+/// The committed .glb files are what make-prisms.mjs writes, byte for byte.
+#[test]
+fn glb_files_are_what_their_script_writes() {
+    let script = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/packages/specgen-three/test/make-prisms.mjs"
+    );
+    node(&[script, "--check"]);
+}
+
+/// The transmission chunk of the three.js model-viewer 4.4.0 bundles (r183)
+/// takes the patch, and edited it is refused with an Error naming the
+/// model-viewer release the helper expects; through the helper's hook on
+/// stand-in objects, only marked fragment shaders are rewritten, and an
+/// edited chunk throws that Error, keeps it and gives back stock materials.
+#[test]
+fn model_viewer_chunk_is_patched_and_another_refused() {
+    let script = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/js/model-viewer-chunk.mjs"
+    );
+    let Some(out) = node(&[script]) else {
+        return;
+    };
+    let r: Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(r["revision"], "183", "{r}");
+    assert_eq!(r["patched"], true, "{r}");
+    let hook = &r["hook"];
+    assert_eq!(hook["defines"]["SPECGEN_N"], 3, "{r}");
+    assert_eq!(hook["redraws"], 1, "{r}");
+    assert_eq!(hook["frameUniform"], 0, "{r}");
+    for k in [
+        "vertexUntouched",
+        "unmarkedUntouched",
+        "fragmentPatched",
+        "restored",
+    ] {
+        assert_eq!(hook[k], true, "{k}: {r}");
+    }
+    assert_eq!(hook["thrown"], hook["error"], "{r}");
+    let mut messages = vec![hook["thrown"].as_str().unwrap_or_default()];
+    for edit in ["branch", "colour"] {
+        messages.push(r["refused"][edit].as_str().unwrap_or_default());
+    }
+    for message in messages {
+        assert!(
+            message.starts_with(
+                "specgen-three/model-viewer expects model-viewer 4.4.0 (its three.js r183): \
+                 this model-viewer's three.js "
+            ),
+            "{message}: {r}"
         );
     }
 }
@@ -284,9 +365,92 @@ fn example_page() {
     assert!(b.errors.is_empty(), "console: {:?}", b.errors);
 }
 
+/// The glTF values prisms.glb is written with (make-prisms.mjs), each
+/// (ior, dispersion), sorted.
+fn written_prisms() -> Vec<(f64, f64)> {
+    let mut written = Vec::new();
+    for ior in [1.5, 1.76, 2.42] {
+        for d in [1.0, 2.0, 5.0] {
+            written.push((ior, d));
+        }
+    }
+    written
+}
+
+/// The materials a page found in prisms.glb hold what the file says.
+fn check_materials(r: &Value) {
+    let materials = r["materials"].as_array().unwrap();
+    let mut seen: Vec<(f64, f64)> = materials
+        .iter()
+        .map(|m| (num(&m["ior"]), num(&m["dispersion"])))
+        .collect();
+    seen.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    assert_eq!(
+        seen,
+        written_prisms(),
+        "the glTF values as the materials hold them"
+    );
+    for m in materials {
+        assert_eq!(num(&m["transmission"]), 1.0, "{m}");
+        assert!((num(&m["thickness"]) - 0.6).abs() < 1e-6, "{m}");
+    }
+    for d in ["1", "2", "5"] {
+        assert!(num(&r["maskPixels"][d]) > 200.0, "{r}");
+    }
+}
+
+fn num(v: &Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+/// The mean ΔE of configuration `name` in a page's `results`, for one
+/// dispersion column or `all`.
+fn mean_of(r: &Value, name: &str, column: &str) -> f64 {
+    let c = r["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["name"] == name)
+        .unwrap_or_else(|| panic!("no {name} in {r}"));
+    let stats = if column == "all" {
+        &c["all"]
+    } else {
+        &c["byColumn"][column]
+    };
+    num(&stats["mean"])
+}
+
+/// A page's ΔE figures as the table docs/engines.md shows, printed, and each
+/// mean over all prisms held to `pinned` (10 % + 0.01).
+fn pin_figures(r: &Value, what: &str, pinned: &[(&str, f64)]) {
+    let mut table = String::from(
+        "| configuration | mean ΔE d=1 | d=2 | d=5 | all: mean | p99 | max |\n|---|---|---|---|---|---|---|\n",
+    );
+    for c in r["results"].as_array().unwrap() {
+        let name = c["name"].as_str().unwrap();
+        table += &format!(
+            "| {name} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |\n",
+            mean_of(r, name, "1"),
+            mean_of(r, name, "2"),
+            mean_of(r, name, "5"),
+            num(&c["all"]["mean"]),
+            num(&c["all"]["p99"]),
+            num(&c["all"]["max"]),
+        );
+    }
+    eprintln!("{what} at {} px:\n{table}", r["size"]);
+    for &(name, pinned) in pinned {
+        let got = mean_of(r, name, "all");
+        assert!(
+            (got - pinned).abs() <= 0.1 * pinned + 0.01,
+            "{what}, {name}: mean ΔE {got}, pinned {pinned}"
+        );
+    }
+}
+
 /// Mean ΔE over the prisms of prisms.glb in model-viewer 4.4.0 (160 px,
 /// SwiftShader, its tone mapping and 8-bit canvas), as docs/engines.md
-/// reports them, held to 10 % + 0.01.
+/// reports them.
 const MODEL_VIEWER_MEAN: [(&str, f64); 3] = [
     ("model-viewer (stock)", 2.121),
     ("spectral N=4", 0.203),
@@ -303,66 +467,14 @@ fn model_viewer() {
         return;
     };
     eprintln!("model-viewer: {r}");
-    let num = |v: &Value| v.as_f64().unwrap_or_else(|| panic!("{v} in {r}"));
-    let materials = r["materials"].as_array().unwrap();
-    let mut seen: Vec<(f64, f64)> = materials
-        .iter()
-        .map(|m| (num(&m["ior"]), num(&m["dispersion"])))
-        .collect();
-    seen.sort_by(|a, b| a.partial_cmp(b).unwrap());
-    let mut written = Vec::new();
-    for ior in [1.5, 1.76, 2.42] {
-        for d in [1.0, 2.0, 5.0] {
-            written.push((ior, d));
-        }
-    }
-    assert_eq!(seen, written, "the glTF values as model-viewer's materials hold them");
-    for m in materials {
-        assert_eq!(num(&m["transmission"]), 1.0, "{m}");
-        assert!((num(&m["thickness"]) - 0.6).abs() < 1e-6, "{m}");
-    }
+    check_materials(&r);
     // Levels of the 8-bit canvas.
     assert!(num(&r["stockDispersionEffect"]) >= 20.0, "{r}");
     assert_eq!(num(&r["stockAgain"]), 0.0, "renders repeat exactly");
     assert_eq!(num(&r["patched"]), 9.0);
     assert_eq!(r["patchedDefines"], true);
     assert!(num(&r["stockEquivalence"]) <= 1.0, "{r}");
-    for d in ["1", "2", "5"] {
-        assert!(num(&r["maskPixels"][d]) > 200.0, "{r}");
-    }
-    let results = r["results"].as_array().unwrap();
-    let mean = |name: &str, column: &str| {
-        let c = results.iter().find(|c| c["name"] == name).unwrap();
-        let stats = if column == "all" {
-            &c["all"]
-        } else {
-            &c["byColumn"][column]
-        };
-        num(&stats["mean"])
-    };
-    let mut table = String::from(
-        "| configuration | mean ΔE d=1 | d=2 | d=5 | all: mean | p99 | max |\n|---|---|---|---|---|---|---|\n",
-    );
-    for c in results {
-        table += &format!(
-            "| {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |\n",
-            c["name"].as_str().unwrap(),
-            mean(c["name"].as_str().unwrap(), "1"),
-            mean(c["name"].as_str().unwrap(), "2"),
-            mean(c["name"].as_str().unwrap(), "5"),
-            num(&c["all"]["mean"]),
-            num(&c["all"]["p99"]),
-            num(&c["all"]["max"]),
-        );
-    }
-    eprintln!("model-viewer at {} px:\n{table}", r["size"]);
-    for (name, pinned) in MODEL_VIEWER_MEAN {
-        let got = mean(name, "all");
-        assert!(
-            (got - pinned).abs() <= 0.1 * pinned + 0.01,
-            "{name}: mean ΔE {got}, pinned {pinned}"
-        );
-    }
+    pin_figures(&r, "model-viewer", &MODEL_VIEWER_MEAN);
     let reload = &r["reload"];
     assert_eq!(
         reload["patched"],
@@ -387,5 +499,39 @@ fn model_viewer() {
             .starts_with("specgen-three: a table is"),
         "{r}"
     );
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+}
+
+/// Mean ΔE over the prisms of prisms.glb through GLTFLoader in three.js
+/// 0.187.0's WebGLRenderer (160 px, float target, no tone mapping), as
+/// docs/engines.md reports them.
+const GLTF_WEBGL_MEAN: [(&str, f64); 3] = [
+    ("three.js (stock)", 1.842),
+    ("spectral N=4", 0.131),
+    ("spectral N=8", 0.064),
+];
+
+/// prisms.glb through three.js's GLTFLoader in WebGLRenderer: the glTF values
+/// arrive and draw as materials built by hand from the file, the per-channel
+/// table draws stock three.js, and the spectral tables meet the targets of
+/// the hand-built scene against the dense render.
+#[test]
+fn gltf_loader_webgl() {
+    let Some((r, b)) = page("specgen-three/test/gltf.html?renderer=webgl") else {
+        return;
+    };
+    eprintln!("GLTFLoader, WebGLRenderer: {r}");
+    assert_eq!(r["renderer"], "webgl");
+    check_materials(&r);
+    assert!(num(&r["handBuilt"]) <= 1e-6, "{r}");
+    assert!(num(&r["stockDispersionEffect"]) > 0.05, "{r}");
+    assert!(num(&r["stockEquivalence"]) <= 1e-3, "{r}");
+    pin_figures(&r, "GLTFLoader, WebGLRenderer", &GLTF_WEBGL_MEAN);
+    for d in ["1", "5"] {
+        let stock = mean_of(&r, "three.js (stock)", d);
+        assert!(mean_of(&r, "spectral N=4", d) <= 0.15 * stock, "N=4 at {d}");
+        assert!(mean_of(&r, "spectral N=8", d) <= 0.08 * stock, "N=8 at {d}");
+    }
+    assert_eq!(r["shaderErrors"], Value::Array(vec![]));
     assert!(b.errors.is_empty(), "console: {:?}", b.errors);
 }

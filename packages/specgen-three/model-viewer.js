@@ -21,9 +21,10 @@ import { defines, layout, read } from './table.js';
 /** The model-viewer releases this module is tested with. */
 export const SUPPORTED_MODEL_VIEWER = '4.4.0 (its three.js r183)';
 
-function unsupported(why) {
+// `what`: the model-viewer, or its three.js.
+function unsupported(what, why) {
   return new Error(
-    `specgen-three/model-viewer expects model-viewer ${SUPPORTED_MODEL_VIEWER}: this model-viewer ${why}, so its dispersion cannot be patched`,
+    `specgen-three/model-viewer expects model-viewer ${SUPPORTED_MODEL_VIEWER}: this ${what} ${why}, so its dispersion cannot be patched`,
   );
 }
 
@@ -36,7 +37,7 @@ export function modelViewerScene(element) {
   if (typeof element !== 'object' || element === null || element.localName !== 'model-viewer') {
     throw new TypeError('specgen-three/model-viewer: applySpecgenToModelViewer takes a <model-viewer> element');
   }
-  for (let o = element; o !== null && o !== HTMLElement.prototype; o = Object.getPrototypeOf(o)) {
+  for (let o = element; o !== null; o = Object.getPrototypeOf(o)) {
     for (const key of Object.getOwnPropertySymbols(o)) {
       if (key.description !== 'scene') continue;
       const scene = element[key];
@@ -45,10 +46,10 @@ export function modelViewerScene(element) {
       }
     }
   }
-  if (customElements.get('model-viewer') === undefined) {
+  if (globalThis.customElements?.get('model-viewer') === undefined) {
     throw new Error('specgen-three/model-viewer: <model-viewer> is not defined yet; call this once customElements.whenDefined("model-viewer") has resolved');
   }
-  throw unsupported("keeps no three.js scene under its 'scene' symbol");
+  throw unsupported('model-viewer', "keeps no three.js scene under its 'scene' symbol");
 }
 
 // GLSL float literals that give back the float32 values.
@@ -58,7 +59,7 @@ const literal = (v) => {
 };
 
 /** The GLSL that declares specgenTexel over the table's texels, as constants. */
-export function constants(t) {
+function constants(t) {
   const { width, height, data } = layout(t);
   const texels = [];
   for (let i = 0; i < width * height; i++) {
@@ -79,7 +80,7 @@ export function constants(t) {
  */
 export function patchFragment(source, table) {
   const result = patchRefraction(source, constants(read(table)));
-  if (result.why) throw unsupported(`three.js ${result.why}`);
+  if (result.why) throw unsupported("model-viewer's three.js", result.why);
   return result.text;
 }
 
@@ -95,14 +96,14 @@ function wrapShaderSource(gl) {
   const shaderSource = gl.shaderSource;
   gl.shaderSource = function (shader, source) {
     const id = TABLE.exec(source);
-    const entry = id && tables.get(Number(id[1]));
+    const entry = id === null ? undefined : tables.get(Number(id[1]));
     if (entry === undefined || gl.getShaderParameter(shader, gl.SHADER_TYPE) !== gl.FRAGMENT_SHADER) {
       return shaderSource.call(this, shader, source);
     }
     const result = patchRefraction(source, entry.storage);
     if (result.why) {
       // Drawn stock from the next frame on, and said once, not every frame.
-      const error = unsupported(`three.js ${result.why}`);
+      const error = unsupported("model-viewer's three.js", result.why);
       entry.controller.fail(error);
       throw error;
     }
