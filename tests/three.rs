@@ -62,14 +62,21 @@ fn ready<T>(what: Result<T, String>) -> Option<T> {
 /// the lock that keeps one browser at a time; `None` when a tool is missing
 /// outside CI.
 fn open(path: &str) -> Option<(Browser, Server, std::sync::MutexGuard<'static, ()>)> {
+    open_with(path, packages::CONTENT_SECURITY_POLICY)
+}
+
+/// [`open`] under another Content-Security-Policy.
+fn open_with(
+    path: &str,
+    policy: &'static str,
+) -> Option<(Browser, Server, std::sync::MutexGuard<'static, ()>)> {
     // One browser at a time: SwiftShader rasterises on the CPU.
     static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
     let one = SERIAL.lock().unwrap_or_else(|p| p.into_inner());
     let chromium = find_chromium()
         .ok_or_else(|| "no Chromium on the PATH (Debian: apt-get install chromium)".to_string());
     let chromium = ready(chromium)?;
-    let server =
-        Server::start_with(&packages::dir(), 0, packages::CONTENT_SECURITY_POLICY).unwrap();
+    let server = Server::start_with(&packages::dir(), 0, policy).unwrap();
     let mut b = Browser::launch(&chromium, Gpu::WebGl2, (800, 700)).unwrap();
     b.navigate(&format!("{}{path}", server.url())).unwrap();
     Some((b, server, one))
@@ -78,7 +85,12 @@ fn open(path: &str) -> Option<(Browser, Server, std::sync::MutexGuard<'static, (
 /// What the page at `path` puts in `#status` once it says `done`, and the
 /// browser (for its console).
 fn page(path: &str) -> Option<(Value, Browser)> {
-    let (mut b, _server, _one) = open(path)?;
+    page_with(path, packages::CONTENT_SECURITY_POLICY)
+}
+
+/// [`page`] under another Content-Security-Policy.
+fn page_with(path: &str, policy: &'static str) -> Option<(Value, Browser)> {
+    let (mut b, _server, _one) = open_with(path, policy)?;
     let r = b
         .wait_status(Duration::from_secs(600), |v| v["done"] == true)
         .unwrap();
@@ -463,7 +475,10 @@ const MODEL_VIEWER_MEAN: [(&str, f64); 3] = [
 /// bad input is refused.
 #[test]
 fn model_viewer() {
-    let Some((r, b)) = page("specgen-three/test/model-viewer.html") else {
+    let Some((r, b)) = page_with(
+        "specgen-three/test/model-viewer.html",
+        packages::MODEL_VIEWER_CONTENT_SECURITY_POLICY,
+    ) else {
         return;
     };
     eprintln!("model-viewer: {r}");
@@ -484,6 +499,7 @@ fn model_viewer() {
     assert_eq!(reload["oldRestored"], true);
     assert!(num(&reload["effect"]) >= 2.0, "{r}");
     assert_eq!(reload["disposed"], true);
+    assert!(num(&reload["freshProgram"]) >= 2.0, "{r}");
     let refused = r["refused"].as_array().unwrap();
     assert!(
         refused[0]["message"]

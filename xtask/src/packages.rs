@@ -17,6 +17,15 @@ pub const CONTENT_SECURITY_POLICY: &str = "default-src 'none'; \
     img-src 'self' data: blob:; object-src 'none'; base-uri 'none'; form-action 'none'; \
     frame-ancestors 'none'";
 
+/// [`CONTENT_SECURITY_POLICY`] for the model-viewer page: model-viewer
+/// 4.4.0 puts one inline `<style>` in each element's shadow root, allowed by
+/// its hash and nothing else.
+pub const MODEL_VIEWER_CONTENT_SECURITY_POLICY: &str = "default-src 'none'; \
+    script-src 'self' 'unsafe-inline' 'wasm-unsafe-eval'; connect-src 'self'; \
+    style-src 'self' 'sha256-PXtZZkJMMyc18o/DN1ZEFOJ2qEGq95IQbVaJFMOXOb0='; \
+    img-src 'self' data: blob:; object-src 'none'; base-uri 'none'; form-action 'none'; \
+    frame-ancestors 'none'";
+
 /// `packages/`.
 pub fn dir() -> PathBuf {
     site::root().join("packages")

@@ -110,6 +110,9 @@ async function run() {
   const stockOther = await grab();
   result.reload.effect = maxDiff(patchedOther, stockOther);
   result.reload.disposed = prisms().every((p) => p.material.defines?.SPECGEN_N === undefined);
+  // A program compiled after the helper wrapped shaderSource, for a material it does not patch.
+  prisms()[0].material.clearcoat = 1;
+  result.reload.freshProgram = maxDiff(stockOther, await grab());
 
   result.refused = [];
   for (const [what, call] of [
