@@ -490,6 +490,8 @@ fn model_viewer() {
     assert_eq!(r["patchedDefines"], true);
     assert!(num(&r["stockEquivalence"]) <= 1.0, "{r}");
     pin_figures(&r, "model-viewer", &MODEL_VIEWER_MEAN);
+    assert_eq!(r["frames"]["sets"], 16, "{r}");
+    assert!(num(&r["frames"]["frameEffect"]) >= 1.0, "{r}");
     let reload = &r["reload"];
     assert_eq!(
         reload["patched"],

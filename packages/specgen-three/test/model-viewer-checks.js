@@ -94,6 +94,13 @@ async function run() {
     result.results.push({ name, ...score(truth, linear(await grab()), masks) });
   }
 
+  // A frame set interleaved by a 4x4 tile: setFrame redraws with another set.
+  const frames = generate({ n: 4, method: 'spectral', frames: 16 });
+  const tiled = applySpecgenToModelViewer(viewer, { ...frames, interleave: { width: 4, height: 4, offsets: [...Array(16).keys()].map((i) => (i * 7) % 16) } });
+  const frame0 = await grab();
+  tiled.setFrame(1);
+  result.frames = { sets: tiled.sets, frameEffect: maxDiff(frame0, await grab()) };
+
   // Another model: the helper follows the load event.
   const table = applySpecgenToModelViewer(viewer, generate({ n: 8, method: 'spectral' }));
   const old = table.materials;
