@@ -101,3 +101,69 @@ pub fn ensure_three(tools: Tools) -> Result<(), BuildError> {
         }
     }
 }
+
+/// The Babylon.js packages `packages/specgen-babylon/package.json` pins.
+pub const BABYLON_PACKAGES: [&str; 2] = ["@babylonjs/core", "@babylonjs/loaders"];
+
+/// The version `packages/specgen-babylon/package.json` pins for `name`.
+pub fn pinned_babylon(name: &str) -> Result<String, BuildError> {
+    let path = dir().join("specgen-babylon").join("package.json");
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| BuildError::Failed(format!("cannot read {}: {e}", path.display())))?;
+    let json: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| BuildError::Failed(format!("{}: {e}", path.display())))?;
+    json["devDependencies"][name]
+        .as_str()
+        .map(str::to_string)
+        .ok_or_else(|| BuildError::Failed(format!("{} pins no {name}", path.display())))
+}
+
+/// The version installed under `packages/specgen-babylon/node_modules/NAME`.
+pub fn installed_babylon(name: &str) -> Option<String> {
+    let path = dir()
+        .join("specgen-babylon")
+        .join("node_modules")
+        .join(name)
+        .join("package.json");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()?;
+    json["version"].as_str().map(str::to_string)
+}
+
+/// Check (and with [`Tools::Install`] run `npm ci` for) the pinned Babylon.js
+/// packages in `packages/specgen-babylon/node_modules/`.
+pub fn ensure_babylon(tools: Tools) -> Result<(), BuildError> {
+    let ready = || -> Result<bool, BuildError> {
+        for name in BABYLON_PACKAGES {
+            if installed_babylon(name) != Some(pinned_babylon(name)?) {
+                return Ok(false);
+            }
+        }
+        Ok(true)
+    };
+    if ready()? {
+        return Ok(());
+    }
+    let folder = dir().join("specgen-babylon");
+    match tools {
+        Tools::Require => Err(BuildError::Missing(format!(
+            "Babylon.js is not installed as pinned (cd {} && npm ci)",
+            folder.display()
+        ))),
+        Tools::Install => {
+            let status = Command::new("npm")
+                .args(["ci", "--no-audit", "--no-fund"])
+                .current_dir(&folder)
+                .status()
+                .map_err(|e| BuildError::Missing(format!("cannot run npm: {e}")))?;
+            if status.success() && ready()? {
+                Ok(())
+            } else {
+                Err(BuildError::Failed(format!(
+                    "npm ci in {} failed ({status})",
+                    folder.display()
+                )))
+            }
+        }
+    }
+}

@@ -1,0 +1,177 @@
+//! specgen-babylon in Babylon.js's own renderer (headless Chromium,
+//! SwiftShader), for the pinned @babylonjs/core
+//! (packages/specgen-babylon/test/checks.js does the rendering):
+//! - fed Babylon's own three samples at Babylon's own spread (channel i of
+//!   sample i, offsets ∓0.8 with d = subSurface.dispersion, since Babylon
+//!   spreads 0.04 · D · (ior − 1) per side) the plugin reproduces stock
+//!   dispersion within 1e-3 in linear values, on a float target without
+//!   tone mapping, where dispersion itself moves pixels by far more;
+//! - a same-shape table swaps the constants without a new shader;
+//! - tables of N = 3..32 and a 16-frame set, whole-screen and interleaved
+//!   by its tile, compile and render finite values with no shader error;
+//! - dispose() gives stock Babylon back; malformed tables are refused.
+//!
+//! In Node (tests/js/babylon-loader.mjs): Babylon's glTF loader maps
+//! `KHR_materials_dispersion` 0.5 / 1 / 5 to `subSurface.dispersion`
+//! 40 / 20 / 4, and a Babylon whose shader lacks the anchors is refused by
+//! name.
+//!
+//! The measurements of docs/engines.md (example/measure.html): ΔE2000 of
+//! each configuration against a dense 401-sample render in the same
+//! pipeline, pinned, and the targets at dispersion 1 and 5.
+//!
+//! Needs Chromium, Node, `npm ci` in packages/specgen-babylon and the
+//! `specgen` package's tools: with `CI` set a missing one fails the test,
+//! otherwise the test says what is missing and passes without running.
+
+use serde_json::Value;
+use std::process::Command;
+use std::time::Duration;
+use xtask::browser::{Browser, Gpu, find_chromium};
+use xtask::packages;
+use xtask::serve::Server;
+use xtask::site::Tools;
+
+/// `Some(what)` when every tool is there; `None` (after saying why) when one
+/// is missing outside CI.
+fn ready<T>(what: Result<T, String>) -> Option<T> {
+    let ready = what.and_then(|w| {
+        packages::ensure_babylon(Tools::Require).map_err(|e| e.to_string())?;
+        packages::build_js(Tools::Require).map_err(|e| e.to_string())?;
+        Ok(w)
+    });
+    match ready {
+        Ok(w) => Some(w),
+        Err(why) if std::env::var_os("CI").is_some() => panic!("Babylon.js tests need: {why}"),
+        Err(why) => {
+            eprintln!("SKIPPED: Babylon.js tests need {why}");
+            None
+        }
+    }
+}
+
+/// What the page at `path` (under packages/) puts in `#status` once it says
+/// `done`, and the browser (for its console); `None` when a tool is missing
+/// outside CI.
+fn page(path: &str, gpu: Gpu) -> Option<(Value, Browser)> {
+    // One browser at a time: SwiftShader rasterises on the CPU.
+    static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _one = SERIAL.lock().unwrap_or_else(|p| p.into_inner());
+    let chromium = find_chromium()
+        .ok_or_else(|| "no Chromium on the PATH (Debian: apt-get install chromium)".to_string());
+    let chromium = ready(chromium)?;
+    let server =
+        Server::start_with(&packages::dir(), 0, packages::CONTENT_SECURITY_POLICY).unwrap();
+    let mut b = Browser::launch(&chromium, gpu, (800, 700)).unwrap();
+    b.navigate(&format!("{}{path}", server.url())).unwrap();
+    let r = b
+        .wait_status(Duration::from_secs(900), |v| v["done"] == true)
+        .unwrap();
+    assert!(r.get("error").is_none(), "{r}");
+    Some((r, b))
+}
+
+fn checks(gpu: Gpu) {
+    let path = format!("specgen-babylon/test/index.html?backend={}", gpu.name());
+    let Some((r, b)) = page(&path, gpu) else {
+        return;
+    };
+    eprintln!("Babylon.js {}: {r}", gpu.name());
+    assert_eq!(
+        r["version"].as_str(),
+        Some(
+            packages::pinned_babylon("@babylonjs/core")
+                .unwrap()
+                .as_str()
+        ),
+        "the page ran another Babylon.js"
+    );
+    let num = |k: &str| r[k].as_f64().unwrap_or_else(|| panic!("{k} in {r}"));
+    assert!(num("stockDispersionEffect") > 0.05, "{r}");
+    assert!(num("stockEquivalence") <= 1e-3, "{r}");
+    assert!(num("swapEffect") > 0.05, "{r}");
+    assert_eq!(r["swapKeptEffect"], true, "{r}");
+    assert!(num("disposedToStock") <= 1e-3, "{r}");
+    let rendered = r["rendered"].as_array().unwrap();
+    assert_eq!(rendered.len(), 30);
+    for n in rendered {
+        assert_eq!(n["ok"], true, "{n}");
+        assert!(n["diff"].as_f64().unwrap() > 1e-3, "N = {n} rendered stock");
+    }
+    for f in r["frames"].as_array().unwrap() {
+        assert_eq!(f["ok"], true, "{f}");
+        assert!(f["frameEffect"].as_f64().unwrap() > 1e-4, "{f}");
+    }
+    let refusals: Vec<&str> = r["refusals"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m.as_str().unwrap_or_else(|| panic!("not refused: {r}")))
+        .collect();
+    assert_eq!(refusals.len(), 5);
+    assert!(refusals[0].contains("3x3 matrix"), "{refusals:?}");
+    assert!(refusals[1].contains("finite offset"), "{refusals:?}");
+    assert!(
+        refusals[2].contains("offsets must lie in 0..15"),
+        "{refusals:?}"
+    );
+    assert!(refusals[3].contains("dispersion option"), "{refusals:?}");
+    assert!(refusals[4].contains("takes a PBRMaterial"), "{refusals:?}");
+    assert_eq!(r["shaderErrors"], Value::Array(vec![]));
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+}
+
+#[test]
+fn webgl2_checks() {
+    checks(Gpu::WebGl2);
+}
+
+/// A Node script of tests/js/ (its stdout), or `None` when a tool is missing.
+fn node(script: &str, args: &[&str]) -> Option<String> {
+    let version = Command::new("node")
+        .arg("--version")
+        .output()
+        .map_err(|e| format!("Node.js (node on the PATH): {e}"));
+    ready(version)?;
+    let path = format!("{}/tests/js/{script}", env!("CARGO_MANIFEST_DIR"));
+    let out = Command::new("node").arg(path).args(args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    Some(String::from_utf8(out.stdout).unwrap())
+}
+
+/// Babylon's glTF loader stores 20 / (glTF dispersion) in
+/// subSurface.dispersion, and the plugin reads the glTF value back from it.
+#[test]
+fn loader_inverts_gltf_dispersion() {
+    let Some(out) = node("babylon-loader.mjs", &[]) else {
+        return;
+    };
+    let r: Value = serde_json::from_str(&out).unwrap();
+    eprintln!("{r}");
+    for (gltf, abbe) in [(0.5, 40.0), (1.0, 20.0), (5.0, 4.0)] {
+        let row = r["loaded"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|m| m["gltf"].as_f64() == Some(gltf))
+            .unwrap_or_else(|| panic!("{gltf} in {r}"));
+        assert_eq!(row["isDispersionEnabled"], true, "{row}");
+        let got = row["subSurfaceDispersion"].as_f64().unwrap();
+        assert!((got - abbe).abs() < 1e-9, "{row}");
+        let d = row["specgenDispersion"].as_f64().unwrap();
+        assert!((d - gltf).abs() < 1e-9, "{row}");
+        assert_eq!(row["registered"], true, "{row}");
+    }
+    for edit in ["GLSL", "WGSL"] {
+        let refused = r["refused"][edit].as_str().unwrap();
+        assert!(
+            refused.starts_with("specgen-babylon expects @babylonjs/core 9.37 (tested: 9.37.1)")
+                && refused.contains(&format!("({edit})")),
+            "{edit}: {refused}"
+        );
+    }
+}
