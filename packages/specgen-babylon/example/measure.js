@@ -112,9 +112,9 @@ async function configure(world, c) {
   await ready(world.scene);
 }
 
-export async function measure({ size = 256, rounds = 5, renders = 4, backend = 'webgl2' } = {}) {
+export async function measure({ size = 256, rounds = 5, renders = 4, backend = 'webgl2', flat = false } = {}) {
   const engine = await makeEngine(size, backend);
-  const world = buildScene(engine, patches(), size);
+  const world = buildScene(engine, patches(), size, { flat });
   const mask = await columns(world);
   setTable(world, generate(DENSE));
   const truth = await render(world);
@@ -153,6 +153,7 @@ export async function measure({ size = 256, rounds = 5, renders = 4, backend = '
     dispersions: DISPERSIONS,
     size,
     backend,
+    flat,
     babylon: engine.constructor.Version,
   };
 }

@@ -108,9 +108,9 @@ export function prismMaterial(name, scene, ior, abbe, refraction) {
  * with IOR IORS[row] and glTF dispersion DISPERSIONS[column], each with its
  * own PBRMaterial (subSurface.dispersion = 20 / d, as loaded from glTF);
  * the camera draws into `output`, a float target of `size` pixels without
- * tone mapping or any image processing.
+ * tone mapping or any image processing. `flat`: flat-shaded prisms.
  */
-export function buildScene(engine, patches, size) {
+export function buildScene(engine, patches, size, { flat = false } = {}) {
   const scene = new Scene(engine);
   scene.useRightHandedSystem = true;
   scene.clearColor = new Color4(0, 0, 0, 1);
@@ -150,6 +150,9 @@ export function buildScene(engine, patches, size) {
   const prisms = IORS.map((ior, row) =>
     DISPERSIONS.map((d, column) => {
       const prism = CreateCylinder(`prism-${row}-${column}`, { diameter: 0.8, height: 1, tessellation: 3 }, scene);
+      // Babylon's cylinder, like three.js's, has radial normals; `flat`
+      // gives it a prism's flat faces instead.
+      if (flat) prism.convertToFlatShadedMesh();
       prism.material = prismMaterial(`prism-${row}-${column}`, scene, ior, 20 / d, refraction);
       prism.rotation.set(0, 0, Math.PI / 2);
       prism.scaling.set(1.3, 1.2, 0.45);
