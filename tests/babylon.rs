@@ -232,6 +232,33 @@ fn mean_of(r: &Value, name: &str, column: &str) -> f64 {
     stats["mean"].as_f64().unwrap()
 }
 
+/// The pins and the targets (WebGL2 and WebGPU agree to the third decimal).
+fn assert_figures(r: &Value) {
+    for (name, pinned) in PINNED_MEAN {
+        let got = mean_of(r, name, "all");
+        assert!(
+            (got - pinned).abs() <= 0.1 * pinned + 0.002,
+            "{name}: mean ΔE {got}, pinned {pinned}"
+        );
+    }
+    // The targets, at dispersion 1 and 5, against stock at glTF's spread:
+    // N = 8 at most 0.08x holds; N = 4 at most 0.15x does not in this
+    // renderer (docs/engines.md: 0.19x and 0.17x), so the test holds it to
+    // what was measured, below 0.25x, and to being below N = 8's bound x 3.
+    let stock = "Babylon stock, glTF-correct spread (D = 0.625 d)";
+    for d in ["1", "5"] {
+        let s = mean_of(r, stock, d);
+        let (n4, n8) = (mean_of(r, "spectral N=4", d), mean_of(r, "spectral N=8", d));
+        eprintln!("d = {d}: N=4 {:.3}x, N=8 {:.3}x of stock", n4 / s, n8 / s);
+        assert!(n8 <= 0.08 * s, "N=8 at {d}: {n8} vs stock {s}");
+        assert!(n4 <= 0.25 * s, "N=4 at {d}: {n4} vs stock {s}");
+    }
+    // Babylon as loaded from glTF gets the spread backwards: d = 0.5
+    // disperses the most, d = 5 the least.
+    let loaded = "Babylon stock, as loaded from glTF (D = 20/d)";
+    assert!(mean_of(r, loaded, "0.5") > mean_of(r, loaded, "5"), "{r}");
+}
+
 /// The figures of docs/engines.md in WebGL2: every configuration against the
 /// dense render, the targets, and (`SPECGEN_SCREENSHOT=1`) docs/babylon.png.
 #[test]
@@ -249,32 +276,7 @@ fn measured_figures_webgl2() {
         r["size"],
         figures_table(&r)
     );
-    for (name, pinned) in PINNED_MEAN {
-        let got = mean_of(&r, name, "all");
-        assert!(
-            (got - pinned).abs() <= 0.1 * pinned + 0.002,
-            "{name}: mean ΔE {got}, pinned {pinned}"
-        );
-    }
-    // The targets, at dispersion 1 and 5, against stock at glTF's spread:
-    // N = 8 at most 0.08x holds; N = 4 at most 0.15x does not in this
-    // renderer (docs/engines.md: 0.19x and 0.17x), so the test holds it to
-    // what was measured, below 0.25x, and to being below N = 8's bound x 3.
-    let stock = "Babylon stock, glTF-correct spread (D = 0.625 d)";
-    for d in ["1", "5"] {
-        let s = mean_of(&r, stock, d);
-        let (n4, n8) = (
-            mean_of(&r, "spectral N=4", d),
-            mean_of(&r, "spectral N=8", d),
-        );
-        eprintln!("d = {d}: N=4 {:.3}x, N=8 {:.3}x of stock", n4 / s, n8 / s);
-        assert!(n8 <= 0.08 * s, "N=8 at {d}: {n8} vs stock {s}");
-        assert!(n4 <= 0.25 * s, "N=4 at {d}: {n4} vs stock {s}");
-    }
-    // Babylon as loaded from glTF gets the spread backwards: d = 0.5
-    // disperses the most, d = 5 the least.
-    let loaded = "Babylon stock, as loaded from glTF (D = 20/d)";
-    assert!(mean_of(&r, loaded, "0.5") > mean_of(&r, loaded, "5"), "{r}");
+    assert_figures(&r);
     if std::env::var_os("SPECGEN_SCREENSHOT").is_some() {
         let png = r["picture"].as_str().unwrap();
         let bytes = base64_decode(png.strip_prefix("data:image/png;base64,").unwrap());
@@ -284,6 +286,26 @@ fn measured_figures_webgl2() {
         )
         .unwrap();
     }
+}
+
+/// The same figures through Babylon's WebGPU backend (WGSL), against its own
+/// dense render, held to the same pins and targets.
+#[test]
+fn measured_figures_webgpu() {
+    let Some((r, b)) = page(
+        "specgen-babylon/example/measure.html?backend=webgpu",
+        Gpu::WebGpu,
+    ) else {
+        return;
+    };
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+    eprintln!(
+        "Babylon.js {} WebGPU at {} px:\n{}",
+        r["babylon"],
+        r["size"],
+        figures_table(&r)
+    );
+    assert_figures(&r);
 }
 
 fn base64_decode(text: &str) -> Vec<u8> {

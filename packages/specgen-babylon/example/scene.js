@@ -24,12 +24,51 @@ import { RenderTargetTexture } from '@babylonjs/core/Materials/Textures/renderTa
 export const IORS = [1.33, 1.5, 1.76, 2.42];
 export const DISPERSIONS = [0.5, 1, 2, 5];
 
-/** A Babylon engine on a fresh canvas of `size` pixels: 'webgl2' or 'webgpu'. */
-export async function makeEngine(size, backend = 'webgl2') {
+// Headless Chromium on SwiftShader cannot present WebGPU to a canvas (it has
+// no shared-image backing for a swap chain, and loses the device): there the
+// canvas's 'webgpu' context hands out plain GPU textures instead. Everything
+// measured renders into Babylon's own render targets, not the canvas.
+function offscreenWebGpu(canvas) {
+  const real = canvas.getContext.bind(canvas);
+  let config = null;
+  let texture = null;
+  const context = {
+    canvas,
+    configure(c) {
+      config = c;
+      texture?.destroy();
+      texture = null;
+    },
+    unconfigure() {
+      config = null;
+    },
+    getConfiguration: () => config,
+    getCurrentTexture() {
+      if (!texture || texture.width !== canvas.width || texture.height !== canvas.height) {
+        texture?.destroy();
+        texture = config.device.createTexture({
+          size: [canvas.width, canvas.height],
+          format: config.format,
+          // GPUTextureUsage.RENDER_ATTACHMENT | COPY_SRC | COPY_DST | TEXTURE_BINDING
+          usage: (config.usage ?? 0) | 0x10 | 0x01 | 0x02 | 0x04,
+        });
+      }
+      return texture;
+    },
+  };
+  canvas.getContext = (type, options) => (type === 'webgpu' ? context : real(type, options));
+}
+
+/**
+ * A Babylon engine on a fresh canvas of `size` pixels: 'webgl2' or 'webgpu'
+ * (`headless`: WebGPU without presenting to the canvas).
+ */
+export async function makeEngine(size, backend = 'webgl2', headless = navigator.webdriver || /HeadlessChrome/.test(navigator.userAgent)) {
   const canvas = document.createElement('canvas');
   canvas.width = canvas.height = size;
   document.body.append(canvas);
   if (backend === 'webgpu') {
+    if (headless) offscreenWebGpu(canvas);
     const engine = new WebGPUEngine(canvas, { antialias: false });
     await engine.initAsync();
     return engine;
@@ -129,10 +168,12 @@ export function buildScene(engine, patches, size, { flat = false } = {}) {
   wall.position.z = -2;
   wall.material = unlit('wall', scene, texture);
 
-  // What the prisms refract: the backdrop as the camera sees it.
+  // What the prisms refract: the backdrop as the camera sees it, in half
+  // floats as the glTF loader's transmission helper renders it (filterable
+  // in WebGPU too, where 32-bit float textures are not).
   const refraction = new RenderTargetTexture('behind', size, scene, {
     generateMipMaps: false,
-    type: Constants.TEXTURETYPE_FLOAT,
+    type: Constants.TEXTURETYPE_HALF_FLOAT,
   });
   refraction.renderList = [wall];
   refraction.clearColor = new Color4(0, 0, 0, 1);

@@ -64,7 +64,7 @@ async function run() {
   const wall = CreatePlane('wall', { size: 3 }, scene);
   wall.position.z = -1;
   wall.material = unlit('wall', scene, backdrop(scene));
-  const behind = new RenderTargetTexture('behind', SIZE, scene, { generateMipMaps: false, type: Constants.TEXTURETYPE_FLOAT });
+  const behind = new RenderTargetTexture('behind', SIZE, scene, { generateMipMaps: false, type: Constants.TEXTURETYPE_HALF_FLOAT });
   behind.renderList = [wall];
   scene.customRenderTargets.push(behind);
   const output = new RenderTargetTexture('output', SIZE, scene, { generateMipMaps: false, type: Constants.TEXTURETYPE_FLOAT });
