@@ -326,3 +326,86 @@ fn base64_decode(text: &str) -> Vec<u8> {
         })
         .collect()
 }
+
+/// Under Babylon's TAARenderingPipeline (16 jittered samples, blend factor
+/// 0.05), history clamp off and on, at 96 px after 64 frames: the
+/// per-pixel sets N = 4 × 16 against single N = 4 and N = 8 tables, ΔE
+/// against the dense table through the same pipeline.
+#[test]
+fn measured_taa() {
+    let Some((r, b)) = page(
+        "specgen-babylon/example/measure.html?backend=webgl2&taa=1",
+        Gpu::WebGl2,
+    ) else {
+        return;
+    };
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+    let mut table = String::from(
+        "| configuration | history clamp | mean ΔE d=0.5 | d=1 | d=2 | d=5 | all: mean | p99 | max |\n|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for c in r["results"].as_array().unwrap() {
+        let col = |d: &str| c["byColumn"][d]["mean"].as_f64().unwrap();
+        table += &format!(
+            "| {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |\n",
+            c["name"].as_str().unwrap(),
+            if c["clamp"] == true { "on" } else { "off" },
+            col("0.5"),
+            col("1"),
+            col("2"),
+            col("5"),
+            c["all"]["mean"].as_f64().unwrap(),
+            c["all"]["p99"].as_f64().unwrap(),
+            c["all"]["max"].as_f64().unwrap(),
+        );
+    }
+    eprintln!(
+        "Babylon.js TAA, {} px, {} frames:\n{table}",
+        r["size"], r["frames"]
+    );
+    // Mean ΔE over the prisms as docs/engines.md reports them, held to
+    // 10 % + 0.002: (name, clamp, mean).
+    const PINNED: [(&str, bool, f64); 6] = [
+        ("spectral N=4, TAA", false, 0.353),
+        ("spectral N=8, TAA", false, 0.155),
+        ("spectral N=4 × 16 sets, interleaved, TAA", false, 0.660),
+        ("spectral N=4, TAA", true, 0.598),
+        ("spectral N=8, TAA", true, 0.221),
+        ("spectral N=4 × 16 sets, interleaved, TAA", true, 1.311),
+    ];
+    let results = r["results"].as_array().unwrap();
+    for (name, clamp, pinned) in PINNED {
+        let got = results
+            .iter()
+            .find(|c| c["name"] == name && c["clamp"] == clamp)
+            .unwrap_or_else(|| panic!("{name} in {r}"))["all"]["mean"]
+            .as_f64()
+            .unwrap();
+        assert!(
+            (got - pinned).abs() <= 0.1 * pinned + 0.002,
+            "{name}, clamp {clamp}: mean ΔE {got}, pinned {pinned}"
+        );
+    }
+    // The target, N = 4 × 16 at most 1.05x N = 8's mean, does not hold in
+    // Babylon (4.3x and 5.9x): the pins above hold it to what was measured.
+}
+
+/// The example page (`cargo xtask babylon`) draws every setting and logs no
+/// error.
+#[test]
+fn example_page() {
+    let Some((r, mut b)) = page("specgen-babylon/example/index.html", Gpu::WebGl2) else {
+        return;
+    };
+    assert!(r["readout"].as_str().unwrap().contains("frame time"), "{r}");
+    for setting in ["loaded", "correct", "n4", "n4x16"] {
+        b.eval(&format!(
+            "(() => {{ const s = document.getElementById('config'); s.value = '{setting}'; \
+             s.dispatchEvent(new Event('change')); }})()"
+        ))
+        .unwrap();
+        std::thread::sleep(Duration::from_millis(1500));
+    }
+    let frames = b.eval("window.specgenFrames").unwrap();
+    assert!(frames.as_u64().unwrap() > 10, "{frames}");
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+}

@@ -5,14 +5,15 @@
 //! `cargo xtask js`: build the `specgen` JavaScript package
 //! (`packages/specgen/wasm/`). `cargo xtask three [--port PORT]`: that, plus
 //! `npm ci` for specgen-three's pinned three.js, then serve the three.js
-//! example page.
+//! example page. `cargo xtask babylon [--port PORT]`: the same for
+//! specgen-babylon's pinned Babylon.js and its example page.
 
 use std::process::ExitCode;
 use xtask::packages;
 use xtask::serve::Server;
 use xtask::site::{self, Tools};
 
-const USAGE: &str = "usage: cargo xtask web [--serve] [--port PORT] | js | three [--port PORT]";
+const USAGE: &str = "usage: cargo xtask web [--serve] [--port PORT] | js | three [--port PORT] | babylon [--port PORT]";
 
 fn main() -> ExitCode {
     match run(std::env::args().skip(1).collect()) {
@@ -27,10 +28,10 @@ fn main() -> ExitCode {
 fn run(args: Vec<String>) -> Result<(), String> {
     let mut args = args.into_iter();
     let task = args.next().unwrap_or_default();
-    if !["web", "js", "three"].contains(&task.as_str()) {
+    if !["web", "js", "three", "babylon"].contains(&task.as_str()) {
         return Err(USAGE.into());
     }
-    let (mut serve, mut port) = (task == "three", 8000u16);
+    let (mut serve, mut port) = (task == "three" || task == "babylon", 8000u16);
     while let Some(arg) = args.next() {
         match arg.as_str() {
             "--serve" if task == "web" => serve = true,
@@ -46,13 +47,19 @@ fn run(args: Vec<String>) -> Result<(), String> {
     if task != "web" {
         let package = packages::build_js(Tools::Install).map_err(|e| e.to_string())?;
         println!("built {}", package.display());
-        if task == "three" {
-            packages::ensure_three(Tools::Install).map_err(|e| e.to_string())?;
+        if serve {
+            let (engine, folder) = if task == "three" {
+                packages::ensure_three(Tools::Install).map_err(|e| e.to_string())?;
+                ("three.js", "specgen-three")
+            } else {
+                packages::ensure_babylon(Tools::Install).map_err(|e| e.to_string())?;
+                ("Babylon.js", "specgen-babylon")
+            };
             let server =
                 Server::start_with(&packages::dir(), port, packages::CONTENT_SECURITY_POLICY)
                     .map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;
             println!(
-                "the three.js example: {}specgen-three/example/ (Ctrl-C stops)",
+                "the {engine} example: {}{folder}/example/ (Ctrl-C stops)",
                 server.url()
             );
             loop {

@@ -160,37 +160,46 @@ export async function measure({ size = 256, rounds = 5, renders = 4, backend = '
 
 // Under Babylon's TAARenderingPipeline (16 samples, blend factor 0.05, its
 // sub-pixel jitter), `frames` frames are rendered and the last one read; the
-// table's frame counter advances with the pipeline's frames.
+// table's frame counter advances with the pipeline's frames. The truth is the
+// dense table through the same pipeline and clamp setting.
 export const TAA_CONFIGS = [
   { name: 'spectral N=4, TAA', options: { n: 4, method: 'spectral' } },
   { name: 'spectral N=8, TAA', options: { n: 8, method: 'spectral' } },
   { name: 'spectral N=4 × 16 sets, interleaved, TAA', options: { n: 4, method: 'spectral', frames: 16 } },
 ];
 
-export async function measureTaa({ size = 128, frames = 96, backend = 'webgl2' } = {}) {
+export async function measureTaa({ size = 96, frames = 64, backend = 'webgl2' } = {}) {
   const engine = await makeEngine(size, backend);
   const world = buildScene(engine, patches(), size);
   const mask = await columns(world);
-  setTable(world, generate(DENSE));
-  // The truth without TAA: the jitter only moves the picture by under a pixel.
-  const truth = await render(world);
-  const out = [];
-  for (const clamp of [false, true]) {
-    for (const c of TAA_CONFIGS) {
+  // `frames` frames of `table` through a fresh pipeline; the last one is read.
+  const converge = async (table, clamp) => {
+    setTable(world, table);
+    await ready(world.scene);
+    const taa = new TAARenderingPipeline('taa', world.scene, [world.camera]);
+    taa.samples = 16;
+    taa.clampHistory = clamp;
+    taa.disableOnCameraMove = false;
+    for (let f = 0; f < frames; f++) {
       await breathe();
-      setTable(world, generate(c.options));
+      setFrame(world, f);
       await ready(world.scene);
-      const taa = new TAARenderingPipeline(`taa-${clamp}-${c.name}`, world.scene, [world.camera]);
-      taa.samples = 16;
-      taa.clampHistory = clamp;
-      taa.disableOnCameraMove = false;
-      for (let f = 0; f < frames; f++) {
-        setFrame(world, f);
-        await ready(world.scene);
-        world.scene.render();
-      }
-      const image = await read(world);
-      taa.dispose();
+      world.scene.render();
+      // Waits for the frame without blocking the page (the dense table is slow).
+      await world.output.readPixels(0, 0, null, true, false, 0, 0, 1, 1);
+    }
+    const image = await read(world);
+    taa.dispose();
+    return image;
+  };
+  const out = [];
+  const dense = generate(DENSE);
+  for (const clamp of [false, true]) {
+    // The truth through the same pipeline, so that its jitter and blend
+    // cancel: what is left is the table's.
+    const truth = await converge(dense, clamp);
+    for (const c of TAA_CONFIGS) {
+      const image = await converge(generate(c.options), clamp);
       out.push({ name: c.name, clamp, ...score(truth, image, mask) });
     }
   }

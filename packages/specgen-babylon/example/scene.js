@@ -60,13 +60,15 @@ function offscreenWebGpu(canvas) {
 }
 
 /**
- * A Babylon engine on a fresh canvas of `size` pixels: 'webgl2' or 'webgpu'
- * (`headless`: WebGPU without presenting to the canvas).
+ * A Babylon engine on `canvas` (default: a fresh one of `size` pixels),
+ * 'webgl2' or 'webgpu'; `headless`: WebGPU without presenting to the canvas.
  */
-export async function makeEngine(size, backend = 'webgl2', headless = navigator.webdriver || /HeadlessChrome/.test(navigator.userAgent)) {
-  const canvas = document.createElement('canvas');
-  canvas.width = canvas.height = size;
-  document.body.append(canvas);
+export async function makeEngine(size, backend = 'webgl2', { canvas = null, headless = /HeadlessChrome/.test(navigator.userAgent) } = {}) {
+  if (!canvas) {
+    canvas = document.createElement('canvas');
+    canvas.width = canvas.height = size;
+    document.body.append(canvas);
+  }
   if (backend === 'webgpu') {
     if (headless) offscreenWebGpu(canvas);
     const engine = new WebGPUEngine(canvas, { antialias: false });
