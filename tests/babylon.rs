@@ -9,7 +9,9 @@
 //! - a same-shape table swaps the constants without a new shader;
 //! - tables of N = 3..32 and a 16-frame set, whole-screen and interleaved
 //!   by its tile, compile and render finite values with no shader error;
-//! - dispose() gives stock Babylon back; malformed tables are refused.
+//! - dispose() gives stock Babylon back; malformed tables are refused;
+//! - a glTF prism loaded with registerSpecgen on gets the plugin, spread
+//!   from the loader's subSurface.dispersion, and compiles and renders it.
 //!
 //! In Node (tests/js/babylon-loader.mjs): Babylon's glTF loader maps
 //! `KHR_materials_dispersion` 0.5 / 1 / 5 to `subSurface.dispersion`
@@ -117,6 +119,16 @@ fn checks(gpu: Gpu) {
     );
     assert!(refusals[3].contains("dispersion option"), "{refusals:?}");
     assert!(refusals[4].contains("takes a PBRMaterial"), "{refusals:?}");
+    let gltf = &r["gltf"];
+    assert_eq!(gltf["meshes"], 1, "{gltf}");
+    assert_eq!(gltf["dispersion"][0].as_f64(), Some(1.0), "{gltf}");
+    assert_eq!(
+        gltf["compiledWithTable"],
+        serde_json::json!([true]),
+        "{gltf}"
+    );
+    assert_eq!(gltf["finite"], true, "{gltf}");
+    assert_eq!(gltf["ok"], true, "{gltf}");
     assert_eq!(r["shaderErrors"], Value::Array(vec![]));
     assert!(b.errors.is_empty(), "console: {:?}", b.errors);
 }

@@ -14,7 +14,7 @@ import { CreateCylinder } from '@babylonjs/core/Meshes/Builders/cylinderBuilder.
 import { RawTexture } from '@babylonjs/core/Materials/Textures/rawTexture.js';
 import { RenderTargetTexture } from '@babylonjs/core/Materials/Textures/renderTargetTexture.js';
 import { generate } from 'specgen';
-import { applySpecgen, specgenOf } from '../index.js';
+import { applySpecgen, registerSpecgen, specgenOf } from '../index.js';
 import { makeEngine, prismMaterial, read, unlit } from '../example/scene.js';
 
 const SIZE = 96;
@@ -50,6 +50,49 @@ const diag = (c) => [0, 1, 2].map((r) => [0, 1, 2].map((k) => (r === c && k === 
 const stockTable = (order = [0, 1, 2]) => ({
   samples: [-0.8, 0, 0.8].map((offset, i) => ({ offset, matrix: diag(order[i]) })),
 });
+
+// A glTF of one triangular prism (glass: transmission, volume thickness,
+// KHR_materials_dispersion 1), its buffers in data: URIs.
+function prismGltf() {
+  const r = 0.6;
+  const corners = [0, 1, 2].map((k) => [r * Math.cos((2 * Math.PI * k) / 3 + 0.3), r * Math.sin((2 * Math.PI * k) / 3 + 0.3)]);
+  const positions = [];
+  const face = (a, b, c) => positions.push(...a, ...b, ...c);
+  const [a, b, c] = corners;
+  const z0 = -0.8;
+  const z1 = 0.8;
+  face([...a, z1], [...b, z1], [...c, z1]);
+  face([...a, z0], [...c, z0], [...b, z0]);
+  for (const [p, q] of [[a, b], [b, c], [c, a]]) {
+    face([...p, z0], [...q, z0], [...q, z1]);
+    face([...p, z0], [...q, z1], [...p, z1]);
+  }
+  const data = new Float32Array(positions);
+  const bytes = new Uint8Array(data.buffer);
+  const base64 = btoa(String.fromCharCode(...bytes));
+  const min = [0, 1, 2].map((k) => Math.min(...positions.filter((_, i) => i % 3 === k)));
+  const max = [0, 1, 2].map((k) => Math.max(...positions.filter((_, i) => i % 3 === k)));
+  return {
+    asset: { version: '2.0' },
+    extensionsUsed: ['KHR_materials_transmission', 'KHR_materials_volume', 'KHR_materials_dispersion'],
+    buffers: [{ byteLength: bytes.length, uri: `data:application/octet-stream;base64,${base64}` }],
+    bufferViews: [{ buffer: 0, byteLength: bytes.length }],
+    accessors: [{ bufferView: 0, componentType: 5126, count: data.length / 3, type: 'VEC3', min, max }],
+    materials: [{
+      name: 'glass',
+      pbrMetallicRoughness: { metallicFactor: 0, roughnessFactor: 0 },
+      extensions: {
+        KHR_materials_transmission: { transmissionFactor: 1 },
+        KHR_materials_volume: { thicknessFactor: 0.6 },
+        KHR_materials_dispersion: { dispersion: 1 },
+      },
+    }],
+    meshes: [{ primitives: [{ attributes: { POSITION: 0 }, material: 0 }] }],
+    nodes: [{ mesh: 0 }],
+    scenes: [{ nodes: [0] }],
+    scene: 0,
+  };
+}
 
 async function run() {
   const engine = await makeEngine(SIZE, backend);
@@ -143,6 +186,27 @@ async function run() {
   refuse(() => applySpecgen(material, stockTable(), { dispersion: -1 }));
   refuse(() => applySpecgen(unlit('x', scene), stockTable()));
   result.refusals = refusals;
+
+  // A glTF loaded with registerSpecgen on: its glass materials get the plugin
+  // (spread from the loader's subSurface.dispersion) and render with it.
+  const { LoadAssetContainerAsync } = await import('@babylonjs/core/Loading/sceneLoader.js');
+  await import('@babylonjs/loaders/glTF/index.js');
+  const errors = shaderErrors.length;
+  const stop = registerSpecgen(generate({ n: 8, method: 'spectral' }));
+  const container = await LoadAssetContainerAsync(`data:${JSON.stringify(prismGltf())}`, scene, { pluginExtension: '.gltf' });
+  stop();
+  prism.isVisible = false;
+  container.addAllToScene();
+  for (const m of container.materials) m.onError = (effect, e) => shaderErrors.push(String(e));
+  const gltfImage = await render();
+  const glass = container.meshes.filter((m) => m.material?.name === 'glass');
+  result.gltf = {
+    meshes: glass.length,
+    dispersion: glass.map((m) => specgenOf(m.material)?.dispersion ?? null),
+    compiledWithTable: glass.map((m) => /#define SPECGEN\b/.test(m.subMeshes[0].effect?.defines ?? '')),
+    finite: gltfImage.every(Number.isFinite),
+    ok: shaderErrors.length === errors,
+  };
   result.shaderErrors = shaderErrors;
   result.done = true;
   return result;
