@@ -18,6 +18,9 @@
 //! 40 / 20 / 4, and a Babylon whose shader lacks the anchors is refused by
 //! name.
 //!
+//! The scene is specgen-three's (example/spread.html, against specgen-three's
+//! scene in three.js): the same pixels behind the prisms, the same F–C spread.
+//!
 //! The measurements of docs/engines.md (example/measure.html): ΔE2000 of
 //! each configuration against a dense 401-sample render in the same
 //! pipeline, pinned, and the targets at dispersion 1 and 5.
@@ -196,13 +199,13 @@ fn loader_inverts_gltf_dispersion() {
 /// Mean ΔE over the prisms, as docs/engines.md reports them (@babylonjs/core
 /// 9.37.1, WebGL2 on SwiftShader, 256 px), held to 10 % + 0.002.
 const PINNED_MEAN: [(&str, f64); 7] = [
-    ("Babylon stock, as loaded from glTF (D = 20/d)", 18.833),
-    ("Babylon stock, glTF-correct spread (D = 0.625 d)", 6.334),
-    ("specgen default (Filament constants)", 4.816),
-    ("spectral N=4", 1.183),
-    ("spectral N=8", 0.453),
-    ("spectral N=16", 0.226),
-    ("spectral N=4, 16 frames, frame mean", 1.270),
+    ("Babylon stock, as loaded from glTF (D = 20/d)", 11.520),
+    ("Babylon stock, glTF-correct spread (D = 0.625 d)", 2.033),
+    ("specgen default (Filament constants)", 1.789),
+    ("spectral N=4", 0.354),
+    ("spectral N=8", 0.168),
+    ("spectral N=16", 0.091),
+    ("spectral N=4, 16 frames, frame mean", 0.421),
 ];
 
 /// The table of docs/engines.md from the page's JSON.
@@ -254,16 +257,17 @@ fn assert_figures(r: &Value) {
         );
     }
     // The targets, at dispersion 1 and 5, against stock at glTF's spread:
-    // N = 8 at most 0.08x holds; N = 4 at most 0.15x does not in this
-    // renderer (docs/engines.md: 0.19x and 0.17x), so the test holds it to
-    // what was measured, below 0.25x, and to being below N = 8's bound x 3.
+    // N = 8 at most 0.08x holds at both; N = 4 at most 0.15x holds at
+    // d = 1 (0.11x) but not at d = 5 (docs/engines.md: 0.18x, where the
+    // spread reaches 1-2 px over Babylon's unfiltered refraction), so there
+    // the test holds it to what was measured, below 0.2x.
     let stock = "Babylon stock, glTF-correct spread (D = 0.625 d)";
-    for d in ["1", "5"] {
+    for (d, n4_bound) in [("1", 0.15), ("5", 0.2)] {
         let s = mean_of(r, stock, d);
         let (n4, n8) = (mean_of(r, "spectral N=4", d), mean_of(r, "spectral N=8", d));
         eprintln!("d = {d}: N=4 {:.3}x, N=8 {:.3}x of stock", n4 / s, n8 / s);
         assert!(n8 <= 0.08 * s, "N=8 at {d}: {n8} vs stock {s}");
-        assert!(n4 <= 0.25 * s, "N=4 at {d}: {n4} vs stock {s}");
+        assert!(n4 <= n4_bound * s, "N=4 at {d}: {n4} vs stock {s}");
     }
     // Babylon as loaded from glTF gets the spread backwards: d = 0.5
     // disperses the most, d = 5 the least.
@@ -339,6 +343,41 @@ fn base64_decode(text: &str) -> Vec<u8> {
         .collect()
 }
 
+/// The scene is specgen-three's: the same prisms cover the same pixels and
+/// spread the backdrop as far (example/spread.html: the F–C displacement of
+/// a ramp backdrop through one-sample tables, per dispersion column, in
+/// both engines). Babylon's cylinder builder starts at +x where three.js's
+/// starts at +z; unturned, the prisms covered 11 % fewer pixels and spread
+/// 1.8-2x as far.
+#[test]
+fn scene_matches_three() {
+    if let Err(why) = packages::ensure_three(Tools::Require) {
+        if std::env::var_os("CI").is_some() {
+            panic!("the scene check needs specgen-three's three.js: {why}");
+        }
+        eprintln!("SKIPPED: the scene check needs specgen-three's three.js: {why}");
+        return;
+    }
+    let Some((r, b)) = page("specgen-babylon/example/spread.html", Gpu::WebGl2) else {
+        return;
+    };
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+    eprintln!("F–C spread in pixels: {r}");
+    for d in ["0.5", "1", "2", "5"] {
+        let (three, babylon) = (&r["three"]["byColumn"][d], &r["babylon"]["byColumn"][d]);
+        let pixels = |c: &Value| c["pixels"].as_f64().unwrap();
+        assert!(
+            (pixels(babylon) / pixels(three) - 1.0).abs() <= 0.02,
+            "d = {d}: {babylon} vs three.js {three}"
+        );
+        let median = |c: &Value| c["median"].as_f64().unwrap();
+        assert!(
+            (median(babylon) / median(three) - 1.0).abs() <= 0.1,
+            "d = {d}: {babylon} vs three.js {three}"
+        );
+    }
+}
+
 /// Under Babylon's TAARenderingPipeline (16 jittered samples, blend factor
 /// 0.05), history clamp off and on, at 96 px after 64 frames: the
 /// per-pixel sets N = 4 × 16 against single N = 4 and N = 8 tables, ΔE
@@ -377,12 +416,12 @@ fn measured_taa() {
     // Mean ΔE over the prisms as docs/engines.md reports them, held to
     // 10 % + 0.002: (name, clamp, mean).
     const PINNED: [(&str, bool, f64); 6] = [
-        ("spectral N=4, TAA", false, 0.353),
-        ("spectral N=8, TAA", false, 0.155),
-        ("spectral N=4 × 16 sets, interleaved, TAA", false, 0.660),
-        ("spectral N=4, TAA", true, 0.598),
-        ("spectral N=8, TAA", true, 0.221),
-        ("spectral N=4 × 16 sets, interleaved, TAA", true, 1.311),
+        ("spectral N=4, TAA", false, 0.102),
+        ("spectral N=8, TAA", false, 0.052),
+        ("spectral N=4 × 16 sets, interleaved, TAA", false, 0.255),
+        ("spectral N=4, TAA", true, 0.124),
+        ("spectral N=8, TAA", true, 0.061),
+        ("spectral N=4 × 16 sets, interleaved, TAA", true, 0.341),
     ];
     let results = r["results"].as_array().unwrap();
     for (name, clamp, pinned) in PINNED {
@@ -398,7 +437,8 @@ fn measured_taa() {
         );
     }
     // The target, N = 4 × 16 at most 1.05x N = 8's mean, does not hold in
-    // Babylon (4.3x and 5.9x): the pins above hold it to what was measured.
+    // Babylon (4.9x and 5.6x; docs/engines.md says why): the pins above hold
+    // it to what was measured.
 }
 
 /// The example page (`cargo xtask babylon`) draws every setting and logs no

@@ -10,7 +10,7 @@ import { WebGPUEngine } from '@babylonjs/core/Engines/webgpuEngine.js';
 import { Constants } from '@babylonjs/core/Engines/constants.js';
 import { Scene } from '@babylonjs/core/scene.js';
 import { FreeCamera } from '@babylonjs/core/Cameras/freeCamera.js';
-import { Vector3 } from '@babylonjs/core/Maths/math.vector.js';
+import { Matrix, Vector3 } from '@babylonjs/core/Maths/math.vector.js';
 import { Color3, Color4 } from '@babylonjs/core/Maths/math.color.js';
 import { CreatePlane } from '@babylonjs/core/Meshes/Builders/planeBuilder.js';
 import { CreateCylinder } from '@babylonjs/core/Meshes/Builders/cylinderBuilder.js';
@@ -193,6 +193,12 @@ export function buildScene(engine, patches, size, { flat = false } = {}) {
   const prisms = IORS.map((ior, row) =>
     DISPERSIONS.map((d, column) => {
       const prism = CreateCylinder(`prism-${row}-${column}`, { diameter: 0.8, height: 1, tessellation: 3 }, scene);
+      // Babylon puts a cylinder's first edge on +x, three.js on +z: turned a
+      // quarter about its axis, the cross-section is three.js's (an edge
+      // towards the camera, a flat face at the back), not an edge pointing
+      // up over a face turned to the floor, whose normals bend the backdrop
+      // far more.
+      prism.bakeTransformIntoVertices(Matrix.RotationY(-Math.PI / 2));
       // Babylon's cylinder, like three.js's, has radial normals; `flat`
       // gives it a prism's flat faces instead.
       if (flat) prism.convertToFlatShadedMesh();
