@@ -1,6 +1,7 @@
 //! The JavaScript packages under `packages/`: `specgen` (the library compiled
-//! to WebAssembly behind an ES module, built by `cargo xtask js`) and
-//! `specgen-three` (plain JavaScript; its three.js comes from `npm ci`).
+//! to WebAssembly behind an ES module, built by `cargo xtask js`),
+//! `specgen-three` and `specgen-playcanvas` (plain JavaScript; three.js and
+//! PlayCanvas come from `npm ci` in their folders).
 //!
 //! The example page and the browser tests are served from `packages/` itself,
 //! so that the pages import the very files a user installs.
@@ -82,6 +83,63 @@ pub fn ensure_three(tools: Tools) -> Result<(), BuildError> {
     match tools {
         Tools::Require => Err(BuildError::Missing(format!(
             "three.js is not installed as pinned (cd {} && npm ci)",
+            folder.display()
+        ))),
+        Tools::Install => {
+            let status = Command::new("npm")
+                .args(["ci", "--no-audit", "--no-fund"])
+                .current_dir(&folder)
+                .status()
+                .map_err(|e| BuildError::Missing(format!("cannot run npm: {e}")))?;
+            if status.success() && ready()? {
+                Ok(())
+            } else {
+                Err(BuildError::Failed(format!(
+                    "npm ci in {} failed ({status})",
+                    folder.display()
+                )))
+            }
+        }
+    }
+}
+
+/// The PlayCanvas version `packages/specgen-playcanvas/package.json` pins.
+pub fn pinned_playcanvas() -> Result<String, BuildError> {
+    let path = dir().join("specgen-playcanvas").join("package.json");
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| BuildError::Failed(format!("cannot read {}: {e}", path.display())))?;
+    let json: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| BuildError::Failed(format!("{}: {e}", path.display())))?;
+    json["devDependencies"]["playcanvas"]
+        .as_str()
+        .map(str::to_string)
+        .ok_or_else(|| BuildError::Failed(format!("{} pins no playcanvas", path.display())))
+}
+
+/// The version installed under `packages/specgen-playcanvas/node_modules/playcanvas`.
+pub fn installed_playcanvas() -> Option<String> {
+    let path = dir()
+        .join("specgen-playcanvas")
+        .join("node_modules")
+        .join("playcanvas")
+        .join("package.json");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()?;
+    json["version"].as_str().map(str::to_string)
+}
+
+/// Check (and with [`Tools::Install`] run `npm ci` for) the pinned PlayCanvas
+/// in `packages/specgen-playcanvas/node_modules/`.
+pub fn ensure_playcanvas(tools: Tools) -> Result<(), BuildError> {
+    let ready =
+        || -> Result<bool, BuildError> { Ok(installed_playcanvas() == Some(pinned_playcanvas()?)) };
+    if ready()? {
+        return Ok(());
+    }
+    let folder = dir().join("specgen-playcanvas");
+    match tools {
+        Tools::Require => Err(BuildError::Missing(format!(
+            "PlayCanvas is not installed as pinned (cd {} && npm ci)",
             folder.display()
         ))),
         Tools::Install => {
