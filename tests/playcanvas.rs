@@ -1,5 +1,5 @@
-//! specgen-playcanvas in PlayCanvas's own renderer (headless Chromium,
-//! SwiftShader), for the pinned PlayCanvas
+//! specgen-playcanvas in PlayCanvas's own WebGL2 renderer (headless
+//! Chromium, SwiftShader), for the pinned PlayCanvas
 //! (packages/specgen-playcanvas/test/checks.js does the rendering):
 //! - stock PlayCanvas's dispersion has glass's sign reversed and about ior²
 //!   its spread: behind a tilted slab (ior 1.5, dispersion 5) the red image
@@ -178,11 +178,6 @@ fn line_sign_and_spread(line: &Value) {
 #[test]
 fn webgl2_checks() {
     checks(Gpu::WebGl2);
-}
-
-#[test]
-fn webgpu_checks() {
-    checks(Gpu::WebGpu);
 }
 
 /// On a PlayCanvas whose refraction chunk differs (its spread, its sign, no

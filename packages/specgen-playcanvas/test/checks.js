@@ -10,6 +10,8 @@ import { applySpecgen, specgenOf } from '../index.js';
 import { floatTexture, makeApp, materialOf, meshEntity, prismMaterial, read, setMaterial, unlit } from '../example/scene.js';
 
 const SIZE = 96;
+// How far the page got: which render, for an error's report.
+let step = 0;
 const status = document.getElementById('status');
 const backend = new URLSearchParams(location.search).get('backend') === 'webgpu' ? 'webgpu' : 'webgl2';
 
@@ -96,7 +98,6 @@ async function run() {
   const material = prismMaterial(ior, d, 0.5);
   const prism = meshEntity(app, new pc.CylinderGeometry({ radius: 0.6, height: 1.6, heightSegments: 1, capSegments: 3 }), material, 'prism');
   prism.setEulerAngles(90, 0, 17);
-  let step = 0;
   const render = () => {
     status.textContent = JSON.stringify({ step: step++ });
     return read(ctx);
@@ -201,4 +202,4 @@ async function run() {
 
 run()
   .then((r) => (status.textContent = JSON.stringify(r)))
-  .catch((e) => (status.textContent = JSON.stringify({ done: true, error: String(e.stack ?? e) })));
+  .catch((e) => (status.textContent = JSON.stringify({ done: true, step, error: String(e.stack ?? e) })));
