@@ -12,6 +12,8 @@ import { floatTexture, makeApp, materialOf, meshEntity, prismMaterial, read, set
 const SIZE = 96;
 // How far the page got: which render, for an error's report.
 let step = 0;
+let gpuLost = null;
+const gpuErrors = [];
 const status = document.getElementById('status');
 const backend = new URLSearchParams(location.search).get('backend') === 'webgpu' ? 'webgpu' : 'webgl2';
 
@@ -81,6 +83,11 @@ function centroid(px, channel) {
 async function run() {
   const ctx = await makeApp(SIZE, backend);
   const { app, device } = ctx;
+  // WebGPU's own account of a failure, for the error's report.
+  if (device.wgpu) {
+    device.wgpu.lost.then((info) => (gpuLost = `${info.reason}: ${info.message}`));
+    device.wgpu.addEventListener('uncapturederror', (e) => gpuErrors.push(String(e.error?.message ?? e)));
+  }
   const shaderErrors = [];
   const onError = console.error;
   console.error = (...args) => {
@@ -202,4 +209,4 @@ async function run() {
 
 run()
   .then((r) => (status.textContent = JSON.stringify(r)))
-  .catch((e) => (status.textContent = JSON.stringify({ done: true, step, error: String(e.stack ?? e) })));
+  .catch((e) => (status.textContent = JSON.stringify({ done: true, step, gpuLost, gpuErrors, error: String(e.stack ?? e) })));
