@@ -180,6 +180,14 @@ fn webgl2_checks() {
     checks(Gpu::WebGl2);
 }
 
+/// The same in PlayCanvas's WebGPU renderer (its WGSL chunk), rendering
+/// into the app's own target: headless Chromium cannot present WebGPU to a
+/// canvas, so the page hands PlayCanvas plain textures as its back buffer.
+#[test]
+fn webgpu_checks() {
+    checks(Gpu::WebGpu);
+}
+
 /// On a PlayCanvas whose refraction chunk differs (its spread, its sign, no
 /// dispersion block, another combination or fetch), GLSL and WGSL, the patch
 /// refuses with an Error naming the versions it expects.

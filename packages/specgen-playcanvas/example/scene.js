@@ -12,15 +12,54 @@ import * as pc from 'playcanvas';
 export const IORS = [1.33, 1.5, 1.76, 2.42];
 export const DISPERSIONS = [0.5, 1, 2, 5];
 
+// Headless Chromium on SwiftShader cannot present WebGPU to a canvas: a
+// configured canvas context loses the device (reason `destroyed`) at the
+// first submit that touches its texture. There the canvas's 'webgpu' context
+// hands PlayCanvas plain GPU textures as its back buffer; everything read
+// back renders into this app's own float target, never the back buffer.
+function offscreenWebGpu(canvas) {
+  const real = canvas.getContext.bind(canvas);
+  let config = null;
+  let texture = null;
+  const context = {
+    canvas,
+    configure(c) {
+      config = c;
+      texture?.destroy();
+      texture = null;
+    },
+    unconfigure() {
+      config = null;
+    },
+    getConfiguration: () => config,
+    getCurrentTexture() {
+      if (!texture || texture.width !== canvas.width || texture.height !== canvas.height) {
+        texture?.destroy();
+        texture = config.device.createTexture({
+          size: [canvas.width, canvas.height],
+          format: config.format,
+          viewFormats: config.viewFormats ?? [],
+          // GPUTextureUsage.RENDER_ATTACHMENT | COPY_SRC | COPY_DST | TEXTURE_BINDING
+          usage: (config.usage ?? 0) | 0x10 | 0x01 | 0x02 | 0x04,
+        });
+      }
+      return texture;
+    },
+  };
+  canvas.getContext = (type, options) => (type === 'webgpu' ? context : real(type, options));
+}
+
 /**
  * A PlayCanvas app on a fresh canvas of `size` pixels ('webgl2' or
- * 'webgpu'), drawing into a float target without tone mapping or gamma.
+ * 'webgpu'), drawing into a float target without tone mapping or gamma;
+ * `headless`: WebGPU without presenting to the canvas.
  * Resolves to { app, device, camera, target, size }.
  */
-export async function makeApp(size, backend = 'webgl2') {
+export async function makeApp(size, backend = 'webgl2', { headless = /HeadlessChrome/.test(navigator.userAgent) } = {}) {
   const canvas = document.createElement('canvas');
   canvas.width = canvas.height = size;
   document.body.append(canvas);
+  if (backend === 'webgpu' && headless) offscreenWebGpu(canvas);
   const deviceTypes = [backend === 'webgpu' ? pc.DEVICETYPE_WEBGPU : pc.DEVICETYPE_WEBGL2];
   const device = await pc.createGraphicsDevice(canvas, { deviceTypes, antialias: false, alpha: false });
   if (device.deviceType !== deviceTypes[0]) throw new Error(`specgen-playcanvas example: no ${backend} device`);
