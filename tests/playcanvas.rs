@@ -1,5 +1,5 @@
-//! specgen-playcanvas in PlayCanvas's own WebGL2 renderer (headless
-//! Chromium, SwiftShader), for the pinned PlayCanvas
+//! specgen-playcanvas in PlayCanvas's own WebGL2 and WebGPU renderers
+//! (headless Chromium, SwiftShader), for the pinned PlayCanvas
 //! (packages/specgen-playcanvas/test/checks.js does the rendering):
 //! - stock PlayCanvas's dispersion has glass's sign reversed and about ior²
 //!   its spread: behind a tilted slab (ior 1.5, dispersion 5) the red image
@@ -19,7 +19,12 @@
 //!
 //! The measurements of docs/engines.md (example/measure.html): ΔE2000 of
 //! each configuration against a dense 401-sample render in the same
-//! pipeline, pinned, and the targets at dispersion 1 and 5.
+//! pipeline, pinned, and the targets at dispersion 1 and 5, in both.
+//!
+//! Headless Chromium cannot present WebGPU to a canvas (SwiftShader has no
+//! swap chain for it and the device is lost), so under WebGPU the pages hand
+//! PlayCanvas plain GPU textures as its back buffer and read back only the
+//! app's own float target (example/scene.js).
 //!
 //! Needs Chromium, Node, `npm ci` in packages/specgen-playcanvas and the
 //! `specgen` package's tools: with `CI` set a missing one fails the test,
@@ -279,8 +284,8 @@ const PINNED_MEAN: [(&str, f64); 7] = [
     ("spectral N=4, 16 frames, frame mean", 0.088),
 ];
 
-fn assert_figures(r: &Value) {
-    for (name, pinned) in PINNED_MEAN {
+fn assert_figures(r: &Value, pins: &[(&str, f64)]) {
+    for &(name, pinned) in pins {
         let got = mean_of(r, name, "all");
         assert!(
             (got - pinned).abs() <= 0.1 * pinned + 0.002,
@@ -339,8 +344,41 @@ fn measured_figures_webgl2() {
         )
         .unwrap();
     }
-    assert_figures(&r);
+    assert_figures(&r, &PINNED_MEAN);
 }
+
+/// The figures in PlayCanvas's WebGPU renderer (its WGSL chunk), into the
+/// app's own target as in webgpu_checks.
+#[test]
+fn measured_figures_webgpu() {
+    let Some((r, b)) = page(
+        "specgen-playcanvas/example/measure.html?backend=webgpu",
+        Gpu::WebGpu,
+    ) else {
+        return;
+    };
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+    eprintln!(
+        "PlayCanvas {} WebGPU at {} px:\n{}",
+        r["playcanvas"],
+        r["size"],
+        figures_table(&r)
+    );
+    assert_figures(&r, &PINNED_MEAN_WEBGPU);
+}
+
+/// Mean ΔE over the prisms in WebGPU (PlayCanvas 2.24.3, SwiftShader's
+/// WebGPU adapter, 256 px), held to 10 % + 0.002: measured equal to
+/// WebGL2's at three decimals, pinned on their own so that either may move.
+const PINNED_MEAN_WEBGPU: [(&str, f64); 7] = [
+    ("PlayCanvas (stock, as it renders)", 8.329),
+    ("glTF's 3 samples (red least)", 2.310),
+    ("specgen default (Filament constants)", 1.741),
+    ("spectral N=4", 0.209),
+    ("spectral N=8", 0.086),
+    ("spectral N=16", 0.020),
+    ("spectral N=4, 16 frames, frame mean", 0.088),
+];
 
 fn base64_decode(text: &str) -> Vec<u8> {
     let value = |c: u8| match c {

@@ -12,9 +12,9 @@ import * as pc from 'playcanvas';
 export const IORS = [1.33, 1.5, 1.76, 2.42];
 export const DISPERSIONS = [0.5, 1, 2, 5];
 
-// Headless Chromium on SwiftShader cannot present WebGPU to a canvas: a
-// configured canvas context loses the device (reason `destroyed`) at the
-// first submit that touches its texture. There the canvas's 'webgpu' context
+// Headless Chromium on SwiftShader cannot present WebGPU to a canvas: with
+// the canvas context configured the device is lost (reason `destroyed`,
+// seen first as the first read-back's mapAsync failing). There the canvas's 'webgpu' context
 // hands PlayCanvas plain GPU textures as its back buffer; everything read
 // back renders into this app's own float target, never the back buffer.
 function offscreenWebGpu(canvas) {
