@@ -53,6 +53,14 @@ fn ready<T>(what: Result<T, String>) -> Option<T> {
 /// the lock that keeps one browser at a time; `None` when a tool is missing
 /// outside CI.
 fn open(path: &str) -> Option<(Browser, Server, std::sync::MutexGuard<'static, ()>)> {
+    open_with(path, Gpu::WebGl2)
+}
+
+/// [`open`] with the browser started for `gpu`.
+fn open_with(
+    path: &str,
+    gpu: Gpu,
+) -> Option<(Browser, Server, std::sync::MutexGuard<'static, ()>)> {
     // One browser at a time: SwiftShader rasterises on the CPU.
     static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
     let one = SERIAL.lock().unwrap_or_else(|p| p.into_inner());
@@ -61,7 +69,7 @@ fn open(path: &str) -> Option<(Browser, Server, std::sync::MutexGuard<'static, (
     let chromium = ready(chromium)?;
     let server =
         Server::start_with(&packages::dir(), 0, packages::CONTENT_SECURITY_POLICY).unwrap();
-    let mut b = Browser::launch(&chromium, Gpu::WebGl2, (800, 700)).unwrap();
+    let mut b = Browser::launch(&chromium, gpu, (800, 700)).unwrap();
     b.navigate(&format!("{}{path}", server.url())).unwrap();
     Some((b, server, one))
 }
@@ -69,7 +77,12 @@ fn open(path: &str) -> Option<(Browser, Server, std::sync::MutexGuard<'static, (
 /// What the page at `path` puts in `#status` once it says `done`, and the
 /// browser (for its console).
 fn page(path: &str) -> Option<(Value, Browser)> {
-    let (mut b, _server, _one) = open(path)?;
+    page_with(path, Gpu::WebGl2)
+}
+
+/// [`page`] with the browser started for `gpu`.
+fn page_with(path: &str, gpu: Gpu) -> Option<(Value, Browser)> {
+    let (mut b, _server, _one) = open_with(path, gpu)?;
     let r = b
         .wait_status(Duration::from_secs(600), |v| v["done"] == true)
         .unwrap();
@@ -117,6 +130,61 @@ fn oldest_three() {
     checks("three-oldest");
 }
 
+/// specgen-three/webgpu in WebGPURenderer on `backend` (test/webgpu.html):
+/// stock equivalence for both material kinds, the swap, dispose, several N,
+/// frame sets, and the tile's rows counted as in the WebGL entry.
+fn webgpu_checks(backend: Gpu) {
+    let path = format!("specgen-three/test/webgpu.html?backend={}", backend.name());
+    let Some((r, b)) = page_with(&path, backend) else {
+        return;
+    };
+    eprintln!("WebGPURenderer on {}: {r}", backend.name());
+    assert_eq!(r["backend"], backend.name(), "the renderer fell back: {r}");
+    assert_eq!(
+        r["three"].as_str(),
+        packages::pinned_three("three").unwrap().split('.').nth(1)
+    );
+    let materials = r["materials"].as_array().unwrap();
+    assert_eq!(materials.len(), 2);
+    for m in materials {
+        let num = |k: &str| m[k].as_f64().unwrap_or_else(|| panic!("{k} in {m}"));
+        assert!(num("stockDispersionEffect") > 0.05, "{m}");
+        assert!(num("stockEquivalence") <= 1e-3, "{m}");
+        assert!(num("swapEffect") > 0.05, "{m}");
+        assert_eq!(num("swapNewPrograms"), 0.0, "{m}");
+        assert!(num("disposed") <= 1e-6, "{m}");
+    }
+    for n in r["rendered"].as_array().unwrap() {
+        assert_eq!(n["finite"], true, "{n}");
+        assert!(n["diff"].as_f64().unwrap() > 1e-3, "N = {n} rendered stock");
+    }
+    for f in r["frames"].as_array().unwrap() {
+        assert_eq!(f["finite"], true, "{f}");
+        assert!(f["frameEffect"].as_f64().unwrap() > 1e-4, "{f}");
+    }
+    // The striped tile: WebGPURenderer and WebGLRenderer show the same set
+    // on each row (their pictures differ no more than their stock ones do),
+    // and the dark set does show.
+    let tile = &r["tile"];
+    let num = |k: &str| tile[k].as_f64().unwrap_or_else(|| panic!("{k} in {tile}"));
+    assert!(num("stripedEffect") > 0.01, "{tile}");
+    assert!(
+        num("stripedAcrossRenderers") <= 2.0 * num("stockAcrossRenderers") + 1e-3,
+        "{tile}"
+    );
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+}
+
+#[test]
+fn webgpu_renderer_on_webgpu() {
+    webgpu_checks(Gpu::WebGpu);
+}
+
+#[test]
+fn webgpu_renderer_on_webgl2() {
+    webgpu_checks(Gpu::WebGl2);
+}
+
 #[test]
 fn another_three_is_refused_by_name() {
     let node = Command::new("node")
@@ -142,6 +210,54 @@ fn another_three_is_refused_by_name() {
             "{edit}: {message}"
         );
     }
+}
+
+/// specgen-three/webgpu, in Node: a three.js whose lighting model makes the
+/// backdrop elsewhere is refused by name, and so are another material type
+/// and malformed tables (missing samples, non-finite numbers, uneven sets, a
+/// tile of the wrong size or for more sets), each with its own message.
+#[test]
+fn webgpu_entry_refuses_by_name() {
+    let node = Command::new("node")
+        .arg("--version")
+        .output()
+        .map_err(|e| format!("Node.js (node on the PATH): {e}"));
+    if ready(node).is_none() {
+        return;
+    }
+    let script = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/js/three-webgpu-refusals.mjs"
+    );
+    let out = Command::new("node").arg(script).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let says = |case: &str, text: &str| {
+        let m = r[case].as_str().unwrap_or_else(|| panic!("{case} in {r}"));
+        assert!(m.contains(text), "{case}: {m}");
+    };
+    says(
+        "lightingModel",
+        "specgen-three/webgpu expects three.js r187 (tested: 0.187.0)",
+    );
+    says(
+        "material",
+        "takes a MeshPhysicalNodeMaterial or a MeshPhysicalMaterial",
+    );
+    says("noSamples", "a table is the object specgen -f json prints");
+    for case in ["nonFinite", "shortMatrix", "unevenSets"] {
+        says(case, "each a finite offset and a finite 3x3 matrix");
+    }
+    says("tileCount", "width x height integer offsets");
+    says(
+        "tileSets",
+        "offsets must be 0 to 1, one per set of its 2 frames",
+    );
+    assert_eq!(r["good"], "accepted", "{r}");
 }
 
 /// Mean ΔE over the prisms, as docs/engines.md reports them (three.js

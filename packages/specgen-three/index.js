@@ -4,6 +4,7 @@
 // each fetched and attenuated as three.js fetches and attenuates its three,
 // and combines them as max(sum_n K_n s_n, 0).
 import { DataTexture, FloatType, NearestFilter, REVISION, RGBAFormat, ShaderChunk } from 'three';
+import { layoutTable, readTable, tableShape } from './table.js';
 
 /** The three.js releases whose transmission chunk this module patches. */
 export const SUPPORTED_THREE = 'r164 to r187 (tested: 0.164.0 and 0.187.0)';
@@ -138,61 +139,13 @@ export function patchedChunk() {
   return patched;
 }
 
-function tile(interleave, sets) {
-  if (interleave === undefined || interleave === null || sets === 1) return null;
-  const { width, height } = interleave;
-  const offsets = (interleave.offsets ?? []).flat();
-  const size = Number.isInteger(width) && Number.isInteger(height) && width > 0 && height > 0;
-  if (!size || offsets.length !== width * height || !offsets.every(Number.isInteger)) {
-    throw new TypeError('specgen-three: the table\'s "interleave" needs integer width, height and width x height integer offsets');
-  }
-  return { width, height, offsets: offsets.map((o) => ((o % sets) + sets) % sets) };
-}
-
-/** The sets of a table object (`generate` or `specgen -f json`), checked. */
-function read(table) {
-  const sets = Array.isArray(table?.frames) ? table.frames : [table];
-  const n = sets[0]?.samples?.length;
-  if (!Number.isInteger(n) || n < 1) {
-    throw new TypeError('specgen-three: a table is the object specgen -f json prints (samples, or frames of samples)');
-  }
-  for (const set of sets) {
-    const ok =
-      set?.samples?.length === n &&
-      set.samples.every(
-        (s) =>
-          Number.isFinite(s.offset) &&
-          s.matrix?.length === 3 &&
-          s.matrix.every((row) => row?.length === 3 && row.every(Number.isFinite)),
-      );
-    if (!ok) throw new TypeError(`specgen-three: every set of the table needs ${n} samples with an offset and a 3x3 matrix`);
-  }
-  return { n, sets, tile: tile(table.interleave, sets.length) };
-}
-
-function layout({ n, sets, tile }) {
-  const width = Math.max(3 * n, tile ? tile.width * tile.height : 1);
-  const height = sets.length + (tile ? 1 : 0);
-  const data = new Float32Array(width * height * 4);
-  sets.forEach((set, m) => {
-    set.samples.forEach((s, i) => {
-      for (let r = 0; r < 3; r++) {
-        const at = (m * width + 3 * i + r) * 4;
-        data.set(s.matrix[r], at);
-        if (r === 0) data[at + 3] = s.offset;
-      }
-    });
-  });
-  if (tile) tile.offsets.forEach((o, i) => (data[(sets.length * width + i) * 4] = o));
-  return { width, height, data };
-}
-
 function defines(t) {
+  const shape = tableShape(t);
   return {
-    SPECGEN_N: t.n,
-    SPECGEN_M: t.sets.length,
-    SPECGEN_TILE_WIDTH: t.tile ? t.tile.width : 0,
-    SPECGEN_TILE_HEIGHT: t.tile ? t.tile.height : 0,
+    SPECGEN_N: shape.n,
+    SPECGEN_M: shape.sets,
+    SPECGEN_TILE_WIDTH: shape.tileWidth,
+    SPECGEN_TILE_HEIGHT: shape.tileHeight,
   };
 }
 
@@ -216,7 +169,7 @@ export function applySpecgen(material, table) {
     throw new TypeError('specgen-three: applySpecgen takes a MeshPhysicalMaterial');
   }
   const chunk = patchedChunk();
-  const t = read(table);
+  const t = readTable(table);
   const wanted = defines(t);
   const state = controllers.get(material);
   if (state !== undefined) {
@@ -232,7 +185,7 @@ class Controller {
   constructor(material, t, wanted, chunk) {
     this.material = material;
     this.uniforms = {
-      specgenTable: { value: texture(layout(t)) },
+      specgenTable: { value: texture(layoutTable(t)) },
       specgenFrame: { value: 0 },
     };
     this.sets = t.sets.length;
@@ -252,7 +205,7 @@ class Controller {
 
   swap(t, wanted) {
     const same = Object.keys(wanted).every((k) => wanted[k] === this.defines[k]);
-    const next = layout(t);
+    const next = layoutTable(t);
     const current = this.uniforms.specgenTable.value;
     if (same) {
       current.image.data.set(next.data);
