@@ -279,6 +279,48 @@ fn measured_figures() {
         return;
     };
     assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+    figures(&r, &PINNED_MEAN);
+    if std::env::var_os("SPECGEN_SCREENSHOT").is_some() {
+        let png = r["picture"].as_str().unwrap();
+        let bytes = base64_decode(png.strip_prefix("data:image/png;base64,").unwrap());
+        std::fs::write(
+            concat!(env!("CARGO_MANIFEST_DIR"), "/docs/three.png"),
+            bytes,
+        )
+        .unwrap();
+    }
+}
+
+/// Mean ΔE over the prisms in WebGPURenderer on WebGPU, as docs/engines.md
+/// reports them (three.js 0.187.0, 256 px, SwiftShader), held to 10 % + 0.002.
+const PINNED_MEAN_WEBGPU: [(&str, f64); 6] = [
+    ("three.js (stock)", 1.058),
+    ("specgen default (Filament constants)", 1.178),
+    ("spectral N=4", 0.098),
+    ("spectral N=8", 0.063),
+    ("spectral N=16", 0.020),
+    ("spectral N=4, 16 frames, TAA", 0.024),
+];
+
+/// The query of the CI run of [`traa_figures`].
+const TRAA_CI_QUERY: &str = "size=64&frames=128";
+
+/// The same figures in WebGPURenderer on WebGPU (example/measure-webgpu.html).
+#[test]
+fn measured_figures_webgpu() {
+    let path = "specgen-three/example/measure-webgpu.html?backend=webgpu";
+    let Some((r, b)) = page_with(path, Gpu::WebGpu) else {
+        return;
+    };
+    assert_eq!(r["backend"], "webgpu", "the renderer fell back: {r}");
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+    figures(&r, &PINNED_MEAN_WEBGPU);
+}
+
+/// Prints the table of a measurement page's results, holds each row's mean
+/// ΔE to `pinned` (10 % + 0.002), and checks the targets at dispersion 1
+/// and 5: spectral N = 4 at most 0.15x and N = 8 at most 0.08x stock's mean.
+fn figures(r: &Value, pinned: &[(&str, f64)]) {
     let results = r["results"].as_array().unwrap();
     let mut table = String::from(
         "| configuration | mean ΔE d=0.5 | d=1 | d=2 | d=5 | all: mean | p99 | max | GPU time vs stock |\n|---|---|---|---|---|---|---|---|---|\n",
@@ -308,7 +350,7 @@ fn measured_figures() {
         };
         stats["mean"].as_f64().unwrap()
     };
-    for (name, pinned) in PINNED_MEAN {
+    for &(name, pinned) in pinned {
         let got = mean(name, "all");
         assert!(
             (got - pinned).abs() <= 0.1 * pinned + 0.002,
@@ -321,15 +363,52 @@ fn measured_figures() {
         assert!(mean("spectral N=4", d) <= 0.15 * stock, "N=4 at {d}");
         assert!(mean("spectral N=8", d) <= 0.08 * stock, "N=8 at {d}");
     }
-    if std::env::var_os("SPECGEN_SCREENSHOT").is_some() {
-        let png = r["picture"].as_str().unwrap();
-        let bytes = base64_decode(png.strip_prefix("data:image/png;base64,").unwrap());
-        std::fs::write(
-            concat!(env!("CARGO_MANIFEST_DIR"), "/docs/three.png"),
-            bytes,
-        )
-        .unwrap();
+}
+
+/// The measurement under three.js's own TAA (example/traa.html, TRAANode
+/// with its defaults, still camera): each configuration against the dense
+/// render under the same TRAA, converged, and the output's flicker. The CI
+/// run is small; `SPECGEN_TRAA` replaces the page's query (docs/engines.md's
+/// table: `SPECGEN_TRAA='size=128&frames=256'`).
+#[test]
+fn traa_figures() {
+    let query = std::env::var("SPECGEN_TRAA").unwrap_or_else(|_| TRAA_CI_QUERY.to_string());
+    let path = format!("specgen-three/example/traa.html?{query}");
+    let Some((r, b)) = page_with(&path, Gpu::WebGpu) else {
+        return;
+    };
+    assert_eq!(r["backend"], "webgpu", "the renderer fell back: {r}");
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+    let results = r["results"].as_array().unwrap();
+    let mut table = String::from(
+        "| configuration | mean ΔE d=0.5 | d=1 | d=2 | d=5 | all: mean | p99 | max | flicker | converged (mean at the checkpoints) |\n|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for c in results {
+        let col = |d: &str| c["byColumn"][d]["mean"].as_f64().unwrap();
+        table += &format!(
+            "| {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {} |\n",
+            c["name"].as_str().unwrap(),
+            col("0.5"),
+            col("1"),
+            col("2"),
+            col("5"),
+            c["all"]["mean"].as_f64().unwrap(),
+            c["all"]["p99"].as_f64().unwrap(),
+            c["all"]["max"].as_f64().unwrap(),
+            c["flicker"].as_f64().unwrap(),
+            c["converged"],
+        );
     }
+    eprintln!(
+        "TRAA, three.js r{} at {} px, {} frames each ({:.0} s), jitter {}, screen-wide {}; the dense render's own flicker {:.4}:\n{table}",
+        r["three"],
+        r["size"],
+        r["frames"],
+        r["seconds"].as_f64().unwrap(),
+        r["jitter"],
+        r["screenWide"],
+        r["truthFlicker"].as_f64().unwrap()
+    );
 }
 
 fn base64_decode(text: &str) -> Vec<u8> {
