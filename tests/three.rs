@@ -386,7 +386,7 @@ fn traa_figures() {
     for c in results {
         let col = |d: &str| c["byColumn"][d]["mean"].as_f64().unwrap();
         table += &format!(
-            "| {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {} |\n",
+            "| {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {} {}s |\n",
             c["name"].as_str().unwrap(),
             col("0.5"),
             col("1"),
@@ -397,17 +397,22 @@ fn traa_figures() {
             c["all"]["max"].as_f64().unwrap(),
             c["flicker"].as_f64().unwrap(),
             c["converged"],
+            c["seconds"],
         );
     }
     eprintln!(
-        "TRAA, three.js r{} at {} px, {} frames each ({:.0} s), jitter {}, screen-wide {}; the dense render's own flicker {:.4}:\n{table}",
+        "TRAA, three.js r{} at {} px, {} frames each ({:.0} s), jitter {}, screen-wide {}, depthThreshold {}; the truth: ΔE against 401 samples {}, converged {}, flicker {:.4}, {}s:\n{table}",
         r["three"],
         r["size"],
         r["frames"],
         r["seconds"].as_f64().unwrap(),
         r["jitter"],
         r["screenWide"],
-        r["truthFlicker"].as_f64().unwrap()
+        r["depthThreshold"],
+        r["truthError"],
+        r["truthConverged"],
+        r["truthFlicker"].as_f64().unwrap(),
+        r["truthSeconds"],
     );
 }
 
