@@ -302,9 +302,6 @@ const PINNED_MEAN_WEBGPU: [(&str, f64); 6] = [
     ("spectral N=4, 16 frames, TAA", 0.024),
 ];
 
-/// The query of the CI run of [`traa_figures`].
-const TRAA_CI_QUERY: &str = "size=64&frames=128";
-
 /// The same figures in WebGPURenderer on WebGPU (example/measure-webgpu.html).
 #[test]
 fn measured_figures_webgpu() {
@@ -365,28 +362,20 @@ fn figures(r: &Value, pinned: &[(&str, f64)]) {
     }
 }
 
-/// The measurement under three.js's own TAA (example/traa.html, TRAANode
-/// with its defaults, still camera): each configuration against the dense
-/// render under the same TRAA, converged, and the output's flicker. The CI
-/// run is small; `SPECGEN_TRAA` replaces the page's query (docs/engines.md's
-/// table: `SPECGEN_TRAA='size=128&frames=256'`).
-#[test]
-fn traa_figures() {
-    let query = std::env::var("SPECGEN_TRAA").unwrap_or_else(|_| TRAA_CI_QUERY.to_string());
+/// One run of example/traa.html: the page's results, after printing them
+/// as docs/engines.md's table.
+fn traa_run(query: &str) -> Option<Value> {
     let path = format!("specgen-three/example/traa.html?{query}");
-    let Some((r, b)) = page_with(&path, Gpu::WebGpu) else {
-        return;
-    };
+    let (r, b) = page_with(&path, Gpu::WebGpu)?;
     assert_eq!(r["backend"], "webgpu", "the renderer fell back: {r}");
     assert!(b.errors.is_empty(), "console: {:?}", b.errors);
-    let results = r["results"].as_array().unwrap();
     let mut table = String::from(
-        "| configuration | mean ΔE d=0.5 | d=1 | d=2 | d=5 | all: mean | p99 | max | flicker | converged (mean at the checkpoints) |\n|---|---|---|---|---|---|---|---|---|---|\n",
+        "| configuration | mean ΔE d=0.5 | d=1 | d=2 | d=5 | all: mean | p99 | max | flicker |\n|---|---|---|---|---|---|---|---|---|\n",
     );
-    for c in results {
+    for c in r["results"].as_array().unwrap() {
         let col = |d: &str| c["byColumn"][d]["mean"].as_f64().unwrap();
         table += &format!(
-            "| {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {} {}s |\n",
+            "| {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |\n",
             c["name"].as_str().unwrap(),
             col("0.5"),
             col("1"),
@@ -396,24 +385,101 @@ fn traa_figures() {
             c["all"]["p99"].as_f64().unwrap(),
             c["all"]["max"].as_f64().unwrap(),
             c["flicker"].as_f64().unwrap(),
-            c["converged"],
-            c["seconds"],
         );
+        eprintln!("{}: mean at the checkpoints {}", c["name"], c["converged"]);
     }
     eprintln!(
-        "TRAA, three.js r{} at {} px, {} frames each ({:.0} s), jitter {}, screen-wide {}, depthThreshold {}; the truth: ΔE against 401 samples {}, converged {}, flicker {:.4}, {}s:\n{table}",
+        "TRAA ({query}), three.js r{} at {} px, {} frames each ({:.0} s), jitter {}, screen-wide {}; \
+         the 64-sample truth against 401 samples {}, its flicker {:.3}:\n{table}",
         r["three"],
         r["size"],
         r["frames"],
         r["seconds"].as_f64().unwrap(),
         r["jitter"],
         r["screenWide"],
-        r["depthThreshold"],
         r["truthError"],
-        r["truthConverged"],
         r["truthFlicker"].as_f64().unwrap(),
-        r["truthSeconds"],
     );
+    // Converged: the last two checkpoints (same jitter phase) agree.
+    for c in r["results"].as_array().unwrap() {
+        let at: Vec<f64> = c["converged"]
+            .as_object()
+            .unwrap()
+            .values()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        let (a, b) = (at[at.len() - 2], at[at.len() - 1]);
+        assert!((a - b).abs() <= 0.1 * b + 0.005, "not converged: {c}");
+    }
+    Some(r)
+}
+
+/// The mean ΔE of configuration `name` at dispersion `column` ("all": every prism).
+fn traa_mean(r: &Value, name: &str, column: &str) -> f64 {
+    let c = r["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["name"] == name)
+        .unwrap_or_else(|| panic!("{name} in {r}"));
+    if column == "all" {
+        c["all"]["mean"].as_f64().unwrap()
+    } else {
+        c["byColumn"][column]["mean"].as_f64().unwrap()
+    }
+}
+
+/// The query of the CI run of [`traa_figures`].
+const TRAA_CI_QUERY: &str = "size=64&frames=64";
+
+/// Mean ΔE over the prisms under TRAA with its defaults (the CI run), held
+/// to 10 % + 0.002.
+const PINNED_TRAA: [(&str, f64); 5] = [
+    ("three.js (stock)", 0.348),
+    ("spectral N=4", 0.040),
+    ("spectral N=8", 0.024),
+    ("spectral N=4 x 16 frames", 0.080),
+    ("spectral N=8 x 16 frames", 0.038),
+];
+
+/// The measurement under three.js's own TAA (example/traa.html, TRAANode
+/// with its defaults, still camera): each configuration against the
+/// 64-sample truth under the same TRAA, converged, and the output's flicker;
+/// then the same with TRAA's camera jitter pinned at zero. With the jitter
+/// the per-pixel sets lose to the single tables (pinned); without it they
+/// meet the targets: N = 4 x 16 at most 1.05x the single N = 8 at every
+/// dispersion and 0.6x the single N = 4 at 2 and 5. The CI run is small;
+/// `SPECGEN_TRAA` replaces the page's query (docs/engines.md's tables:
+/// `SPECGEN_TRAA='size=128&frames=128'`).
+#[test]
+fn traa_figures() {
+    let query = std::env::var("SPECGEN_TRAA").unwrap_or_else(|_| TRAA_CI_QUERY.to_string());
+    let Some(jittered) = traa_run(&query) else {
+        return;
+    };
+    if query == TRAA_CI_QUERY {
+        for (name, pinned) in PINNED_TRAA {
+            let got = traa_mean(&jittered, name, "all");
+            assert!(
+                (got - pinned).abs() <= 0.1 * pinned + 0.002,
+                "{name}: mean ΔE {got}, pinned {pinned}"
+            );
+        }
+    }
+    let still = traa_run(&format!("{query}&jitter=0")).unwrap();
+    for d in ["0.5", "1", "2", "5"] {
+        let sets = traa_mean(&still, "spectral N=4 x 16 frames", d);
+        assert!(
+            sets <= 1.05 * traa_mean(&still, "spectral N=8", d),
+            "d = {d}"
+        );
+        if d == "2" || d == "5" {
+            assert!(
+                sets <= 0.6 * traa_mean(&still, "spectral N=4", d),
+                "d = {d}"
+            );
+        }
+    }
 }
 
 fn base64_decode(text: &str) -> Vec<u8> {
