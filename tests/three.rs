@@ -364,7 +364,7 @@ fn figures(r: &Value, pinned: &[(&str, f64)]) {
 
 /// One run of example/traa.html: the page's results, after printing them
 /// as docs/engines.md's table.
-fn traa_run(query: &str) -> Option<Value> {
+fn traa_run(query: &str, converged: bool) -> Option<Value> {
     let path = format!("specgen-three/example/traa.html?{query}");
     let (r, b) = page_with(&path, Gpu::WebGpu)?;
     assert_eq!(r["backend"], "webgpu", "the renderer fell back: {r}");
@@ -401,7 +401,12 @@ fn traa_run(query: &str) -> Option<Value> {
         r["truthFlicker"].as_f64().unwrap(),
     );
     // Converged: the last two checkpoints (same jitter phase) agree.
-    for c in r["results"].as_array().unwrap() {
+    for c in r["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|_| converged)
+    {
         let at: Vec<f64> = c["converged"]
             .as_object()
             .unwrap()
@@ -454,7 +459,7 @@ const PINNED_TRAA: [(&str, f64); 5] = [
 #[test]
 fn traa_figures() {
     let query = std::env::var("SPECGEN_TRAA").unwrap_or_else(|_| TRAA_CI_QUERY.to_string());
-    let Some(jittered) = traa_run(&query) else {
+    let Some(jittered) = traa_run(&query, true) else {
         return;
     };
     if query == TRAA_CI_QUERY {
@@ -466,7 +471,9 @@ fn traa_figures() {
             );
         }
     }
-    let still = traa_run(&format!("{query}&jitter=0")).unwrap();
+    // Without the jitter the sets' history still falls after the CI run's
+    // 64 frames (0.028 at 32, 0.021 at 64 for N = 4 x 16): an upper bound.
+    let still = traa_run(&format!("{query}&jitter=0"), false).unwrap();
     for d in ["0.5", "1", "2", "5"] {
         let sets = traa_mean(&still, "spectral N=4 x 16 frames", d);
         assert!(
