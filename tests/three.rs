@@ -303,15 +303,22 @@ const PINNED_MEAN_WEBGPU: [(&str, f64); 6] = [
 ];
 
 /// The same figures in WebGPURenderer on WebGPU (example/measure-webgpu.html).
+/// `SPECGEN_WEBGPU_BACKEND=webgl2` measures its WebGL2 fallback instead,
+/// checking the targets but not the pins (docs/engines.md gives that run).
 #[test]
 fn measured_figures_webgpu() {
-    let path = "specgen-three/example/measure-webgpu.html?backend=webgpu";
-    let Some((r, b)) = page_with(path, Gpu::WebGpu) else {
+    let fallback = std::env::var("SPECGEN_WEBGPU_BACKEND").is_ok_and(|b| b == "webgl2");
+    let gpu = if fallback { Gpu::WebGl2 } else { Gpu::WebGpu };
+    let path = format!(
+        "specgen-three/example/measure-webgpu.html?backend={}",
+        gpu.name()
+    );
+    let Some((r, b)) = page_with(&path, gpu) else {
         return;
     };
-    assert_eq!(r["backend"], "webgpu", "the renderer fell back: {r}");
+    assert_eq!(r["backend"], gpu.name(), "the renderer fell back: {r}");
     assert!(b.errors.is_empty(), "console: {:?}", b.errors);
-    figures(&r, &PINNED_MEAN_WEBGPU);
+    figures(&r, if fallback { &[] } else { &PINNED_MEAN_WEBGPU });
 }
 
 /// Prints the table of a measurement page's results, holds each row's mean
@@ -347,6 +354,18 @@ fn figures(r: &Value, pinned: &[(&str, f64)]) {
         };
         stats["mean"].as_f64().unwrap()
     };
+    // The targets below hold trivially over no pixels, or where every
+    // render read back the same picture.
+    for c in results {
+        assert!(
+            c["all"]["pixels"].as_f64().unwrap() > 1000.0,
+            "no prism pixels: {c}"
+        );
+    }
+    assert!(
+        mean("three.js (stock)", "5") > 0.1,
+        "stock three.js came out as the dense render"
+    );
     for &(name, pinned) in pinned {
         let got = mean(name, "all");
         assert!(
