@@ -62,12 +62,13 @@ fn ready<T>(what: Result<T, String>) -> Option<T> {
 /// the lock that keeps one browser at a time; `None` when a tool is missing
 /// outside CI.
 fn open(path: &str) -> Option<(Browser, Server, std::sync::MutexGuard<'static, ()>)> {
-    open_with(path, packages::CONTENT_SECURITY_POLICY)
+    open_with(path, Gpu::WebGl2, packages::CONTENT_SECURITY_POLICY)
 }
 
-/// [`open`] under another Content-Security-Policy.
+/// [`open`] with the browser started for `gpu`, under `policy`.
 fn open_with(
     path: &str,
+    gpu: Gpu,
     policy: &'static str,
 ) -> Option<(Browser, Server, std::sync::MutexGuard<'static, ()>)> {
     // One browser at a time: SwiftShader rasterises on the CPU.
@@ -77,7 +78,7 @@ fn open_with(
         .ok_or_else(|| "no Chromium on the PATH (Debian: apt-get install chromium)".to_string());
     let chromium = ready(chromium)?;
     let server = Server::start_with(&packages::dir(), 0, policy).unwrap();
-    let mut b = Browser::launch(&chromium, Gpu::WebGl2, (800, 700)).unwrap();
+    let mut b = Browser::launch(&chromium, gpu, (800, 700)).unwrap();
     b.navigate(&format!("{}{path}", server.url())).unwrap();
     Some((b, server, one))
 }
@@ -85,12 +86,12 @@ fn open_with(
 /// What the page at `path` puts in `#status` once it says `done`, and the
 /// browser (for its console).
 fn page(path: &str) -> Option<(Value, Browser)> {
-    page_with(path, packages::CONTENT_SECURITY_POLICY)
+    page_with(path, Gpu::WebGl2, packages::CONTENT_SECURITY_POLICY)
 }
 
-/// [`page`] under another Content-Security-Policy.
-fn page_with(path: &str, policy: &'static str) -> Option<(Value, Browser)> {
-    let (mut b, _server, _one) = open_with(path, policy)?;
+/// [`page`] with the browser started for `gpu`, under `policy`.
+fn page_with(path: &str, gpu: Gpu, policy: &'static str) -> Option<(Value, Browser)> {
+    let (mut b, _server, _one) = open_with(path, gpu, policy)?;
     let r = b
         .wait_status(Duration::from_secs(600), |v| v["done"] == true)
         .unwrap();
@@ -136,6 +137,61 @@ fn pinned_three() {
 #[test]
 fn oldest_three() {
     checks("three-oldest");
+}
+
+/// specgen-three/webgpu in WebGPURenderer on `backend` (test/webgpu.html):
+/// stock equivalence for both material kinds, the swap, dispose, several N,
+/// frame sets, and the tile's rows counted as in the WebGL entry.
+fn webgpu_checks(backend: Gpu) {
+    let path = format!("specgen-three/test/webgpu.html?backend={}", backend.name());
+    let Some((r, b)) = page_with(&path, backend, packages::CONTENT_SECURITY_POLICY) else {
+        return;
+    };
+    eprintln!("WebGPURenderer on {}: {r}", backend.name());
+    assert_eq!(r["backend"], backend.name(), "the renderer fell back: {r}");
+    assert_eq!(
+        r["three"].as_str(),
+        packages::pinned_three("three").unwrap().split('.').nth(1)
+    );
+    let materials = r["materials"].as_array().unwrap();
+    assert_eq!(materials.len(), 2);
+    for m in materials {
+        let num = |k: &str| m[k].as_f64().unwrap_or_else(|| panic!("{k} in {m}"));
+        assert!(num("stockDispersionEffect") > 0.05, "{m}");
+        assert!(num("stockEquivalence") <= 1e-3, "{m}");
+        assert!(num("swapEffect") > 0.05, "{m}");
+        assert_eq!(num("swapNewPrograms"), 0.0, "{m}");
+        assert!(num("disposed") <= 1e-6, "{m}");
+    }
+    for n in r["rendered"].as_array().unwrap() {
+        assert_eq!(n["finite"], true, "{n}");
+        assert!(n["diff"].as_f64().unwrap() > 1e-3, "N = {n} rendered stock");
+    }
+    for f in r["frames"].as_array().unwrap() {
+        assert_eq!(f["finite"], true, "{f}");
+        assert!(f["frameEffect"].as_f64().unwrap() > 1e-4, "{f}");
+    }
+    // The striped tile: WebGPURenderer and WebGLRenderer show the same set
+    // on each row (their pictures differ no more than their stock ones do),
+    // and the dark set does show.
+    let tile = &r["tile"];
+    let num = |k: &str| tile[k].as_f64().unwrap_or_else(|| panic!("{k} in {tile}"));
+    assert!(num("stripedEffect") > 0.01, "{tile}");
+    assert!(
+        num("stripedAcrossRenderers") <= 2.0 * num("stockAcrossRenderers") + 1e-3,
+        "{tile}"
+    );
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+}
+
+#[test]
+fn webgpu_renderer_on_webgpu() {
+    webgpu_checks(Gpu::WebGpu);
+}
+
+#[test]
+fn webgpu_renderer_on_webgl2() {
+    webgpu_checks(Gpu::WebGl2);
 }
 
 #[test]
@@ -237,6 +293,44 @@ fn model_viewer_chunk_is_patched_and_another_refused() {
     }
 }
 
+/// specgen-three/webgpu, in Node: a three.js whose lighting model makes the
+/// backdrop elsewhere is refused by name, and so are another material type
+/// and malformed tables (missing samples, non-finite numbers, uneven sets, a
+/// tile of the wrong size or for more sets), each with its own message.
+#[test]
+fn webgpu_entry_refuses_by_name() {
+    let script = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/js/three-webgpu-refusals.mjs"
+    );
+    let Some(out) = node(&[script]) else {
+        return;
+    };
+    let r: Value = serde_json::from_str(&out).unwrap();
+    let says = |case: &str, text: &str| {
+        let m = r[case].as_str().unwrap_or_else(|| panic!("{case} in {r}"));
+        assert!(m.contains(text), "{case}: {m}");
+    };
+    says(
+        "lightingModel",
+        "specgen-three/webgpu expects three.js r187 (tested: 0.187.0)",
+    );
+    says(
+        "material",
+        "takes a MeshPhysicalNodeMaterial or a MeshPhysicalMaterial",
+    );
+    says("noSamples", "a table is the object specgen -f json prints");
+    for case in ["nonFinite", "shortMatrix", "unevenSets"] {
+        says(case, "each a finite offset and a finite 3x3 matrix");
+    }
+    says("tileCount", "width x height integer offsets");
+    says(
+        "tileSets",
+        "offsets must be 0 to 1, one per set of its 2 frames",
+    );
+    assert_eq!(r["good"], "accepted", "{r}");
+}
+
 /// Mean ΔE over the prisms, as docs/engines.md reports them (three.js
 /// 0.187.0, 256 px, SwiftShader), held to 10 % + 0.002.
 const PINNED_MEAN: [(&str, f64); 6] = [
@@ -256,6 +350,52 @@ fn measured_figures() {
         return;
     };
     assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+    figures(&r, &PINNED_MEAN);
+    if std::env::var_os("SPECGEN_SCREENSHOT").is_some() {
+        let png = r["picture"].as_str().unwrap();
+        let bytes = base64_decode(png.strip_prefix("data:image/png;base64,").unwrap());
+        std::fs::write(
+            concat!(env!("CARGO_MANIFEST_DIR"), "/docs/three.png"),
+            bytes,
+        )
+        .unwrap();
+    }
+}
+
+/// Mean ΔE over the prisms in WebGPURenderer on WebGPU, as docs/engines.md
+/// reports them (three.js 0.187.0, 256 px, SwiftShader), held to 10 % + 0.002.
+const PINNED_MEAN_WEBGPU: [(&str, f64); 6] = [
+    ("three.js (stock)", 1.058),
+    ("specgen default (Filament constants)", 1.178),
+    ("spectral N=4", 0.098),
+    ("spectral N=8", 0.063),
+    ("spectral N=16", 0.020),
+    ("spectral N=4, 16 frames, TAA", 0.024),
+];
+
+/// The same figures in WebGPURenderer on WebGPU (example/measure-webgpu.html).
+/// `SPECGEN_WEBGPU_BACKEND=webgl2` measures its WebGL2 fallback instead,
+/// checking the targets but not the pins (docs/engines.md gives that run).
+#[test]
+fn measured_figures_webgpu() {
+    let fallback = std::env::var("SPECGEN_WEBGPU_BACKEND").is_ok_and(|b| b == "webgl2");
+    let gpu = if fallback { Gpu::WebGl2 } else { Gpu::WebGpu };
+    let path = format!(
+        "specgen-three/example/measure-webgpu.html?backend={}",
+        gpu.name()
+    );
+    let Some((r, b)) = page_with(&path, gpu, packages::CONTENT_SECURITY_POLICY) else {
+        return;
+    };
+    assert_eq!(r["backend"], gpu.name(), "the renderer fell back: {r}");
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+    figures(&r, if fallback { &[] } else { &PINNED_MEAN_WEBGPU });
+}
+
+/// Prints the table of a measurement page's results, holds each row's mean
+/// ΔE to `pinned` (10 % + 0.002), and checks the targets at dispersion 1
+/// and 5: spectral N = 4 at most 0.15x and N = 8 at most 0.08x stock's mean.
+fn figures(r: &Value, pinned: &[(&str, f64)]) {
     let results = r["results"].as_array().unwrap();
     let mut table = String::from(
         "| configuration | mean ΔE d=0.5 | d=1 | d=2 | d=5 | all: mean | p99 | max | GPU time vs stock |\n|---|---|---|---|---|---|---|---|---|\n",
@@ -285,7 +425,19 @@ fn measured_figures() {
         };
         stats["mean"].as_f64().unwrap()
     };
-    for (name, pinned) in PINNED_MEAN {
+    // The targets below hold trivially over no pixels, or where every
+    // render read back the same picture.
+    for c in results {
+        assert!(
+            c["all"]["pixels"].as_f64().unwrap() > 1000.0,
+            "no prism pixels: {c}"
+        );
+    }
+    assert!(
+        mean("three.js (stock)", "5") > 0.1,
+        "stock three.js came out as the dense render"
+    );
+    for &(name, pinned) in pinned {
         let got = mean(name, "all");
         assert!(
             (got - pinned).abs() <= 0.1 * pinned + 0.002,
@@ -298,14 +450,132 @@ fn measured_figures() {
         assert!(mean("spectral N=4", d) <= 0.15 * stock, "N=4 at {d}");
         assert!(mean("spectral N=8", d) <= 0.08 * stock, "N=8 at {d}");
     }
-    if std::env::var_os("SPECGEN_SCREENSHOT").is_some() {
-        let png = r["picture"].as_str().unwrap();
-        let bytes = base64_decode(png.strip_prefix("data:image/png;base64,").unwrap());
-        std::fs::write(
-            concat!(env!("CARGO_MANIFEST_DIR"), "/docs/three.png"),
-            bytes,
-        )
-        .unwrap();
+}
+
+/// One run of example/traa.html: the page's results, after printing them
+/// as docs/engines.md's table.
+fn traa_run(query: &str, converged: bool) -> Option<Value> {
+    let path = format!("specgen-three/example/traa.html?{query}");
+    let (r, b) = page_with(&path, Gpu::WebGpu, packages::CONTENT_SECURITY_POLICY)?;
+    assert_eq!(r["backend"], "webgpu", "the renderer fell back: {r}");
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+    let mut table = String::from(
+        "| configuration | mean ΔE d=0.5 | d=1 | d=2 | d=5 | all: mean | p99 | max | flicker |\n|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for c in r["results"].as_array().unwrap() {
+        let col = |d: &str| c["byColumn"][d]["mean"].as_f64().unwrap();
+        table += &format!(
+            "| {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |\n",
+            c["name"].as_str().unwrap(),
+            col("0.5"),
+            col("1"),
+            col("2"),
+            col("5"),
+            c["all"]["mean"].as_f64().unwrap(),
+            c["all"]["p99"].as_f64().unwrap(),
+            c["all"]["max"].as_f64().unwrap(),
+            c["flicker"].as_f64().unwrap(),
+        );
+        eprintln!("{}: mean at the checkpoints {}", c["name"], c["converged"]);
+    }
+    eprintln!(
+        "TRAA ({query}), three.js r{} at {} px, {} frames each ({:.0} s), jitter {}, screen-wide {}; \
+         the 64-sample truth against 401 samples {}, its flicker {:.3}:\n{table}",
+        r["three"],
+        r["size"],
+        r["frames"],
+        r["seconds"].as_f64().unwrap(),
+        r["jitter"],
+        r["screenWide"],
+        r["truthError"],
+        r["truthFlicker"].as_f64().unwrap(),
+    );
+    // Converged: the last two checkpoints (same jitter phase) agree.
+    for c in r["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|_| converged)
+    {
+        let at: Vec<f64> = c["converged"]
+            .as_object()
+            .unwrap()
+            .values()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        let (a, b) = (at[at.len() - 2], at[at.len() - 1]);
+        assert!((a - b).abs() <= 0.1 * b + 0.005, "not converged: {c}");
+    }
+    Some(r)
+}
+
+/// The mean ΔE of configuration `name` at dispersion `column` ("all": every prism).
+fn traa_mean(r: &Value, name: &str, column: &str) -> f64 {
+    let c = r["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["name"] == name)
+        .unwrap_or_else(|| panic!("{name} in {r}"));
+    if column == "all" {
+        c["all"]["mean"].as_f64().unwrap()
+    } else {
+        c["byColumn"][column]["mean"].as_f64().unwrap()
+    }
+}
+
+/// The query of the CI run of [`traa_figures`].
+const TRAA_CI_QUERY: &str = "size=64&frames=64";
+
+/// Mean ΔE over the prisms under TRAA with its defaults (the CI run), held
+/// to 10 % + 0.002.
+const PINNED_TRAA: [(&str, f64); 5] = [
+    ("three.js (stock)", 0.348),
+    ("spectral N=4", 0.040),
+    ("spectral N=8", 0.024),
+    ("spectral N=4 x 16 frames", 0.080),
+    ("spectral N=8 x 16 frames", 0.038),
+];
+
+/// The measurement under three.js's own TAA (example/traa.html, TRAANode
+/// with its defaults, still camera): each configuration against the
+/// 64-sample truth under the same TRAA, converged, and the output's flicker;
+/// then the same with TRAA's camera jitter pinned at zero. With the jitter
+/// the per-pixel sets lose to the single tables (pinned); without it they
+/// meet the targets: N = 4 x 16 at most 1.05x the single N = 8 at every
+/// dispersion and 0.6x the single N = 4 at 2 and 5. The CI run is small;
+/// `SPECGEN_TRAA` replaces the page's query (docs/engines.md's tables:
+/// `SPECGEN_TRAA='size=128&frames=128'`).
+#[test]
+fn traa_figures() {
+    let query = std::env::var("SPECGEN_TRAA").unwrap_or_else(|_| TRAA_CI_QUERY.to_string());
+    let Some(jittered) = traa_run(&query, true) else {
+        return;
+    };
+    if query == TRAA_CI_QUERY {
+        for (name, pinned) in PINNED_TRAA {
+            let got = traa_mean(&jittered, name, "all");
+            assert!(
+                (got - pinned).abs() <= 0.1 * pinned + 0.002,
+                "{name}: mean ΔE {got}, pinned {pinned}"
+            );
+        }
+    }
+    // Without the jitter the sets' history still falls after the CI run's
+    // 64 frames (0.028 at 32, 0.021 at 64 for N = 4 x 16): an upper bound.
+    let still = traa_run(&format!("{query}&jitter=0"), false).unwrap();
+    for d in ["0.5", "1", "2", "5"] {
+        let sets = traa_mean(&still, "spectral N=4 x 16 frames", d);
+        assert!(
+            sets <= 1.05 * traa_mean(&still, "spectral N=8", d),
+            "d = {d}"
+        );
+        if d == "2" || d == "5" {
+            assert!(
+                sets <= 0.6 * traa_mean(&still, "spectral N=4", d),
+                "d = {d}"
+            );
+        }
     }
 }
 
@@ -477,6 +747,7 @@ const MODEL_VIEWER_MEAN: [(&str, f64); 3] = [
 fn model_viewer() {
     let Some((r, b)) = page_with(
         "specgen-three/test/model-viewer.html",
+        Gpu::WebGl2,
         packages::MODEL_VIEWER_CONTENT_SECURITY_POLICY,
     ) else {
         return;

@@ -3,7 +3,7 @@
 // the table in a float texture, patched into ShaderChunk's transmission chunk.
 import { DataTexture, FloatType, NearestFilter, REVISION, RGBAFormat, ShaderChunk } from 'three';
 import { patchRefraction } from './chunk.js';
-import { defines, layout, read } from './table.js';
+import { defines, layoutTable, readTable } from './table.js';
 
 /** The three.js releases whose transmission chunk this module patches. */
 export const SUPPORTED_THREE = 'r164 to r187 (tested: 0.164.0 and 0.187.0)';
@@ -59,7 +59,7 @@ export function applySpecgen(material, table) {
     throw new TypeError('specgen-three: applySpecgen takes a MeshPhysicalMaterial');
   }
   const chunk = patchedChunk();
-  const t = read(table);
+  const t = readTable(table);
   const wanted = defines(t);
   const state = controllers.get(material);
   if (state !== undefined) {
@@ -75,7 +75,7 @@ class Controller {
   constructor(material, t, wanted, chunk) {
     this.material = material;
     this.uniforms = {
-      specgenTable: { value: texture(layout(t)) },
+      specgenTable: { value: texture(layoutTable(t)) },
       specgenFrame: { value: 0 },
     };
     this.sets = t.sets.length;
@@ -95,7 +95,7 @@ class Controller {
 
   swap(t, wanted) {
     const same = Object.keys(wanted).every((k) => wanted[k] === this.defines[k]);
-    const next = layout(t);
+    const next = layoutTable(t);
     const current = this.uniforms.specgenTable.value;
     if (same) {
       current.image.data.set(next.data);

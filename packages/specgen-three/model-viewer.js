@@ -16,7 +16,7 @@
 //   `#define SPECGEN_TABLE` names a live table. The patch is chunk.js's, on
 //   the same whitespace-tolerant anchors as for three.js itself.
 import { patchRefraction } from './chunk.js';
-import { defines, layout, read } from './table.js';
+import { defines, layoutTable, readTable } from './table.js';
 
 /** The model-viewer releases this module is tested with. */
 export const SUPPORTED_MODEL_VIEWER = '4.4.0 (its three.js r183)';
@@ -60,7 +60,7 @@ const literal = (v) => {
 
 /** The GLSL that declares specgenTexel over the table's texels, as constants. */
 function constants(t) {
-  const { width, height, data } = layout(t);
+  const { width, height, data } = layoutTable(t);
   const texels = [];
   for (let i = 0; i < width * height; i++) {
     texels.push(`vec4( ${Array.from(data.subarray(4 * i, 4 * i + 4), literal).join(', ')} )`);
@@ -79,7 +79,7 @@ function constants(t) {
  * the text is not the three.js it knows.
  */
 export function patchFragment(source, table) {
-  const result = patchRefraction(source, constants(read(table)));
+  const result = patchRefraction(source, constants(readTable(table)));
   if (result.why) throw unsupported("model-viewer's three.js", result.why);
   return result.text;
 }
@@ -215,7 +215,7 @@ const controllers = new WeakMap();
  */
 export function applySpecgenToModelViewer(element, table) {
   const scene = modelViewerScene(element);
-  const t = read(table);
+  const t = readTable(table);
   controllers.get(element)?.dispose();
   const controller = new ModelViewerController(element, scene, t);
   controllers.set(element, controller);

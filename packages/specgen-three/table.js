@@ -1,8 +1,11 @@
-// A specgen table (the object `generate` returns, or the JSON `specgen -f
-// json` prints) checked and laid out as the shader reads it: one row of
-// texels per set (sample n in texels 3n..3n+2: K_n's rows in rgb, offset_n in
-// the first texel's alpha), and with an interleave tile one more row holding
-// the tile's set offsets in red.
+// A specgen table as both three.js entries upload it: checked once, then laid
+// out in one float texture so that a same-size table swaps without a new
+// shader and a dense table (401 samples) fits in one pass.
+
+/** Where a table is malformed: the one line the Error carries. */
+function malformed(what) {
+  return new TypeError(`specgen-three: ${what}`);
+}
 
 function tile(interleave, sets) {
   if (interleave === undefined || interleave === null || sets === 1) return null;
@@ -10,34 +13,45 @@ function tile(interleave, sets) {
   const offsets = (interleave.offsets ?? []).flat();
   const size = Number.isInteger(width) && Number.isInteger(height) && width > 0 && height > 0;
   if (!size || offsets.length !== width * height || !offsets.every(Number.isInteger)) {
-    throw new TypeError('specgen-three: the table\'s "interleave" needs integer width, height and width x height integer offsets');
+    throw malformed('the table\'s "interleave" needs integer width, height and width x height integer offsets');
   }
-  return { width, height, offsets: offsets.map((o) => ((o % sets) + sets) % sets) };
+  // An offset at or past M belongs to a tile made for more sets than the table has.
+  if (!offsets.every((o) => o >= 0 && o < sets)) {
+    throw malformed(`the table's "interleave" offsets must be 0 to ${sets - 1}, one per set of its ${sets} frames`);
+  }
+  return { width, height, offsets };
 }
 
-/** `{ n, sets, tile }` of a table object, checked. */
-export function read(table) {
+/**
+ * The sets of a table object (`generate` or `specgen -f json`), checked:
+ * `{ n, sets, tile }`, `tile` null for a single set or a whole-screen cycle.
+ */
+export function readTable(table) {
   const sets = Array.isArray(table?.frames) ? table.frames : [table];
   const n = sets[0]?.samples?.length;
-  if (!Number.isInteger(n) || n < 1) {
-    throw new TypeError('specgen-three: a table is the object specgen -f json prints (samples, or frames of samples)');
+  if (sets.length === 0 || !Number.isInteger(n) || n < 1) {
+    throw malformed('a table is the object specgen -f json prints (samples, or frames of samples)');
   }
   for (const set of sets) {
     const ok =
       set?.samples?.length === n &&
       set.samples.every(
         (s) =>
-          Number.isFinite(s.offset) &&
+          Number.isFinite(s?.offset) &&
           s.matrix?.length === 3 &&
           s.matrix.every((row) => row?.length === 3 && row.every(Number.isFinite)),
       );
-    if (!ok) throw new TypeError(`specgen-three: every set of the table needs ${n} samples with an offset and a 3x3 matrix`);
+    if (!ok) throw malformed(`every set of the table needs ${n} sample${n === 1 ? "" : "s"}, each a finite offset and a finite 3x3 matrix`);
   }
   return { n, sets, tile: tile(table.interleave, sets.length) };
 }
 
-/** `{ width, height, data }`: the texels (RGBA float) of a table `read` returned. */
-export function layout({ n, sets, tile }) {
+/**
+ * The texels of a checked table, RGBA floats: row m holds set m, sample n in
+ * texels 3n..3n+2 (K_n's rows in rgb, offset_n in the first texel's alpha);
+ * with a tile, row M holds its offsets in red, row-major.
+ */
+export function layoutTable({ n, sets, tile }) {
   const width = Math.max(3 * n, tile ? tile.width * tile.height : 1);
   const height = sets.length + (tile ? 1 : 0);
   const data = new Float32Array(width * height * 4);
@@ -54,12 +68,23 @@ export function layout({ n, sets, tile }) {
   return { width, height, data };
 }
 
-/** The material `#define`s the patched shader needs for a table `read` returned. */
-export function defines(t) {
+/** What needs a new shader when it changes: N, M and the tile's size. */
+export function tableShape(t) {
   return {
-    SPECGEN_N: t.n,
-    SPECGEN_M: t.sets.length,
-    SPECGEN_TILE_WIDTH: t.tile ? t.tile.width : 0,
-    SPECGEN_TILE_HEIGHT: t.tile ? t.tile.height : 0,
+    n: t.n,
+    sets: t.sets.length,
+    tileWidth: t.tile ? t.tile.width : 0,
+    tileHeight: t.tile ? t.tile.height : 0,
+  };
+}
+
+/** The material `#define`s the patched GLSL reads for a checked table. */
+export function defines(t) {
+  const shape = tableShape(t);
+  return {
+    SPECGEN_N: shape.n,
+    SPECGEN_M: shape.sets,
+    SPECGEN_TILE_WIDTH: shape.tileWidth,
+    SPECGEN_TILE_HEIGHT: shape.tileHeight,
   };
 }
