@@ -8,7 +8,7 @@
 //!   the identity unless the diagonal method keeps its raw weights, and every
 //!   emitter writes them (JSON that parses, no `inf` or `NaN`);
 //! - the table's [`TableRequest::args`] ask for the same table again;
-//! - a picture's size and spread are drawable.
+//! - a picture's size and spread are drawable, and `compare`'s working space valid.
 
 use specgen::Choice;
 use specgen::cli::{self, Request, Stop, TableRequest};
@@ -67,7 +67,9 @@ pub const VALUES: &[&str] = &[
 /// (long, short, alias), every name a flag takes, the subcommands, then
 /// [`VALUES`].
 pub fn words() -> Vec<String> {
-    let mut words: Vec<String> = vec!["eval".into(), "plot".into(), "preview".into()];
+    let mut words: Vec<String> = ["eval", "plot", "preview", "compare"]
+        .map(String::from)
+        .into();
     for flag in cli::FLAGS {
         words.push(flag.long());
         words.extend(flag.short.map(|c| format!("-{c}")));
@@ -135,6 +137,11 @@ pub fn check_args<T: Into<OsString> + Clone>(argv: impl IntoIterator<Item = T>) 
                 check_config(config, EmitOptions::default());
             }
         }
+        // The images are read only when the command runs; the space is resolved here.
+        Ok(Request::Compare(compare)) => compare
+            .colour_space
+            .validate()
+            .expect("a named working space is valid"),
     }
 }
 

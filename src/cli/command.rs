@@ -75,6 +75,22 @@ pub(super) fn specgen() -> Command {
              nm), this configuration's N-sample approximation and their per-pixel CIEDE2000, \
              with its mean in the caption and on standard output",
         ))
+        .subcommand(compare())
+}
+
+/// `specgen compare TRUTH APPROX`: its images, then its flags.
+fn compare() -> Command {
+    let cmd = Command::new("compare")
+        .about(
+            "Score a render made anywhere against a truth rendered the same way (two \
+             OpenEXR, PFM or PNG images): mean, p99 and max CIEDE2000 over the counted \
+             pixels, as eval and preview score, and optionally preview's ΔE heat map",
+        )
+        .after_long_help(
+            "Errors exit with status 2 and one line on stderr; nothing is written to stdout \
+             or to --output.",
+        );
+    with_flags(super::compare::images(cmd), Scope::CompareImages)
 }
 
 fn subcommand(name: &'static str, scope: Scope, about: &'static str) -> Command {

@@ -34,11 +34,13 @@
 //! same wherever it is shown.
 
 mod command;
+mod compare;
 mod message;
 mod request;
 mod values;
 mod vocabulary;
 
+pub use compare::CompareRequest;
 pub use message::{describe, quoted};
 pub use request::{EvalRequest, PlotRequest, PreviewRequest, Request, TableRequest};
 pub use vocabulary::{FLAGS, Flag, Group, Kind, Only, ReportFormat, Scope, flag, flags};

@@ -40,6 +40,8 @@ pub enum Request {
     Plot(PlotRequest),
     /// `specgen preview`.
     Preview(PreviewRequest),
+    /// `specgen compare`.
+    Compare(super::compare::CompareRequest),
 }
 
 /// The table of one configuration, written in one format.
@@ -157,6 +159,7 @@ pub(super) fn request(matches: &ArgMatches) -> Result<Request, String> {
                 output: m.get_one::<PathBuf>("output").cloned(),
             })
         }
+        Some(("compare", m)) => Request::Compare(super::compare::request(m)),
         _ if switch(matches, "list-materials") => {
             let format: Format = value(matches, "format");
             if !matches!(format, Format::Text | Format::Json) {

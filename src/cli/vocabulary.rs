@@ -13,6 +13,7 @@ use crate::config::ReferenceLine;
 use crate::emit::Format;
 use crate::emit::buffer::Layout;
 use crate::interleave::Pattern;
+use crate::judge::compare::Encoding;
 use crate::judge::preview::SceneKind;
 use crate::judge::scene::SceneSet;
 use crate::judge::taa::Rectify;
@@ -38,6 +39,8 @@ pub enum Scope {
     Preview,
     /// The flags inside `specgen preview --compare '…'`.
     Compare,
+    /// `specgen compare TRUTH APPROX`: two renders made anywhere.
+    CompareImages,
 }
 
 /// What a flag is about.
@@ -809,7 +812,89 @@ pub static FLAGS: &[Flag] = &[
         parser: Some(|| ValueParser::new(clap::builder::StringValueParser::new())),
         ..BASE
     },
+    // specgen compare.
+    Flag {
+        key: "mask",
+        kind: Kind::Text,
+        value_name: "FILE",
+        label: "Mask",
+        help: "Count only the pixels where FILE (OpenEXR, PFM or PNG, the images' size) is \
+               non-zero in R, G or B. Without it, the pixels whose alpha is above 0 in every \
+               image that has alpha count (every pixel where neither has).",
+        group: Group::Judge,
+        scopes: &[Scope::CompareImages],
+        doc: COMPARING,
+        parser: Some(values::file),
+        ..BASE
+    },
+    Flag {
+        key: "encoding",
+        kind: Kind::Choice,
+        value_name: "ENCODING",
+        default: Some("srgb"),
+        label: "PNG encoding",
+        help: "How a PNG's codes become linear values: srgb (the sRGB curve undone, as an \
+               engine's 8-bit screenshot is stored) or linear (code / 255 or / 65535). OpenEXR \
+               and PFM are linear already; alpha is always linear.",
+        group: Group::Judge,
+        scopes: &[Scope::CompareImages],
+        doc: COMPARING,
+        parser: Some(|| ValueParser::new(named::<Encoding>())),
+        ..BASE
+    },
+    Flag {
+        key: "colour-space",
+        kind: Kind::Choice,
+        value_name: "NAME",
+        default: Some("srgb"),
+        label: "Images' colour space",
+        help: "The linear working space both images' RGB is in, named as for the tables: srgb \
+               (alias rec709), display-p3, rec2020, acescg or aces2065-1. Each pixel goes to \
+               XYZ by its matrix, then to CIELAB against D65, as eval reads a table's colours.",
+        group: Group::Judge,
+        scopes: &[Scope::CompareImages],
+        doc: COMPARING,
+        parser: Some(|| {
+            ValueParser::new(Lookup {
+                parse: values::colour_space,
+                names: values::space_list,
+            })
+        }),
+        ..BASE
+    },
+    Flag {
+        key: "format",
+        short: Some('f'),
+        kind: Kind::Choice,
+        value_name: "FORMAT",
+        default: Some("text"),
+        label: "Report format",
+        help: "Report format: text (two lines) or json (every figure at full precision).",
+        group: Group::Judge,
+        scopes: &[Scope::CompareImages],
+        doc: COMPARING,
+        parser: Some(|| ValueParser::new(named::<ReportFormat>())),
+        ..BASE
+    },
+    Flag {
+        key: "output",
+        short: Some('o'),
+        kind: Kind::File,
+        value_name: "FILE",
+        label: "Heat-map file",
+        help: "Also write the ΔE heat map to FILE, a .png: preview's colours under a caption \
+               with the scores and the scale, grey where a pixel is not counted (atomically; \
+               the scores still go to standard output).",
+        group: Group::Judge,
+        scopes: &[Scope::CompareImages],
+        doc: COMPARING,
+        parser: Some(values::file),
+        ..BASE
+    },
 ];
+
+/// Where docs/cli.md explains `specgen compare`.
+const COMPARING: &str = "cli.md#comparing-two-renders-specgen-compare";
 
 /// How `eval` writes its report.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

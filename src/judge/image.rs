@@ -16,6 +16,16 @@ pub fn encode_srgb(linear: f64) -> u8 {
     (e * 255.0).round() as u8
 }
 
+/// The sRGB transfer function undone: a code in [0, 1] as a linear value
+/// (IEC 61966-2-1: v / 12.92 up to 0.04045, ((v + 0.055) / 1.055)^2.4 above).
+pub fn decode_srgb(code: f64) -> f64 {
+    if code <= 0.040_45 {
+        code / 12.92
+    } else {
+        ((code + 0.055) / 1.055).powf(2.4)
+    }
+}
+
 /// An image of linear sRGB as 8-bit sRGB.
 pub fn to_srgb8(image: &Image) -> Vec<[u8; 3]> {
     image.pixels.iter().map(|p| p.map(encode_srgb)).collect()
@@ -123,6 +133,19 @@ mod tests {
         ] {
             assert_eq!(encode_srgb(linear), code, "linear {linear}");
         }
+    }
+
+    #[test]
+    fn srgb_decoding_undoes_the_encoding() {
+        // Every 8-bit code back through the encoder, and the curve's fixed points.
+        for code in 0..=255u8 {
+            assert_eq!(encode_srgb(decode_srgb(f64::from(code) / 255.0)), code);
+        }
+        assert_eq!(decode_srgb(0.0), 0.0);
+        assert!((decode_srgb(1.0) - 1.0).abs() < 1e-15);
+        assert!((decode_srgb(0.040_45) - 0.040_45 / 12.92).abs() < 1e-15);
+        // 50 % code: ((0.5 + 0.055) / 1.055)^2.4 = 0.214041.
+        assert!((decode_srgb(0.5) - 0.214_041_140_5).abs() < 1e-9);
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! The `specgen` command: parse flags, build the table, write it out.
 
+mod compare;
 mod interrupt;
 mod output;
 mod pictures;
@@ -75,6 +76,7 @@ fn run() -> Result<(), String> {
         }
         Request::Plot(r) => pictures::plot(&r),
         Request::Preview(r) => pictures::preview(&r),
+        Request::Compare(r) => compare::compare(&r),
     }
 }
 

@@ -1,0 +1,64 @@
+//! `specgen compare TRUTH APPROX`: the two images, which the flag table does
+//! not describe (they are positional), and the request.
+
+use super::vocabulary::ReportFormat;
+use crate::colour::working_space::ColourSpace;
+use crate::judge::compare::Encoding;
+use clap::{Arg, ArgMatches, Command};
+use std::path::PathBuf;
+
+/// `specgen compare`'s images and options.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompareRequest {
+    /// The reference render.
+    pub truth: PathBuf,
+    /// The render scored against it.
+    pub approx: PathBuf,
+    /// The pixels to count (`None`: alpha, where the images have it).
+    pub mask: Option<PathBuf>,
+    /// How PNG codes become linear values.
+    pub encoding: Encoding,
+    /// The working space both images' linear RGB is in.
+    pub colour_space: ColourSpace,
+    /// How the scores are written.
+    pub format: ReportFormat,
+    /// Where the ΔE heat map goes (a .png), if anywhere.
+    pub output: Option<PathBuf>,
+}
+
+/// `cmd` with TRUTH and APPROX, before its flags in `--help`.
+pub(super) fn images(cmd: Command) -> Command {
+    let image = |key: &'static str, name: &'static str, help: &'static str| {
+        Arg::new(key)
+            .value_name(name)
+            .help(help)
+            .required(true)
+            .value_parser(clap::value_parser!(PathBuf))
+    };
+    cmd.arg(image(
+        "truth",
+        "TRUTH",
+        "The reference render: OpenEXR, PFM or 8/16-bit PNG, linear RGB of --colour-space",
+    ))
+    .arg(image(
+        "approx",
+        "APPROX",
+        "The render scored against it, the same size, in any of the same formats",
+    ))
+}
+
+/// The request of `specgen compare`'s matches.
+pub(super) fn request(m: &ArgMatches) -> CompareRequest {
+    let path = |key: &str| m.get_one::<PathBuf>(key).cloned();
+    CompareRequest {
+        truth: path("truth").expect("TRUTH is required"),
+        approx: path("approx").expect("APPROX is required"),
+        mask: path("mask"),
+        encoding: *m.get_one("encoding").expect("--encoding has a default"),
+        colour_space: *m
+            .get_one("colour-space")
+            .expect("--colour-space has a default"),
+        format: *m.get_one("format").expect("--format has a default"),
+        output: path("output"),
+    }
+}

@@ -1,0 +1,106 @@
+//! An image file as linear RGB: the format told by its first bytes, every
+//! sample checked finite.
+
+use super::error::ImageError;
+use super::{Encoding, openexr, pfm, png_image};
+use crate::judge::preview::Image;
+use serde::Serialize;
+
+/// The file formats `compare` reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ImageFormat {
+    /// OpenEXR (half, float or uint samples; the first layer with R, G and B).
+    OpenExr,
+    /// Portable float map (`PF` colour, `Pf` grey; either byte order).
+    Pfm,
+    /// PNG, 8 or 16 bits per sample.
+    Png,
+}
+
+impl std::fmt::Display for ImageFormat {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            ImageFormat::OpenExr => "OpenEXR",
+            ImageFormat::Pfm => "PFM",
+            ImageFormat::Png => "PNG",
+        })
+    }
+}
+
+impl ImageFormat {
+    /// The format whose signature `bytes` start with.
+    pub fn of(bytes: &[u8]) -> Option<ImageFormat> {
+        // OpenEXR's magic number 20000630 (little-endian); PNG's signature;
+        // PFM's "PF" or "Pf" and the white space that ends it.
+        if bytes.starts_with(&[0x76, 0x2f, 0x31, 0x01]) {
+            Some(ImageFormat::OpenExr)
+        } else if bytes.starts_with(b"\x89PNG\r\n\x1a\n") {
+            Some(ImageFormat::Png)
+        } else if (bytes.starts_with(b"PF") || bytes.starts_with(b"Pf"))
+            && bytes.get(2).is_some_and(u8::is_ascii_whitespace)
+        {
+            Some(ImageFormat::Pfm)
+        } else {
+            None
+        }
+    }
+}
+
+/// An image as `compare` scores it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FloatImage {
+    /// The file's format.
+    pub format: ImageFormat,
+    /// Linear RGB of the working space per pixel, top row first, as stored
+    /// (a grey sample in all three channels; not divided by alpha).
+    pub image: Image,
+    /// Alpha per pixel, where the file has it (PNG's scaled to [0, 1]).
+    pub alpha: Option<Vec<f64>>,
+}
+
+impl FloatImage {
+    /// Width and height, pixels.
+    pub fn size(&self) -> (usize, usize) {
+        (self.image.width, self.image.height)
+    }
+}
+
+/// Read an OpenEXR, PFM or PNG file's bytes; `encoding` says how a PNG's
+/// codes become linear values (the float formats are linear).
+pub fn read(bytes: &[u8], encoding: Encoding) -> Result<FloatImage, ImageError> {
+    let image = match ImageFormat::of(bytes).ok_or(ImageError::UnknownFormat)? {
+        ImageFormat::OpenExr => openexr::read(bytes)?,
+        ImageFormat::Pfm => pfm::read(bytes)?,
+        ImageFormat::Png => png_image::read(bytes, encoding)?,
+    };
+    let (width, height) = image.size();
+    if width == 0 || height == 0 {
+        return Err(ImageError::Empty { width, height });
+    }
+    check_finite(&image)?;
+    Ok(image)
+}
+
+/// The first NaN or infinite sample, in reading order.
+fn check_finite(image: &FloatImage) -> Result<(), ImageError> {
+    let width = image.image.width;
+    let at = |i: usize, channel, value| ImageError::NotFinite {
+        x: i % width,
+        y: i / width,
+        channel,
+        value,
+    };
+    for (i, p) in image.image.pixels.iter().enumerate() {
+        for (channel, &value) in ["R", "G", "B"].into_iter().zip(p) {
+            if !value.is_finite() {
+                return Err(at(i, channel, value));
+            }
+        }
+        match image.alpha.as_ref().map(|alpha| alpha[i]) {
+            Some(a) if !a.is_finite() => return Err(at(i, "A", a)),
+            _ => {}
+        }
+    }
+    Ok(())
+}
