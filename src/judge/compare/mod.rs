@@ -214,3 +214,212 @@ impl Comparison {
         compose_png(width, height, &[panel])
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::colour::value::Xyz;
+    use crate::judge::image::heat;
+
+    /// Linear RGB of `space` whose CIELAB against the judge's white is `lab`
+    /// (CIE 015:2018's inverse of eq. 8.8–8.11).
+    fn rgb_of_lab(lab: [f64; 3], space: &ColourSpace) -> [f64; 3] {
+        const EPSILON: f64 = 216.0 / 24389.0;
+        const KAPPA: f64 = 24389.0 / 27.0;
+        let white = Observer::default().white.0;
+        let fy = (lab[0] + 16.0) / 116.0;
+        let f = [fy + lab[1] / 500.0, fy, fy - lab[2] / 200.0];
+        let t = |f: f64| {
+            if f.powi(3) > EPSILON {
+                f.powi(3)
+            } else {
+                (116.0 * f - 16.0) / KAPPA
+            }
+        };
+        let xyz = Xyz([0, 1, 2].map(|i| white[i] * t(f[i])));
+        space.matrices().rgb_of(xyz).0
+    }
+
+    fn image(pixels: Vec<[f64; 3]>, width: usize, alpha: Option<Vec<f64>>) -> FloatImage {
+        FloatImage {
+            format: ImageFormat::Pfm,
+            image: Image {
+                width,
+                height: pixels.len() / width,
+                pixels,
+            },
+            alpha,
+        }
+    }
+
+    /// Sharma, Wu & Dalal (2005), Table 1, pairs 1, 17, 25 and 34 (as in
+    /// difference.rs), with their published ΔE00.
+    const PAIRS: [([f64; 3], [f64; 3], f64); 4] = [
+        ([50.0, 2.6772, -79.7751], [50.0, 0.0, -82.7485], 2.0425),
+        ([50.0, 2.5, 0.0], [73.0, 25.0, -18.0], 27.1492),
+        (
+            [60.2574, -34.0099, 36.2677],
+            [60.4626, -34.1751, 39.4387],
+            1.2644,
+        ),
+        (
+            [2.0776, 0.0795, -1.1350],
+            [0.9033, -0.0636, -0.5514],
+            0.9082,
+        ),
+    ];
+
+    fn pair_images(space: &ColourSpace) -> (FloatImage, FloatImage) {
+        let truth = PAIRS.iter().map(|p| rgb_of_lab(p.0, space)).collect();
+        let approx = PAIRS.iter().map(|p| rgb_of_lab(p.1, space)).collect();
+        (image(truth, 2, None), image(approx, 2, None))
+    }
+
+    #[test]
+    fn images_a_published_pair_apart_score_its_ciede2000() {
+        for space in [ColourSpace::Srgb, ColourSpace::Rec2020, ColourSpace::AcesCg] {
+            let (truth, approx) = pair_images(&space);
+            let c = compare(&truth, &approx, None, &space).unwrap();
+            for (d, pair) in c.delta_e.iter().zip(PAIRS) {
+                assert!(
+                    (d - pair.2).abs() <= 0.5e-4 + 1e-9,
+                    "{space:?}: {d} for {}",
+                    pair.2
+                );
+            }
+            let mean = PAIRS.iter().map(|p| p.2).sum::<f64>() / 4.0;
+            assert!((c.stats.mean - mean).abs() < 0.5e-4, "{space:?}");
+            // Four values: the 99th percentile is the largest.
+            assert_eq!((c.stats.p99, c.stats.max), (c.delta_e[1], c.delta_e[1]));
+            assert_eq!((c.count, c.counting, c.size), (4, Counting::All, (2, 2)));
+            // Identical images score 0 everywhere.
+            let same = compare(&truth, &truth, None, &space).unwrap();
+            assert_eq!(
+                same.stats,
+                Stats {
+                    mean: 0.0,
+                    p99: 0.0,
+                    max: 0.0
+                }
+            );
+        }
+    }
+
+    #[test]
+    fn the_same_colours_score_the_same_in_any_working_space() {
+        // sRGB pixels taken into Rec.2020 by its matrix: --colour-space rec2020
+        // reads them back to the same XYZ.
+        let (truth, approx) = pair_images(&ColourSpace::Srgb);
+        let to_2020 = ColourSpace::Rec2020.matrices().srgb_to_rgb;
+        let moved = |i: &FloatImage| {
+            image(
+                i.image.pixels.iter().map(|&p| to_2020.apply(p)).collect(),
+                2,
+                None,
+            )
+        };
+        let srgb = compare(&truth, &approx, None, &ColourSpace::Srgb).unwrap();
+        let wide = compare(&moved(&truth), &moved(&approx), None, &ColourSpace::Rec2020).unwrap();
+        for (a, b) in srgb.delta_e.iter().zip(&wide.delta_e) {
+            assert!((a - b).abs() < 1e-9, "{a} {b}");
+        }
+        // Read as sRGB, the same numbers are other colours.
+        let wrong = compare(&moved(&truth), &moved(&approx), None, &ColourSpace::Srgb).unwrap();
+        assert!((wrong.stats.mean - srgb.stats.mean).abs() > 0.1);
+    }
+
+    #[test]
+    fn a_mask_or_alpha_chooses_the_pixels() {
+        let space = ColourSpace::Srgb;
+        let (truth, approx) = pair_images(&space);
+        let all = compare(&truth, &approx, None, &space).unwrap();
+        let d = &all.delta_e;
+        // A mask counts where R, G or B is non-zero, negative values too.
+        let mask = image(
+            vec![[0.0, 0.0, 1.0], [0.0; 3], [-0.5, 0.0, 0.0], [0.0; 3]],
+            2,
+            Some(vec![0.0; 4]),
+        );
+        let c = compare(&truth, &approx, Some(&mask), &space).unwrap();
+        assert_eq!((c.counting, c.count), (Counting::Mask, 2));
+        assert_eq!(c.counted, vec![true, false, true, false]);
+        assert_eq!(c.stats, Stats::of(&[d[0], d[2]]));
+        // A mask overrides the images' alpha.
+        let with_alpha = image(approx.image.pixels.clone(), 2, Some(vec![0.0; 4]));
+        let c = compare(&truth, &with_alpha, Some(&mask), &space).unwrap();
+        assert_eq!(c.stats, Stats::of(&[d[0], d[2]]));
+        // Without a mask, alpha above 0 in every image that has alpha.
+        let a = |alpha: [f64; 4], of: &FloatImage| {
+            image(of.image.pixels.clone(), 2, Some(alpha.to_vec()))
+        };
+        let c = compare(&a([1.0, 1e-9, 0.0, 0.5], &truth), &approx, None, &space).unwrap();
+        assert_eq!(
+            (c.counting, c.counted.clone()),
+            (Counting::Alpha, vec![true, true, false, true])
+        );
+        assert_eq!(c.stats, Stats::of(&[d[0], d[1], d[3]]));
+        let c = compare(
+            &a([1.0, 1e-9, 0.0, 0.5], &truth),
+            &a([0.0, 1.0, 1.0, 1.0], &approx),
+            None,
+            &space,
+        )
+        .unwrap();
+        assert_eq!(c.counted, vec![false, true, false, true]);
+        assert_eq!(c.stats, Stats::of(&[d[1], d[3]]));
+    }
+
+    #[test]
+    fn sizes_that_differ_and_masks_that_leave_nothing_are_refused() {
+        let space = ColourSpace::Srgb;
+        let (truth, approx) = pair_images(&space);
+        let column = image(approx.image.pixels.clone(), 1, None);
+        assert_eq!(
+            compare(&truth, &column, None, &space)
+                .unwrap_err()
+                .to_string(),
+            "the images differ in size: the truth is 2x2, the approximation 1x4"
+        );
+        assert_eq!(
+            compare(&truth, &approx, Some(&column), &space)
+                .unwrap_err()
+                .to_string(),
+            "the mask is 1x4, the images 2x2"
+        );
+        let black = image(vec![[0.0; 3]; 4], 2, Some(vec![1.0; 4]));
+        assert_eq!(
+            compare(&truth, &approx, Some(&black), &space),
+            Err(CompareError::Empty {
+                counting: Counting::Mask
+            })
+        );
+        let clear = image(truth.image.pixels.clone(), 2, Some(vec![0.0; 4]));
+        assert_eq!(
+            compare(&clear, &approx, None, &space)
+                .unwrap_err()
+                .to_string(),
+            "no pixel has alpha above 0 in every image that has alpha"
+        );
+    }
+
+    #[test]
+    fn the_heat_map_has_previews_colours_and_scale() {
+        let space = ColourSpace::Srgb;
+        let (truth, approx) = pair_images(&space);
+        let mask = image(vec![[1.0; 3], [1.0; 3], [1.0; 3], [0.0; 3]], 2, None);
+        let c = compare(&truth, &approx, Some(&mask), &space).unwrap();
+        // Mean of pairs 1, 17 and 25: 10.1520; twice that rounds up to 50.
+        assert_eq!(c.scale(), 50.0);
+        let expected: Vec<[u8; 3]> = c.delta_e[..3]
+            .iter()
+            .map(|&d| heat(d / 50.0))
+            .chain([UNCOUNTED])
+            .collect();
+        assert_eq!(c.heat_map(), expected);
+        let png = c.png().unwrap();
+        let decoder = png::Decoder::new(std::io::Cursor::new(&png[..]));
+        let reader = decoder.read_info().unwrap();
+        // The caption strip's 22 px above the 2 x 2 panel.
+        assert_eq!(reader.info().size(), (2, 24));
+    }
+}

@@ -56,3 +56,83 @@ pub(super) fn read(bytes: &[u8]) -> Result<FloatImage, ImageError> {
         alpha: has_alpha.then_some(storage.alpha),
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use exr::prelude::{Image as Exr, SpecificChannels, Vec2, WritableImage, f16};
+
+    fn rgba(x: usize, y: usize) -> (f32, f32, f32, f32) {
+        let v = (y * 10 + x) as f32;
+        (v * 0.5, -v, 1.0e-6 * v, if x == 0 { 0.0 } else { 0.25 })
+    }
+
+    /// An OpenEXR file of one layer with `channels`, in memory (a macro:
+    /// exr's channel types are not easily named).
+    macro_rules! bytes_of {
+        ($size:expr, $channels:expr $(,)?) => {{
+            let mut out = std::io::Cursor::new(Vec::new());
+            let image = Exr::from_channels($size, $channels);
+            image.write().to_buffered(&mut out).unwrap();
+            out.into_inner()
+        }};
+    }
+
+    fn half(x: usize) -> f16 {
+        f16::from_f32(x as f32 * 0.375)
+    }
+
+    #[test]
+    fn float_rgba_reads_back_exactly_with_its_alpha() {
+        let bytes = bytes_of!((3, 2), SpecificChannels::rgba(|Vec2(x, y)| rgba(x, y)));
+        let image = read(&bytes).unwrap();
+        assert_eq!((image.image.width, image.image.height), (3, 2));
+        let mut alpha = Vec::new();
+        for y in 0..2 {
+            for x in 0..3 {
+                let (r, g, b, a) = rgba(x, y);
+                assert_eq!(image.image.at(x, y), [r, g, b].map(f64::from), "({x}, {y})");
+                alpha.push(f64::from(a));
+            }
+        }
+        assert_eq!(image.alpha, Some(alpha));
+    }
+
+    #[test]
+    fn half_rgb_has_no_alpha() {
+        let bytes = bytes_of!(
+            (4, 1),
+            SpecificChannels::rgb(|Vec2(x, _)| (half(x), half(x + 1), half(x + 2))),
+        );
+        let image = read(&bytes).unwrap();
+        let expected: Vec<[f64; 3]> = (0..4)
+            .map(|x| [x, x + 1, x + 2].map(|i| i as f64 * 0.375))
+            .collect();
+        assert_eq!(image.image.pixels, expected);
+        assert_eq!(image.alpha, None);
+    }
+
+    #[test]
+    fn a_file_without_rgb_or_cut_short_is_refused() {
+        let luminance = bytes_of!(
+            (2, 2),
+            SpecificChannels::build()
+                .with_channel("Y")
+                .with_pixel_fn(|_| (0.5_f32,)),
+        );
+        let rgba = bytes_of!((2, 2), SpecificChannels::rgba(|Vec2(x, y)| rgba(x, y)));
+        for bytes in [&luminance[..], &rgba[..rgba.len() - 8], &rgba[..20]] {
+            let e = read(bytes).unwrap_err();
+            assert!(
+                matches!(
+                    e,
+                    ImageError::Malformed {
+                        format: ImageFormat::OpenExr,
+                        ..
+                    }
+                ),
+                "{e}"
+            );
+        }
+    }
+}

@@ -104,3 +104,77 @@ fn check_finite(image: &FloatImage) -> Result<(), ImageError> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn formats_are_told_by_their_first_bytes() {
+        assert_eq!(
+            ImageFormat::of(&[0x76, 0x2f, 0x31, 0x01, 2]),
+            Some(ImageFormat::OpenExr)
+        );
+        assert_eq!(
+            ImageFormat::of(b"\x89PNG\r\n\x1a\n"),
+            Some(ImageFormat::Png)
+        );
+        assert_eq!(ImageFormat::of(b"PF\n1 1"), Some(ImageFormat::Pfm));
+        assert_eq!(ImageFormat::of(b"Pf 1 1"), Some(ImageFormat::Pfm));
+        for other in [
+            &b""[..],
+            b"PF",
+            b"PFM\n",
+            b"P6\n1 1\n255\n",
+            b"\x89PNG",
+            b"GIF89a",
+        ] {
+            assert_eq!(ImageFormat::of(other), None, "{other:?}");
+            assert_eq!(read(other, Encoding::Srgb), Err(ImageError::UnknownFormat));
+        }
+    }
+
+    #[test]
+    fn the_first_sample_that_is_not_finite_is_named() {
+        let pfm = |samples: [f32; 6]| {
+            let mut bytes = b"PF\n2 1\n-1\n".to_vec();
+            bytes.extend(samples.iter().flat_map(|v| v.to_le_bytes()));
+            bytes
+        };
+        assert!(read(&pfm([0.0; 6]), Encoding::Srgb).is_ok());
+        let e = read(
+            &pfm([0.0, 0.0, 0.0, 1.0, f32::NAN, f32::INFINITY]),
+            Encoding::Srgb,
+        );
+        assert_eq!(
+            e.unwrap_err().to_string(),
+            "pixel (1, 0) has NaN in G (every sample must be finite)"
+        );
+        let e = read(
+            &pfm([f32::NEG_INFINITY, 0.0, 0.0, 0.0, 0.0, 0.0]),
+            Encoding::Srgb,
+        );
+        assert!(matches!(
+            e,
+            Err(ImageError::NotFinite { x: 0, y: 0, channel: "R", value }) if value == f64::NEG_INFINITY
+        ));
+    }
+
+    #[test]
+    fn a_nan_alpha_is_named_too() {
+        let image = FloatImage {
+            format: ImageFormat::OpenExr,
+            image: Image {
+                width: 2,
+                height: 2,
+                pixels: vec![[0.5; 3]; 4],
+            },
+            alpha: Some(vec![1.0, 1.0, 0.0, f64::NAN]),
+        };
+        let e = check_finite(&image).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "pixel (1, 1) has NaN in A (every sample must be finite)"
+        );
+    }
+}
