@@ -617,3 +617,205 @@ fn eval_refuses_bad_values_and_reports() {
     }
     assert_eq!(json["config"]["method"], "spectral");
 }
+
+/// `specgen compare`'s JSON report.
+fn compare_json(args: &[&str]) -> Value {
+    let out = specgen()
+        .arg("compare")
+        .args(args)
+        .args(["-f", "json"])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{args:?}: {stderr}");
+    assert!(stderr.is_empty(), "{args:?}: {stderr}");
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn compare_reads_openexr_pfm_and_png_alike() {
+    use common::images::{exr, pfm, png};
+    use png::{BitDepth, ColorType};
+    let dir = tempfile::tempdir().unwrap();
+    let at = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
+    // 4 x 2 pixels of 16-bit codes, the approximation a little off the truth.
+    let truth: Vec<u16> = (0..24).map(|i| (i * 2731 + 97) as u16).collect();
+    let approx: Vec<u16> = truth.iter().map(|&c| c.saturating_add(600)).collect();
+    let floats = |codes: &[u16], f: &dyn Fn(f64) -> f64| -> Vec<[f32; 3]> {
+        codes
+            .chunks(3)
+            .map(|p| [0, 1, 2].map(|i| f(f64::from(p[i]) / 65535.0) as f32))
+            .collect()
+    };
+    let linear = |v: f64| v;
+    for (name, codes) in [("truth", &truth), ("approx", &approx)] {
+        let pixels = floats(codes, &linear);
+        pfm(dir.path().join(format!("{name}.pfm")).as_path(), 4, &pixels);
+        exr(
+            dir.path().join(format!("{name}.exr")).as_path(),
+            4,
+            &pixels,
+            None,
+        );
+        let path = dir.path().join(format!("{name}.png"));
+        png(&path, (4, 2), ColorType::Rgb, BitDepth::Sixteen, codes);
+    }
+    let reference = compare_json(&[&at("truth.pfm"), &at("approx.pfm")]);
+    let mean = reference["ciede2000"]["mean"].as_f64().unwrap();
+    assert!(mean > 0.5, "{reference}");
+    assert_eq!(
+        (reference["counted"].as_u64(), reference["pixels"].as_u64()),
+        (Some(8), Some(8))
+    );
+    assert_eq!(reference["counted_by"], "all");
+    assert_eq!(reference["encoding"], "srgb");
+    assert_eq!(reference["colour_space"]["name"], "srgb");
+    for (truth, approx, encoding) in [
+        ("truth.exr", "approx.exr", "srgb"),
+        ("truth.png", "approx.png", "linear"),
+        ("truth.png", "approx.exr", "linear"),
+        ("truth.exr", "approx.pfm", "linear"),
+    ] {
+        let json = compare_json(&[&at(truth), &at(approx), "--encoding", encoding]);
+        for key in ["mean", "p99", "max"] {
+            let (got, want) = (
+                json["ciede2000"][key].as_f64().unwrap(),
+                reference["ciede2000"][key].as_f64().unwrap(),
+            );
+            // The float files hold f32 of what the PNG's codes give in f64.
+            assert!(
+                (got - want).abs() < 1e-5,
+                "{truth} {approx} {key}: {got} {want}"
+            );
+        }
+    }
+    // The default encoding undoes the sRGB curve: a PNG read so against PFMs
+    // holding the decoded values.
+    let decode = specgen::judge::image::decode_srgb;
+    pfm(
+        dir.path().join("t.pfm").as_path(),
+        4,
+        &floats(&truth, &decode),
+    );
+    pfm(
+        dir.path().join("a.pfm").as_path(),
+        4,
+        &floats(&approx, &decode),
+    );
+    let decoded = compare_json(&[&at("t.pfm"), &at("a.pfm")]);
+    let srgb = compare_json(&[&at("truth.png"), &at("approx.png")]);
+    assert_eq!(srgb["encoding"], "srgb");
+    let (a, b) = (
+        decoded["ciede2000"]["mean"].as_f64().unwrap(),
+        srgb["ciede2000"]["mean"].as_f64().unwrap(),
+    );
+    assert!(
+        (a - b).abs() < 1e-5 && (a - mean).abs() > 0.02,
+        "{a} {b} {mean}"
+    );
+}
+
+#[test]
+fn compare_counts_by_mask_or_alpha_and_writes_the_heat_map() {
+    use common::images::{exr, pfm, png, png_size};
+    use png::{BitDepth, ColorType};
+    let dir = tempfile::tempdir().unwrap();
+    let path = |name: &str| dir.path().join(name);
+    let at = |name: &str| path(name).to_str().unwrap().to_string();
+    let truth: Vec<[f32; 3]> = (0..8).map(|i| [0.1 * i as f32, 0.5, 0.25]).collect();
+    let approx: Vec<[f32; 3]> = truth.iter().map(|p| [p[0], p[1] * 1.1, p[2]]).collect();
+    pfm(&path("truth.pfm"), 4, &truth);
+    pfm(&path("approx.pfm"), 4, &approx);
+    // Alpha 0 in the left column of the approximation.
+    let alpha: Vec<f32> = (0..8).map(|i| if i % 4 == 0 { 0.0 } else { 1.0 }).collect();
+    exr(&path("approx.exr"), 4, &approx, Some(&alpha));
+    // A grey mask: the right column is 0; its alpha is not read.
+    let mask: Vec<u16> = (0..8)
+        .flat_map(|i| [if i % 4 == 3 { 0 } else { 200 }, 0])
+        .collect();
+    png(
+        &path("mask.png"),
+        (4, 2),
+        ColorType::GrayscaleAlpha,
+        BitDepth::Eight,
+        &mask,
+    );
+
+    let all = compare_json(&[&at("truth.pfm"), &at("approx.pfm")]);
+    let by_alpha = compare_json(&[&at("truth.pfm"), &at("approx.exr")]);
+    assert_eq!(
+        (by_alpha["counted"].as_u64(), &by_alpha["counted_by"]),
+        (Some(6), &"alpha".into())
+    );
+    let masked = compare_json(&[
+        &at("truth.pfm"),
+        &at("approx.exr"),
+        "--mask",
+        &at("mask.png"),
+    ]);
+    assert_eq!(
+        (masked["counted"].as_u64(), &masked["counted_by"]),
+        (Some(6), &"mask".into())
+    );
+    assert_eq!(masked["mask"], at("mask.png"));
+    // Each scores as the images cut down to the pixels it counts: alpha drops
+    // the left column, the mask (which overrides alpha) the right one.
+    let columns = |xs: std::ops::Range<usize>, name: &str| {
+        for (image, pixels) in [("truth", &truth), ("approx", &approx)] {
+            let kept: Vec<[f32; 3]> = pixels
+                .chunks(4)
+                .flat_map(|row| row[xs.clone()].to_vec())
+                .collect();
+            pfm(&path(&format!("{name}-{image}.pfm")), xs.len(), &kept);
+        }
+        compare_json(&[
+            &at(&format!("{name}-truth.pfm")),
+            &at(&format!("{name}-approx.pfm")),
+        ])
+    };
+    assert_eq!(by_alpha["ciede2000"], columns(1..4, "right")["ciede2000"]);
+    assert_eq!(masked["ciede2000"], columns(0..3, "left")["ciede2000"]);
+    assert_ne!(masked["ciede2000"], all["ciede2000"]);
+
+    // The heat map: one panel under its 22 px caption; the scores still on stdout.
+    let out = specgen()
+        .args([
+            "compare",
+            &at("truth.pfm"),
+            &at("approx.exr"),
+            "-o",
+            &at("heat.png"),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 3, "{text}");
+    assert!(
+        lines[0].ends_with("4x2 px, 6 counted (alpha above 0), colour space srgb"),
+        "{text}"
+    );
+    let ciede = &by_alpha["ciede2000"];
+    assert_eq!(
+        lines[1],
+        format!(
+            "CIEDE2000 mean {:.6} p99 {:.6} max {:.6}",
+            ciede["mean"].as_f64().unwrap(),
+            ciede["p99"].as_f64().unwrap(),
+            ciede["max"].as_f64().unwrap()
+        )
+    );
+    let json = compare_json(&[&at("truth.pfm"), &at("approx.exr"), "-o", &at("heat.png")]);
+    let scale = json["heat_map"]["scale"].as_f64().unwrap();
+    assert_eq!(
+        lines[2],
+        format!("{}: the ΔE heat map, 0 to {scale}", at("heat.png"))
+    );
+    assert_eq!(png_size(&path("heat.png")), (4, 2 + 22));
+    assert!(all["heat_map"].is_null());
+}

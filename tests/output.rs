@@ -270,6 +270,14 @@ fn the_output_is_checked_before_any_work_in_every_command() {
             "/nonexistent/x.png",
         ],
         &["--list-materials", "-o", "/nonexistent/x"],
+        // Before the images are read (they do not exist either).
+        &[
+            "compare",
+            "/nonexistent/truth.exr",
+            "/nonexistent/approx.exr",
+            "-o",
+            "/nonexistent/x.png",
+        ],
         &[
             "-n",
             "1024",

@@ -606,3 +606,73 @@ fn captions_are_drawn_with_the_embedded_font() {
     assert_eq!(dark_in_caption(&blank), 0);
     assert!(dark_in_caption(&titled) > 50, "no text was drawn");
 }
+
+#[test]
+fn compare_of_previews_truth_and_approximation_reports_previews_mean() {
+    // The preview's two renders written to files (the truth as the working
+    // space's linear RGB, PFM; the approximation OpenEXR, both f32) and scored
+    // by `specgen compare`: the same mean as `specgen preview` prints.
+    let dir = tempfile::tempdir().unwrap();
+    let (picture_path, truth_path, approx_path) = (
+        dir.path().join("preview.png"),
+        dir.path().join("truth.pfm"),
+        dir.path().join("approx.exr"),
+    );
+    let s = |p: &Path| p.to_str().unwrap().to_string();
+    for flags in ["", "-n 8 --method spectral --colour-space rec2020"] {
+        let mut args = vec!["preview", "--size", "48x16", "--spread", "12"];
+        let picture = s(&picture_path);
+        args.extend(["-o", &picture]);
+        args.extend(flags.split_whitespace());
+        let reported: f64 = reported_mean(&succeeds(&args)).parse().unwrap();
+
+        let config = configs_by_flags(flags);
+        let picture = Picture::of_kind(SceneKind::Glass, (48, 16), 12.0).unwrap();
+        let observer = Observer::default();
+        let u = bk7(config.reference_line);
+        let truth = preview::truth(&picture, &observer, &u, &|_| {});
+        let frames = specgen::generate_frames(&config).unwrap();
+        let approx = preview::approximation(&picture, &observer, &frames, &|_| {});
+        let to_rgb = config.colour_space.matrices().xyz_to_rgb;
+        let f32s = |pixels: &[[f64; 3]]| -> Vec<[f32; 3]> {
+            pixels.iter().map(|p| p.map(|v| v as f32)).collect()
+        };
+        let truth_rgb: Vec<[f64; 3]> = truth.pixels.iter().map(|&p| to_rgb.apply(p)).collect();
+        common::images::pfm(&truth_path, 48, &f32s(&truth_rgb));
+        common::images::exr(&approx_path, 48, &f32s(&approx.pixels), None);
+
+        let space = config.colour_space.name();
+        let json = succeeds(&[
+            "compare",
+            &s(&truth_path),
+            &s(&approx_path),
+            "--colour-space",
+            space,
+            "-f",
+            "json",
+        ]);
+        let json: Value = serde_json::from_str(&json).unwrap();
+        assert_eq!(json["counted"], 48 * 16);
+        let mean = json["ciede2000"]["mean"].as_f64().unwrap();
+        // The preview prints 6 decimals; the files hold f32 samples.
+        assert!(
+            (mean - reported).abs() <= 0.5e-6 + 2e-6,
+            "{flags:?}: compare {mean}, preview {reported}"
+        );
+        // Against the preview's own full-precision figures.
+        let options = PreviewOptions {
+            size: (48, 16),
+            spread_px: 12.0,
+            ..PreviewOptions::default()
+        };
+        let exact = preview::compute(&[config.clone()], &options, &|_| {}).unwrap();
+        let stats = exact.approximations[0].stats;
+        for (key, want) in [("mean", stats.mean), ("p99", stats.p99), ("max", stats.max)] {
+            let got = json["ciede2000"][key].as_f64().unwrap();
+            assert!(
+                (got - want).abs() <= 2e-6 * want.max(1.0),
+                "{flags:?} {key}: compare {got}, preview {want}"
+            );
+        }
+    }
+}

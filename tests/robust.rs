@@ -331,3 +331,190 @@ fn list_materials_follows_format_and_output() {
     assert!(out.stdout.is_empty());
     assert!(std::fs::read_to_string(&path).unwrap().starts_with("name "));
 }
+
+#[test]
+fn compare_refuses_bad_images_in_one_line_and_leaves_the_heat_map_alone() {
+    use common::images::{exr, pfm, png};
+    use png::{BitDepth, ColorType};
+    let dir = tempfile::tempdir().unwrap();
+    let path = |name: &str| dir.path().join(name);
+    let at = |name: &str| path(name).to_str().unwrap().to_string();
+    let grey = |v: f32| vec![[v; 3]; 8];
+    pfm(&path("a.pfm"), 4, &grey(0.5));
+    pfm(&path("b.pfm"), 4, &grey(0.4));
+    pfm(&path("tall.pfm"), 2, &grey(0.4));
+    let mut nan = grey(0.4);
+    nan[6][1] = f32::NAN;
+    pfm(&path("nan.pfm"), 4, &nan);
+    let mut inf = grey(0.4);
+    inf[1][2] = f32::INFINITY;
+    exr(&path("inf.exr"), 4, &inf, None);
+    exr(&path("clear.exr"), 4, &grey(0.4), Some(&[0.0; 8]));
+    let pfm_bytes = std::fs::read(path("b.pfm")).unwrap();
+    std::fs::write(path("short.pfm"), &pfm_bytes[..pfm_bytes.len() - 4]).unwrap();
+    let exr_bytes = std::fs::read(path("inf.exr")).unwrap();
+    std::fs::write(path("short.exr"), &exr_bytes[..exr_bytes.len() / 2]).unwrap();
+    png(
+        &path("b.png"),
+        (4, 2),
+        ColorType::Rgb,
+        BitDepth::Eight,
+        &[100; 24],
+    );
+    let png_bytes = std::fs::read(path("b.png")).unwrap();
+    std::fs::write(path("short.png"), &png_bytes[..png_bytes.len() - 16]).unwrap();
+    png(
+        &path("four.png"),
+        (4, 2),
+        ColorType::Grayscale,
+        BitDepth::Four,
+        &[0x12; 4],
+    );
+    png(
+        &path("indexed.png"),
+        (4, 2),
+        ColorType::Indexed,
+        BitDepth::Eight,
+        &[1; 8],
+    );
+    png(
+        &path("black.png"),
+        (4, 2),
+        ColorType::Grayscale,
+        BitDepth::Sixteen,
+        &[0; 8],
+    );
+    png(
+        &path("small.png"),
+        (2, 2),
+        ColorType::Grayscale,
+        BitDepth::Eight,
+        &[255; 4],
+    );
+    std::fs::write(path("text.txt"), "P3\n1 1\n255\n0 0 0\n").unwrap();
+
+    let (a, b) = (at("a.pfm"), at("b.pfm"));
+    let heat = at("heat.png");
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (vec![a.clone(), at("tall.pfm")], "invalid APPROX"),
+        (
+            vec![a.clone(), at("tall.pfm")],
+            "the images differ in size: the truth is 4x2, the approximation 2x4",
+        ),
+        (vec![at("none.exr"), b.clone()], "cannot read TRUTH"),
+        (vec![at("none.exr"), b.clone()], "no such file or directory"),
+        (vec![a.clone(), at("")], "cannot read APPROX"),
+        (
+            vec![a.clone(), at("text.txt")],
+            "not an OpenEXR, PFM or PNG file",
+        ),
+        (
+            vec![a.clone(), at("short.pfm")],
+            "malformed PFM file: 4x2 with 3 channels takes 96 bytes",
+        ),
+        (vec![a.clone(), at("short.exr")], "invalid APPROX"),
+        (vec![a.clone(), at("short.exr")], "malformed OpenEXR file"),
+        (vec![at("short.png"), b.clone()], "malformed PNG file"),
+        (
+            vec![a.clone(), at("nan.pfm")],
+            "pixel (2, 1) has NaN in G (every sample must be finite)",
+        ),
+        (vec![at("inf.exr"), b.clone()], "invalid TRUTH"),
+        (vec![at("inf.exr"), b.clone()], "pixel (1, 0) has inf in B"),
+        (
+            vec![a.clone(), at("four.png")],
+            "unsupported PNG: 4 bits per sample",
+        ),
+        (
+            vec![a.clone(), at("indexed.png")],
+            "unsupported PNG: indexed colour",
+        ),
+        (
+            vec![a.clone(), b.clone(), "--mask".into(), at("black.png")],
+            "invalid --mask",
+        ),
+        (
+            vec![a.clone(), b.clone(), "--mask".into(), at("black.png")],
+            "the mask counts no pixel",
+        ),
+        (
+            vec![a.clone(), b.clone(), "--mask".into(), at("small.png")],
+            "the mask is 2x2, the images 4x2",
+        ),
+        (
+            vec![a.clone(), b.clone(), "--mask".into(), at("nan.pfm")],
+            "invalid --mask",
+        ),
+        (
+            vec![a.clone(), at("clear.exr")],
+            "nothing to compare: no pixel has alpha above 0",
+        ),
+        (
+            vec![a.clone(), b.clone(), "--encoding".into(), "gamma".into()],
+            "invalid value 'gamma' for '--encoding <ENCODING>' (allowed: srgb, linear)",
+        ),
+        (
+            vec![a.clone(), b.clone(), "--colour-space".into(), "cmyk".into()],
+            "--colour-space <NAME>': unknown colour space (allowed: srgb, display-p3, rec2020, acescg, aces2065-1, rec709, p3-d65, ap1)",
+        ),
+        (
+            vec![a.clone(), b.clone(), "-f".into(), "csv".into()],
+            "--format",
+        ),
+        (vec![a.clone()], "<APPROX>"),
+    ];
+    for (args, needle) in &cases {
+        let mut args: Vec<&str> = args.iter().map(String::as_str).collect();
+        args.insert(0, "compare");
+        refused(&args, needle);
+        // No heat map is created, and one that exists is left as it was.
+        args.extend(["-o", &heat]);
+        refused(&args, needle);
+        assert!(!path("heat.png").exists(), "{args:?} created the heat map");
+        std::fs::write(path("heat.png"), "keep me").unwrap();
+        refused(&args, needle);
+        assert_eq!(
+            std::fs::read(path("heat.png")).unwrap(),
+            b"keep me",
+            "{args:?}"
+        );
+        std::fs::remove_file(path("heat.png")).unwrap();
+    }
+    refused(
+        &["compare", &a, &b, "-o", &at("heat.jpg")],
+        "invalid --output",
+    );
+    refused(
+        &["compare", &a, &b, "-o", &at("heat.jpg")],
+        "unknown extension (allowed: .png)",
+    );
+    assert!(!path("heat.jpg").exists());
+    // What is left is what the test wrote.
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 15);
+}
+
+#[test]
+fn compare_help_names_its_images_and_its_refusals() {
+    let out = specgen().args(["compare", "--help"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let help = String::from_utf8(out.stdout).unwrap();
+    for words in [
+        "Usage: specgen compare [OPTIONS] <TRUTH> <APPROX>",
+        "--mask <FILE>",
+        "--encoding <ENCODING>",
+        "[possible values: srgb, linear]",
+        "--colour-space <NAME>",
+        "-o, --output <FILE>",
+        "Errors exit with status 2",
+    ] {
+        assert!(
+            help.contains(words),
+            "compare --help lacks {words:?}:\n{help}"
+        );
+    }
+    let top = String::from_utf8(specgen().arg("--help").output().unwrap().stdout).unwrap();
+    assert!(
+        top.contains("\n  compare  Score a render made anywhere"),
+        "{top}"
+    );
+}

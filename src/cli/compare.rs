@@ -26,6 +26,19 @@ pub struct CompareRequest {
     pub output: Option<PathBuf>,
 }
 
+/// `compare --colour-space`: a named working space or an alias (the images
+/// say nothing of custom primaries, so there is no `--primaries` here).
+pub(super) fn colour_space(s: &str) -> Result<ColourSpace, String> {
+    ColourSpace::from_name(s).map_err(|_| {
+        let names: Vec<&str> = ColourSpace::NAMED
+            .iter()
+            .map(|s| s.name())
+            .chain(ColourSpace::ALIASES.iter().map(|a| a.0))
+            .collect();
+        format!("unknown colour space (allowed: {})", names.join(", "))
+    })
+}
+
 /// `cmd` with TRUTH and APPROX, before its flags in `--help`.
 pub(super) fn images(cmd: Command) -> Command {
     let image = |key: &'static str, name: &'static str, help: &'static str| {

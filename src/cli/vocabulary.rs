@@ -856,7 +856,7 @@ pub static FLAGS: &[Flag] = &[
         doc: COMPARING,
         parser: Some(|| {
             ValueParser::new(Lookup {
-                parse: values::colour_space,
+                parse: super::compare::colour_space,
                 names: values::space_list,
             })
         }),
