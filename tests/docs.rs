@@ -44,6 +44,7 @@ fn tables() -> Vec<(&'static str, Vec<&'static Flag>)> {
             "preview",
             of(&|f| f.group != Group::Constants && f.in_scope(Scope::Preview)),
         ),
+        ("compare", of(&|f| f.in_scope(Scope::CompareImages))),
     ]
 }
 
