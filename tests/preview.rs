@@ -665,7 +665,7 @@ fn compare_of_previews_truth_and_approximation_reports_previews_mean() {
             spread_px: 12.0,
             ..PreviewOptions::default()
         };
-        let exact = preview::compute(&[config.clone()], &options, &|_| {}).unwrap();
+        let exact = preview::compute(std::slice::from_ref(&config), &options, &|_| {}).unwrap();
         let stats = exact.approximations[0].stats;
         for (key, want) in [("mean", stats.mean), ("p99", stats.p99), ("max", stats.max)] {
             let got = json["ciede2000"][key].as_f64().unwrap();
