@@ -75,3 +75,85 @@ pub(super) fn request(m: &ArgMatches) -> CompareRequest {
         output: path("output"),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cli::{Request, Stop, parse};
+
+    fn compare(args: &[&str]) -> Result<CompareRequest, Stop> {
+        let argv = ["specgen", "compare"].iter().chain(args);
+        match parse(argv) {
+            Ok(Request::Compare(request)) => Ok(request),
+            Ok(other) => panic!("{args:?}: {other:?}"),
+            Err(stop) => Err(stop),
+        }
+    }
+
+    #[test]
+    fn the_defaults_are_the_librarys() {
+        let request = compare(&["t.exr", "a.pfm"]).unwrap();
+        assert_eq!(
+            request,
+            CompareRequest {
+                truth: "t.exr".into(),
+                approx: "a.pfm".into(),
+                mask: None,
+                encoding: Encoding::default(),
+                colour_space: ColourSpace::default(),
+                format: ReportFormat::Text,
+                output: None,
+            }
+        );
+        assert_eq!(request.encoding, Encoding::Srgb);
+        assert_eq!(request.colour_space, ColourSpace::Srgb);
+    }
+
+    #[test]
+    fn every_flag_is_read_and_the_last_of_one_wins() {
+        let request = compare(&[
+            "t.png",
+            "a.png",
+            "--mask",
+            "m.png",
+            "--encoding",
+            "linear",
+            "--colour-space",
+            "ap1",
+            "-f",
+            "json",
+            "-o",
+            "heat.png",
+            "--encoding",
+            "srgb",
+        ])
+        .unwrap();
+        assert_eq!(request.mask, Some("m.png".into()));
+        assert_eq!(request.encoding, Encoding::Srgb);
+        assert_eq!(request.colour_space, ColourSpace::AcesCg);
+        assert_eq!(request.format, ReportFormat::Json);
+        assert_eq!(request.output, Some("heat.png".into()));
+    }
+
+    #[test]
+    fn images_are_required_and_generation_flags_are_not_taken() {
+        let refused = |args: &[&str]| match compare(args) {
+            Err(Stop::Refused(line)) => line,
+            other => panic!("{args:?}: {other:?}"),
+        };
+        assert!(refused(&["t.exr"]).contains("<APPROX>"));
+        assert!(refused(&[]).contains("<TRUTH>"));
+        assert!(refused(&["t.exr", "a.exr", "b.exr"]).contains("unexpected argument 'b.exr'"));
+        for flag in ["-n", "--method", "--primaries", "--medium"] {
+            assert!(
+                refused(&["t.exr", "a.exr", flag, "8"]).contains(&format!("'{flag}'")),
+                "{flag}"
+            );
+        }
+        assert_eq!(
+            refused(&["t", "a", "--colour-space", "xyz"]),
+            "invalid value 'xyz' for '--colour-space <NAME>': unknown colour space (allowed: \
+             srgb, display-p3, rec2020, acescg, aces2065-1, rec709, p3-d65, ap1)"
+        );
+    }
+}
