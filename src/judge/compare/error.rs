@@ -26,6 +26,17 @@ pub enum ImageError {
         /// Its bit depth or colour type.
         what: String,
     },
+    /// More pixels than `compare` holds in memory: a header can claim sides
+    /// that a few bytes of compressed data then fill.
+    #[error("{width}x{height} is more than the {max} pixels an image may have")]
+    TooLarge {
+        /// Width, pixels.
+        width: usize,
+        /// Height, pixels.
+        height: usize,
+        /// Most pixels allowed.
+        max: usize,
+    },
     /// An image without a pixel.
     #[error("the image has no pixels ({width}x{height})")]
     Empty {

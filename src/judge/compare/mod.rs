@@ -20,7 +20,7 @@ mod png_image;
 mod read;
 
 pub use error::{CompareError, ImageError};
-pub use read::{FloatImage, ImageFormat, read};
+pub use read::{FloatImage, ImageFormat, MAX_PIXELS, read};
 
 use crate::Choice;
 use crate::colour::value::Rgb;

@@ -3,7 +3,7 @@
 //! f32), with its A channel where it has one.
 
 use super::error::ImageError;
-use super::read::{FloatImage, ImageFormat};
+use super::read::{FloatImage, ImageFormat, check_area};
 use crate::judge::preview::Image;
 use exr::prelude::{ReadChannels, ReadLayers, ReadSpecificChannel};
 
@@ -16,6 +16,16 @@ struct Storage {
 
 /// Read an OpenEXR file's bytes (the signature already seen).
 pub(super) fn read(bytes: &[u8]) -> Result<FloatImage, ImageError> {
+    let malformed = |e: exr::error::Error| ImageError::Malformed {
+        format: ImageFormat::OpenExr,
+        why: e.to_string(),
+    };
+    // The headers first: every layer's sides are checked before a pixel is
+    // allocated (a constant picture compresses to almost nothing).
+    let meta = exr::meta::MetaData::read_from_buffered(bytes, false).map_err(malformed)?;
+    for header in &meta.headers {
+        check_area(header.layer_size.width(), header.layer_size.height())?;
+    }
     let image = exr::prelude::read()
         .no_deep_data()
         .largest_resolution_level()
@@ -39,10 +49,7 @@ pub(super) fn read(bytes: &[u8]) -> Result<FloatImage, ImageError> {
         .first_valid_layer()
         .all_attributes()
         .from_buffered(std::io::Cursor::new(bytes))
-        .map_err(|e| ImageError::Malformed {
-            format: ImageFormat::OpenExr,
-            why: e.to_string(),
-        })?;
+        .map_err(malformed)?;
     let layer = image.layer_data;
     let has_alpha = layer.channel_data.channels.3.is_some();
     let storage = layer.channel_data.pixels;

@@ -4,7 +4,7 @@
 //! bottom up.
 
 use super::error::ImageError;
-use super::read::{FloatImage, ImageFormat};
+use super::read::{FloatImage, ImageFormat, check_area};
 use crate::judge::preview::Image;
 
 fn malformed(why: impl Into<String>) -> ImageError {
@@ -51,11 +51,10 @@ pub(super) fn read(bytes: &[u8]) -> Result<FloatImage, ImageError> {
                 "the scale '{scale_word}' is not a non-zero number (its sign gives the byte order)"
             ))
         })?;
+    check_area(width, height)?;
     let raster = rest;
-    let expected = width
-        .checked_mul(height)
-        .and_then(|n| n.checked_mul(4 * channels))
-        .ok_or_else(|| malformed(format!("{width}x{height} is too large")))?;
+    // At most MAX_PIXELS · 12 bytes: no overflow.
+    let expected = width * height * 4 * channels;
     if raster.len() != expected {
         return Err(malformed(format!(
             "{width}x{height} with {channels} channel{} takes {expected} bytes of samples, \
@@ -206,8 +205,8 @@ mod tests {
             (b"PF\n2 3".to_vec(), "the header ends after its height"),
             (b"PF\n".to_vec(), "the header ends before its width"),
             (
-                with_header("PF\n99999999999 99999999999\n-1\n"),
-                "is too large",
+                b"PF\n8193 8192\n-1\n".to_vec(),
+                "8193x8192 is more than the 67108864 pixels",
             ),
         ] {
             let e = read(&bytes).unwrap_err();
@@ -217,7 +216,7 @@ mod tests {
                     ImageError::Malformed {
                         format: ImageFormat::Pfm,
                         ..
-                    }
+                    } | ImageError::TooLarge { .. }
                 ) && e.to_string().contains(why),
                 "{e} lacks {why:?}"
             );

@@ -4,7 +4,7 @@
 
 use super::Encoding;
 use super::error::ImageError;
-use super::read::{FloatImage, ImageFormat};
+use super::read::{FloatImage, ImageFormat, check_area};
 use crate::judge::image::decode_srgb;
 use crate::judge::preview::Image;
 use png::{BitDepth, ColorType, Transformations};
@@ -49,6 +49,8 @@ pub(super) fn read(bytes: &[u8], encoding: Encoding) -> Result<FloatImage, Image
             });
         }
     };
+    let (claimed_width, claimed_height) = reader.info().size();
+    check_area(claimed_width as usize, claimed_height as usize)?;
     let size = reader
         .output_buffer_size()
         .ok_or_else(|| ImageError::Malformed {
@@ -57,6 +59,7 @@ pub(super) fn read(bytes: &[u8], encoding: Encoding) -> Result<FloatImage, Image
         })?;
     let mut buf = vec![0; size];
     let frame = reader.next_frame(&mut buf).map_err(malformed)?;
+    // The first frame (an animated PNG's may be smaller than its canvas).
     let (width, height) = (frame.width as usize, frame.height as usize);
     let bytes_per_sample = if depth == BitDepth::Sixteen { 2 } else { 1 };
     let code = |row: &[u8], i: usize| -> f64 {

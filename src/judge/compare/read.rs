@@ -47,6 +47,23 @@ impl ImageFormat {
     }
 }
 
+/// Most pixels an image may have: 8192 × 8192, preview's largest panel.
+/// Scoring takes about 100 bytes a pixel across both images, so this bounds
+/// what a header can ask for at a few gigabytes.
+pub const MAX_PIXELS: usize = 8192 * 8192;
+
+/// Refuse a header's sides before anything is allocated for them.
+pub(super) fn check_area(width: usize, height: usize) -> Result<(), ImageError> {
+    match width.checked_mul(height) {
+        Some(n) if n <= MAX_PIXELS => Ok(()),
+        _ => Err(ImageError::TooLarge {
+            width,
+            height,
+            max: MAX_PIXELS,
+        }),
+    }
+}
+
 /// An image as `compare` scores it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FloatImage {
@@ -158,6 +175,22 @@ mod tests {
             e,
             Err(ImageError::NotFinite { x: 0, y: 0, channel: "R", value }) if value == f64::NEG_INFINITY
         ));
+    }
+
+    #[test]
+    fn sides_are_bounded_before_anything_is_allocated() {
+        assert_eq!(check_area(8192, 8192), Ok(()));
+        assert_eq!(check_area(1, MAX_PIXELS), Ok(()));
+        for (width, height) in [(8192, 8193), (usize::MAX, 2), (1 << 40, 1 << 40)] {
+            assert_eq!(
+                check_area(width, height),
+                Err(ImageError::TooLarge {
+                    width,
+                    height,
+                    max: MAX_PIXELS
+                })
+            );
+        }
     }
 
     #[test]
