@@ -392,6 +392,7 @@ fn compare_refuses_bad_images_in_one_line_and_leaves_the_heat_map_alone() {
         &[255; 4],
     );
     std::fs::write(path("text.txt"), "P3\n1 1\n255\n0 0 0\n").unwrap();
+    std::fs::write(path("huge.pfm"), "PF\n8193 8192\n-1\n").unwrap();
 
     let (a, b) = (at("a.pfm"), at("b.pfm"));
     let heat = at("heat.png");
@@ -490,7 +491,7 @@ fn compare_refuses_bad_images_in_one_line_and_leaves_the_heat_map_alone() {
     );
     assert!(!path("heat.jpg").exists());
     // What is left is what the test wrote.
-    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 15);
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 16);
 }
 
 #[test]
