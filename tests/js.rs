@@ -3,7 +3,9 @@
 //! number for number, the object `specgen -f json` prints for the same
 //! flags; `emit(options, format)` is byte for byte what `specgen -f FORMAT`
 //! prints; a refusal throws an Error whose message is the binary's line.
-//! The judging helpers (`deltaE2000`, `patches`) are the library's, to f32.
+//! The judging helpers (`deltaE2000`, `patches`, the `specgen/judge` entry)
+//! are the library's, to f32. The default entry's WebAssembly carries neither
+//! clap nor the judge and stays within its size.
 //!
 //! The settings are ordinary ones (N up to 32, up to 16 frames). Tables from
 //! a tabulated observer must be identical; those from the analytic observer
@@ -260,5 +262,50 @@ fn judging_helpers_are_the_librarys() {
     for (g, e) in patches.iter().zip(strip.pixels.iter().flatten()) {
         // As f32: serde_json's default float parsing may miss the double by an ulp.
         assert_eq!(g.as_f64().unwrap() as f32, *e as f32);
+    }
+}
+
+/// The most the default entry's WebAssembly may weigh gzipped (`gzip -9`):
+/// what a page that only wants a table downloads. Measured 210,967 bytes
+/// (docs/engines.md).
+const DEFAULT_ENTRY_GZIP_BYTES: usize = 250_000;
+
+/// The default entry is the tables alone: its module binds no judging
+/// helper, its WebAssembly holds no code of clap, palette or the judge (whose
+/// source paths a panic message would name), and it stays within
+/// [`DEFAULT_ENTRY_GZIP_BYTES`]; the `specgen/judge` module has the helpers.
+#[test]
+fn the_default_entry_carries_the_tables_alone() {
+    if !ready() {
+        return;
+    }
+    let wasm_dir = packages::dir().join("specgen").join("wasm");
+    let read = |name: &str| std::fs::read(wasm_dir.join(name)).unwrap();
+    let wasm = read("specgen_js_bg.wasm");
+    let gzipped = xtask::site::gzipped_len(&wasm);
+    assert!(
+        gzipped <= DEFAULT_ENTRY_GZIP_BYTES,
+        "the default entry's wasm is {gzipped} bytes gzipped ({} raw), over {DEFAULT_ENTRY_GZIP_BYTES}",
+        wasm.len()
+    );
+    let contains =
+        |bytes: &[u8], what: &str| bytes.windows(what.len()).any(|w| w == what.as_bytes());
+    for foreign in ["clap_builder", "palette", "src/judge/"] {
+        assert!(
+            !contains(&wasm, foreign),
+            "the default entry's wasm holds {foreign}"
+        );
+    }
+    let bindings = read("specgen_js.js");
+    let judge_bindings = read("specgen_judge_js.js");
+    for helper in ["judgingPatches", "deltaE2000"] {
+        assert!(
+            !contains(&bindings, helper),
+            "the default entry binds {helper}"
+        );
+        assert!(
+            contains(&judge_bindings, helper),
+            "specgen/judge lacks {helper}"
+        );
     }
 }

@@ -48,9 +48,3 @@ export function generate(options?: Options): Table;
  * command line's default. Throws as {@link generate} does.
  */
 export function emit(options?: Options, format?: string): string;
-
-/** Linear sRGB of the measured patches `specgen eval` judges with: r, g, b per patch. */
-export function patches(): Float32Array;
-
-/** Per-pixel CIEDE2000 between two images of linear sRGB RGBA pixels, as `specgen eval` judges. */
-export function deltaE2000(truth: Float32Array, approx: Float32Array): Float32Array;

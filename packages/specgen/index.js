@@ -1,7 +1,8 @@
 // specgen for JavaScript: dispersion tables from the specgen library compiled
 // to WebAssembly. One ES module for browsers and Node >= 18: the .wasm is
-// fetched beside this file in a browser and read from disk under Node.
-import init, { deltaE2000 as deltaE, judgingPatches, tableText } from './wasm/specgen_js.js';
+// fetched beside this file in a browser and read from disk under Node. The
+// judging helpers are the `specgen/judge` entry (judge.js), a module of its own.
+import init, { tableText } from './wasm/specgen_js.js';
 
 const wasmUrl = new URL('./wasm/specgen_js_bg.wasm', import.meta.url);
 
@@ -50,20 +51,4 @@ export function generate(options = {}) {
 /** The text `specgen ... -f FORMAT` prints (without a format: options.format, else the command line's default). */
 export function emit(options = {}, format = undefined) {
   return run(options, format);
-}
-
-/**
- * Linear sRGB of the measured patches `specgen eval` judges with, a
- * Float32Array of r, g, b per patch.
- */
-export function patches() {
-  return judgingPatches();
-}
-
-/**
- * Per-pixel CIEDE2000 between two Float32Arrays of linear sRGB RGBA pixels
- * (what a float render target reads back), as `specgen eval` judges.
- */
-export function deltaE2000(truth, approx) {
-  return deltaE(truth, approx);
 }

@@ -1,7 +1,16 @@
-//! The clap commands, built from [`FLAGS`](super::FLAGS).
+//! The clap commands, built from [`FLAGS`](super::FLAGS) (feature
+//! `command-line`), and what the requests read of their matches.
 
+use super::request::Matches;
+use super::values::Value;
 use super::vocabulary::{Flag, Kind, Scope, flags};
-use clap::{Arg, ArgAction, Command};
+use clap::builder::{
+    PossibleValue, PossibleValuesParser, StringValueParser, TypedValueParser, ValueParser,
+};
+use clap::parser::ValueSource;
+use clap::{Arg, ArgAction, ArgMatches, Command};
+use std::ffi::OsStr;
+use std::path::PathBuf;
 
 /// The section `--mode`'s help points at, in every command's `--help`.
 macro_rules! choosing_a_mode {
@@ -110,7 +119,9 @@ fn arg(flag: &'static Flag) -> Arg {
 }
 
 /// `flag` alone, in a command of its own: as [`bare`], without its
-/// companions (`--alpha` without `--taa`).
+/// companions (`--alpha` without `--taa`). What `number` read before it read
+/// without clap, kept for the tests that hold the two to the same lines.
+#[cfg(test)]
 pub(super) fn single(flag: &'static Flag) -> Command {
     Command::new(flag.key)
         .no_binary_name(true)
@@ -135,18 +146,78 @@ fn alone(flag: &'static Flag) -> Arg {
     }
     match (flag.kind, flag.parser) {
         (Kind::Switch, _) | (_, None) => arg.action(ArgAction::SetTrue),
-        (kind, Some(parser)) => arg
+        (kind, Some(value)) => arg
             .action(ArgAction::Set)
             .value_name(flag.value_name)
             // A lookup's names are for controls; its text says what it takes.
-            .hide_possible_values(
-                parser()
-                    .possible_values()
-                    .is_some_and(|mut names| names.all(|name| name.is_hide_set())),
-            )
-            .value_parser(parser())
+            .hide_possible_values(matches!(value, Value::Checked { names: Some(_), .. }))
+            .value_parser(parser(value))
             // A number or a list may start with a minus sign; a value that
             // looks like a flag is then refused by its parser, naming it.
             .allow_hyphen_values(matches!(kind, Kind::Int | Kind::Number | Kind::Text)),
+    }
+}
+
+/// The clap parser of `value`. Every value is kept as given (a path as a
+/// path): the requests read them with the typed functions of `values.rs`.
+fn parser(value: Value) -> ValueParser {
+    match value {
+        Value::Names(names) => ValueParser::new(PossibleValuesParser::new(names())),
+        Value::Checked { check, names } => ValueParser::new(Checked { check, names }),
+        Value::File => clap::value_parser!(PathBuf),
+        Value::Text => ValueParser::new(StringValueParser::new()),
+    }
+}
+
+/// [`Value::Checked`] for clap: the check's `Err` is the reason of clap's
+/// "invalid value" error, and the names are hidden possible values (what a
+/// control offers; `--help` leaves them to the flag's text).
+#[derive(Clone)]
+struct Checked {
+    check: fn(&str) -> Result<(), String>,
+    names: Option<fn() -> Vec<&'static str>>,
+}
+
+impl TypedValueParser for Checked {
+    type Value = String;
+
+    fn parse_ref(
+        &self,
+        cmd: &Command,
+        arg: Option<&Arg>,
+        value: &OsStr,
+    ) -> Result<String, clap::Error> {
+        self.check.parse_ref(cmd, arg, value)?;
+        // The check read it as UTF-8.
+        Ok(value.to_string_lossy().into_owned())
+    }
+
+    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = PossibleValue> + '_>> {
+        let names = (self.names?)().into_iter();
+        Some(Box::new(
+            names.map(|name| PossibleValue::new(name).hide(true)),
+        ))
+    }
+}
+
+impl Matches for ArgMatches {
+    fn raw(&self, key: &str) -> Option<String> {
+        let mut values = self.try_get_raw(key).ok().flatten()?;
+        values.next_back().map(|v| v.to_string_lossy().into_owned())
+    }
+
+    fn given(&self, key: &str) -> bool {
+        self.value_source(key) == Some(ValueSource::CommandLine)
+    }
+
+    fn position(&self, key: &str) -> Option<usize> {
+        if !self.given(key) {
+            return None;
+        }
+        self.indices_of(key)?.max()
+    }
+
+    fn file(&self, key: &str) -> Option<PathBuf> {
+        self.try_get_one::<PathBuf>(key).ok().flatten().cloned()
     }
 }

@@ -1,8 +1,9 @@
 //! Every refusal as one line: the library's errors, named by the flag at
-//! fault, and clap's.
+//! fault, and (feature `command-line`) clap's.
 
 use super::values::space_names;
 use crate::error::{Error, Setting};
+#[cfg(feature = "command-line")]
 use clap::error::{ContextKind, ContextValue, ErrorKind};
 
 /// Longest part of a value a message quotes, in characters.
@@ -63,7 +64,22 @@ pub fn describe(e: &Error) -> String {
     format!("invalid {flags}: {e}{hint}")
 }
 
+/// `line` with every control character escaped, so that it stays one line.
+pub(super) fn controls_escaped(line: &str) -> String {
+    line.chars()
+        .flat_map(|c| {
+            let escaped: Vec<char> = if c.is_control() {
+                c.escape_debug().collect()
+            } else {
+                vec![c]
+            };
+            escaped
+        })
+        .collect()
+}
+
 /// A clap error as one line: its headline, plus the allowed values or a suggestion.
+#[cfg(feature = "command-line")]
 pub(super) fn one_line(e: &clap::Error) -> String {
     let context = |kind| match e.get(kind) {
         Some(ContextValue::String(s)) => Some(s.as_str()),
@@ -78,6 +94,12 @@ pub(super) fn one_line(e: &clap::Error) -> String {
                 .unwrap_or_default();
             format!("invalid value '{}' for '{arg}'{reason}", quoted(value))
         }
+        // Quoted as any other value, rather than clap's rendering, which
+        // would end the line at a line break in the value.
+        (ErrorKind::TooManyValues, Some(arg), Some(value)) => format!(
+            "unexpected value '{}' for '{arg}' found; no more were expected",
+            quoted(value)
+        ),
         (ErrorKind::UnknownArgument, Some(arg), _) => {
             format!("unexpected argument '{}' found", quoted(arg))
         }
@@ -117,16 +139,7 @@ pub(super) fn one_line(e: &clap::Error) -> String {
         _ => {}
     }
     // Whatever clap quoted, no control character may break the line.
-    line.chars()
-        .flat_map(|c| {
-            let escaped: Vec<char> = if c.is_control() {
-                c.escape_debug().collect()
-            } else {
-                vec![c]
-            };
-            escaped
-        })
-        .collect()
+    controls_escaped(&line)
 }
 
 #[cfg(test)]

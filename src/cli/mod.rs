@@ -1,12 +1,14 @@
-//! The command line's vocabulary and parser (feature `cli`): every flag is
-//! described once, in [`FLAGS`], and [`parse`] reads a `specgen` command line
-//! into a [`Request`], refusing what the command line refuses with the one
+//! The command line's vocabulary and parsers: every flag is described once,
+//! in [`FLAGS`]; [`options`] reads an options object (feature `cli`) and
+//! `parse` a whole `specgen` command line into a `Request` (feature
+//! `command-line`), each refusing what the command line refuses with the one
 //! line it prints after `specgen: `.
 //!
-//! It is built for every front end that takes these flags: the binary, the
-//! playground (whose address is an options object, compiled to WebAssembly)
-//! and any other that reads options keyed by the long flags, through
-//! [`options`]:
+//! The feature `cli` alone needs neither clap nor the judge: the options
+//! parser reads `--key=value` pairs itself, with clap's wording (`pairs.rs`).
+//! It serves every front end that takes options keyed by the long flags:
+//! the playground (whose address is an options object, compiled to
+//! WebAssembly), the JavaScript package and any other:
 //!
 //! ```
 //! use specgen::cli::options;
@@ -33,51 +35,23 @@
 //! [`describe`] names the flag at fault, so that a refused setting reads the
 //! same wherever it is shown.
 
+#[cfg(feature = "command-line")]
 mod command;
+#[cfg(feature = "command-line")]
+mod command_line;
 mod message;
+mod pairs;
 mod request;
 mod values;
 mod vocabulary;
 
+#[cfg(feature = "command-line")]
+pub use command_line::{EvalRequest, PlotRequest, PreviewRequest, Request, Stop, parse};
 pub use message::{describe, quoted};
-pub use request::{EvalRequest, PlotRequest, PreviewRequest, Request, TableRequest};
+pub use request::TableRequest;
 pub use vocabulary::{FLAGS, Flag, Group, Kind, Only, ReportFormat, Scope, flag, flags};
 
-use message::one_line;
-use std::ffi::OsString;
-
-/// Why a command line stops before any work.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Stop {
-    /// `--help` or `--version`: print this on standard output and succeed.
-    Help {
-        /// Plain text.
-        text: String,
-        /// The same with ANSI styles, for a terminal.
-        styled: String,
-    },
-    /// A refusal: the one line to print after `specgen: `.
-    Refused(String),
-}
-
-/// Read a `specgen` command line (the program name first).
-pub fn parse<I, T>(args: I) -> Result<Request, Stop>
-where
-    I: IntoIterator<Item = T>,
-    T: Into<OsString> + Clone,
-{
-    use clap::error::ErrorKind;
-    let matches = command::specgen()
-        .try_get_matches_from(args)
-        .map_err(|e| match e.kind() {
-            ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => Stop::Help {
-                text: e.render().to_string(),
-                styled: e.render().ansi().to_string(),
-            },
-            _ => Stop::Refused(one_line(&e)),
-        })?;
-    request::request(&matches).map_err(Stop::Refused)
-}
+use request::Matches;
 
 /// Read an options object: `(key, value)` pairs whose keys are the table
 /// command's long flags without their dashes ([`Scope::Options`]). A switch
@@ -86,6 +60,17 @@ where
 /// `cmf` wins, as on the command line. A refusal is the line the command line
 /// prints after `specgen: ` for the same flags.
 pub fn options<K, V>(pairs: impl IntoIterator<Item = (K, V)>) -> Result<TableRequest, String>
+where
+    K: AsRef<str>,
+    V: AsRef<str>,
+{
+    let given = pairs::read(flags(Scope::Options).collect(), &arguments(pairs))?;
+    request::table(&given)
+}
+
+/// An options object as the command line's arguments: `--key` for a switch
+/// that is on, nothing for one that is off, `--key=value` for the rest.
+fn arguments<K, V>(pairs: impl IntoIterator<Item = (K, V)>) -> Vec<String>
 where
     K: AsRef<str>,
     V: AsRef<str>,
@@ -101,10 +86,7 @@ where
             _ => args.push(format!("--{key}={value}")),
         }
     }
-    let matches = command::bare("specgen", Scope::Options)
-        .try_get_matches_from(args)
-        .map_err(|e| one_line(&e))?;
-    request::table(&matches)
+    args
 }
 
 /// The value of one number flag of `scope` (`eval`'s `alpha`, say) given as
@@ -132,13 +114,12 @@ pub fn number(scope: Scope, key: &str, value: Option<&str>) -> Result<f64, Strin
         .filter(|f| f.kind == Kind::Number && f.default.is_some())
         .unwrap_or_else(|| panic!("--{key} is not a number flag with a default"));
     let args: Vec<String> = value.map(|v| format!("--{key}={v}")).into_iter().collect();
-    let matches = command::single(flag)
-        .try_get_matches_from(args)
-        .map_err(|e| one_line(&e))?;
-    Ok(*matches
-        .get_one::<f64>(key)
-        .expect("a number flag's parser gives an f64"))
+    let given = pairs::read(vec![flag], &args)?;
+    let raw = given.raw(key).expect("a number flag with a default");
+    Ok(raw
+        .parse()
+        .expect("a number flag's parser admits only numbers"))
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "command-line"))]
 mod tests;

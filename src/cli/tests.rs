@@ -299,11 +299,11 @@ fn help_and_version_stop_before_any_work() {
 #[test]
 fn words_split_on_space_and_keep_quoted_names() {
     assert_eq!(
-        request::split_words(" -n 8  --material 'fused quartz' --x \"\"").unwrap(),
+        command_line::split_words(" -n 8  --material 'fused quartz' --x \"\"").unwrap(),
         ["-n", "8", "--material", "fused quartz", "--x", ""]
     );
-    assert_eq!(request::split_words("-n 'open"), None);
-    assert!(request::split_words("   ").unwrap().is_empty());
+    assert_eq!(command_line::split_words("-n 'open"), None);
+    assert!(command_line::split_words("   ").unwrap().is_empty());
 }
 
 #[test]
@@ -324,5 +324,215 @@ fn a_number_flag_alone_reads_and_refuses_as_the_command_line() {
             refused(&["eval", "--taa", &format!("--{key}"), value]),
             "--{key} {value}"
         );
+    }
+}
+
+/// The table an options object's arguments ask for, read by clap as the
+/// command line reads them: what the options parser must equal.
+fn by_clap(args: &[String]) -> Result<TableRequest, String> {
+    let matches = command::bare("specgen", Scope::Options)
+        .try_get_matches_from(args)
+        .map_err(|e| message::one_line(&e))?;
+    request::table(&matches)
+}
+
+/// Keys worth trying: every key and alias of an options object, and names
+/// that are not (near misses, other scopes' flags, a key with `=` or a space).
+fn trial_keys() -> Vec<String> {
+    let mut keys: Vec<String> = flags(Scope::Options)
+        .flat_map(|f| std::iter::once(f.key).chain(f.alias))
+        .map(String::from)
+        .collect();
+    keys.extend(
+        [
+            "",
+            "bogus",
+            "output",
+            "data",
+            "layout",
+            "list-materials",
+            "help",
+            "version",
+            "-n",
+            "a b",
+            "snipet",
+            "sample",
+            "colour",
+            "primarie",
+            "n=4",
+            "snippet=x",
+            "mode=",
+            "é",
+            "N",
+            "taa",
+            "cmf\n",
+            "debu",
+            "whit",
+        ]
+        .map(String::from),
+    );
+    keys
+}
+
+/// Values worth trying: every name a flag of an options object takes, its
+/// defaults, and bounds, non-numbers, control characters and long text.
+fn trial_values() -> Vec<String> {
+    let mut values: Vec<String> = flags(Scope::Options)
+        .flat_map(|f| {
+            f.choices()
+                .unwrap_or_default()
+                .into_iter()
+                .chain(f.default.map(String::from))
+        })
+        .collect();
+    values.extend(
+        [
+            "",
+            "true",
+            "false",
+            "1",
+            "0",
+            "yes",
+            "2",
+            "3",
+            "8",
+            "1025",
+            "-1",
+            "4\n5",
+            "a\u{7}b",
+            " 8",
+            "8 ",
+            "1e-20",
+            "380",
+            "700",
+            "1e5",
+            "nan",
+            "inf",
+            "-inf",
+            "0.5",
+            "bk7",
+            "FUSED QUARTZ",
+            "fused quartz",
+            "rec709",
+            "p3",
+            "0.68,0.32,0.265,0.69,0.15,0.06",
+            "0.3127,0.329",
+            "0,0,0,0,0,0",
+            "1,2",
+            "x=y",
+            "--n",
+            "-",
+            "é",
+            "é\u{301}",
+        ]
+        .map(String::from),
+    );
+    values.push("x".repeat(100));
+    values.sort();
+    values.dedup();
+    values
+}
+
+#[test]
+fn the_options_parser_reads_and_refuses_every_pair_as_clap() {
+    let (keys, values) = (trial_keys(), trial_values());
+    let mut cases = 0;
+    for key in &keys {
+        for value in &values {
+            let args = arguments([(key, value)]);
+            assert_eq!(options([(key, value)]), by_clap(&args), "{args:?}");
+            cases += 1;
+        }
+    }
+    // Two to five pairs at a time, drawn by a fixed linear congruential
+    // sequence; with the pairs that conflict or need another spelt out.
+    let mut state: u64 = 0x5eed;
+    let mut next = |n: usize| {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 33) as usize % n
+    };
+    let mut sets: Vec<Vec<(String, String)>> = (0..4000)
+        .map(|_| {
+            let len = 2 + next(4);
+            (0..len)
+                .map(|_| {
+                    (
+                        keys[next(keys.len())].clone(),
+                        values[next(values.len())].clone(),
+                    )
+                })
+                .collect()
+        })
+        .collect();
+    let primaries = "0.68,0.32,0.265,0.69,0.15,0.06";
+    for set in [
+        &[("primaries", primaries), ("colour-space", "srgb")][..],
+        &[("colour-space", "srgb"), ("primaries", primaries)],
+        &[("colour-space", "x"), ("primaries", primaries)],
+        &[("white", "0.3127,0.329")],
+        &[("white", "0.3127,0.329"), ("colour-space", "srgb")],
+        &[
+            ("white", "0.3127,0.329"),
+            ("primaries", primaries),
+            ("colour-space", "p3"),
+        ],
+        &[
+            ("primaries", primaries),
+            ("colour-space", "srgb"),
+            ("primaries", primaries),
+        ],
+        &[
+            ("white", "0.3,0.3"),
+            ("primaries", primaries),
+            ("white", "0.3127,0.329"),
+        ],
+        &[
+            ("lut", "1"),
+            ("cmf", "cie1964"),
+            ("analytic", ""),
+            ("lut", "true"),
+        ],
+        &[("n", "8"), ("samples", "6"), ("n", "x"), ("bogus", "1")],
+    ] {
+        sets.push(
+            set.iter()
+                .map(|&(k, v)| (k.to_string(), v.to_string()))
+                .collect(),
+        );
+    }
+    for set in &sets {
+        let args = arguments(set.iter().map(|(k, v)| (k, v)));
+        assert_eq!(
+            options(set.iter().map(|(k, v)| (k, v))),
+            by_clap(&args),
+            "{args:?}"
+        );
+        cases += 1;
+    }
+    assert!(cases > 5000, "{cases} cases");
+}
+
+#[test]
+fn a_number_alone_reads_and_refuses_as_clap() {
+    for key in ["alpha", "gamma", "phase", "ior-jitter"] {
+        let flag = flag(Scope::Eval, key).unwrap();
+        for value in trial_values()
+            .iter()
+            .map(String::as_str)
+            .chain(["0.25", "0.99", "1e0"])
+        {
+            let by_clap = command::single(flag)
+                .try_get_matches_from([format!("--{key}={value}")])
+                .map(|m| m.get_one::<String>(key).unwrap().clone())
+                .map_err(|e| message::one_line(&e));
+            let by_clap = by_clap.map(|v| v.parse::<f64>().unwrap());
+            assert_eq!(
+                number(Scope::Eval, key, Some(value)),
+                by_clap,
+                "--{key}={value}"
+            );
+        }
     }
 }

@@ -1,13 +1,60 @@
 //! The value parsers of the command line, with its wording: `Err` is what
-//! follows "invalid value 'V' for 'FLAG': ".
+//! follows "invalid value 'V' for 'FLAG': ". Each flag's [`Value`] says how
+//! its value is read; the typed functions below turn a value it admitted into
+//! what the configuration holds. Nothing here needs clap: the options parser
+//! ([`super::pairs`]) and the command line's (`command.rs`) both read them.
 
 use crate::Choice;
 use crate::colour::working_space::ColourSpace;
 use crate::config::{MAX_FRAMES, MAX_SAMPLES, MAX_WAVELENGTH_NM, MIN_SAMPLES, MIN_WAVELENGTH_NM};
-use crate::judge::preview::MAX_SPREAD_PX;
 use crate::optics::materials::Material;
-use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser, ValueParser};
-use std::ffi::OsStr;
+
+/// How a flag's value is read.
+#[derive(Debug, Clone, Copy)]
+pub(super) enum Value {
+    /// Exactly one of these names; a refusal lists them.
+    Names(fn() -> Vec<&'static str>),
+    /// Whatever `check` admits; its `Err` is the refusal's reason. `names`
+    /// (aliases and any case aside) are what a control offers; `--help`
+    /// leaves them to the flag's text (the catalogue is long;
+    /// `--list-materials` prints it).
+    Checked {
+        check: fn(&str) -> Result<(), String>,
+        names: Option<fn() -> Vec<&'static str>>,
+    },
+    /// A path to write.
+    File,
+    /// Any text, read later by its own parser (`preview --compare`).
+    Text,
+}
+
+impl Value {
+    /// Checked by `check`, offering no names.
+    pub(super) const fn checked(check: fn(&str) -> Result<(), String>) -> Value {
+        Value::Checked { check, names: None }
+    }
+
+    /// The names a control offers, if the value is one of a list.
+    pub(super) fn names(self) -> Option<Vec<&'static str>> {
+        match self {
+            Value::Names(names)
+            | Value::Checked {
+                names: Some(names), ..
+            } => Some(names()),
+            Value::Checked { names: None, .. } | Value::File | Value::Text => None,
+        }
+    }
+}
+
+/// The names of `T`, for [`Value::Names`].
+pub(super) fn names<T: Choice>() -> Vec<&'static str> {
+    T::ALL.iter().map(|&v| v.name()).collect()
+}
+
+/// The value of `T` spelt `s`, which a [`Value::Names`] of `T` admitted.
+pub(super) fn named<T: Choice>(s: &str) -> T {
+    T::from_name(s).expect("the parser admitted only known names")
+}
 
 /// `--n`: an integer from [`MIN_SAMPLES`] to [`MAX_SAMPLES`].
 pub(super) fn count(s: &str) -> Result<usize, String> {
@@ -40,17 +87,10 @@ pub(super) fn material(s: &str) -> Result<&'static Material, String> {
 }
 
 /// [`material`], offering the catalogue's names to a control.
-pub(super) fn catalogued() -> ValueParser {
-    ValueParser::new(Lookup {
-        parse: material,
-        names: material_names,
-    })
-}
-
-/// `--output`: a path.
-pub(super) fn file() -> ValueParser {
-    clap::value_parser!(std::path::PathBuf)
-}
+pub(super) const CATALOGUED: Value = Value::Checked {
+    check: |s| material(s).map(drop),
+    names: Some(material_names),
+};
 
 /// `--min`, `--max`: nanometres from [`MIN_WAVELENGTH_NM`] to [`MAX_WAVELENGTH_NM`].
 pub(super) fn wavelength(s: &str) -> Result<f64, String> {
@@ -81,7 +121,9 @@ pub(super) fn space_names() -> String {
 }
 
 /// `--spread`: pixels from 0 to the preview's largest spread.
+#[cfg(feature = "judge")]
 pub(super) fn spread(s: &str) -> Result<f64, String> {
+    use crate::judge::preview::MAX_SPREAD_PX;
     match s.parse::<f64>() {
         Ok(v) if (0.0..=MAX_SPREAD_PX).contains(&v) => Ok(v),
         _ => Err(format!(
@@ -149,18 +191,21 @@ fn numbers(s: &str, count: usize, what: &str) -> Result<Vec<f64>, String> {
 }
 
 /// `preview --size`: WIDTHxHEIGHT within the preview's sides.
+#[cfg(feature = "judge")]
 pub(super) fn preview_size(s: &str) -> Result<(usize, usize), String> {
     use crate::judge::preview::{MAX_SIDE, MIN_SIDE};
     sides(s, MIN_SIDE, MAX_SIDE)
 }
 
 /// `plot --size`: WIDTHxHEIGHT within the figure's sides.
+#[cfg(feature = "judge")]
 pub(super) fn plot_size(s: &str) -> Result<(u32, u32), String> {
     use crate::judge::plot::{MAX_SIDE, MIN_SIDE};
     let (w, h) = sides(s, MIN_SIDE as usize, MAX_SIDE as usize)?;
     Ok((w as u32, h as u32))
 }
 
+#[cfg(feature = "judge")]
 fn sides(s: &str, min: usize, max: usize) -> Result<(usize, usize), String> {
     let side = |v: &str| v.parse::<usize>().ok().filter(|v| (min..=max).contains(v));
     s.split_once(['x', 'X'])
@@ -168,51 +213,12 @@ fn sides(s: &str, min: usize, max: usize) -> Result<(usize, usize), String> {
         .ok_or_else(|| format!("expected WIDTHxHEIGHT, each an integer from {min} to {max}"))
 }
 
-/// A parser accepting exactly the names of `T`.
-pub(super) fn named<T>() -> impl TypedValueParser<Value = T>
-where
-    T: Choice + Send + Sync,
-{
-    PossibleValuesParser::new(T::ALL.iter().map(|&v| v.name()))
-        .map(|s| T::from_name(&s).expect("the parser admitted only known names"))
-}
-
-/// A parser that looks a value up with `parse` (which may accept aliases or
-/// any case) and offers `names` as hidden possible values: the choices a
-/// control shows, which `--help` leaves to the flag's own text (the
-/// catalogue is long; `--list-materials` prints it).
-#[derive(Clone)]
-pub(super) struct Lookup<T> {
-    pub parse: fn(&str) -> Result<T, String>,
-    pub names: fn() -> Vec<&'static str>,
-}
-
-impl<T: Clone + Send + Sync + 'static> TypedValueParser for Lookup<T> {
-    type Value = T;
-
-    fn parse_ref(
-        &self,
-        cmd: &clap::Command,
-        arg: Option<&clap::Arg>,
-        value: &OsStr,
-    ) -> Result<T, clap::Error> {
-        self.parse.parse_ref(cmd, arg, value)
-    }
-
-    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = PossibleValue> + '_>> {
-        let names = (self.names)().into_iter();
-        Some(Box::new(
-            names.map(|name| PossibleValue::new(name).hide(true)),
-        ))
-    }
-}
-
-/// The catalogue's names, for [`Lookup`].
+/// The catalogue's names, for a control.
 fn material_names() -> Vec<&'static str> {
     Material::all().iter().map(|m| m.name).collect()
 }
 
-/// The named working spaces, for [`Lookup`].
+/// The named working spaces, for a control.
 pub(super) fn space_list() -> Vec<&'static str> {
     ColourSpace::NAMED.iter().map(|s| s.name()).collect()
 }

@@ -5,7 +5,7 @@
 //! the fuzz targets' words and the flag tables of docs/cli.md are all read
 //! from this table.
 
-use super::values::{self, Lookup, named};
+use super::values::{self, Value, names};
 use crate::Choice;
 use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
@@ -13,13 +13,11 @@ use crate::config::ReferenceLine;
 use crate::emit::Format;
 use crate::emit::buffer::Layout;
 use crate::interleave::Pattern;
-use crate::judge::preview::SceneKind;
-use crate::judge::scene::SceneSet;
-use crate::judge::taa::Rectify;
+#[cfg(feature = "judge")]
+use crate::judge::{preview::SceneKind, scene::SceneSet, taa::Rectify};
 use crate::methods::MethodKind;
 use crate::optics::dispersion::DispersionModel;
 use crate::sampling::Mode;
-use clap::builder::ValueParser;
 
 /// Where a flag is read.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -133,8 +131,9 @@ pub struct Flag {
     pub only: Option<Only>,
     /// Where docs/ explains it: a file and an anchor (`cli.md#choosing-a-mode`).
     pub doc: &'static str,
-    /// The value parser (none for a switch).
-    pub(super) parser: Option<fn() -> ValueParser>,
+    /// How its value is read (none for a switch; none for the judge's own
+    /// flags in a build without the judge, where nothing reads them).
+    pub(super) parser: Option<Value>,
     /// A flag it cannot be given with.
     pub(super) conflicts_with: Option<&'static str>,
     /// A flag it needs.
@@ -149,9 +148,8 @@ impl Flag {
 
     /// The names a [`Kind::Choice`] takes, as `--help` and a control list them.
     pub fn choices(&self) -> Option<Vec<String>> {
-        let parser = (self.parser?)();
-        let values = parser.possible_values()?;
-        Some(values.map(|v| v.get_name().to_string()).collect())
+        let names = self.parser?.names()?;
+        Some(names.into_iter().map(String::from).collect())
     }
 
     /// Whether the method `method` reads it.
@@ -214,7 +212,7 @@ pub static FLAGS: &[Flag] = &[
         default: Some("4"),
         label: "N",
         help: "Number of wavelength samples N (an integer from 3 to 1024; fraunhofer takes 3 or 4).",
-        parser: Some(|| ValueParser::new(values::count)),
+        parser: Some(Value::checked(|s| values::count(s).map(drop))),
         ..BASE
     },
     Flag {
@@ -228,7 +226,7 @@ pub static FLAGS: &[Flag] = &[
                --help).",
         only: DIAGONAL_PLACEMENT,
         doc: "cli.md#choosing-a-mode",
-        parser: Some(|| ValueParser::new(named::<Mode>())),
+        parser: Some(Value::Names(names::<Mode>)),
         ..BASE
     },
     Flag {
@@ -241,7 +239,7 @@ pub static FLAGS: &[Flag] = &[
         help: "Shortest wavelength in nm (gaussian and linear).",
         only: DIAGONAL_PLACEMENT,
         doc: "cli.md#choosing-a-mode",
-        parser: Some(|| ValueParser::new(values::wavelength)),
+        parser: Some(Value::checked(|s| values::wavelength(s).map(drop))),
         ..BASE
     },
     Flag {
@@ -254,7 +252,7 @@ pub static FLAGS: &[Flag] = &[
         help: "Longest wavelength in nm (gaussian and linear).",
         only: DIAGONAL_PLACEMENT,
         doc: "cli.md#choosing-a-mode",
-        parser: Some(|| ValueParser::new(values::wavelength)),
+        parser: Some(Value::checked(|s| values::wavelength(s).map(drop))),
         ..BASE
     },
     Flag {
@@ -266,7 +264,7 @@ pub static FLAGS: &[Flag] = &[
         label: "IOR model",
         help: "IOR offset model: cauchy (n = A + B/λ², closest to real glass) or linear \
                (n = A + Bλ).",
-        parser: Some(|| ValueParser::new(named::<DispersionModel>())),
+        parser: Some(Value::Names(names::<DispersionModel>)),
         ..BASE
     },
     Flag {
@@ -279,7 +277,7 @@ pub static FLAGS: &[Flag] = &[
                5 nm, 380-780 nm), or the CIE's 1 nm tables cie1931 (the default for --method \
                spectral: sRGB and the evaluation are defined on it), cie1964 (10°), cie2015-2 \
                and cie2015-10 (CIE 170-2 cone-fundamental observers).",
-        parser: Some(|| ValueParser::new(named::<Cmf>())),
+        parser: Some(Value::Names(names::<Cmf>)),
         ..BASE
     },
     Flag {
@@ -311,7 +309,7 @@ pub static FLAGS: &[Flag] = &[
                method, --basis and --frames to the spectral method; the other method refuses \
                them.",
         doc: "spectral.md",
-        parser: Some(|| ValueParser::new(named::<MethodKind>())),
+        parser: Some(Value::Names(names::<MethodKind>)),
         ..BASE
     },
     Flag {
@@ -322,7 +320,7 @@ pub static FLAGS: &[Flag] = &[
         help: "Take the offsets from a catalogued material's measured dispersion instead of \
                --dispersion (case-insensitive; see --list-materials).",
         doc: "cli.md#reference-lines-and-materials",
-        parser: Some(values::catalogued),
+        parser: Some(values::CATALOGUED),
         ..BASE
     },
     Flag {
@@ -340,7 +338,7 @@ pub static FLAGS: &[Flag] = &[
             otherwise: "the diagonal method reads no colour as a spectrum",
         }),
         doc: "spectral.md#the-spectral-method---method-spectral",
-        parser: Some(|| ValueParser::new(named::<Basis>())),
+        parser: Some(Value::Names(names::<Basis>)),
         ..BASE
     },
     Flag {
@@ -354,11 +352,9 @@ pub static FLAGS: &[Flag] = &[
                spaces take D65 content through a Bradford adaptation. See \
                docs/colour-spaces.md for which engine renders in which.",
         doc: "colour-spaces.md#picking-the-flag",
-        parser: Some(|| {
-            ValueParser::new(Lookup {
-                parse: values::colour_space,
-                names: values::space_list,
-            })
+        parser: Some(Value::Checked {
+            check: |s| values::colour_space(s).map(drop),
+            names: Some(values::space_list),
         }),
         conflicts_with: Some("primaries"),
         ..BASE
@@ -371,7 +367,7 @@ pub static FLAGS: &[Flag] = &[
         help: "A custom working space instead of --colour-space: the red, green and blue \
                primaries as CIE 1931 xy chromaticities, xr,yr,xg,yg,xb,yb.",
         doc: "colour-spaces.md#picking-the-flag",
-        parser: Some(|| ValueParser::new(values::primaries)),
+        parser: Some(Value::checked(|s| values::primaries(s).map(drop))),
         ..BASE
     },
     Flag {
@@ -382,7 +378,7 @@ pub static FLAGS: &[Flag] = &[
         help: "The white point of --primaries, x,y (default D65, 0.3127,0.3290); a white other \
                than D65 takes D65 content through a Bradford adaptation.",
         doc: "colour-spaces.md#picking-the-flag",
-        parser: Some(|| ValueParser::new(values::white)),
+        parser: Some(Value::checked(|s| values::white(s).map(drop))),
         requires: Some("primaries"),
         ..BASE
     },
@@ -401,7 +397,7 @@ pub static FLAGS: &[Flag] = &[
                         average away",
         }),
         doc: "spectral.md#temporal-sample-sets---frames-m",
-        parser: Some(|| ValueParser::new(values::frames)),
+        parser: Some(Value::checked(|s| values::frames(s).map(drop))),
         ..BASE
     },
     Flag {
@@ -426,7 +422,7 @@ pub static FLAGS: &[Flag] = &[
                486.1, C 656.3; the reference tool's) or d (helium 587.56 nm with F 486.13, C \
                656.27; glTF KHR_materials_dispersion's).",
         doc: "cli.md#reference-lines-and-materials",
-        parser: Some(|| ValueParser::new(named::<ReferenceLine>())),
+        parser: Some(Value::Names(names::<ReferenceLine>)),
         ..BASE
     },
     // The table's own.
@@ -455,7 +451,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: TABLE_OUTPUT,
         doc: "shaders.md",
-        parser: Some(|| ValueParser::new(named::<Format>())),
+        parser: Some(Value::Names(names::<Format>)),
         ..BASE
     },
     Flag {
@@ -469,7 +465,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: &[Scope::Table],
         doc: "cli.md#output--o",
-        parser: Some(values::file),
+        parser: Some(Value::File),
         ..BASE
     },
     Flag {
@@ -507,7 +503,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: &[Scope::Table],
         doc: "shaders.md#the-buffer-form---layout-buffer",
-        parser: Some(|| ValueParser::new(named::<Layout>())),
+        parser: Some(Value::Names(names::<Layout>)),
         ..BASE
     },
     Flag {
@@ -521,7 +517,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: &[Scope::Table],
         doc: "shaders.md#the-buffer-form---layout-buffer",
-        parser: Some(values::file),
+        parser: Some(Value::File),
         ..BASE
     },
     // specgen eval.
@@ -536,7 +532,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#specgen-eval",
-        parser: Some(|| ValueParser::new(named::<ReportFormat>())),
+        parser: Some(Value::Names(names::<ReportFormat>)),
         ..BASE
     },
     Flag {
@@ -549,7 +545,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval, Scope::Preview],
         doc: "eval.md#the-judging-scene",
-        parser: Some(values::catalogued),
+        parser: Some(values::CATALOGUED),
         ..BASE
     },
     Flag {
@@ -565,7 +561,8 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#the-judging-scene",
-        parser: Some(|| ValueParser::new(named::<SceneSet>())),
+        #[cfg(feature = "judge")]
+        parser: Some(Value::Names(names::<SceneSet>)),
         ..BASE
     },
     Flag {
@@ -578,7 +575,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#the-judging-scene",
-        parser: Some(|| ValueParser::new(values::patch)),
+        parser: Some(Value::checked(|s| values::patch(s).map(drop))),
         ..BASE
     },
     Flag {
@@ -593,7 +590,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#the-judging-scene",
-        parser: Some(|| ValueParser::new(values::phase)),
+        parser: Some(Value::checked(|s| values::phase(s).map(drop))),
         ..BASE
     },
     Flag {
@@ -619,7 +616,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
-        parser: Some(|| ValueParser::new(values::alpha)),
+        parser: Some(Value::checked(|s| values::alpha(s).map(drop))),
         requires: Some("taa"),
         ..BASE
     },
@@ -636,7 +633,8 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
-        parser: Some(|| ValueParser::new(named::<Rectify>())),
+        #[cfg(feature = "judge")]
+        parser: Some(Value::Names(names::<Rectify>)),
         requires: Some("taa"),
         ..BASE
     },
@@ -651,7 +649,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
-        parser: Some(|| ValueParser::new(values::gamma)),
+        parser: Some(Value::checked(|s| values::gamma(s).map(drop))),
         requires: Some("taa"),
         ..BASE
     },
@@ -678,7 +676,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
-        parser: Some(|| ValueParser::new(values::ior_jitter)),
+        parser: Some(Value::checked(|s| values::ior_jitter(s).map(drop))),
         requires: Some("taa"),
         ..BASE
     },
@@ -695,7 +693,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
-        parser: Some(|| ValueParser::new(named::<Pattern>())),
+        parser: Some(Value::Names(names::<Pattern>)),
         requires: Some("taa"),
         ..BASE
     },
@@ -709,7 +707,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "cli.md#output--o",
-        parser: Some(values::file),
+        parser: Some(Value::File),
         ..BASE
     },
     // specgen plot.
@@ -723,7 +721,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Plot],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
-        parser: Some(values::file),
+        parser: Some(Value::File),
         ..BASE
     },
     Flag {
@@ -736,7 +734,8 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Plot],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
-        parser: Some(|| ValueParser::new(values::plot_size)),
+        #[cfg(feature = "judge")]
+        parser: Some(Value::checked(|s| values::plot_size(s).map(drop))),
         ..BASE
     },
     // specgen preview.
@@ -750,7 +749,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Preview],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
-        parser: Some(values::file),
+        parser: Some(Value::File),
         ..BASE
     },
     Flag {
@@ -765,7 +764,8 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Preview],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
-        parser: Some(|| ValueParser::new(values::spread)),
+        #[cfg(feature = "judge")]
+        parser: Some(Value::checked(|s| values::spread(s).map(drop))),
         ..BASE
     },
     Flag {
@@ -779,7 +779,8 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Preview],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
-        parser: Some(|| ValueParser::new(values::preview_size)),
+        #[cfg(feature = "judge")]
+        parser: Some(Value::checked(|s| values::preview_size(s).map(drop))),
         ..BASE
     },
     Flag {
@@ -793,7 +794,8 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Preview],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
-        parser: Some(|| ValueParser::new(named::<SceneKind>())),
+        #[cfg(feature = "judge")]
+        parser: Some(Value::Names(names::<SceneKind>)),
         ..BASE
     },
     Flag {
@@ -806,7 +808,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Preview],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
-        parser: Some(|| ValueParser::new(clap::builder::StringValueParser::new())),
+        parser: Some(Value::Text),
         ..BASE
     },
 ];

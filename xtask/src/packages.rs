@@ -5,7 +5,7 @@
 //! The example page and the browser tests are served from `packages/` itself,
 //! so that the pages import the very files a user installs.
 
-use crate::site::{self, BuildError, Tools};
+use crate::site::{self, BuildError, Tools, Wasm};
 use std::path::PathBuf;
 use std::process::Command;
 use std::sync::Mutex;
@@ -22,8 +22,17 @@ pub fn dir() -> PathBuf {
     site::root().join("packages")
 }
 
+/// The crates behind the `specgen` package's entries: `specgen` (tables)
+/// and `specgen/judge` (the judging helpers), each its own WebAssembly
+/// module, so that a page loads the judge only when it imports it.
+pub const JS_CRATES: [&str; 2] = ["specgen-js", "specgen-judge-js"];
+
+/// The Cargo profile the package's WebAssembly is built with (Cargo.toml).
+pub const JS_PROFILE: &str = "wasm-release";
+
 /// Build the `specgen` package's WebAssembly and bindings into
-/// `packages/specgen/wasm/`; returns the package's folder. Once per process:
+/// `packages/specgen/wasm/` ([`JS_CRATES`], each compiled for size and
+/// through `wasm-opt`); returns the package's folder. Once per process:
 /// tests running at once share one build instead of rewriting the files
 /// another is loading.
 pub fn build_js(tools: Tools) -> Result<PathBuf, BuildError> {
@@ -32,7 +41,18 @@ pub fn build_js(tools: Tools) -> Result<PathBuf, BuildError> {
     let package = dir().join("specgen");
     if !*built {
         site::ensure_tools(tools)?;
-        site::bindgen("specgen-js", &package.join("wasm"), true)?;
+        site::ensure_wasm_opt()?;
+        // One cargo invocation each: built together, Cargo would unify the
+        // library's features and give the tables the judge.
+        for krate in JS_CRATES {
+            let wasm = Wasm {
+                package: krate,
+                profile: JS_PROFILE,
+                optimise: true,
+                typescript: true,
+            };
+            site::bindgen(wasm, &package.join("wasm"))?;
+        }
         *built = true;
     }
     Ok(package)

@@ -145,7 +145,13 @@ pub fn build(tools: Tools) -> Result<PathBuf, BuildError> {
     ensure_tools(tools)?;
     let root = root();
     let dist = dist();
-    bindgen("specgen-web", &dist, false)?;
+    let wasm = Wasm {
+        package: "specgen-web",
+        profile: "release",
+        optimise: false,
+        typescript: false,
+    };
+    bindgen(wasm, &dist)?;
     let statics = root.join("web").join("static");
     let entries = std::fs::read_dir(&statics)
         .map_err(|e| BuildError::Failed(format!("cannot read {}: {e}", statics.display())))?;
@@ -165,17 +171,31 @@ pub fn build(tools: Tools) -> Result<PathBuf, BuildError> {
     Ok(dist)
 }
 
-/// Compile `package`'s library for [`TARGET`] (release) and write its
-/// `--target web` bindings into `out` (with `.d.ts` files if `typescript`).
-pub fn bindgen(package: &str, out: &Path, typescript: bool) -> Result<(), BuildError> {
+/// How [`bindgen`] builds a crate's WebAssembly.
+#[derive(Debug, Clone, Copy)]
+pub struct Wasm<'a> {
+    /// The crate.
+    pub package: &'a str,
+    /// The Cargo profile.
+    pub profile: &'a str,
+    /// Whether `wasm-opt -Oz` shrinks the compiler's output ([`optimise`]).
+    pub optimise: bool,
+    /// Whether wasm-bindgen writes `.d.ts` files.
+    pub typescript: bool,
+}
+
+/// Compile `wasm.package`'s library for [`TARGET`] and write its `--target
+/// web` bindings into `out`; returns the `.wasm` written.
+pub fn bindgen(wasm: Wasm, out: &Path) -> Result<PathBuf, BuildError> {
     let root = root();
     run(cargo().current_dir(&root).args([
         "build",
         "--quiet",
         "--locked",
-        "--release",
+        "--profile",
+        wasm.profile,
         "--package",
-        package,
+        wasm.package,
         "--lib",
         "--target",
         TARGET,
@@ -183,21 +203,75 @@ pub fn bindgen(package: &str, out: &Path, typescript: bool) -> Result<(), BuildE
     let target_dir = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
-    let wasm = target_dir
+    let name = wasm.package.replace('-', "_");
+    let built = target_dir
         .join(TARGET)
-        .join("release")
-        .join(format!("{}.wasm", package.replace('-', "_")));
+        .join(wasm.profile)
+        .join(format!("{name}.wasm"));
+    let input = if wasm.optimise {
+        // Beside the compiler's output, under the same name: wasm-bindgen
+        // names its files after its input.
+        let optimised = built
+            .with_file_name("wasm-opt")
+            .join(format!("{name}.wasm"));
+        std::fs::create_dir_all(optimised.parent().expect("a file has a folder"))
+            .map_err(|e| BuildError::Failed(format!("cannot create a folder for {name}: {e}")))?;
+        optimise(&built, &optimised)?;
+        optimised
+    } else {
+        built
+    };
     std::fs::create_dir_all(out)
         .map_err(|e| BuildError::Failed(format!("cannot create {}: {e}", out.display())))?;
     let mut command = Command::new("wasm-bindgen");
     command
-        .arg(&wasm)
+        .arg(&input)
         .args(["--target", "web", "--out-dir"])
         .arg(out);
-    if !typescript {
+    if !wasm.typescript {
         command.arg("--no-typescript");
     }
-    run(&mut command)
+    run(&mut command)?;
+    Ok(out.join(format!("{name}_bg.wasm")))
+}
+
+/// The installed `wasm-opt`'s version line (binaryen's), if it runs.
+pub fn installed_wasm_opt() -> Option<String> {
+    let out = Command::new("wasm-opt").arg("--version").output().ok()?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    out.status.success().then(|| text.trim().to_string())
+}
+
+/// Check that `wasm-opt` runs: a system package, not installed here.
+pub fn ensure_wasm_opt() -> Result<(), BuildError> {
+    match installed_wasm_opt() {
+        Some(_) => Ok(()),
+        None => Err(BuildError::Missing(
+            "wasm-opt is not installed (binaryen; Debian: apt-get install binaryen)".into(),
+        )),
+    }
+}
+
+/// `wasm-opt -Oz` from `input` to `output`, which takes a tenth off what
+/// the compiler's size optimisation leaves (docs/engines.md). It runs before
+/// wasm-bindgen: Debian's binaryen 108 rewrites the export of the externref
+/// table that wasm-bindgen adds onto the function table, which no browser
+/// loads. The features named are those rustc turns on for [`TARGET`] (since
+/// 1.82).
+pub fn optimise(input: &Path, output: &Path) -> Result<(), BuildError> {
+    run(Command::new("wasm-opt")
+        .arg("-Oz")
+        .args([
+            "--enable-bulk-memory",
+            "--enable-nontrapping-float-to-int",
+            "--enable-sign-ext",
+            "--enable-mutable-globals",
+            "--enable-reference-types",
+            "--enable-multivalue",
+        ])
+        .arg(input)
+        .arg("-o")
+        .arg(output))
 }
 
 fn copy_files(
@@ -214,6 +288,16 @@ fn copy_files(
         }
     }
     Ok(())
+}
+
+/// The length of `bytes` gzipped at the best compression (`gzip -9`), as a
+/// server sends a file.
+pub fn gzipped_len(bytes: &[u8]) -> usize {
+    use flate2::{Compression, write::GzEncoder};
+    use std::io::Write;
+    let mut encoder = GzEncoder::new(Vec::new(), Compression::best());
+    encoder.write_all(bytes).expect("writing to memory");
+    encoder.finish().expect("writing to memory").len()
 }
 
 /// Extensions of the files that get a gzip copy.

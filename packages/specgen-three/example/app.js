@@ -3,7 +3,8 @@
 // on demand, the ΔE of each half against a dense (1 matrix per nm) render.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { generate, patches } from 'specgen';
+import { generate } from 'specgen';
+import { patches } from 'specgen/judge';
 import { DENSE, columns, render, score, setFrame, setTable } from './measure.js';
 import { buildScene } from './scene.js';
 

@@ -7,7 +7,8 @@
 // render, each configuration timed in turn in the same rounds, as a ratio to
 // stock three.js. Results go to #status as JSON.
 import * as THREE from 'three';
-import { deltaE2000, generate, patches } from 'specgen';
+import { generate } from 'specgen';
+import { deltaE2000, patches } from 'specgen/judge';
 import { applySpecgen, specgenOf } from '../index.js';
 import { DISPERSIONS, IORS, buildScene } from './scene.js';
 
