@@ -265,9 +265,9 @@ fn judging_helpers_are_the_librarys() {
     }
 }
 
-/// The most the default entry's WebAssembly may weigh gzipped (`gzip -9`):
-/// what a page that only wants a table downloads. Measured 210,967 bytes
-/// (docs/engines.md).
+/// The most the default entry's WebAssembly may weigh gzipped (level 9):
+/// what a page that only wants a table downloads. Measured 211,829 bytes
+/// with `gzip -9`, 213,063 with flate2's level 9 (docs/engines.md).
 const DEFAULT_ENTRY_GZIP_BYTES: usize = 250_000;
 
 /// The default entry is the tables alone: its module binds no judging

@@ -216,7 +216,12 @@ pub fn bindgen(wasm: Wasm, out: &Path) -> Result<PathBuf, BuildError> {
             .join(format!("{name}.wasm"));
         std::fs::create_dir_all(optimised.parent().expect("a file has a folder"))
             .map_err(|e| BuildError::Failed(format!("cannot create a folder for {name}: {e}")))?;
-        optimise(&built, &optimised)?;
+        // Once per build of the crate: the tests that need the package each
+        // ask for it.
+        let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+        if modified(&optimised).is_none_or(|o| modified(&built).is_none_or(|b| o < b)) {
+            optimise(&built, &optimised)?;
+        }
         optimised
     } else {
         built
@@ -290,8 +295,8 @@ fn copy_files(
     Ok(())
 }
 
-/// The length of `bytes` gzipped at the best compression (`gzip -9`), as a
-/// server sends a file.
+/// The length of `bytes` gzipped at the best compression (level 9, as the
+/// site's `.gz` copies; a few bytes off `gzip -9`'s), as a server sends a file.
 pub fn gzipped_len(bytes: &[u8]) -> usize {
     use flate2::{Compression, write::GzEncoder};
     use std::io::Write;
