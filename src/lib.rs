@@ -75,7 +75,8 @@
 //! - [`interleave`]: which frame's set each pixel shows under an engine's TAA,
 //! - `src/emit/`: output formats and shader languages,
 //! - `src/judge/` (feature `judge`): colour difference, `eval`, `preview`, `plot`,
-//! - `src/cli/` (feature `cli`): every flag of the command line, its parser and messages.
+//! - `src/cli/` (features `cli`, `command-line`): every flag of the command line, its
+//!   parsers and messages.
 //!
 //! The tuning knobs behind the spectral method's defaults (strata, frame order,
 //! fitted placements), for the examples that fit them, are in the hidden module
@@ -85,11 +86,13 @@
 //! - `judge`: scoring and pictures (the `judge` module); pulls in palette, plotters, png
 //!   and the DejaVu font.
 //! - `parallel`: renders previews on every core with rayon.
-//! - `cli`: the command line's flag vocabulary and parser (`specgen::cli`), for any front
-//!   end that takes the same flags (it builds for wasm32); implies `judge` and pulls
-//!   in clap.
-//! - `binary` (default): the `specgen` binary; implies `cli` and `parallel` and pulls
-//!   in indicatif, tempfile, rustix and signal-hook.
+//! - `cli`: the command line's flag vocabulary and options parser (`specgen::cli`), for
+//!   any front end that takes the same flags (it builds for wasm32); pulls in strsim
+//!   only, neither clap nor the judge.
+//! - `command-line`: the whole command line's parser (`specgen::cli::parse`); implies
+//!   `cli` and `judge` and pulls in clap.
+//! - `binary` (default): the `specgen` binary; implies `command-line` and `parallel` and
+//!   pulls in indicatif, tempfile, rustix and signal-hook.
 //!
 //! `default-features = false` leaves generation and emitting, which need only
 //! serde, serde_json and thiserror.
