@@ -138,9 +138,19 @@ pub fn check_args<T: Into<OsString> + Clone>(argv: impl IntoIterator<Item = T>) 
     }
 }
 
-/// An options object through [`cli::options`] and what follows.
+/// An options object through [`cli::options`] and what follows; clap reads
+/// the same arguments the same way (`cli::options_by_clap`).
 pub fn check_options<K: AsRef<str>, V: AsRef<str>>(pairs: impl IntoIterator<Item = (K, V)>) {
-    match cli::options(pairs) {
+    let pairs: Vec<(K, V)> = pairs.into_iter().collect();
+    let read = || pairs.iter().map(|(k, v)| (k.as_ref(), v.as_ref()));
+    let got = cli::options(read());
+    assert_eq!(
+        got,
+        cli::options_by_clap(read()),
+        "{:?}",
+        read().collect::<Vec<_>>()
+    );
+    match got {
         Ok(table) => check_table(&table),
         Err(line) => assert_one_line(&line),
     }

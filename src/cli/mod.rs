@@ -68,6 +68,24 @@ where
     request::table(&given)
 }
 
+/// [`options`] as clap reads the same arguments, the way the command line's
+/// parser reads them: what the options parser must equal, which the tests
+/// and the fuzz targets check (`specgen-invariants`).
+#[cfg(feature = "command-line")]
+#[doc(hidden)]
+pub fn options_by_clap<K, V>(
+    pairs: impl IntoIterator<Item = (K, V)>,
+) -> Result<TableRequest, String>
+where
+    K: AsRef<str>,
+    V: AsRef<str>,
+{
+    let matches = command::bare("specgen", Scope::Options)
+        .try_get_matches_from(arguments(pairs))
+        .map_err(|e| message::one_line(&e))?;
+    request::table(&matches)
+}
+
 /// An options object as the command line's arguments: `--key` for a switch
 /// that is on, nothing for one that is off, `--key=value` for the rest.
 fn arguments<K, V>(pairs: impl IntoIterator<Item = (K, V)>) -> Vec<String>

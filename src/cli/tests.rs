@@ -327,15 +327,6 @@ fn a_number_flag_alone_reads_and_refuses_as_the_command_line() {
     }
 }
 
-/// The table an options object's arguments ask for, read by clap as the
-/// command line reads them: what the options parser must equal.
-fn by_clap(args: &[String]) -> Result<TableRequest, String> {
-    let matches = command::bare("specgen", Scope::Options)
-        .try_get_matches_from(args)
-        .map_err(|e| message::one_line(&e))?;
-    request::table(&matches)
-}
-
 /// Keys worth trying: every key and alias of an options object, and names
 /// that are not (near misses, other scopes' flags, a key with `=` or a space).
 fn trial_keys() -> Vec<String> {
@@ -439,8 +430,8 @@ fn the_options_parser_reads_and_refuses_every_pair_as_clap() {
     let mut cases = 0;
     for key in &keys {
         for value in &values {
-            let args = arguments([(key, value)]);
-            assert_eq!(options([(key, value)]), by_clap(&args), "{args:?}");
+            let pair = [(key, value)];
+            assert_eq!(options(pair), options_by_clap(pair), "{pair:?}");
             cases += 1;
         }
     }
@@ -503,12 +494,8 @@ fn the_options_parser_reads_and_refuses_every_pair_as_clap() {
         );
     }
     for set in &sets {
-        let args = arguments(set.iter().map(|(k, v)| (k, v)));
-        assert_eq!(
-            options(set.iter().map(|(k, v)| (k, v))),
-            by_clap(&args),
-            "{args:?}"
-        );
+        let pairs = || set.iter().map(|(k, v)| (k, v));
+        assert_eq!(options(pairs()), options_by_clap(pairs()), "{set:?}");
         cases += 1;
     }
     assert!(cases > 5000, "{cases} cases");
