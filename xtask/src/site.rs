@@ -257,8 +257,9 @@ pub fn ensure_wasm_opt() -> Result<(), BuildError> {
     }
 }
 
-/// `wasm-opt -Oz` from `input` to `output`, which takes a tenth off what
-/// the compiler's size optimisation leaves (docs/engines.md). It runs before
+/// `wasm-opt -Oz` from `input` to `output`: on the package's tables it takes
+/// 23 % off the bytes the compiler's size optimisation leaves, 7 % gzipped
+/// (docs/engines.md). It runs before
 /// wasm-bindgen: Debian's binaryen 108 rewrites the export of the externref
 /// table that wasm-bindgen adds onto the function table, which no browser
 /// loads. The features named are those rustc turns on for [`TARGET`] (since
