@@ -1,6 +1,8 @@
 //! `specgen compare TRUTH APPROX`: the two images, which the flag table does
 //! not describe (they are positional), and the request.
 
+use super::request::{Matches, choice, value};
+use super::values;
 use super::vocabulary::ReportFormat;
 use crate::colour::working_space::ColourSpace;
 use crate::judge::compare::Encoding;
@@ -26,19 +28,6 @@ pub struct CompareRequest {
     pub output: Option<PathBuf>,
 }
 
-/// `compare --colour-space`: a named working space or an alias (the images
-/// say nothing of custom primaries, so there is no `--primaries` here).
-pub(super) fn colour_space(s: &str) -> Result<ColourSpace, String> {
-    ColourSpace::from_name(s).map_err(|_| {
-        let names: Vec<&str> = ColourSpace::NAMED
-            .iter()
-            .map(|s| s.name())
-            .chain(ColourSpace::ALIASES.iter().map(|a| a.0))
-            .collect();
-        format!("unknown colour space (allowed: {})", names.join(", "))
-    })
-}
-
 /// `cmd` with TRUTH and APPROX, before its flags in `--help`.
 pub(super) fn images(cmd: Command) -> Command {
     let image = |key: &'static str, name: &'static str, help: &'static str| {
@@ -62,17 +51,14 @@ pub(super) fn images(cmd: Command) -> Command {
 
 /// The request of `specgen compare`'s matches.
 pub(super) fn request(m: &ArgMatches) -> CompareRequest {
-    let path = |key: &str| m.get_one::<PathBuf>(key).cloned();
     CompareRequest {
-        truth: path("truth").expect("TRUTH is required"),
-        approx: path("approx").expect("APPROX is required"),
-        mask: path("mask"),
-        encoding: *m.get_one("encoding").expect("--encoding has a default"),
-        colour_space: *m
-            .get_one("colour-space")
-            .expect("--colour-space has a default"),
-        format: *m.get_one("format").expect("--format has a default"),
-        output: path("output"),
+        truth: m.file("truth").expect("TRUTH is required"),
+        approx: m.file("approx").expect("APPROX is required"),
+        mask: m.file("mask"),
+        encoding: choice(m, "encoding"),
+        colour_space: value(m, "colour-space", values::named_colour_space),
+        format: choice(m, "format"),
+        output: m.file("output"),
     }
 }
 

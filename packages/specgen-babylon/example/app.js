@@ -1,7 +1,8 @@
 // The example page: the measurement scene drawn live on the canvas, with a
 // switch between stock Babylon (as its glTF loader maps dispersion, and at
 // glTF's spread) and specgen tables. #readout shows the frame time.
-import { generate, patches } from 'specgen';
+import { generate } from 'specgen';
+import { patches } from 'specgen/judge';
 import { buildScene, makeEngine } from './scene.js';
 import { setFrame, setStock, setTable } from './measure.js';
 

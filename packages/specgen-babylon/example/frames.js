@@ -1,7 +1,8 @@
 // Diagnostic (not pinned; open frames.html under `cargo xtask babylon`, the
 // result is in #status): does averaging a frame set's sets approach the dense
 // render, and the 64 samples of its 16 sets as one table (docs/engines.md)?
-import { generate, patches } from 'specgen';
+import { generate } from 'specgen';
+import { patches } from 'specgen/judge';
 import { buildScene, makeEngine, read } from './scene.js';
 import { columns, score, setFrame, setTable } from './measure.js';
 

@@ -8,7 +8,8 @@
 // same rounds, as a ratio to stock Babylon as loaded from glTF.
 import { Color3 } from '@babylonjs/core/Maths/math.color.js';
 import { TAARenderingPipeline } from '@babylonjs/core/PostProcesses/RenderPipeline/Pipelines/taaRenderingPipeline.js';
-import { deltaE2000, generate, patches } from 'specgen';
+import { generate } from 'specgen';
+import { deltaE2000, patches } from 'specgen/judge';
 import { applySpecgen, specgenOf } from '../index.js';
 import { DISPERSIONS, IORS, buildScene, makeEngine, read, ready, unlit } from './scene.js';
 

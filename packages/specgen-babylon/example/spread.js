@@ -9,7 +9,7 @@ import * as THREE from 'three';
 import { Matrix } from '@babylonjs/core/Maths/math.vector.js';
 import { Constants } from '@babylonjs/core/Engines/constants.js';
 import { RawTexture } from '@babylonjs/core/Materials/Textures/rawTexture.js';
-import { patches } from 'specgen';
+import { patches } from 'specgen/judge';
 import { applySpecgen as applyThree } from '../../specgen-three/index.js';
 import { buildScene as buildThree } from '../../specgen-three/example/scene.js';
 import { columns as columnsThree, makeRenderer, read as readThree } from '../../specgen-three/example/measure.js';

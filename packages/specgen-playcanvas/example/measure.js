@@ -6,7 +6,8 @@
 // pixels behind a prism count, per dispersion column. GPU time per frame is
 // the wall time of finished renders, each configuration timed in turn in the
 // same rounds, as a ratio to stock PlayCanvas.
-import { deltaE2000, generate, patches } from 'specgen';
+import { generate } from 'specgen';
+import { deltaE2000, patches } from 'specgen/judge';
 import { applySpecgen, specgenOf } from '../index.js';
 import { DISPERSIONS, IORS, buildScene, makeApp, materialOf, read, setMaterial, unlit } from './scene.js';
 

@@ -7,7 +7,8 @@
 // render, each configuration timed in turn in the same rounds, as a ratio to
 // stock three.js. Results go to #status as JSON.
 import * as THREE from 'three';
-import { generate, patches } from 'specgen';
+import { generate } from 'specgen';
+import { patches } from 'specgen/judge';
 import { applySpecgen, specgenOf } from '../index.js';
 import { buildScene } from './scene.js';
 import { decodeColumns, measureWith, paintColumns, setFrameWith, setTableWith } from './scoring.js';

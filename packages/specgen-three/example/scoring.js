@@ -1,7 +1,7 @@
 // What both renderers' measurements share: the configurations, the dense
 // truth, which prism each pixel shows, and ΔE2000 statistics over the prisms.
 import * as THREE from 'three';
-import { deltaE2000 } from 'specgen';
+import { deltaE2000 } from 'specgen/judge';
 import { generate } from 'specgen';
 import { DISPERSIONS, IORS } from './scene.js';
 

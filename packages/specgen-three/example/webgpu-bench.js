@@ -2,7 +2,7 @@
 // WebGL2 fallback: a float target without tone mapping (linear sRGB), read
 // back as floats, and the wall time of finished renders.
 import * as THREE from 'three/webgpu';
-import { patches } from 'specgen';
+import { patches } from 'specgen/judge';
 import { applySpecgen, specgenOf } from '../webgpu.js';
 import { buildScene } from './scene.js';
 

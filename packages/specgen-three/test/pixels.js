@@ -1,6 +1,6 @@
 // What the model-viewer and GLTFLoader checks share: 8-bit canvas pixels as
 // linear values, masks of where the prisms are, and ΔE2000 statistics.
-import { deltaE2000 } from 'specgen';
+import { deltaE2000 } from 'specgen/judge';
 
 /** Linear sRGB RGBA floats of 8-bit sRGB RGBA pixels. */
 export function linear(bytes) {
