@@ -41,7 +41,9 @@ use xtask::site::Tools;
 /// is missing outside CI.
 fn ready<T>(what: Result<T, String>) -> Option<T> {
     let ready = what.and_then(|w| {
-        packages::ensure_babylon(Tools::Require).map_err(|e| e.to_string())?;
+        packages::BABYLON
+            .ensure(Tools::Require)
+            .map_err(|e| e.to_string())?;
         packages::build_js(Tools::Require).map_err(|e| e.to_string())?;
         Ok(w)
     });
@@ -85,7 +87,8 @@ fn checks(gpu: Gpu) {
     assert_eq!(
         r["version"].as_str(),
         Some(
-            packages::pinned_babylon("@babylonjs/core")
+            packages::BABYLON
+                .pinned("@babylonjs/core")
                 .unwrap()
                 .as_str()
         ),
@@ -351,7 +354,7 @@ fn base64_decode(text: &str) -> Vec<u8> {
 /// 1.8-2x as far.
 #[test]
 fn scene_matches_three() {
-    if let Err(why) = packages::ensure_three(Tools::Require) {
+    if let Err(why) = packages::THREE.ensure(Tools::Require) {
         if std::env::var_os("CI").is_some() {
             panic!("the scene check needs specgen-three's three.js: {why}");
         }

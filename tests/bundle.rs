@@ -40,7 +40,9 @@ fn ready() -> Option<std::path::PathBuf> {
             .arg("--version")
             .output()
             .map_err(|e| format!("Node.js (node on the PATH): {e}"))?;
-        bundle::ensure_vite(Tools::Require).map_err(|e| e.to_string())?;
+        packages::VITE
+            .ensure(Tools::Require)
+            .map_err(|e| e.to_string())?;
         packages::build_js(Tools::Require).map_err(|e| e.to_string())?;
         Ok(chromium)
     };

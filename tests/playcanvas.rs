@@ -42,7 +42,9 @@ use xtask::site::Tools;
 /// is missing outside CI.
 fn ready<T>(what: Result<T, String>) -> Option<T> {
     let ready = what.and_then(|w| {
-        packages::ensure_playcanvas(Tools::Require).map_err(|e| e.to_string())?;
+        packages::PLAYCANVAS
+            .ensure(Tools::Require)
+            .map_err(|e| e.to_string())?;
         packages::build_js(Tools::Require).map_err(|e| e.to_string())?;
         Ok(w)
     });
@@ -89,7 +91,7 @@ fn checks(gpu: Gpu) {
     eprintln!("PlayCanvas {}: {r}", gpu.name());
     assert_eq!(
         r["version"].as_str(),
-        Some(packages::pinned_playcanvas().unwrap().as_str()),
+        Some(packages::PLAYCANVAS.pinned("playcanvas").unwrap().as_str()),
         "the page ran another PlayCanvas"
     );
     let num = |k: &str| r[k].as_f64().unwrap_or_else(|| panic!("{k} in {r}"));

@@ -44,7 +44,9 @@ use xtask::site::Tools;
 /// is missing outside CI.
 fn ready<T>(what: Result<T, String>) -> Option<T> {
     let ready = what.and_then(|w| {
-        packages::ensure_three(Tools::Require).map_err(|e| e.to_string())?;
+        packages::THREE
+            .ensure(Tools::Require)
+            .map_err(|e| e.to_string())?;
         packages::build_js(Tools::Require).map_err(|e| e.to_string())?;
         Ok(w)
     });
@@ -104,7 +106,7 @@ fn checks(three: &str) {
         return;
     };
     eprintln!("three.js r{}: {r}", r["three"]);
-    let pinned = packages::pinned_three(three).unwrap();
+    let pinned = packages::THREE.pinned(three).unwrap();
     assert_eq!(
         r["three"].as_str(),
         pinned.split('.').nth(1),
@@ -151,7 +153,7 @@ fn webgpu_checks(backend: Gpu) {
     assert_eq!(r["backend"], backend.name(), "the renderer fell back: {r}");
     assert_eq!(
         r["three"].as_str(),
-        packages::pinned_three("three").unwrap().split('.').nth(1)
+        packages::THREE.pinned("three").unwrap().split('.').nth(1)
     );
     let materials = r["materials"].as_array().unwrap();
     assert_eq!(materials.len(), 2);

@@ -109,7 +109,10 @@ pub(super) fn colour_space(s: &str) -> Result<ColourSpace, String> {
 
 /// ` (allowed: …)` listing every name `--colour-space` takes.
 pub(super) fn space_names() -> String {
-    format!(" (allowed: {}; or --primaries for others)", every_space_name())
+    format!(
+        " (allowed: {}; or --primaries for others)",
+        every_space_name()
+    )
 }
 
 /// Every name and alias of a named working space, comma-separated.

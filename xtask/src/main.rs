@@ -49,10 +49,14 @@ fn run(args: Vec<String>) -> Result<(), String> {
         println!("built {}", package.display());
         if serve {
             let (engine, folder) = if task == "three" {
-                packages::ensure_three(Tools::Install).map_err(|e| e.to_string())?;
+                packages::THREE
+                    .ensure(Tools::Install)
+                    .map_err(|e| e.to_string())?;
                 ("three.js", "specgen-three")
             } else {
-                packages::ensure_babylon(Tools::Install).map_err(|e| e.to_string())?;
+                packages::BABYLON
+                    .ensure(Tools::Install)
+                    .map_err(|e| e.to_string())?;
                 ("Babylon.js", "specgen-babylon")
             };
             let server =

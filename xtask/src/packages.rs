@@ -68,193 +68,115 @@ pub fn build_js(tools: Tools) -> Result<PathBuf, BuildError> {
     Ok(package)
 }
 
-/// The version `packages/specgen-three/package.json` pins under `alias`
-/// (`three`, `three-oldest` for the oldest supported three.js, or one of the
-/// other [`PINNED`] packages).
-pub fn pinned_three(alias: &str) -> Result<String, BuildError> {
-    let path = dir().join("specgen-three").join("package.json");
-    let text = std::fs::read_to_string(&path)
+/// A folder whose tests load npm packages that its package.json pins
+/// exactly (as devDependencies) and `npm ci` installs from its lockfile.
+pub struct Pinned {
+    /// The folder, relative to the repository's root.
+    pub folder: &'static str,
+    /// The packages (or aliases) whose installed versions must be the pinned ones.
+    pub names: &'static [&'static str],
+    /// What they are, for the line that asks for `npm ci`.
+    pub what: &'static str,
+}
+
+/// `packages/specgen-three`: three.js, the oldest supported three.js and model-viewer.
+pub const THREE: Pinned = Pinned {
+    folder: "packages/specgen-three",
+    names: &["three", "three-oldest", "@google/model-viewer"],
+    what: "three.js and model-viewer are",
+};
+
+/// `packages/specgen-babylon`: Babylon.js and its glTF loader.
+pub const BABYLON: Pinned = Pinned {
+    folder: "packages/specgen-babylon",
+    names: &["@babylonjs/core", "@babylonjs/loaders"],
+    what: "Babylon.js is",
+};
+
+/// `packages/specgen-playcanvas`: PlayCanvas.
+pub const PLAYCANVAS: Pinned = Pinned {
+    folder: "packages/specgen-playcanvas",
+    names: &["playcanvas"],
+    what: "PlayCanvas is",
+};
+
+/// `tests/js/vite`: the bundler of tests/bundle.rs.
+pub const VITE: Pinned = Pinned {
+    folder: "tests/js/vite",
+    names: &["vite"],
+    what: "Vite is",
+};
+
+fn package_json(path: &std::path::Path) -> Result<serde_json::Value, BuildError> {
+    let text = std::fs::read_to_string(path)
         .map_err(|e| BuildError::Failed(format!("cannot read {}: {e}", path.display())))?;
-    let json: serde_json::Value = serde_json::from_str(&text)
-        .map_err(|e| BuildError::Failed(format!("{}: {e}", path.display())))?;
-    let spec = json["devDependencies"][alias]
-        .as_str()
-        .ok_or_else(|| BuildError::Failed(format!("{} pins no {alias}", path.display())))?;
-    Ok(spec.rsplit('@').next().unwrap_or(spec).to_string())
+    serde_json::from_str(&text).map_err(|e| BuildError::Failed(format!("{}: {e}", path.display())))
 }
 
-/// The version installed under `packages/specgen-three/node_modules/ALIAS`.
-pub fn installed_three(alias: &str) -> Option<String> {
-    let path = dir()
-        .join("specgen-three")
-        .join("node_modules")
-        .join(alias)
-        .join("package.json");
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()?;
-    json["version"].as_str().map(str::to_string)
-}
+impl Pinned {
+    /// The folder.
+    pub fn dir(&self) -> PathBuf {
+        site::root().join(self.folder)
+    }
 
-/// The packages `packages/specgen-three`'s tests load from its
-/// `node_modules/`: three.js, the oldest supported three.js and model-viewer.
-pub const PINNED: [&str; 3] = ["three", "three-oldest", "@google/model-viewer"];
+    /// The version package.json pins for `name` (an alias such as
+    /// `npm:three@0.164.0` gives its version).
+    pub fn pinned(&self, name: &str) -> Result<String, BuildError> {
+        let path = self.dir().join("package.json");
+        let json = package_json(&path)?;
+        let spec = json["devDependencies"][name]
+            .as_str()
+            .ok_or_else(|| BuildError::Failed(format!("{} pins no {name}", path.display())))?;
+        Ok(spec.rsplit('@').next().unwrap_or(spec).to_string())
+    }
 
-/// Check (and with [`Tools::Install`] run `npm ci` for) the [`PINNED`]
-/// packages in `packages/specgen-three/node_modules/`.
-pub fn ensure_three(tools: Tools) -> Result<(), BuildError> {
-    let ready = || -> Result<bool, BuildError> {
-        for alias in PINNED {
-            if installed_three(alias) != Some(pinned_three(alias)?) {
+    /// The version installed under `node_modules/NAME`.
+    pub fn installed(&self, name: &str) -> Option<String> {
+        let path = self
+            .dir()
+            .join("node_modules")
+            .join(name)
+            .join("package.json");
+        let json = package_json(&path).ok()?;
+        json["version"].as_str().map(str::to_string)
+    }
+
+    fn ready(&self) -> Result<bool, BuildError> {
+        for name in self.names {
+            if self.installed(name) != Some(self.pinned(name)?) {
                 return Ok(false);
             }
         }
         Ok(true)
-    };
-    if ready()? {
-        return Ok(());
     }
-    let folder = dir().join("specgen-three");
-    match tools {
-        Tools::Require => Err(BuildError::Missing(format!(
-            "three.js and model-viewer are not installed as pinned (cd {} && npm ci)",
-            folder.display()
-        ))),
-        Tools::Install => {
-            let status = Command::new("npm")
-                .args(["ci", "--no-audit", "--no-fund"])
-                .current_dir(&folder)
-                .status()
-                .map_err(|e| BuildError::Missing(format!("cannot run npm: {e}")))?;
-            if status.success() && ready()? {
-                Ok(())
-            } else {
-                Err(BuildError::Failed(format!(
-                    "npm ci in {} failed ({status})",
-                    folder.display()
-                )))
-            }
+
+    /// Check (and with [`Tools::Install`] run `npm ci` for) every package of
+    /// [`Pinned::names`] at its pinned version.
+    pub fn ensure(&self, tools: Tools) -> Result<(), BuildError> {
+        if self.ready()? {
+            return Ok(());
         }
-    }
-}
-
-/// The Babylon.js packages `packages/specgen-babylon/package.json` pins.
-pub const BABYLON_PACKAGES: [&str; 2] = ["@babylonjs/core", "@babylonjs/loaders"];
-
-/// The version `packages/specgen-babylon/package.json` pins for `name`.
-pub fn pinned_babylon(name: &str) -> Result<String, BuildError> {
-    let path = dir().join("specgen-babylon").join("package.json");
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| BuildError::Failed(format!("cannot read {}: {e}", path.display())))?;
-    let json: serde_json::Value = serde_json::from_str(&text)
-        .map_err(|e| BuildError::Failed(format!("{}: {e}", path.display())))?;
-    json["devDependencies"][name]
-        .as_str()
-        .map(str::to_string)
-        .ok_or_else(|| BuildError::Failed(format!("{} pins no {name}", path.display())))
-}
-
-/// The version installed under `packages/specgen-babylon/node_modules/NAME`.
-pub fn installed_babylon(name: &str) -> Option<String> {
-    let path = dir()
-        .join("specgen-babylon")
-        .join("node_modules")
-        .join(name)
-        .join("package.json");
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()?;
-    json["version"].as_str().map(str::to_string)
-}
-
-/// Check (and with [`Tools::Install`] run `npm ci` for) the pinned Babylon.js
-/// packages in `packages/specgen-babylon/node_modules/`.
-pub fn ensure_babylon(tools: Tools) -> Result<(), BuildError> {
-    let ready = || -> Result<bool, BuildError> {
-        for name in BABYLON_PACKAGES {
-            if installed_babylon(name) != Some(pinned_babylon(name)?) {
-                return Ok(false);
-            }
-        }
-        Ok(true)
-    };
-    if ready()? {
-        return Ok(());
-    }
-    let folder = dir().join("specgen-babylon");
-    match tools {
-        Tools::Require => Err(BuildError::Missing(format!(
-            "Babylon.js is not installed as pinned (cd {} && npm ci)",
-            folder.display()
-        ))),
-        Tools::Install => {
-            let status = Command::new("npm")
-                .args(["ci", "--no-audit", "--no-fund"])
-                .current_dir(&folder)
-                .status()
-                .map_err(|e| BuildError::Missing(format!("cannot run npm: {e}")))?;
-            if status.success() && ready()? {
-                Ok(())
-            } else {
-                Err(BuildError::Failed(format!(
-                    "npm ci in {} failed ({status})",
-                    folder.display()
-                )))
-            }
-        }
-    }
-}
-
-/// The PlayCanvas version `packages/specgen-playcanvas/package.json` pins.
-pub fn pinned_playcanvas() -> Result<String, BuildError> {
-    let path = dir().join("specgen-playcanvas").join("package.json");
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| BuildError::Failed(format!("cannot read {}: {e}", path.display())))?;
-    let json: serde_json::Value = serde_json::from_str(&text)
-        .map_err(|e| BuildError::Failed(format!("{}: {e}", path.display())))?;
-    json["devDependencies"]["playcanvas"]
-        .as_str()
-        .map(str::to_string)
-        .ok_or_else(|| BuildError::Failed(format!("{} pins no playcanvas", path.display())))
-}
-
-/// The version installed under `packages/specgen-playcanvas/node_modules/playcanvas`.
-pub fn installed_playcanvas() -> Option<String> {
-    let path = dir()
-        .join("specgen-playcanvas")
-        .join("node_modules")
-        .join("playcanvas")
-        .join("package.json");
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()?;
-    json["version"].as_str().map(str::to_string)
-}
-
-/// Check (and with [`Tools::Install`] run `npm ci` for) the pinned PlayCanvas
-/// in `packages/specgen-playcanvas/node_modules/`.
-pub fn ensure_playcanvas(tools: Tools) -> Result<(), BuildError> {
-    let ready =
-        || -> Result<bool, BuildError> { Ok(installed_playcanvas() == Some(pinned_playcanvas()?)) };
-    if ready()? {
-        return Ok(());
-    }
-    let folder = dir().join("specgen-playcanvas");
-    match tools {
-        Tools::Require => Err(BuildError::Missing(format!(
-            "PlayCanvas is not installed as pinned (cd {} && npm ci)",
-            folder.display()
-        ))),
-        Tools::Install => {
-            let status = Command::new("npm")
-                .args(["ci", "--no-audit", "--no-fund"])
-                .current_dir(&folder)
-                .status()
-                .map_err(|e| BuildError::Missing(format!("cannot run npm: {e}")))?;
-            if status.success() && ready()? {
-                Ok(())
-            } else {
-                Err(BuildError::Failed(format!(
-                    "npm ci in {} failed ({status})",
-                    folder.display()
-                )))
+        let folder = self.dir();
+        match tools {
+            Tools::Require => Err(BuildError::Missing(format!(
+                "{} not installed as pinned (cd {} && npm ci)",
+                self.what,
+                folder.display()
+            ))),
+            Tools::Install => {
+                let status = Command::new("npm")
+                    .args(["ci", "--no-audit", "--no-fund"])
+                    .current_dir(&folder)
+                    .status()
+                    .map_err(|e| BuildError::Missing(format!("cannot run npm: {e}")))?;
+                if status.success() && self.ready()? {
+                    Ok(())
+                } else {
+                    Err(BuildError::Failed(format!(
+                        "npm ci in {} failed ({status})",
+                        folder.display()
+                    )))
+                }
             }
         }
     }
