@@ -25,8 +25,8 @@
 //! table draws stock model-viewer's canvas, ΔE against a dense render in
 //! model-viewer, a new `src` followed, bad input refused; in Node, the
 //! bundled r183 chunk takes the patch and an edited one is refused), and the
-//! same file through GLTFLoader in WebGLRenderer (test/gltf.html, one
-//! renderer kind per run, so that three.js's WebGPURenderer can join).
+//! same file through GLTFLoader in WebGLRenderer and in WebGPURenderer on
+//! WebGPU (test/gltf.html, one renderer kind per run).
 //!
 //! Needs Chromium, Node, `npm ci` in packages/specgen-three and the `specgen`
 //! package's tools: with `CI` set a missing one fails the test, otherwise the
@@ -824,5 +824,50 @@ fn gltf_loader_webgl() {
         assert!(mean_of(&r, "spectral N=8", d) <= 0.08 * stock, "N=8 at {d}");
     }
     assert_eq!(r["shaderErrors"], Value::Array(vec![]));
+    assert!(b.errors.is_empty(), "console: {:?}", b.errors);
+}
+
+/// Mean ΔE over the prisms of prisms.glb through GLTFLoader in three.js
+/// 0.187.0's WebGPURenderer on WebGPU (160 px, float target, no tone
+/// mapping), as docs/engines.md reports them.
+const GLTF_WEBGPU_MEAN: [(&str, f64); 3] = [
+    ("three.js (stock)", 3.245),
+    ("spectral N=4", 0.416),
+    ("spectral N=8", 0.260),
+];
+
+/// prisms.glb through GLTFLoader in WebGPURenderer on WebGPU, with
+/// specgen-three/webgpu: the checks of [`gltf_loader_webgl`], except that
+/// the targets are met at dispersion 5 only. At dispersion 1 N = 4 measures
+/// 0.17x and N = 8 0.11x stock's mean (docs/engines.md), so there the test
+/// holds only that each table cuts stock's error and N = 8 beats N = 4.
+#[test]
+fn gltf_loader_webgpu() {
+    let Some((r, b)) = page_with(
+        "specgen-three/test/gltf.html?renderer=webgpu",
+        Gpu::WebGpu,
+        packages::CONTENT_SECURITY_POLICY,
+    ) else {
+        return;
+    };
+    eprintln!("GLTFLoader, WebGPURenderer: {r}");
+    assert_eq!(r["renderer"], "webgpu");
+    check_materials(&r);
+    assert!(num(&r["handBuilt"]) <= 1e-6, "{r}");
+    assert!(num(&r["stockDispersionEffect"]) > 0.05, "{r}");
+    assert!(num(&r["stockEquivalence"]) <= 1e-3, "{r}");
+    pin_figures(&r, "GLTFLoader, WebGPURenderer", &GLTF_WEBGPU_MEAN);
+    let stock = mean_of(&r, "three.js (stock)", "5");
+    assert!(mean_of(&r, "spectral N=4", "5") <= 0.15 * stock, "N=4 at 5");
+    assert!(mean_of(&r, "spectral N=8", "5") <= 0.08 * stock, "N=8 at 5");
+    let (stock, n4, n8) = (
+        mean_of(&r, "three.js (stock)", "1"),
+        mean_of(&r, "spectral N=4", "1"),
+        mean_of(&r, "spectral N=8", "1"),
+    );
+    assert!(
+        n8 < n4 && n4 < 0.5 * stock,
+        "at 1: stock {stock}, N=4 {n4}, N=8 {n8}"
+    );
     assert!(b.errors.is_empty(), "console: {:?}", b.errors);
 }

@@ -26,7 +26,7 @@ const TABLES = [
 
 async function run() {
   const kind = new URLSearchParams(location.search).get('renderer') ?? 'webgl';
-  const r = makeRenderer(kind, SIZE);
+  const r = await makeRenderer(kind, SIZE);
   const gltf = await new GLTFLoader().loadAsync('prisms.glb');
   const scene = new THREE.Scene();
   scene.add(gltf.scene);
