@@ -375,9 +375,20 @@ const PINNED_MEAN_WEBGPU: [(&str, f64); 6] = [
     ("spectral N=4, 16 frames, TAA", 0.024),
 ];
 
+/// Mean ΔE over the prisms in WebGPURenderer's WebGL2 fallback, as
+/// docs/engines.md reports them (same page, `?backend=webgl2`).
+const PINNED_MEAN_WEBGPU_WEBGL2: [(&str, f64); 6] = [
+    ("three.js (stock)", 1.046),
+    ("specgen default (Filament constants)", 1.159),
+    ("spectral N=4", 0.097),
+    ("spectral N=8", 0.063),
+    ("spectral N=16", 0.020),
+    ("spectral N=4, 16 frames, TAA", 0.024),
+];
+
 /// The same figures in WebGPURenderer on WebGPU (example/measure-webgpu.html).
 /// `SPECGEN_WEBGPU_BACKEND=webgl2` measures its WebGL2 fallback instead,
-/// checking the targets but not the pins (docs/engines.md gives that run).
+/// against its own pins.
 #[test]
 fn measured_figures_webgpu() {
     let fallback = std::env::var("SPECGEN_WEBGPU_BACKEND").is_ok_and(|b| b == "webgl2");
@@ -391,7 +402,14 @@ fn measured_figures_webgpu() {
     };
     assert_eq!(r["backend"], gpu.name(), "the renderer fell back: {r}");
     assert!(b.errors.is_empty(), "console: {:?}", b.errors);
-    figures(&r, if fallback { &[] } else { &PINNED_MEAN_WEBGPU });
+    figures(
+        &r,
+        if fallback {
+            &PINNED_MEAN_WEBGPU_WEBGL2
+        } else {
+            &PINNED_MEAN_WEBGPU
+        },
+    );
 }
 
 /// Prints the table of a measurement page's results, holds each row's mean
