@@ -29,6 +29,10 @@
 //! `specgen` package's tools: with `CI` set a missing one fails the test,
 //! otherwise the test says what is missing and passes without running.
 
+#[path = "common/figures.rs"]
+mod figures;
+
+use figures::{figures_table, mean_of};
 use serde_json::Value;
 use std::process::Command;
 use std::time::Duration;
@@ -210,45 +214,6 @@ const PINNED_MEAN: [(&str, f64); 7] = [
     ("spectral N=16", 0.091),
     ("spectral N=4, 16 frames, frame mean", 0.421),
 ];
-
-/// The table of docs/engines.md from the page's JSON.
-fn figures_table(r: &Value) -> String {
-    let mut table = String::from(
-        "| configuration | mean ΔE d=0.5 | d=1 | d=2 | d=5 | all: mean | p99 | max | GPU time vs stock |\n|---|---|---|---|---|---|---|---|---|\n",
-    );
-    for c in r["results"].as_array().unwrap() {
-        let col = |d: &str| c["byColumn"][d]["mean"].as_f64().unwrap();
-        table += &format!(
-            "| {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.2}x |\n",
-            c["name"].as_str().unwrap(),
-            col("0.5"),
-            col("1"),
-            col("2"),
-            col("5"),
-            c["all"]["mean"].as_f64().unwrap(),
-            c["all"]["p99"].as_f64().unwrap(),
-            c["all"]["max"].as_f64().unwrap(),
-            c["gpuRatio"].as_f64().unwrap_or(f64::NAN),
-        );
-    }
-    table
-}
-
-/// Mean ΔE of configuration `name` in `column` ("all" or a dispersion).
-fn mean_of(r: &Value, name: &str, column: &str) -> f64 {
-    let c = r["results"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|c| c["name"] == name)
-        .unwrap_or_else(|| panic!("{name} in {r}"));
-    let stats = if column == "all" {
-        &c["all"]
-    } else {
-        &c["byColumn"][column]
-    };
-    stats["mean"].as_f64().unwrap()
-}
 
 /// The pins and the targets (WebGL2 and WebGPU agree to the third decimal).
 fn assert_figures(r: &Value) {
