@@ -1,10 +1,11 @@
 //! Everything that determines a table, validated in one place.
 
 use crate::Choice;
+use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
 use crate::colour::working_space::ColourSpace;
 use crate::error::{Error, Setting};
-use crate::methods::{Diagonal, Method, MethodKind, Spectral};
+use crate::methods::{Diagonal, Method, Spectral};
 use crate::optics::dispersion::{DispersionModel, LINES_HELIUM_D, LINES_SODIUM_D, ReferenceLines};
 use crate::optics::materials::Material;
 use crate::sampling::{Mode, WavelengthRange};
@@ -69,8 +70,10 @@ pub struct Config {
     pub method: Method,
     /// Model for the IOR offsets.
     pub dispersion: DispersionModel,
-    /// Colour matching functions weighting the samples.
-    pub cmf: Cmf,
+    /// Colour matching functions weighting the samples; `None`: the method's
+    /// own ([`Config::cmf`] resolves it), as the command line leaves it to
+    /// `--method` when no observer flag is given.
+    pub cmf: Option<Cmf>,
     /// Lines the offsets are normalised to.
     pub reference_line: ReferenceLine,
     /// A catalogued material whose measured dispersion replaces [`Config::dispersion`]
@@ -86,7 +89,7 @@ impl Default for Config {
             samples: 4,
             method: Method::default(),
             dispersion: DispersionModel::Cauchy,
-            cmf: Cmf::Wyman,
+            cmf: None,
             reference_line: ReferenceLine::SodiumD,
             material: None,
             colour_space: ColourSpace::Srgb,
@@ -108,14 +111,89 @@ impl Config {
         }
     }
 
-    /// The spectral method with `samples` bins, one frame and its default
-    /// observer (CIE 1931 2° at 1 nm); everything else as [`Config::default`].
+    /// The spectral method with `samples` bins, one frame, its default
+    /// observer (CIE 1931 2° at 1 nm) and the working space's best basis;
+    /// everything else as [`Config::default`].
     pub fn spectral(samples: usize) -> Config {
         Config {
             samples,
             method: Method::Spectral(Spectral::default()),
-            cmf: MethodKind::Spectral.default_cmf(),
             ..Config::default()
+        }
+    }
+
+    /// The same configuration with the spectral method's `frames` per-frame
+    /// sample sets (for temporal accumulation). A configuration of the
+    /// diagonal method, which has no frames, becomes the spectral method's
+    /// with its default basis; the other settings are kept.
+    ///
+    /// ```
+    /// use specgen::{Config, Method};
+    ///
+    /// let config = Config::spectral(8).with_frames(4);
+    /// assert_eq!(config.method.frames(), 4);
+    /// let frames = specgen::generate_frames(&config)?;
+    /// assert_eq!(frames.len(), 4);
+    /// assert!(frames.iter().all(|table| table.samples.len() == 8));
+    /// assert!(matches!(config.method, Method::Spectral(_)));
+    /// # Ok::<(), specgen::Error>(())
+    /// ```
+    pub fn with_frames(self, frames: usize) -> Config {
+        let basis = match self.method {
+            Method::Spectral(spectral) => spectral.basis,
+            Method::Diagonal(_) => None,
+        };
+        Config {
+            method: Method::Spectral(Spectral { basis, frames }),
+            ..self
+        }
+    }
+
+    /// The observer the samples are weighted by: [`Config::cmf`]'s field
+    /// where set, else the method's own (the reference tool's Wyman fit for
+    /// the diagonal method, CIE 1931 2° at 1 nm for the spectral method,
+    /// whose evaluation is defined on it).
+    ///
+    /// ```
+    /// use specgen::{Cmf, Config, Method, Spectral};
+    ///
+    /// assert_eq!(Config::default().cmf(), Cmf::Wyman);
+    /// let spectral = Config { method: Method::Spectral(Spectral::default()), ..Config::default() };
+    /// assert_eq!(spectral.cmf(), Cmf::Cie1931);
+    /// assert_eq!(Config { cmf: Some(Cmf::Cie1964), ..spectral }.cmf(), Cmf::Cie1964);
+    /// ```
+    pub fn cmf(&self) -> Cmf {
+        self.cmf.unwrap_or(self.method.kind().default_cmf())
+    }
+
+    /// The spectral method's upsampling basis: its own where set, else the
+    /// most accurate in the working space; `None` for the diagonal method,
+    /// which reads no colour as a spectrum.
+    pub fn basis(&self) -> Option<Basis> {
+        match self.method {
+            Method::Spectral(spectral) => {
+                Some(spectral.basis.unwrap_or(Basis::default_for(&self.colour_space)))
+            }
+            Method::Diagonal(_) => None,
+        }
+    }
+
+    /// The same configuration with every default that depends on another
+    /// setting filled in ([`Config::cmf`], [`Config::basis`]): what the
+    /// table is made with, and what two configurations that make the same
+    /// table have in common however they were written.
+    pub fn resolved(&self) -> Config {
+        let method = match self.method {
+            Method::Spectral(spectral) => Method::Spectral(Spectral {
+                basis: self.basis(),
+                ..spectral
+            }),
+            diagonal => diagonal,
+        };
+        Config {
+            cmf: Some(self.cmf()),
+            method,
+            ..self.clone()
         }
     }
 
@@ -145,9 +223,9 @@ impl Config {
         // The spectral method places its own bins over 380-780 nm: the
         // observer must cover those bins.
         let (lo, hi) = crate::colour::grid::VisibleGrid::RANGE_NM;
-        match self.cmf.table_range() {
+        match self.cmf().table_range() {
             Some((t_lo, t_hi)) if t_lo > lo || t_hi < hi => Err(Error::ObserverTooNarrow {
-                cmf: self.cmf.name(),
+                cmf: self.cmf().name(),
             }),
             _ => Ok(()),
         }
@@ -190,12 +268,12 @@ impl Config {
                 });
             }
         }
-        let table = self.cmf.table_range().filter(|_| uses_range);
+        let table = self.cmf().table_range().filter(|_| uses_range);
         if let Some((table_min, table_max)) =
             table.filter(|&(table_min, table_max)| min_nm < table_min || max_nm > table_max)
         {
             return Err(Error::RangeOutsideTable {
-                table: self.cmf.name(),
+                table: self.cmf().name(),
                 table_min,
                 table_max,
                 min: min_nm,
@@ -260,11 +338,11 @@ mod tests {
                 correct: true,
             })
         );
-        assert_eq!(d.cmf, Cmf::Wyman);
+        assert_eq!(d.cmf(), Cmf::Wyman);
         let s = Config::spectral(7);
         assert_eq!(s.samples, 7);
         assert_eq!(s.method, Method::Spectral(Spectral::default()));
-        assert_eq!(s.cmf, Cmf::Cie1931);
+        assert_eq!(s.cmf(), Cmf::Cie1931);
     }
 
     #[test]
@@ -326,13 +404,13 @@ mod tests {
             (Cmf::Cie2015TenDegree, false),
         ] {
             let config = Config {
-                cmf,
+                cmf: Some(cmf),
                 ..Config::spectral(8)
             };
             assert_eq!(config.validate().is_ok(), ok, "{cmf:?}");
         }
         let narrow = Config {
-            cmf: Cmf::Cie2015TwoDegree,
+            cmf: Some(Cmf::Cie2015TwoDegree),
             ..Config::spectral(8)
         };
         assert_eq!(
@@ -410,7 +488,7 @@ mod tests {
     #[test]
     fn a_tabulated_observer_must_cover_the_range() {
         let with_table = |min, max| Config {
-            cmf: Cmf::Cie1931Table5nm,
+            cmf: Some(Cmf::Cie1931Table5nm),
             ..gaussian(min, max)
         };
         assert!(with_table(380.0, 780.0).validate().is_ok());

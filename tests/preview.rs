@@ -30,6 +30,7 @@ fn configs() -> Vec<Config> {
             frames,
             ..Spectral::default()
         }),
+        cmf: Some(specgen::Cmf::Wyman),
         ..Config::default()
     };
     vec![

@@ -41,7 +41,7 @@ fn any_config() -> impl Strategy<Value = Config> {
                     correct: true,
                 }),
                 dispersion,
-                cmf,
+                cmf: Some(cmf),
                 reference_line,
                 ..Config::default()
             },
@@ -132,7 +132,7 @@ proptest! {
             Err(e) => return Err(TestCaseError::fail(format!("{e} for {config:?}"))),
         };
         for (r, n) in raw.samples.iter().zip(&normalised.samples) {
-            let cmf = config.cmf.sample(r.wavelength_nm).0;
+            let cmf = config.cmf().sample(r.wavelength_nm).0;
             for k in 0..3 {
                 prop_assert!((r.xyz_weight[k] - cmf[k] * r.weight).abs() < 1e-12);
                 let scaled = r.xyz_weight[k] / raw.xyz_weight_sum[k];

@@ -414,7 +414,7 @@ fn the_fitted_basis_gives_other_matrices_that_still_sum_to_the_identity() {
     let mallett = specgen::generate(&spectral(6)).unwrap();
     let fitted = specgen::generate(&Config {
         method: Method::Spectral(Spectral {
-            basis: specgen::Basis::Fitted,
+            basis: Some(specgen::Basis::Fitted),
             frames: 1,
         }),
         ..spectral(6)
@@ -423,7 +423,7 @@ fn the_fitted_basis_gives_other_matrices_that_still_sum_to_the_identity() {
     assert!(matches!(
         fitted.config.method,
         Method::Spectral(Spectral {
-            basis: specgen::Basis::Fitted,
+            basis: Some(specgen::Basis::Fitted),
             ..
         })
     ));

@@ -7,7 +7,6 @@ use super::describe;
 use super::values::{self, named};
 use super::vocabulary::{Kind, Scope, flags};
 use crate::Choice;
-use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
 use crate::colour::working_space::{ColourSpace, D65_XY, Primaries};
 use crate::config::Config;
@@ -213,7 +212,7 @@ pub(super) fn resolve(m: &impl Matches) -> Result<Config, crate::Error> {
             correct: !switch(m, "no-correct"),
         }),
         MethodKind::Spectral => Method::Spectral(Spectral {
-            basis: optional_choice(m, "basis").unwrap_or(Basis::default_for(&colour_space)),
+            basis: optional_choice(m, "basis"),
             frames: value(m, "frames", values::frames),
         }),
     };
@@ -221,7 +220,7 @@ pub(super) fn resolve(m: &impl Matches) -> Result<Config, crate::Error> {
         samples: value(m, "n", values::count),
         method,
         dispersion: choice(m, "dispersion"),
-        cmf: observer(m).map_or(kind.default_cmf(), |(_, cmf)| cmf),
+        cmf: observer(m).map(|(_, cmf)| cmf),
         reference_line: choice(m, "reference-line"),
         material: optional(m, "material", values::material),
         colour_space,
@@ -264,7 +263,7 @@ fn canonical_args(m: &impl Matches, config: &Config) -> Vec<String> {
         match flag.key {
             // One flag says which observer won, where --cmf stands.
             "lut" | "analytic" => continue,
-            "cmf" if observer.is_some() => args.extend([flag.long(), config.cmf.name().into()]),
+            "cmf" if observer.is_some() => args.extend([flag.long(), config.cmf().name().into()]),
             _ if !m.given(flag.key) => {}
             "material" => {
                 let name = config.material.map_or("", |material| material.name);

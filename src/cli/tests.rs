@@ -144,14 +144,14 @@ fn the_settings_of_a_method_reach_it() {
     let Method::Spectral(s) = spectral.method else {
         panic!("not spectral")
     };
-    assert_eq!((s.basis, s.frames), (crate::Basis::Fitted, 8));
-    assert_eq!(spectral.cmf, MethodKind::Spectral.default_cmf());
+    assert_eq!((s.basis, s.frames), (Some(crate::Basis::Fitted), 8));
+    assert_eq!(spectral.cmf(), MethodKind::Spectral.default_cmf());
     // The basis follows the working space unless given.
     let wide = config(&["--method", "spectral", "--colour-space", "rec2020"]);
-    let Method::Spectral(s) = wide.method else {
-        panic!("not spectral")
-    };
-    assert_eq!(s.basis, crate::Basis::default_for(&wide.colour_space));
+    assert_eq!(
+        wide.basis(),
+        Some(crate::Basis::default_for(&wide.colour_space))
+    );
     // The reference tool's flags: Fraunhofer ignores the range it is given.
     assert_eq!(
         config(&[
@@ -171,15 +171,15 @@ fn the_settings_of_a_method_reach_it() {
 #[test]
 fn the_last_observer_flag_wins() {
     assert_eq!(
-        config(&["--cmf", "cie1964", "-l"]).cmf,
+        config(&["--cmf", "cie1964", "-l"]).cmf(),
         Cmf::Cie1931Table5nm
     );
-    assert_eq!(config(&["-l", "--cmf", "cie1964"]).cmf, Cmf::Cie1964);
-    assert_eq!(config(&["-l", "-a"]).cmf, Cmf::Wyman);
-    assert_eq!(config(&["-a", "-l", "-a", "-l"]).cmf, Cmf::Cie1931Table5nm);
-    assert_eq!(config(&["-a", "--method", "spectral"]).cmf, Cmf::Wyman);
+    assert_eq!(config(&["-l", "--cmf", "cie1964"]).cmf(), Cmf::Cie1964);
+    assert_eq!(config(&["-l", "-a"]).cmf(), Cmf::Wyman);
+    assert_eq!(config(&["-a", "-l", "-a", "-l"]).cmf(), Cmf::Cie1931Table5nm);
+    assert_eq!(config(&["-a", "--method", "spectral"]).cmf(), Cmf::Wyman);
     let lut = options([("cmf", "cie1964"), ("lut", "1"), ("analytic", "false")]).unwrap();
-    assert_eq!(lut.config.cmf, Cmf::Cie1931Table5nm);
+    assert_eq!(lut.config.cmf(), Cmf::Cie1931Table5nm);
     assert_eq!(lut.args, ["--cmf", "cie1931-5nm"]);
 }
 

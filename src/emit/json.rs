@@ -111,7 +111,7 @@ fn config_out(c: &Config) -> ConfigOut<'_> {
             d.mode.uses_range().then_some(d.range),
             None,
         ),
-        Method::Spectral(s) => (None, None, Some(s.basis.name())),
+        Method::Spectral(_) => (None, None, c.basis().map(|b| b.name())),
     };
     let lines = c.reference_line.lines();
     let material = c.material;
@@ -129,7 +129,7 @@ fn config_out(c: &Config) -> ConfigOut<'_> {
             gltf_dispersion: m.gltf_dispersion(),
             source: m.source,
         }),
-        cmf: c.cmf.name(),
+        cmf: c.cmf().name(),
         basis,
         correct: c.method.corrected(),
         frames: c.method.frames(),

@@ -306,7 +306,7 @@ fn summary(frames: &[Table]) -> String {
     };
     format!(
         "{size}, {placement}, {offsets}, {} observer, reference line {}{weights}",
-        c.cmf.name(),
+        c.cmf().name(),
         c.reference_line.name(),
     )
 }

@@ -29,7 +29,7 @@ pub fn describe(config: &Config) -> String {
     if config.method.frames() > 1 {
         parts.push(format!("{}-frame average", config.method.frames()));
     }
-    parts.push(format!("cmf {}", config.cmf.name()));
+    parts.push(format!("cmf {}", config.cmf().name()));
     parts.push(match config.material {
         Some(m) => format!("offsets of {}", m.name),
         None => format!("{} offsets", config.dispersion.name()),

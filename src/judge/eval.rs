@@ -167,7 +167,7 @@ pub fn diagonal_candidates(config: &Config) -> Vec<Config> {
                 mode,
                 ..Diagonal::default()
             }),
-            cmf: MethodKind::Diagonal.default_cmf(),
+            cmf: None,
             ..config.clone()
         })
         .collect()
@@ -212,10 +212,10 @@ pub fn report_with_progress(
         .map(|(&mode, c)| crate::generate(&c).map(|t| (mode, t)))
         .collect::<Result<_, _>>()?;
     let limit = crate::methods::spectral::frames::per_nanometre(&Config {
-        cmf: match config.method {
-            Method::Spectral(_) => config.cmf,
+        cmf: Some(match config.method {
+            Method::Spectral(_) => config.cmf(),
             Method::Diagonal(_) => MethodKind::Spectral.default_cmf(),
-        },
+        }),
         ..config.clone()
     })?;
     let (shorter, single) = match config.method {

@@ -187,10 +187,10 @@ fn matching_functions<DB: DrawingBackend>(
     font: f64,
 ) -> DrawResult<DB> {
     let cmf: Vec<Vec<(f64, f64)>> = (0..3)
-        .map(|k| curve(range, |l| config.cmf.sample(l).0[k]))
+        .map(|k| curve(range, |l| config.cmf().sample(l).0[k]))
         .collect();
-    let basis: Vec<Vec<(f64, f64)>> = if let Method::Spectral(spectral) = config.method {
-        let space_basis = spectral.basis.in_space(&config.colour_space);
+    let basis: Vec<Vec<(f64, f64)>> = if let Some(basis) = config.basis() {
+        let space_basis = basis.in_space(&config.colour_space);
         (0..3)
             .map(|k| curve(range, |l| space_basis.at(l)[k]))
             .collect()
@@ -202,7 +202,7 @@ fn matching_functions<DB: DrawingBackend>(
     let pad = 0.08 * (hi - lo).max(1e-9);
     let mut chart = ChartBuilder::on(area)
         .caption(
-            format!("Matching functions ({})", config.cmf.name()),
+            format!("Matching functions ({})", config.cmf().name()),
             ("sans-serif", font * 1.2),
         )
         .margin(12)

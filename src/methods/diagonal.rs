@@ -50,11 +50,11 @@ pub(crate) fn generate(config: &Config) -> Result<Table, Error> {
 
     let mut weights: Vec<Weights> = quadrature
         .iter()
-        .map(|q| Weights(config.cmf.sample(q.wavelength_nm).0) * q.weight)
+        .map(|q| Weights(config.cmf().sample(q.wavelength_nm).0) * q.weight)
         .collect();
     let mut weight_sum: Weights = weights.iter().copied().sum();
     if settings.correct {
-        if let Some(k) = unresponsive(weight_sum, visible_integral(config.cmf)) {
+        if let Some(k) = unresponsive(weight_sum, visible_integral(config.cmf())) {
             return Err(Error::NoResponse {
                 component: ["x̄", "ȳ", "z̄"][k],
                 min: quadrature[0].wavelength_nm,
@@ -120,7 +120,7 @@ mod tests {
             ..linear(5, 400.0, 700.0, true)
         };
         let n8_lut = Config {
-            cmf: Cmf::Cie1931Table5nm,
+            cmf: Some(Cmf::Cie1931Table5nm),
             ..Config::diagonal(8, Mode::Gaussian)
         };
         let cases = [
@@ -202,7 +202,7 @@ mod tests {
         let table = generate(&config).unwrap();
         for s in &table.samples {
             assert_eq!(s.weight, 75.0);
-            let cmf = config.cmf.sample(s.wavelength_nm);
+            let cmf = config.cmf().sample(s.wavelength_nm);
             assert_eq!(s.xyz_weight, (cmf * 75.0).0);
         }
         let Weights(sum) = table.samples.iter().map(|s| Weights(s.xyz_weight)).sum();
@@ -239,7 +239,7 @@ mod tests {
     #[test]
     fn a_range_without_response_is_refused_when_normalising() {
         let config = Config {
-            cmf: Cmf::Cie1931Table5nm,
+            cmf: Some(Cmf::Cie1931Table5nm),
             ..linear(4, 700.0, 780.0, true)
         };
         assert!(matches!(
@@ -251,7 +251,7 @@ mod tests {
             })
         ));
         let raw = generate(&Config {
-            cmf: Cmf::Cie1931Table5nm,
+            cmf: Some(Cmf::Cie1931Table5nm),
             ..linear(4, 700.0, 780.0, false)
         })
         .unwrap();

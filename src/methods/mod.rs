@@ -47,9 +47,9 @@ impl Default for Diagonal {
 /// its matrices always sum to the identity.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Spectral {
-    /// How a colour is read as a spectrum (see `Basis::default_for` for the
-    /// best one in each working space).
-    pub basis: Basis,
+    /// How a colour is read as a spectrum; `None`: the most accurate in the
+    /// working space ([`Config::basis`](crate::Config::basis) resolves it).
+    pub basis: Option<Basis>,
     /// Number of per-frame sample sets (1 = a single set).
     pub frames: usize,
 }
@@ -57,7 +57,7 @@ pub struct Spectral {
 impl Default for Spectral {
     fn default() -> Self {
         Spectral {
-            basis: Basis::Mallett2019,
+            basis: None,
             frames: 1,
         }
     }

@@ -53,11 +53,11 @@ pub(crate) fn configs() -> Vec<Config> {
                 } else {
                     DispersionModel::Cauchy
                 },
-                cmf: if samples % 3 == 0 {
+                cmf: Some(if samples % 3 == 0 {
                     Cmf::Cie1931Table5nm
                 } else {
                     Cmf::Wyman
-                },
+                }),
                 ..Config::diagonal(samples, mode)
             });
         }

@@ -548,7 +548,7 @@ impl Playground {
             format: s.format.name(),
             samples: s.config.samples,
             frames: s.config.method.frames(),
-            cmf: s.config.cmf.name(),
+            cmf: s.config.cmf().name(),
             material: s.config.material.map(|m| m.name),
             ior: self.optics.ior,
             abbe: self.optics.abbe,

@@ -619,7 +619,7 @@ mod tests {
         };
         assert_eq!(spectral.frames, 4);
         assert_eq!(
-            s.config.cmf,
+            s.config.cmf(),
             Cmf::Cie1931,
             "the spectral method's default observer"
         );
@@ -636,14 +636,14 @@ mod tests {
     #[test]
     fn the_last_observer_flag_wins() {
         assert_eq!(
-            parse("cmf=cie1964&lut").unwrap().config.cmf,
+            parse("cmf=cie1964&lut").unwrap().config.cmf(),
             Cmf::Cie1931Table5nm
         );
-        assert_eq!(parse("lut&cmf=cie1964").unwrap().config.cmf, Cmf::Cie1964);
-        assert_eq!(parse("lut&analytic").unwrap().config.cmf, Cmf::Wyman);
-        assert_eq!(parse("analytic&lut=0").unwrap().config.cmf, Cmf::Wyman);
+        assert_eq!(parse("lut&cmf=cie1964").unwrap().config.cmf(), Cmf::Cie1964);
+        assert_eq!(parse("lut&analytic").unwrap().config.cmf(), Cmf::Wyman);
+        assert_eq!(parse("analytic&lut=0").unwrap().config.cmf(), Cmf::Wyman);
         let s = parse("lut&cmf=cie1964&lut").unwrap();
-        assert_eq!(s.config.cmf, Cmf::Cie1931Table5nm);
+        assert_eq!(s.config.cmf(), Cmf::Cie1931Table5nm);
         assert_eq!(s.command_line(), "specgen --cmf cie1931-5nm");
     }
 

@@ -8,7 +8,7 @@ use specgen::experimental::spectral;
 use specgen::judge::eval::{self, Report};
 use specgen::judge::stats::Stats;
 use specgen::judge::taa::{FILAMENT_IOR_JITTER, Rectify, Settled};
-use specgen::{Config, Error, Method};
+use specgen::{Config, Error};
 
 /// Run `specgen eval` and render the report in the requested format.
 pub(crate) fn eval(request: &EvalRequest) -> Result<String, Error> {
@@ -36,10 +36,9 @@ fn render(config: &Config, report: &Report) -> String {
         report.medium,
         config.samples,
         config.method.name(),
-        match config.method {
-            Method::Spectral(spectral) => format!(", basis: {}", spectral.basis.name()),
-            Method::Diagonal(_) => String::new(),
-        },
+        config
+            .basis()
+            .map_or(String::new(), |basis| format!(", basis: {}", basis.name())),
         if config.method.frames() > 1 {
             format!(", {}-frame average", config.method.frames())
         } else {

@@ -212,7 +212,7 @@ impl FrameScheme {
 pub fn per_nanometre(config: &Config) -> Result<Table, Error> {
     let config = Config {
         method: Method::Spectral(Spectral {
-            basis: basis_of(config),
+            basis: Some(basis_of(config)),
             frames: 1,
         }),
         samples: 400,
@@ -1342,7 +1342,7 @@ mod tests {
         // The basis is the configuration's.
         let fitted = Config {
             method: Method::Spectral(Spectral {
-                basis: crate::colour::basis::Basis::Fitted,
+                basis: Some(crate::colour::basis::Basis::Fitted),
                 frames: 1,
             }),
             ..Config::spectral(4)

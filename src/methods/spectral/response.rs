@@ -16,7 +16,7 @@ use crate::table::{Sample, Table};
 /// space (`Basis::default_for`), as its per-nanometre limit uses.
 pub fn basis_of(config: &Config) -> Basis {
     match config.method {
-        Method::Spectral(spectral) => spectral.basis,
+        Method::Spectral(_) => config.basis().expect("the spectral method has a basis"),
         Method::Diagonal(_) => Basis::default_for(&config.colour_space),
     }
 }
@@ -53,7 +53,7 @@ impl Response {
         let mut y_norm = 0.0;
         let mut raw = Vec::with_capacity(cells);
         for &l in &lambda {
-            let cmf = config.cmf.sample(l);
+            let cmf = config.cmf().sample(l);
             let e = illuminant::d65(l);
             y_norm += cmf.0[1] * e * STEP_NM;
             raw.push((cmf * e * STEP_NM, basis.at(l)));
@@ -274,7 +274,7 @@ mod tests {
     fn the_basis_is_the_spectral_methods_own_or_the_spaces_best() {
         let mut config = Config::spectral(4);
         config.method = Method::Spectral(Spectral {
-            basis: Basis::Fitted,
+            basis: Some(Basis::Fitted),
             frames: 1,
         });
         assert_eq!(basis_of(&config), Basis::Fitted);
