@@ -171,29 +171,12 @@ impl Config {
     /// which reads no colour as a spectrum.
     pub fn basis(&self) -> Option<Basis> {
         match self.method {
-            Method::Spectral(spectral) => {
-                Some(spectral.basis.unwrap_or(Basis::default_for(&self.colour_space)))
-            }
+            Method::Spectral(spectral) => Some(
+                spectral
+                    .basis
+                    .unwrap_or(Basis::default_for(&self.colour_space)),
+            ),
             Method::Diagonal(_) => None,
-        }
-    }
-
-    /// The same configuration with every default that depends on another
-    /// setting filled in ([`Config::cmf`], [`Config::basis`]): what the
-    /// table is made with, and what two configurations that make the same
-    /// table have in common however they were written.
-    pub fn resolved(&self) -> Config {
-        let method = match self.method {
-            Method::Spectral(spectral) => Method::Spectral(Spectral {
-                basis: self.basis(),
-                ..spectral
-            }),
-            diagonal => diagonal,
-        };
-        Config {
-            cmf: Some(self.cmf()),
-            method,
-            ..self.clone()
         }
     }
 
@@ -343,6 +326,67 @@ mod tests {
         assert_eq!(s.samples, 7);
         assert_eq!(s.method, Method::Spectral(Spectral::default()));
         assert_eq!(s.cmf(), Cmf::Cie1931);
+    }
+
+    #[test]
+    fn the_observer_and_basis_follow_the_method_and_the_space() {
+        let spectral = Config::spectral(6);
+        assert_eq!((spectral.cmf, spectral.cmf()), (None, Cmf::Cie1931));
+        assert_eq!(
+            spectral.basis(),
+            Some(Basis::default_for(&spectral.colour_space))
+        );
+        assert_eq!(Config::default().basis(), None);
+        let chosen = Config {
+            cmf: Some(Cmf::Cie1964),
+            method: Method::Spectral(Spectral {
+                basis: Some(Basis::Fitted),
+                frames: 1,
+            }),
+            ..spectral.clone()
+        };
+        assert_eq!(
+            (chosen.cmf(), chosen.basis()),
+            (Cmf::Cie1964, Some(Basis::Fitted))
+        );
+        // The resolved values are what the table is made with.
+        let named = Config {
+            cmf: Some(spectral.cmf()),
+            method: Method::Spectral(Spectral {
+                basis: spectral.basis(),
+                frames: 1,
+            }),
+            ..spectral.clone()
+        };
+        let samples = |c: &Config| crate::generate(c).unwrap().samples;
+        assert_eq!(samples(&named), samples(&spectral));
+    }
+
+    #[test]
+    fn with_frames_keeps_the_basis_and_makes_the_method_spectral() {
+        let fitted = Config {
+            method: Method::Spectral(Spectral {
+                basis: Some(Basis::Fitted),
+                frames: 1,
+            }),
+            ..Config::spectral(5)
+        };
+        assert_eq!(
+            fitted.with_frames(3).method,
+            Method::Spectral(Spectral {
+                basis: Some(Basis::Fitted),
+                frames: 3,
+            })
+        );
+        let diagonal = Config::diagonal(8, Mode::Gaussian).with_frames(2);
+        assert_eq!(
+            diagonal.method,
+            Method::Spectral(Spectral {
+                basis: None,
+                frames: 2
+            })
+        );
+        assert_eq!((diagonal.samples, diagonal.cmf()), (8, Cmf::Cie1931));
     }
 
     #[test]

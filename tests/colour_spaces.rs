@@ -136,7 +136,10 @@ fn every_space_sums_to_the_identity_in_every_frame() {
         }
         for &basis in Basis::ALL {
             let config = Config {
-                method: Method::Spectral(Spectral { basis: Some(basis), frames: 3 }),
+                method: Method::Spectral(Spectral {
+                    basis: Some(basis),
+                    frames: 3,
+                }),
                 colour_space: space,
                 ..Config::spectral(8)
             };
@@ -161,7 +164,10 @@ fn both_methods_conjugate_the_srgb_operator() {
         // Spectral with an sRGB basis: K' = A·K·A⁻¹, frame by frame.
         for basis in [Basis::Mallett2019, Basis::Fitted] {
             let srgb = Config {
-                method: Method::Spectral(Spectral { basis: Some(basis), frames: 2 }),
+                method: Method::Spectral(Spectral {
+                    basis: Some(basis),
+                    frames: 2,
+                }),
                 ..Config::spectral(6)
             };
             let there = Config {
@@ -224,7 +230,10 @@ fn spectral_beats_diagonal_on_the_wide_gamut_scene_in_rec2020() {
         for basis in [Basis::Mallett2019, Basis::Gamut] {
             let config = Config {
                 colour_space: ColourSpace::Rec2020,
-                method: Method::Spectral(Spectral { basis: Some(basis), frames: 1 }),
+                method: Method::Spectral(Spectral {
+                    basis: Some(basis),
+                    frames: 1,
+                }),
                 ..Config::spectral(n)
             };
             let report = eval::report(&config, &options).unwrap();

@@ -1,7 +1,7 @@
 //! The clap commands, built from [`FLAGS`](super::FLAGS) (feature
 //! `command-line`), and what the requests read of their matches.
 
-use super::request::Matches;
+use super::args::{Args, Occurrence};
 use super::values::Value;
 use super::vocabulary::{Flag, Kind, Scope, flags};
 use clap::builder::{
@@ -161,7 +161,7 @@ fn alone(flag: &'static Flag) -> Arg {
         arg = arg.default_value(default);
     }
     match (flag.kind, flag.parser) {
-        (Kind::Switch, _) | (_, None) => arg.action(ArgAction::SetTrue),
+        (Kind::Switch, _) | (_, None | Some(Value::Switch(_))) => arg.action(ArgAction::SetTrue),
         (kind, Some(value)) => arg
             .action(ArgAction::Set)
             .value_name(flag.value_name)
@@ -175,22 +175,23 @@ fn alone(flag: &'static Flag) -> Arg {
 }
 
 /// The clap parser of `value`. Every value is kept as given (a path as a
-/// path): the requests read them with the typed functions of `values.rs`.
+/// path): [`bind`] writes them into their fields.
 fn parser(value: Value) -> ValueParser {
     match value {
-        Value::Names(names) => ValueParser::new(PossibleValuesParser::new(names())),
-        Value::Checked { check, names } => ValueParser::new(Checked { check, names }),
-        Value::File => clap::value_parser!(PathBuf),
-        Value::Text => ValueParser::new(StringValueParser::new()),
+        Value::Names { names, .. } => ValueParser::new(PossibleValuesParser::new(names())),
+        Value::Checked { set, names } => ValueParser::new(Checked { set, names }),
+        Value::File(_) => clap::value_parser!(PathBuf),
+        Value::Switch(_) => unreachable!("a switch takes no value"),
+        Value::Text(_) => ValueParser::new(StringValueParser::new()),
     }
 }
 
-/// [`Value::Checked`] for clap: the check's `Err` is the reason of clap's
-/// "invalid value" error, and the names are hidden possible values (what a
+/// [`Value::Checked`] for clap: the `Err` of its writer (into a scratch
+/// [`Args`]) is the reason of clap's "invalid value" error, and the names are hidden possible values (what a
 /// control offers; `--help` leaves them to the flag's text).
 #[derive(Clone)]
 struct Checked {
-    check: fn(&str) -> Result<(), String>,
+    set: fn(&mut Args, &str) -> Result<(), String>,
     names: Option<fn() -> Vec<&'static str>>,
 }
 
@@ -203,7 +204,8 @@ impl TypedValueParser for Checked {
         arg: Option<&Arg>,
         value: &OsStr,
     ) -> Result<String, clap::Error> {
-        self.check.parse_ref(cmd, arg, value)?;
+        let set = self.set;
+        (move |s: &str| set(&mut Args::default(), s)).parse_ref(cmd, arg, value)?;
         // The check read it as UTF-8.
         Ok(value.to_string_lossy().into_owned())
     }
@@ -216,24 +218,27 @@ impl TypedValueParser for Checked {
     }
 }
 
-impl Matches for ArgMatches {
-    fn raw(&self, key: &str) -> Option<String> {
-        let mut values = self.try_get_raw(key).ok().flatten()?;
-        values.next_back().map(|v| v.to_string_lossy().into_owned())
-    }
-
-    fn given(&self, key: &str) -> bool {
-        self.value_source(key) == Some(ValueSource::CommandLine)
-    }
-
-    fn position(&self, key: &str) -> Option<usize> {
-        if !self.given(key) {
+/// The typed fields the flags of `scope` in `matches` write ([`Args::bind`]).
+pub(super) fn bind(matches: &ArgMatches, scope: Scope) -> Args {
+    let flags: Vec<&'static Flag> = flags(scope).collect();
+    let given = flags.iter().filter_map(|&flag| {
+        if matches.value_source(flag.key) != Some(ValueSource::CommandLine) {
             return None;
         }
-        self.indices_of(key)?.max()
-    }
-
-    fn file(&self, key: &str) -> Option<PathBuf> {
-        self.try_get_one::<PathBuf>(key).ok().flatten().cloned()
-    }
+        let value = match flag.parser {
+            None | Some(Value::Switch(_)) => None,
+            Some(_) => matches
+                .get_raw(flag.key)?
+                .next_back()
+                .map(OsStr::to_os_string),
+        };
+        let position = matches.indices_of(flag.key)?.max()?;
+        Some(Occurrence {
+            flag,
+            value,
+            position,
+        })
+    });
+    let given = given.collect();
+    Args::bind(&flags, given)
 }

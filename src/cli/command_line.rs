@@ -1,19 +1,17 @@
 //! The whole command line (feature `command-line`): clap reads the
 //! arguments, `--help` and the subcommands that judge a table.
 
+use super::args::Args;
 use super::command;
+use super::command::bind;
 use super::message::{describe, one_line};
-use super::request::{
-    Matches, TableRequest, applicable, choice, config, optional, resolve, switch, table, value,
-};
-use super::values;
+use super::request::{TableRequest, applicable, config, resolve, table};
 use super::vocabulary::{ReportFormat, Scope};
 use crate::Choice;
 use crate::config::Config;
 use crate::emit::Format;
 use crate::judge::eval::{EvalOptions, Taa};
 use crate::judge::preview::{self, PreviewOptions, SceneKind};
-use crate::judge::scene::SceneSet;
 use crate::judge::taa::TaaOptions;
 use clap::ArgMatches;
 use std::ffi::OsString;
@@ -114,72 +112,84 @@ pub struct PreviewRequest {
 /// The request of a matched `specgen` command line.
 fn request(matches: &ArgMatches) -> Result<Request, String> {
     Ok(match matches.subcommand() {
-        Some(("eval", m)) => Request::Eval(EvalRequest {
-            config: config(m)?,
-            options: EvalOptions {
-                medium: value(m, "medium", values::material),
-                scene: choice::<SceneSet>(m, "scene"),
-                patch_px: value(m, "patch", values::patch),
-                phase: value(m, "phase", values::phase),
-                taa: switch(m, "taa").then(|| Taa {
-                    options: TaaOptions {
-                        alpha: value(m, "alpha", values::alpha),
-                        rectify: choice(m, "rectify"),
-                        gamma: value(m, "gamma", values::gamma),
-                        jitter: switch(m, "jitter"),
-                        ior_jitter: value(m, "ior-jitter", values::ior_jitter),
-                        ..TaaOptions::default()
-                    },
-                    interleave: choice(m, "interleave"),
-                }),
-                ..EvalOptions::default()
-            },
-            format: choice(m, "format"),
-            output: m.file("output"),
-        }),
-        Some(("plot", m)) => Request::Plot(PlotRequest {
-            config: config(m)?,
-            size: value(m, "size", values::plot_size),
-            output: m.file("output"),
-        }),
-        Some(("preview", m)) => {
-            let config = config(m)?;
-            let compare = match m.get_one::<String>("compare") {
-                Some(flags) => Some(compare(flags)?),
-                None => None,
-            };
-            let scene: SceneKind = choice(m, "scene");
-            let default_size = match scene {
-                SceneKind::Glass => preview::DEFAULT_SIZE,
-                SceneKind::Eval => (preview::DEFAULT_SIZE.0, preview::EVAL_HEIGHT_PX),
-            };
-            Request::Preview(PreviewRequest {
-                config,
-                compare,
-                options: PreviewOptions {
-                    scene,
-                    size: optional(m, "size", values::preview_size).unwrap_or(default_size),
-                    spread_px: value(m, "spread", values::spread),
-                    medium: value(m, "medium", values::material),
-                },
-                output: m.file("output"),
+        Some(("eval", m)) => Request::Eval(eval(&bind(m, Scope::Eval))?),
+        Some(("plot", m)) => {
+            let a = bind(m, Scope::Plot);
+            Request::Plot(PlotRequest {
+                config: config(&a)?,
+                size: a.plot_size,
+                output: a.output,
             })
         }
+        Some(("preview", m)) => Request::Preview(preview(&bind(m, Scope::Preview))?),
         Some(("compare", m)) => Request::Compare(super::compare::request(m)),
-        _ if switch(matches, "list-materials") => {
-            let format: Format = choice(matches, "format");
-            if !matches!(format, Format::Text | Format::Json) {
+        _ => {
+            let a = bind(matches, Scope::Table);
+            if !a.list_materials {
+                return Ok(Request::Table(table(&a)?));
+            }
+            if !matches!(a.format, Format::Text | Format::Json) {
                 return Err(format!(
                     "invalid --format for --list-materials: '{}' (allowed: text, json)",
-                    format.name()
+                    a.format.name()
                 ));
             }
             Request::ListMaterials {
-                format,
-                output: matches.file("output"),
+                format: a.format,
+                output: a.output,
             }
         }
-        _ => Request::Table(table(matches)?),
+    })
+}
+
+/// `specgen eval`'s request.
+fn eval(a: &Args) -> Result<EvalRequest, String> {
+    Ok(EvalRequest {
+        config: config(a)?,
+        options: EvalOptions {
+            medium: a.medium,
+            scene: a.scene,
+            patch_px: a.patch_px,
+            phase: a.phase,
+            taa: a.taa.then(|| Taa {
+                options: TaaOptions {
+                    alpha: a.alpha,
+                    rectify: a.rectify,
+                    gamma: a.gamma,
+                    jitter: a.jitter,
+                    ior_jitter: a.ior_jitter,
+                    ..TaaOptions::default()
+                },
+                interleave: a.interleave,
+            }),
+            ..EvalOptions::default()
+        },
+        format: a.report,
+        output: a.output.clone(),
+    })
+}
+
+/// `specgen preview`'s request.
+fn preview(a: &Args) -> Result<PreviewRequest, String> {
+    let config = config(a)?;
+    let compare = match &a.compare {
+        Some(flags) => Some(compare(flags)?),
+        None => None,
+    };
+    let default_size = match a.preview_scene {
+        SceneKind::Glass => preview::DEFAULT_SIZE,
+        SceneKind::Eval => (preview::DEFAULT_SIZE.0, preview::EVAL_HEIGHT_PX),
+    };
+    Ok(PreviewRequest {
+        config,
+        compare,
+        options: PreviewOptions {
+            scene: a.preview_scene,
+            size: a.preview_size.unwrap_or(default_size),
+            spread_px: a.spread_px,
+            medium: a.medium,
+        },
+        output: a.output.clone(),
     })
 }
 
@@ -190,8 +200,9 @@ fn compare(flags: &str) -> Result<Config, String> {
     let matches = command::bare("--compare", Scope::Compare)
         .try_get_matches_from(words)
         .map_err(|e| format!("invalid --compare: {}", one_line(&e)))?;
-    applicable(&matches).map_err(|e| format!("invalid --compare: {e}"))?;
-    resolve(&matches).map_err(|e| describe(&e))
+    let a = bind(&matches, Scope::Compare);
+    applicable(&a).map_err(|e| format!("invalid --compare: {e}"))?;
+    resolve(&a).map_err(|e| describe(&e))
 }
 
 /// Words separated by white space, with '…' and "…" quoting (for material

@@ -1,9 +1,8 @@
 //! `specgen compare TRUTH APPROX`: the two images, which the flag table does
 //! not describe (they are positional), and the request.
 
-use super::request::{Matches, choice, value};
-use super::values;
-use super::vocabulary::ReportFormat;
+use super::command::bind;
+use super::vocabulary::{ReportFormat, Scope};
 use crate::colour::working_space::ColourSpace;
 use crate::judge::compare::Encoding;
 use clap::{Arg, ArgMatches, Command};
@@ -51,14 +50,19 @@ pub(super) fn images(cmd: Command) -> Command {
 
 /// The request of `specgen compare`'s matches.
 pub(super) fn request(m: &ArgMatches) -> CompareRequest {
+    let image = |key: &str| {
+        let path = m.get_raw(key).and_then(|mut v| v.next_back());
+        PathBuf::from(path.expect("the images are required"))
+    };
+    let a = bind(m, Scope::CompareImages);
     CompareRequest {
-        truth: m.file("truth").expect("TRUTH is required"),
-        approx: m.file("approx").expect("APPROX is required"),
-        mask: m.file("mask"),
-        encoding: choice(m, "encoding"),
-        colour_space: value(m, "colour-space", values::named_colour_space),
-        format: choice(m, "format"),
-        output: m.file("output"),
+        truth: image("truth"),
+        approx: image("approx"),
+        mask: a.mask,
+        encoding: a.encoding,
+        colour_space: a.images_space,
+        format: a.report,
+        output: a.output,
     }
 }
 

@@ -35,6 +35,7 @@
 //! [`describe`] names the flag at fault, so that a refused setting reads the
 //! same wherever it is shown.
 
+mod args;
 #[cfg(feature = "command-line")]
 mod command;
 #[cfg(feature = "command-line")]
@@ -55,8 +56,6 @@ pub use message::{describe, quoted};
 pub use request::TableRequest;
 pub use vocabulary::{FLAGS, Flag, Group, Kind, Only, ReportFormat, Scope, flag, flags};
 
-use request::Matches;
-
 /// Read an options object: `(key, value)` pairs whose keys are the table
 /// command's long flags without their dashes ([`Scope::Options`]). A switch
 /// is on for `""`, `"true"` or `"1"` and off for `"false"` or `"0"`; a key
@@ -69,7 +68,7 @@ where
     V: AsRef<str>,
 {
     let given = pairs::read(flags(Scope::Options).collect(), &arguments(pairs))?;
-    request::table(&given)
+    request::table(&given.bind())
 }
 
 /// [`options`] as clap reads the same arguments, the way the command line's
@@ -87,7 +86,7 @@ where
     let matches = command::bare("specgen", Scope::Options)
         .try_get_matches_from(arguments(pairs))
         .map_err(|e| message::one_line(&e))?;
-    request::table(&matches)
+    request::table(&command::bind(&matches, Scope::Options))
 }
 
 /// An options object as the command line's arguments: `--key` for a switch
@@ -137,7 +136,7 @@ pub fn number(scope: Scope, key: &str, value: Option<&str>) -> Result<f64, Strin
         .unwrap_or_else(|| panic!("--{key} is not a number flag with a default"));
     let args: Vec<String> = value.map(|v| format!("--{key}={v}")).into_iter().collect();
     let given = pairs::read(vec![flag], &args)?;
-    let raw = given.raw(key).expect("a number flag with a default");
+    let raw = given.raw(flag).expect("a number flag with a default");
     Ok(raw
         .parse()
         .expect("a number flag's parser admits only numbers"))

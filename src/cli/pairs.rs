@@ -9,11 +9,10 @@
 //! another). Each step below says which of clap's it is; the feature
 //! `command-line`'s tests hold the two parsers to the same lines.
 
+use super::args::{Args, Occurrence};
 use super::message::{controls_escaped, quoted};
-use super::request::Matches;
 use super::values::Value;
 use super::vocabulary::Flag;
-use std::path::PathBuf;
 
 /// What was read: each flag given, at its last occurrence, in the order of
 /// those occurrences (as clap's matches keep them), and the flags read.
@@ -48,8 +47,8 @@ pub(super) fn read(flags: Vec<&'static Flag>, args: &[String]) -> Result<Given, 
             return Err(given.unknown(name));
         };
         let value = match (flag.parser, value) {
-            (None, None) => None,
-            (None, Some(value)) => {
+            (None | Some(Value::Switch(_)), None) => None,
+            (None | Some(Value::Switch(_)), Some(value)) => {
                 return Err(controls_escaped(&format!(
                     "unexpected value '{}' for '{}' found; no more were expected",
                     quoted(value),
@@ -63,7 +62,13 @@ pub(super) fn read(flags: Vec<&'static Flag>, args: &[String]) -> Result<Given, 
                 ));
             }
             (Some(parser), Some(value)) => {
-                check(flag, parser, value)?;
+                parser.admits(value).map_err(|reason| {
+                    controls_escaped(&format!(
+                        "invalid value '{}' for '{}'{reason}",
+                        quoted(value),
+                        display(flag)
+                    ))
+                })?;
                 Some(value.to_string())
             }
         };
@@ -133,7 +138,10 @@ impl Given {
         // (--white with --colour-space, which leaves it unread).
         let waived = |needed: &Flag| self.read.iter().any(|o| conflict(needed, o.flag));
         for r in &self.read {
-            let needed = r.flag.requires.filter(|&k| known(k) && !self.given(k));
+            let needed = r
+                .flag
+                .requires
+                .filter(|&k| known(k) && self.last(k).is_none());
             let needed = needed.and_then(|k| self.find(k)).filter(|&f| !waived(f));
             if let Some(needed) = needed {
                 return Err(format!(
@@ -146,75 +154,30 @@ impl Given {
     }
 }
 
-impl Matches for Given {
-    fn raw(&self, key: &str) -> Option<String> {
-        match self.last(key) {
-            Some(r) => r.value.clone(),
-            None => {
-                let flag = self.flags.iter().find(|f| f.key == key)?;
-                flag.default
-                    .filter(|_| flag.parser.is_some())
-                    .map(String::from)
-            }
+impl Given {
+    /// The typed fields the flags read write ([`Args::bind`]).
+    pub(super) fn bind(self) -> Args {
+        let occurrences = self.read.into_iter().map(|r| Occurrence {
+            flag: r.flag,
+            value: r.value.map(Into::into),
+            position: r.position,
+        });
+        Args::bind(&self.flags, occurrences.collect())
+    }
+
+    /// The value `flag` was given, else its default (`None` for a switch).
+    pub(super) fn raw(&self, flag: &Flag) -> Option<&str> {
+        match self.last(flag.key) {
+            Some(r) => r.value.as_deref(),
+            None => flag.default.filter(|_| flag.parser.is_some()),
         }
-    }
-
-    fn given(&self, key: &str) -> bool {
-        self.last(key).is_some()
-    }
-
-    fn position(&self, key: &str) -> Option<usize> {
-        self.last(key).map(|r| r.position)
-    }
-
-    fn file(&self, key: &str) -> Option<PathBuf> {
-        let r = self.last(key)?;
-        matches!(r.flag.parser, Some(Value::File))
-            .then(|| r.value.as_deref().map(PathBuf::from))
-            .flatten()
-    }
-}
-
-/// `value` through `flag`'s parser: clap's "invalid value" error, naming the
-/// names a [`Value::Names`] takes or giving a check's reason.
-fn check(flag: &'static Flag, parser: Value, value: &str) -> Result<(), String> {
-    let refused = |reason: String| {
-        controls_escaped(&format!(
-            "invalid value '{}' for '{}'{reason}",
-            quoted(value),
-            display(flag)
-        ))
-    };
-    match parser {
-        Value::Names(names) => {
-            let names = names();
-            if names.contains(&value) {
-                return Ok(());
-            }
-            // As clap lists them: a name that is empty or has white space in quotes.
-            let listed: Vec<String> = names
-                .iter()
-                .map(|n| {
-                    if n.is_empty() || n.contains(char::is_whitespace) {
-                        format!("{n:?}")
-                    } else {
-                        n.to_string()
-                    }
-                })
-                .collect();
-            Err(refused(format!(" (allowed: {})", listed.join(", "))))
-        }
-        Value::Checked { check, .. } => check(value).map_err(|e| refused(format!(": {e}"))),
-        // clap's path parser refuses only an empty path, without a reason.
-        Value::File if value.is_empty() => Err(refused(String::new())),
-        Value::File | Value::Text => Ok(()),
     }
 }
 
 /// How clap names a flag in a message: `--key`, and ` <VALUE>` if it takes one.
 fn display(flag: &Flag) -> String {
     match flag.parser {
-        None => flag.long(),
+        None | Some(Value::Switch(_)) => flag.long(),
         Some(_) => format!("{} <{}>", flag.long(), flag.value_name),
     }
 }

@@ -1,13 +1,12 @@
 //! What a command line or an options object asks for of the table: the
-//! configuration, resolved once, the format and the layout. It reads what
-//! was given through [`Matches`], which the options parser's result and (with
-//! the feature `command-line`) clap's matches both provide.
+//! configuration, resolved once, the format and the layout. It reads the
+//! typed fields the flags wrote ([`Args`]), which the options parser and
+//! (with the feature `command-line`) clap's matches both bind.
 
+use super::args::Args;
 use super::describe;
-use super::values::{self, named};
-use super::vocabulary::{Kind, Scope, flags};
+use super::vocabulary::{Kind, Scope, Spelt, flags};
 use crate::Choice;
-use crate::colour::observer::Cmf;
 use crate::colour::working_space::{ColourSpace, D65_XY, Primaries};
 use crate::config::Config;
 use crate::emit::EmitOptions;
@@ -16,50 +15,6 @@ use crate::emit::buffer::{Layout, constant_limit, has_buffer_form};
 use crate::methods::{Diagonal, Method, MethodKind, Spectral};
 use crate::sampling::WavelengthRange;
 use std::path::PathBuf;
-
-/// The flags a parser read, as the requests read them. Every value was
-/// admitted by its flag's [`Value`](super::values::Value).
-pub(super) trait Matches {
-    /// The last value given for `key`, else its default; `None` for a
-    /// switch, and for a flag that has neither or is not of the scope.
-    fn raw(&self, key: &str) -> Option<String>;
-    /// Whether `key` was given (not left to its default).
-    fn given(&self, key: &str) -> bool;
-    /// Where `key` was last given among the arguments (`None`: not given).
-    fn position(&self, key: &str) -> Option<usize>;
-    /// The path a file flag was given, where the scope has the flag.
-    fn file(&self, key: &str) -> Option<PathBuf>;
-}
-
-/// The value of a flag that has a default, read by `read` (its parser's own).
-pub(super) fn value<T>(m: &impl Matches, key: &str, read: fn(&str) -> Result<T, String>) -> T {
-    optional(m, key, read).unwrap_or_else(|| panic!("--{key} has a default value"))
-}
-
-/// The value of a flag, if given or defaulted.
-pub(super) fn optional<T>(
-    m: &impl Matches,
-    key: &str,
-    read: fn(&str) -> Result<T, String>,
-) -> Option<T> {
-    let raw = m.raw(key)?;
-    Some(read(&raw).unwrap_or_else(|e| panic!("--{key} admitted '{raw}': {e}")))
-}
-
-/// The value of a flag that names one of `T` and has a default.
-pub(super) fn choice<T: Choice>(m: &impl Matches, key: &str) -> T {
-    optional_choice(m, key).unwrap_or_else(|| panic!("--{key} has a default value"))
-}
-
-/// The value of a flag that names one of `T`, if given or defaulted.
-pub(super) fn optional_choice<T: Choice>(m: &impl Matches, key: &str) -> Option<T> {
-    m.raw(key).map(|raw| named(&raw))
-}
-
-/// Whether a switch is on.
-pub(super) fn switch(m: &impl Matches, key: &str) -> bool {
-    m.given(key)
-}
 
 /// The table of one configuration, written in one format.
 #[derive(Debug, Clone, PartialEq)]
@@ -85,26 +40,27 @@ pub struct TableRequest {
     pub args: Vec<String>,
 }
 
-/// The table request of the table command's (or an options object's) matches.
-pub(super) fn table(m: &impl Matches) -> Result<TableRequest, String> {
-    let config = config(m)?;
-    let args = canonical_args(m, &config);
-    let format = choice(m, "format");
-    let output = m.file("output");
-    let data = m.file("data");
-    // An options object has no --layout: its tables are constants.
-    let asked = optional_choice(m, "layout").unwrap_or(Layout::Constants);
+/// The table request of the table command's (or an options object's) flags.
+pub(super) fn table(a: &Args) -> Result<TableRequest, String> {
+    let config = config(a)?;
+    let args = canonical_args(a, &config);
     let matrices = config.samples * config.method.frames();
-    let layout = layout(format, asked, matrices, data.as_deref(), output.as_deref())?;
+    let layout = layout(
+        a.format,
+        a.layout,
+        matrices,
+        a.data.as_deref(),
+        a.output.as_deref(),
+    )?;
     Ok(TableRequest {
-        format,
+        format: a.format,
         options: EmitOptions {
-            debug: switch(m, "debug"),
-            snippet: switch(m, "snippet"),
+            debug: a.debug,
+            snippet: a.snippet,
         },
-        output,
+        output: a.output.clone(),
         layout,
-        data,
+        data: a.data.clone(),
         config,
         args,
     })
@@ -171,16 +127,16 @@ fn layout(
     }
 }
 
-/// The configuration the constants' flags in `m` describe.
-pub(super) fn config(m: &impl Matches) -> Result<Config, String> {
-    applicable(m)?;
-    resolve(m).map_err(|e| describe(&e))
+/// The configuration the constants' flags in `a` describe.
+pub(super) fn config(a: &Args) -> Result<Config, String> {
+    applicable(a)?;
+    resolve(a).map_err(|e| describe(&e))
 }
 
 /// Refuse a flag given for the method that does not read it, naming it.
-pub(super) fn applicable(m: &impl Matches) -> Result<(), String> {
-    let kind: MethodKind = choice(m, "method");
-    match flags(Scope::Compare).find(|f| !f.applies_to(kind) && m.given(f.key)) {
+pub(super) fn applicable(a: &Args) -> Result<(), String> {
+    let kind = a.method;
+    match flags(Scope::Compare).find(|f| !f.applies_to(kind) && a.given(f).is_some()) {
         None => Ok(()),
         Some(flag) => {
             let only = flag
@@ -198,79 +154,69 @@ pub(super) fn applicable(m: &impl Matches) -> Result<(), String> {
     }
 }
 
-/// The configuration of `m`, whose flags all apply to its method.
-pub(super) fn resolve(m: &impl Matches) -> Result<Config, crate::Error> {
-    let kind: MethodKind = choice(m, "method");
-    let colour_space = colour_space(m)?;
-    let method = match kind {
+/// The configuration of `a`, whose flags all apply to its method; the
+/// defaults that follow another setting are left to the library to resolve
+/// (the observer, the basis).
+pub(super) fn resolve(a: &Args) -> Result<Config, crate::Error> {
+    let colour_space = colour_space(a)?;
+    let method = match a.method {
         MethodKind::Diagonal => Method::Diagonal(Diagonal {
-            mode: choice(m, "mode"),
+            mode: a.mode,
             range: WavelengthRange {
-                min_nm: value(m, "min", values::wavelength),
-                max_nm: value(m, "max", values::wavelength),
+                min_nm: a.min_nm,
+                max_nm: a.max_nm,
             },
-            correct: !switch(m, "no-correct"),
+            correct: a.correct,
         }),
         MethodKind::Spectral => Method::Spectral(Spectral {
-            basis: optional_choice(m, "basis"),
-            frames: value(m, "frames", values::frames),
+            basis: a.basis,
+            frames: a.frames,
         }),
     };
     Ok(Config {
-        samples: value(m, "n", values::count),
+        samples: a.samples,
         method,
-        dispersion: choice(m, "dispersion"),
-        cmf: observer(m).map(|(_, cmf)| cmf),
-        reference_line: choice(m, "reference-line"),
-        material: optional(m, "material", values::material),
+        dispersion: a.dispersion,
+        cmf: a.cmf,
+        reference_line: a.reference_line,
+        material: a.material,
         colour_space,
     })
 }
 
 /// The working space of --colour-space or --primaries/--white (validated).
-fn colour_space(m: &impl Matches) -> Result<ColourSpace, crate::Error> {
-    let space = match optional(m, "primaries", values::primaries) {
+fn colour_space(a: &Args) -> Result<ColourSpace, crate::Error> {
+    let space = match a.primaries {
         Some(rgb) => ColourSpace::Custom(Primaries {
             rgb,
-            white: optional(m, "white", values::white).unwrap_or(D65_XY),
+            white: a.white.unwrap_or(D65_XY),
         }),
-        None => value(m, "colour-space", values::colour_space),
+        None => a.colour_space,
     };
     space.validate()?;
     Ok(space)
 }
 
-/// The observer chosen by the last of --lut, --analytic and --cmf given, with
-/// that flag's key; `None` when none was.
-fn observer(m: &impl Matches) -> Option<(&'static str, Cmf)> {
-    let last = |key: &str| m.position(key);
-    [
-        ("lut", Cmf::Cie1931Table5nm),
-        ("analytic", Cmf::Wyman),
-        ("cmf", optional_choice(m, "cmf").unwrap_or(Cmf::Wyman)),
-    ]
-    .into_iter()
-    .filter_map(|(key, cmf)| last(key).map(|i| (i, key, cmf)))
-    .max_by_key(|&(i, _, _)| i)
-    .map(|(_, key, cmf)| (key, cmf))
-}
-
 /// [`TableRequest::args`].
-fn canonical_args(m: &impl Matches, config: &Config) -> Vec<String> {
+fn canonical_args(a: &Args, config: &Config) -> Vec<String> {
     let mut args = Vec::new();
-    let observer = observer(m);
+    let observer = a.cmf.is_some();
     for flag in flags(Scope::Options) {
-        match flag.key {
+        let given = a.given(flag);
+        match flag.spelt {
             // One flag says which observer won, where --cmf stands.
-            "lut" | "analytic" => continue,
-            "cmf" if observer.is_some() => args.extend([flag.long(), config.cmf().name().into()]),
-            _ if !m.given(flag.key) => {}
-            "material" => {
+            Spelt::ByObserver => continue,
+            Spelt::Observer if observer => args.extend([flag.long(), config.cmf().name().into()]),
+            _ if given.is_none() => {}
+            Spelt::Catalogued => {
                 let name = config.material.map_or("", |material| material.name);
                 args.extend([flag.long(), name.into()]);
             }
             _ if flag.kind == Kind::Switch => args.push(flag.long()),
-            _ => args.extend([flag.long(), m.raw(flag.key).unwrap_or_default()]),
+            _ => {
+                let value = given.and_then(|o| o.value.as_deref()).unwrap_or_default();
+                args.extend([flag.long(), value.to_string_lossy().into_owned()]);
+            }
         }
     }
     args

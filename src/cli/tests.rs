@@ -80,7 +80,8 @@ fn every_flag_is_described() {
             "{}",
             f.key
         );
-        assert_eq!(f.kind == Kind::Switch, f.parser.is_none(), "{}", f.key);
+        let switch = matches!(f.parser, Some(values::Value::Switch(_)));
+        assert_eq!(f.kind == Kind::Switch, switch, "{}", f.key);
         assert_eq!(f.kind == Kind::Switch, f.value_name.is_empty(), "{}", f.key);
         assert_eq!(f.kind == Kind::Choice, f.choices().is_some(), "{}", f.key);
         if f.group == Group::Constants {
@@ -169,6 +170,45 @@ fn the_settings_of_a_method_reach_it() {
 }
 
 #[test]
+fn the_defaults_that_follow_another_setting_are_the_librarys() {
+    // The observer follows the method, the basis the working space, in the
+    // library: the flags and a Config written out agree.
+    let spectral = Config {
+        method: Method::Spectral(crate::Spectral::default()),
+        ..Config::default()
+    };
+    assert_eq!(config(&["--method", "spectral"]), spectral);
+    assert_eq!(spectral.cmf(), Cmf::Cie1931);
+    assert_eq!(
+        config(&["-n", "8", "--method", "spectral", "--frames", "4"]),
+        Config::spectral(8).with_frames(4)
+    );
+    let wide = config(&["--method", "spectral", "--colour-space", "rec2020"]);
+    assert_eq!(
+        wide,
+        Config {
+            colour_space: crate::ColourSpace::Rec2020,
+            ..spectral.clone()
+        }
+    );
+    // A choice given is kept as given, and resolves to the same.
+    let chosen = config(&[
+        "--method",
+        "spectral",
+        "--cmf",
+        "cie1931",
+        "--basis",
+        "mallett2019",
+    ]);
+    assert_ne!(chosen, spectral);
+    assert_eq!(
+        (chosen.cmf(), chosen.basis()),
+        (spectral.cmf(), spectral.basis())
+    );
+    assert_eq!(config(&["--method", "diagonal"]).cmf(), Cmf::Wyman);
+}
+
+#[test]
 fn the_last_observer_flag_wins() {
     assert_eq!(
         config(&["--cmf", "cie1964", "-l"]).cmf(),
@@ -176,7 +216,10 @@ fn the_last_observer_flag_wins() {
     );
     assert_eq!(config(&["-l", "--cmf", "cie1964"]).cmf(), Cmf::Cie1964);
     assert_eq!(config(&["-l", "-a"]).cmf(), Cmf::Wyman);
-    assert_eq!(config(&["-a", "-l", "-a", "-l"]).cmf(), Cmf::Cie1931Table5nm);
+    assert_eq!(
+        config(&["-a", "-l", "-a", "-l"]).cmf(),
+        Cmf::Cie1931Table5nm
+    );
     assert_eq!(config(&["-a", "--method", "spectral"]).cmf(), Cmf::Wyman);
     let lut = options([("cmf", "cie1964"), ("lut", "1"), ("analytic", "false")]).unwrap();
     assert_eq!(lut.config.cmf(), Cmf::Cie1931Table5nm);

@@ -1,47 +1,110 @@
 //! The value parsers of the command line, with its wording: `Err` is what
 //! follows "invalid value 'V' for 'FLAG': ". Each flag's [`Value`] says how
-//! its value is read; the typed functions below turn a value it admitted into
-//! what the configuration holds. Nothing here needs clap: the options parser
+//! its value is read and which field of [`Args`] it writes; the typed
+//! functions below turn a value into what that field holds. Nothing here needs clap: the options parser
 //! ([`super::pairs`]) and the command line's (`command.rs`) both read them.
 
+use super::args::Args;
 use crate::Choice;
 use crate::colour::working_space::ColourSpace;
 use crate::config::{MAX_FRAMES, MAX_SAMPLES, MAX_WAVELENGTH_NM, MIN_SAMPLES, MIN_WAVELENGTH_NM};
 use crate::optics::materials::Material;
+use std::ffi::OsStr;
+use std::path::PathBuf;
 
-/// How a flag's value is read.
+/// How a flag is read, and the typed field of [`Args`] it writes.
 #[derive(Debug, Clone, Copy)]
 pub(super) enum Value {
-    /// Exactly one of these names; a refusal lists them.
-    Names(fn() -> Vec<&'static str>),
-    /// Whatever `check` admits; its `Err` is the refusal's reason. `names`
-    /// (aliases and any case aside) are what a control offers; `--help`
-    /// leaves them to the flag's text (the catalogue is long;
+    /// No value: what it sets when given.
+    Switch(fn(&mut Args)),
+    /// Exactly one of these names; a refusal lists them. `set` writes the
+    /// one given (one it admitted).
+    Names {
+        names: fn() -> Vec<&'static str>,
+        set: fn(&mut Args, &str),
+    },
+    /// Whatever `set` admits, which it writes; its `Err` is the refusal's
+    /// reason. `names` (aliases and any case aside) are what a control
+    /// offers; `--help` leaves them to the flag's text (the catalogue is long;
     /// `--list-materials` prints it).
     Checked {
-        check: fn(&str) -> Result<(), String>,
+        set: fn(&mut Args, &str) -> Result<(), String>,
         names: Option<fn() -> Vec<&'static str>>,
     },
     /// A path to write.
-    File,
+    File(fn(&mut Args, PathBuf)),
     /// Any text, read later by its own parser (`preview --compare`).
-    Text,
+    Text(fn(&mut Args, &str)),
 }
 
 impl Value {
-    /// Checked by `check`, offering no names.
-    pub(super) const fn checked(check: fn(&str) -> Result<(), String>) -> Value {
-        Value::Checked { check, names: None }
+    /// Written by `set`, offering no names.
+    pub(super) const fn checked(set: fn(&mut Args, &str) -> Result<(), String>) -> Value {
+        Value::Checked { set, names: None }
     }
 
     /// The names a control offers, if the value is one of a list.
     pub(super) fn names(self) -> Option<Vec<&'static str>> {
         match self {
-            Value::Names(names)
+            Value::Names { names, .. }
             | Value::Checked {
                 names: Some(names), ..
             } => Some(names()),
-            Value::Checked { names: None, .. } | Value::File | Value::Text => None,
+            Value::Checked { names: None, .. }
+            | Value::Switch(_)
+            | Value::File(_)
+            | Value::Text(_) => None,
+        }
+    }
+
+    /// `value` (admitted by [`Value::admits`]; none for a switch) written
+    /// into its field of `args`.
+    pub(super) fn write(self, args: &mut Args, value: Option<&OsStr>) {
+        let text = || {
+            value
+                .and_then(OsStr::to_str)
+                .expect("the parsers admit a value of UTF-8 only where it is not a path")
+        };
+        match self {
+            Value::Switch(set) => set(args),
+            Value::Names { set, .. } | Value::Text(set) => set(args, text()),
+            Value::Checked { set, .. } => {
+                let s = text();
+                set(args, s).unwrap_or_else(|e| panic!("admitted '{s}': {e}"))
+            }
+            Value::File(set) => set(args, value.expect("a file flag has a value").into()),
+        }
+    }
+
+    /// Whether `value` is one this value takes; `Err`: the reason it is not
+    /// (empty when there is none to give), a list of the names for
+    /// [`Value::Names`].
+    pub(super) fn admits(self, value: &str) -> Result<(), String> {
+        match self {
+            Value::Names { names, .. } => {
+                let names = names();
+                if names.contains(&value) {
+                    return Ok(());
+                }
+                // As clap lists them: a name that is empty or has white space in quotes.
+                let listed: Vec<String> = names
+                    .iter()
+                    .map(|n| {
+                        if n.is_empty() || n.contains(char::is_whitespace) {
+                            format!("{n:?}")
+                        } else {
+                            n.to_string()
+                        }
+                    })
+                    .collect();
+                Err(format!(" (allowed: {})", listed.join(", ")))
+            }
+            Value::Checked { set, .. } => {
+                set(&mut Args::default(), value).map_err(|e| format!(": {e}"))
+            }
+            // clap's path parser refuses only an empty path, without a reason.
+            Value::File(_) if value.is_empty() => Err(String::new()),
+            Value::Switch(_) | Value::File(_) | Value::Text(_) => Ok(()),
         }
     }
 }
@@ -86,11 +149,8 @@ pub(super) fn material(s: &str) -> Result<&'static Material, String> {
     })
 }
 
-/// [`material`], offering the catalogue's names to a control.
-pub(super) const CATALOGUED: Value = Value::Checked {
-    check: |s| material(s).map(drop),
-    names: Some(material_names),
-};
+/// The names of the catalogue, for a [`Value::Checked`] of [`material`].
+pub(super) const CATALOGUE: Option<fn() -> Vec<&'static str>> = Some(material_names);
 
 /// `--min`, `--max`: nanometres from [`MIN_WAVELENGTH_NM`] to [`MAX_WAVELENGTH_NM`].
 pub(super) fn wavelength(s: &str) -> Result<f64, String> {

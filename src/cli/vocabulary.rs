@@ -5,7 +5,7 @@
 //! the fuzz targets' words and the flag tables of docs/cli.md are all read
 //! from this table.
 
-use super::values::{self, Value, names};
+use super::values::{self, Value, named, names};
 use crate::Choice;
 use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
@@ -93,6 +93,19 @@ impl Kind {
     }
 }
 
+/// How [`TableRequest::args`](super::TableRequest::args) spells a flag given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Spelt {
+    /// As it was given.
+    AsGiven,
+    /// As `--cmf` and the observer that won, where any observer flag was given.
+    Observer,
+    /// Not at all: an alias of an observer, which [`Spelt::Observer`] spells.
+    ByObserver,
+    /// By the catalogue's name of the material.
+    Catalogued,
+}
+
 /// A flag one method reads and the other refuses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Only {
@@ -133,9 +146,12 @@ pub struct Flag {
     pub only: Option<Only>,
     /// Where docs/ explains it: a file and an anchor (`cli.md#choosing-a-mode`).
     pub doc: &'static str,
-    /// How its value is read (none for a switch; none for the judge's own
-    /// flags in a build without the judge, where nothing reads them).
+    /// How its value is read and the field of [`Args`](super::args::Args)
+    /// it writes (none for the judge's own flags in a build without the
+    /// judge, where nothing reads them).
     pub(super) parser: Option<Value>,
+    /// How the canonical arguments of a table spell it.
+    pub(super) spelt: Spelt,
     /// A flag it cannot be given with.
     pub(super) conflicts_with: Option<&'static str>,
     /// A flag it needs.
@@ -193,6 +209,7 @@ const BASE: Flag = Flag {
     only: None,
     doc: "cli.md#generation-flags",
     parser: None,
+    spelt: Spelt::AsGiven,
     conflicts_with: None,
     requires: None,
 };
@@ -214,7 +231,9 @@ pub static FLAGS: &[Flag] = &[
         default: Some("4"),
         label: "N",
         help: "Number of wavelength samples N (an integer from 3 to 1024; fraunhofer takes 3 or 4).",
-        parser: Some(Value::checked(|s| values::count(s).map(drop))),
+        parser: Some(Value::checked(|a, s| {
+            values::count(s).map(|v| a.samples = v)
+        })),
         ..BASE
     },
     Flag {
@@ -228,7 +247,10 @@ pub static FLAGS: &[Flag] = &[
                --help).",
         only: DIAGONAL_PLACEMENT,
         doc: "cli.md#choosing-a-mode",
-        parser: Some(Value::Names(names::<Mode>)),
+        parser: Some(Value::Names {
+            names: names::<Mode>,
+            set: |a, s| a.mode = named(s),
+        }),
         ..BASE
     },
     Flag {
@@ -241,7 +263,9 @@ pub static FLAGS: &[Flag] = &[
         help: "Shortest wavelength in nm (gaussian and linear).",
         only: DIAGONAL_PLACEMENT,
         doc: "cli.md#choosing-a-mode",
-        parser: Some(Value::checked(|s| values::wavelength(s).map(drop))),
+        parser: Some(Value::checked(|a, s| {
+            values::wavelength(s).map(|v| a.min_nm = v)
+        })),
         ..BASE
     },
     Flag {
@@ -254,7 +278,9 @@ pub static FLAGS: &[Flag] = &[
         help: "Longest wavelength in nm (gaussian and linear).",
         only: DIAGONAL_PLACEMENT,
         doc: "cli.md#choosing-a-mode",
-        parser: Some(Value::checked(|s| values::wavelength(s).map(drop))),
+        parser: Some(Value::checked(|a, s| {
+            values::wavelength(s).map(|v| a.max_nm = v)
+        })),
         ..BASE
     },
     Flag {
@@ -266,7 +292,10 @@ pub static FLAGS: &[Flag] = &[
         label: "IOR model",
         help: "IOR offset model: cauchy (n = A + B/λ², closest to real glass) or linear \
                (n = A + Bλ).",
-        parser: Some(Value::Names(names::<DispersionModel>)),
+        parser: Some(Value::Names {
+            names: names::<DispersionModel>,
+            set: |a, s| a.dispersion = named(s),
+        }),
         ..BASE
     },
     Flag {
@@ -279,7 +308,11 @@ pub static FLAGS: &[Flag] = &[
                5 nm, 380-780 nm), or the CIE's 1 nm tables cie1931 (the default for --method \
                spectral: sRGB and the evaluation are defined on it), cie1964 (10°), cie2015-2 \
                and cie2015-10 (CIE 170-2 cone-fundamental observers).",
-        parser: Some(Value::Names(names::<Cmf>)),
+        parser: Some(Value::Names {
+            names: names::<Cmf>,
+            set: |a, s| a.cmf = Some(named(s)),
+        }),
+        spelt: Spelt::Observer,
         ..BASE
     },
     Flag {
@@ -288,6 +321,8 @@ pub static FLAGS: &[Flag] = &[
         label: "CIE 1931 at 5 nm",
         help: "Same as --cmf cie1931-5nm: the tabulated CIE 1931 observer (range must lie within \
                380-780 nm).",
+        parser: Some(Value::Switch(|a| a.cmf = Some(Cmf::Cie1931Table5nm))),
+        spelt: Spelt::ByObserver,
         ..BASE
     },
     Flag {
@@ -296,6 +331,8 @@ pub static FLAGS: &[Flag] = &[
         label: "Wyman fit",
         help: "Same as --cmf wyman: the analytic fit (default). The last of --lut, --analytic and \
                --cmf wins.",
+        parser: Some(Value::Switch(|a| a.cmf = Some(Cmf::Wyman))),
+        spelt: Spelt::ByObserver,
         ..BASE
     },
     Flag {
@@ -311,7 +348,10 @@ pub static FLAGS: &[Flag] = &[
                method, --basis and --frames to the spectral method; the other method refuses \
                them.",
         doc: "spectral.md",
-        parser: Some(Value::Names(names::<MethodKind>)),
+        parser: Some(Value::Names {
+            names: names::<MethodKind>,
+            set: |a, s| a.method = named(s),
+        }),
         ..BASE
     },
     Flag {
@@ -322,7 +362,11 @@ pub static FLAGS: &[Flag] = &[
         help: "Take the offsets from a catalogued material's measured dispersion instead of \
                --dispersion (case-insensitive; see --list-materials).",
         doc: "cli.md#reference-lines-and-materials",
-        parser: Some(values::CATALOGUED),
+        parser: Some(Value::Checked {
+            set: |a, s| values::material(s).map(|m| a.material = Some(m)),
+            names: values::CATALOGUE,
+        }),
+        spelt: Spelt::Catalogued,
         ..BASE
     },
     Flag {
@@ -340,7 +384,10 @@ pub static FLAGS: &[Flag] = &[
             otherwise: "the diagonal method reads no colour as a spectrum",
         }),
         doc: "spectral.md#the-spectral-method---method-spectral",
-        parser: Some(Value::Names(names::<Basis>)),
+        parser: Some(Value::Names {
+            names: names::<Basis>,
+            set: |a, s| a.basis = Some(named(s)),
+        }),
         ..BASE
     },
     Flag {
@@ -355,7 +402,7 @@ pub static FLAGS: &[Flag] = &[
                docs/colour-spaces.md for which engine renders in which.",
         doc: "colour-spaces.md#picking-the-flag",
         parser: Some(Value::Checked {
-            check: |s| values::colour_space(s).map(drop),
+            set: |a, s| values::colour_space(s).map(|v| a.colour_space = v),
             names: Some(values::space_list),
         }),
         conflicts_with: Some("primaries"),
@@ -369,7 +416,9 @@ pub static FLAGS: &[Flag] = &[
         help: "A custom working space instead of --colour-space: the red, green and blue \
                primaries as CIE 1931 xy chromaticities, xr,yr,xg,yg,xb,yb.",
         doc: "colour-spaces.md#picking-the-flag",
-        parser: Some(Value::checked(|s| values::primaries(s).map(drop))),
+        parser: Some(Value::checked(|a, s| {
+            values::primaries(s).map(|v| a.primaries = Some(v))
+        })),
         ..BASE
     },
     Flag {
@@ -380,7 +429,9 @@ pub static FLAGS: &[Flag] = &[
         help: "The white point of --primaries, x,y (default D65, 0.3127,0.3290); a white other \
                than D65 takes D65 content through a Bradford adaptation.",
         doc: "colour-spaces.md#picking-the-flag",
-        parser: Some(Value::checked(|s| values::white(s).map(drop))),
+        parser: Some(Value::checked(|a, s| {
+            values::white(s).map(|v| a.white = Some(v))
+        })),
         requires: Some("primaries"),
         ..BASE
     },
@@ -399,7 +450,9 @@ pub static FLAGS: &[Flag] = &[
                         average away",
         }),
         doc: "spectral.md#temporal-sample-sets---frames-m",
-        parser: Some(Value::checked(|s| values::frames(s).map(drop))),
+        parser: Some(Value::checked(|a, s| {
+            values::frames(s).map(|v| a.frames = v)
+        })),
         ..BASE
     },
     Flag {
@@ -412,6 +465,7 @@ pub static FLAGS: &[Flag] = &[
             method: MethodKind::Diagonal,
             otherwise: "the spectral method's matrices always sum to the identity",
         }),
+        parser: Some(Value::Switch(|a| a.correct = false)),
         ..BASE
     },
     Flag {
@@ -424,7 +478,10 @@ pub static FLAGS: &[Flag] = &[
                486.1, C 656.3; the reference tool's) or d (helium 587.56 nm with F 486.13, C \
                656.27; glTF KHR_materials_dispersion's).",
         doc: "cli.md#reference-lines-and-materials",
-        parser: Some(Value::Names(names::<ReferenceLine>)),
+        parser: Some(Value::Names {
+            names: names::<ReferenceLine>,
+            set: |a, s| a.reference_line = named(s),
+        }),
         ..BASE
     },
     // The table's own.
@@ -436,6 +493,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: &[Scope::Table],
         doc: "cli.md#reference-lines-and-materials",
+        parser: Some(Value::Switch(|a| a.list_materials = true)),
         ..BASE
     },
     Flag {
@@ -453,7 +511,10 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: TABLE_OUTPUT,
         doc: "shaders.md",
-        parser: Some(Value::Names(names::<Format>)),
+        parser: Some(Value::Names {
+            names: names::<Format>,
+            set: |a, s| a.format = named(s),
+        }),
         ..BASE
     },
     Flag {
@@ -467,7 +528,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: &[Scope::Table],
         doc: "cli.md#output--o",
-        parser: Some(Value::File),
+        parser: Some(Value::File(|a, path| a.output = Some(path))),
         ..BASE
     },
     Flag {
@@ -479,6 +540,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: TABLE_OUTPUT,
         doc: "shaders.md",
+        parser: Some(Value::Switch(|a| a.debug = true)),
         ..BASE
     },
     Flag {
@@ -490,6 +552,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: TABLE_OUTPUT,
         doc: "shaders.md#helper-functions---snippet",
+        parser: Some(Value::Switch(|a| a.snippet = true)),
         ..BASE
     },
     Flag {
@@ -505,7 +568,10 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: &[Scope::Table],
         doc: "shaders.md#the-buffer-form---layout-buffer",
-        parser: Some(Value::Names(names::<Layout>)),
+        parser: Some(Value::Names {
+            names: names::<Layout>,
+            set: |a, s| a.layout = named(s),
+        }),
         ..BASE
     },
     Flag {
@@ -519,7 +585,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Output,
         scopes: &[Scope::Table],
         doc: "shaders.md#the-buffer-form---layout-buffer",
-        parser: Some(Value::File),
+        parser: Some(Value::File(|a, path| a.data = Some(path))),
         ..BASE
     },
     // specgen eval.
@@ -534,7 +600,10 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#specgen-eval",
-        parser: Some(Value::Names(names::<ReportFormat>)),
+        parser: Some(Value::Names {
+            names: names::<ReportFormat>,
+            set: |a, s| a.report = named(s),
+        }),
         ..BASE
     },
     Flag {
@@ -547,7 +616,10 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval, Scope::Preview],
         doc: "eval.md#the-judging-scene",
-        parser: Some(values::CATALOGUED),
+        parser: Some(Value::Checked {
+            set: |a, s| values::material(s).map(|m| a.medium = m),
+            names: values::CATALOGUE,
+        }),
         ..BASE
     },
     Flag {
@@ -564,7 +636,10 @@ pub static FLAGS: &[Flag] = &[
         scopes: &[Scope::Eval],
         doc: "eval.md#the-judging-scene",
         #[cfg(feature = "judge")]
-        parser: Some(Value::Names(names::<SceneSet>)),
+        parser: Some(Value::Names {
+            names: names::<SceneSet>,
+            set: |a, s| a.scene = named(s),
+        }),
         ..BASE
     },
     Flag {
@@ -577,7 +652,9 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#the-judging-scene",
-        parser: Some(Value::checked(|s| values::patch(s).map(drop))),
+        parser: Some(Value::checked(|a, s| {
+            values::patch(s).map(|v| a.patch_px = v)
+        })),
         ..BASE
     },
     Flag {
@@ -592,7 +669,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#the-judging-scene",
-        parser: Some(Value::checked(|s| values::phase(s).map(drop))),
+        parser: Some(Value::checked(|a, s| values::phase(s).map(|v| a.phase = v))),
         ..BASE
     },
     Flag {
@@ -605,6 +682,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
+        parser: Some(Value::Switch(|a| a.taa = true)),
         ..BASE
     },
     Flag {
@@ -618,7 +696,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
-        parser: Some(Value::checked(|s| values::alpha(s).map(drop))),
+        parser: Some(Value::checked(|a, s| values::alpha(s).map(|v| a.alpha = v))),
         requires: Some("taa"),
         ..BASE
     },
@@ -636,7 +714,10 @@ pub static FLAGS: &[Flag] = &[
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
         #[cfg(feature = "judge")]
-        parser: Some(Value::Names(names::<Rectify>)),
+        parser: Some(Value::Names {
+            names: names::<Rectify>,
+            set: |a, s| a.rectify = named(s),
+        }),
         requires: Some("taa"),
         ..BASE
     },
@@ -651,7 +732,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
-        parser: Some(Value::checked(|s| values::gamma(s).map(drop))),
+        parser: Some(Value::checked(|a, s| values::gamma(s).map(|v| a.gamma = v))),
         requires: Some("taa"),
         ..BASE
     },
@@ -664,6 +745,7 @@ pub static FLAGS: &[Flag] = &[
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
         requires: Some("taa"),
+        parser: Some(Value::Switch(|a| a.jitter = true)),
         ..BASE
     },
     Flag {
@@ -678,7 +760,9 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
-        parser: Some(Value::checked(|s| values::ior_jitter(s).map(drop))),
+        parser: Some(Value::checked(|a, s| {
+            values::ior_jitter(s).map(|v| a.ior_jitter = v)
+        })),
         requires: Some("taa"),
         ..BASE
     },
@@ -695,7 +779,10 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "eval.md#an-engines-taa---taa",
-        parser: Some(Value::Names(names::<Pattern>)),
+        parser: Some(Value::Names {
+            names: names::<Pattern>,
+            set: |a, s| a.interleave = named(s),
+        }),
         requires: Some("taa"),
         ..BASE
     },
@@ -709,7 +796,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Eval],
         doc: "cli.md#output--o",
-        parser: Some(Value::File),
+        parser: Some(Value::File(|a, path| a.output = Some(path))),
         ..BASE
     },
     // specgen plot.
@@ -723,7 +810,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Plot],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
-        parser: Some(Value::File),
+        parser: Some(Value::File(|a, path| a.output = Some(path))),
         ..BASE
     },
     Flag {
@@ -737,7 +824,9 @@ pub static FLAGS: &[Flag] = &[
         scopes: &[Scope::Plot],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
         #[cfg(feature = "judge")]
-        parser: Some(Value::checked(|s| values::plot_size(s).map(drop))),
+        parser: Some(Value::checked(|a, s| {
+            values::plot_size(s).map(|v| a.plot_size = v)
+        })),
         ..BASE
     },
     // specgen preview.
@@ -751,7 +840,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Preview],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
-        parser: Some(Value::File),
+        parser: Some(Value::File(|a, path| a.output = Some(path))),
         ..BASE
     },
     Flag {
@@ -767,7 +856,9 @@ pub static FLAGS: &[Flag] = &[
         scopes: &[Scope::Preview],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
         #[cfg(feature = "judge")]
-        parser: Some(Value::checked(|s| values::spread(s).map(drop))),
+        parser: Some(Value::checked(|a, s| {
+            values::spread(s).map(|v| a.spread_px = v)
+        })),
         ..BASE
     },
     Flag {
@@ -782,7 +873,9 @@ pub static FLAGS: &[Flag] = &[
         scopes: &[Scope::Preview],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
         #[cfg(feature = "judge")]
-        parser: Some(Value::checked(|s| values::preview_size(s).map(drop))),
+        parser: Some(Value::checked(|a, s| {
+            values::preview_size(s).map(|v| a.preview_size = Some(v))
+        })),
         ..BASE
     },
     Flag {
@@ -797,7 +890,10 @@ pub static FLAGS: &[Flag] = &[
         scopes: &[Scope::Preview],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
         #[cfg(feature = "judge")]
-        parser: Some(Value::Names(names::<SceneKind>)),
+        parser: Some(Value::Names {
+            names: names::<SceneKind>,
+            set: |a, s| a.preview_scene = named(s),
+        }),
         ..BASE
     },
     Flag {
@@ -810,7 +906,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::Preview],
         doc: "eval.md#pictures-specgen-plot-and-specgen-preview",
-        parser: Some(Value::Text),
+        parser: Some(Value::Text(|a, s| a.compare = Some(s.to_string()))),
         ..BASE
     },
     // specgen compare.
@@ -825,7 +921,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::CompareImages],
         doc: COMPARING,
-        parser: Some(Value::File),
+        parser: Some(Value::File(|a, path| a.mask = Some(path))),
         ..BASE
     },
     Flag {
@@ -841,7 +937,10 @@ pub static FLAGS: &[Flag] = &[
         scopes: &[Scope::CompareImages],
         doc: COMPARING,
         #[cfg(feature = "judge")]
-        parser: Some(Value::Names(names::<Encoding>)),
+        parser: Some(Value::Names {
+            names: names::<Encoding>,
+            set: |a, s| a.encoding = named(s),
+        }),
         ..BASE
     },
     Flag {
@@ -857,7 +956,7 @@ pub static FLAGS: &[Flag] = &[
         scopes: &[Scope::CompareImages],
         doc: COMPARING,
         parser: Some(Value::Checked {
-            check: |s| values::named_colour_space(s).map(drop),
+            set: |a, s| values::named_colour_space(s).map(|v| a.images_space = v),
             names: Some(values::space_list),
         }),
         ..BASE
@@ -873,7 +972,10 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::CompareImages],
         doc: COMPARING,
-        parser: Some(Value::Names(names::<ReportFormat>)),
+        parser: Some(Value::Names {
+            names: names::<ReportFormat>,
+            set: |a, s| a.report = named(s),
+        }),
         ..BASE
     },
     Flag {
@@ -888,7 +990,7 @@ pub static FLAGS: &[Flag] = &[
         group: Group::Judge,
         scopes: &[Scope::CompareImages],
         doc: COMPARING,
-        parser: Some(Value::File),
+        parser: Some(Value::File(|a, path| a.output = Some(path))),
         ..BASE
     },
 ];
