@@ -22,6 +22,7 @@ fn spectral_wyman(samples: usize) -> Config {
     Config {
         samples,
         method: Method::Spectral(Spectral::default()),
+        cmf: Some(Cmf::Wyman),
         ..Config::default()
     }
 }
