@@ -22,6 +22,7 @@ fn spectral_wyman(samples: usize) -> Config {
     Config {
         samples,
         method: Method::Spectral(Spectral::default()),
+        cmf: Some(Cmf::Wyman),
         ..Config::default()
     }
 }
@@ -53,11 +54,11 @@ pub(crate) fn configs() -> Vec<Config> {
                 } else {
                     DispersionModel::Cauchy
                 },
-                cmf: if samples % 3 == 0 {
+                cmf: Some(if samples % 3 == 0 {
                     Cmf::Cie1931Table5nm
                 } else {
                     Cmf::Wyman
-                },
+                }),
                 ..Config::diagonal(samples, mode)
             });
         }
