@@ -160,6 +160,7 @@ fn the_streaming_writer_matches_emit() {
             EmitOptions {
                 debug: true,
                 snippet: true,
+                ..EmitOptions::default()
             },
         ] {
             let mut out = Vec::new();

@@ -182,8 +182,9 @@ fn check_table(table: &TableRequest) {
     match cli::parse(again) {
         Ok(Request::Table(same)) => {
             assert_eq!(same.config, table.config, "{:?}", table.args);
+            // The options hold the resolved layout.
             assert_eq!((same.format, same.options), (table.format, table.options));
-            assert_eq!((same.layout, &same.data), (table.layout, &table.data));
+            assert_eq!(same.data, table.data);
         }
         other => panic!("{:?} read back as {other:?}", table.args),
     }

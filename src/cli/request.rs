@@ -69,15 +69,14 @@ pub struct TableRequest {
     pub config: Config,
     /// The output format.
     pub format: Format,
-    /// `--debug` and `--snippet`.
+    /// `--debug`, `--snippet` and the layout, resolved for the table's size
+    /// and format: [`Layout::Constants`] or [`Layout::Buffer`], never
+    /// [`Layout::Auto`].
     pub options: EmitOptions,
     /// Where to write it (`None`: standard output).
     pub output: Option<PathBuf>,
-    /// How the code holds the table, resolved for its size and format:
-    /// [`Layout::Constants`] or [`Layout::Buffer`], never [`Layout::Auto`].
-    pub layout: Layout,
     /// Where the buffer form's numbers go ([`crate::emit::buffer::data`]);
-    /// given exactly when `layout` is [`Layout::Buffer`] (the binary's; an
+    /// given exactly when the layout is [`Layout::Buffer`] (the binary's; an
     /// options object has none, and its layout is always the constants).
     pub data: Option<PathBuf>,
     /// The flags that ask for the same table, in `--help` order, each once:
@@ -102,9 +101,9 @@ pub(super) fn table(m: &impl Matches) -> Result<TableRequest, String> {
         options: EmitOptions {
             debug: switch(m, "debug"),
             snippet: switch(m, "snippet"),
+            layout,
         },
         output,
-        layout,
         data,
         config,
         args,

@@ -24,26 +24,27 @@
 //! bytes), an HLSL `ByteAddressBuffer`, and an RGBA32F texture
 //! [`TEXELS_PER_ROW`] texels wide, row after row.
 
-use super::helpers::{self, Combine, Helpers, first_entry};
 use super::options::{EmitOptions, Format};
-use super::shader::{Dialect, write_preamble};
 use crate::Choice;
-use crate::table::{Frames, Table};
+use crate::table::Frames;
 use std::io::{self, Write};
 use thiserror::Error;
 
 /// The width of the data as a texture, in texels (WebGL2 guarantees 2048).
 pub const TEXELS_PER_ROW: usize = 2048;
 
-/// How the shader formats hold the table.
+/// How the shader formats hold the table ([`EmitOptions::layout`]).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
 pub enum Layout {
-    /// Constants up to the format's compiler limit, the buffer form past it.
-    #[default]
+    /// Constants up to the format's compiler limit, the buffer form past it
+    /// (the command line's default).
     Auto,
-    /// Constant arrays whatever the size (for a compiler known to take them).
+    /// Constant arrays whatever the size (for a compiler known to take them);
+    /// the library's default, so that [`super::emit`] writes constants
+    /// unless asked otherwise.
+    #[default]
     Constants,
-    /// The buffer form ([`write_buffer_frames`] and [`data`]).
+    /// The buffer form, whose numbers are in [`data`].
     Buffer,
 }
 
@@ -84,19 +85,21 @@ pub enum LayoutError {
 }
 
 /// The largest table a format's constants are known to compile in, and the
-/// compiler that sets it.
+/// compiler that sets it: past it [`Layout::Auto`] writes the buffer form.
+/// The playground's renderers switch at the same sizes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) struct ConstantLimit {
+pub struct ConstantLimit {
     /// Matrices (N × frames) in one constant array.
-    pub(crate) matrices: usize,
+    pub matrices: usize,
     /// Which compiler refuses more.
-    pub(crate) compiler: &'static str,
+    pub compiler: &'static str,
 }
 
-/// [`ConstantLimit`] of `format`; `None` where no compiler met was found to
-/// refuse the largest table (C++, Rust, MSL, which is not measured here) or
-/// where there is no shader (text, JSON).
-pub(crate) fn constant_limit(format: Format) -> Option<ConstantLimit> {
+/// [`ConstantLimit`] of `format`: 1365 matrices in wgsl (Tint), 1820 in glsl
+/// (ANGLE); `None` where no compiler met was found to refuse the largest
+/// table (C++, Rust, MSL, which is not measured here) or where there is no
+/// shader (text, JSON).
+pub fn constant_limit(format: Format) -> Option<ConstantLimit> {
     match format {
         // Measured in Chromium 156: 1365 compile, 1368 do not (65 536 bytes at
         // 48 per mat3x3<f32>).
@@ -146,7 +149,8 @@ pub fn data(frames: &Frames) -> Vec<u8> {
 /// the declaration of the buffer or texture and the functions that read entry
 /// i of K and of the offsets (`specgen_k(i)`, `specgen_offset(i)`; `specgenK`,
 /// `specgenOffset` in GLSL and HLSL), then with [`EmitOptions::snippet`] the
-/// helpers of the constant form, with the same signatures.
+/// helpers of the constant form, with the same signatures. This is
+/// [`super::write_frames`] with [`Layout::Buffer`].
 ///
 /// Fails with [`io::ErrorKind::InvalidInput`] when `format` has no buffer form
 /// (glsl, wgsl and hlsl have one), with [`io::ErrorKind::InvalidData`] when a table holds
@@ -158,235 +162,11 @@ pub fn write_buffer_frames(
     options: EmitOptions,
     out: &mut dyn Write,
 ) -> io::Result<()> {
-    let language = match format {
-        Format::Wgsl => &WGSL,
-        Format::Glsl => &GLSL,
-        Format::Hlsl => &HLSL,
-        _ => {
-            return Err(io::Error::new(
-                io::ErrorKind::InvalidInput,
-                LayoutError::NoBufferForm { format },
-            ));
-        }
+    let options = EmitOptions {
+        layout: Layout::Buffer,
+        ..options
     };
-    for table in frames {
-        table
-            .check_finite()
-            .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
-    }
-    write_buffer(out, frames, options, language)
-}
-
-/// What a language's buffer-form declarations are written with.
-struct Fill {
-    /// Entries, M·N.
-    l: usize,
-    /// Frames.
-    m: usize,
-    /// Samples per frame.
-    n: usize,
-    /// Texels per row of the GLSL texture.
-    t: usize,
-}
-
-/// How one language declares and reads the data.
-struct Language {
-    dialect: Dialect,
-    /// The counts, the declaration of the data and its two readers.
-    reader: fn(&Fill) -> String,
-    /// The helpers: the constant form's, reading the data through the readers.
-    helpers: Helpers,
-}
-
-const WGSL: Language = Language {
-    dialect: Dialect {
-        offsets: "specgen_table.offsets",
-        term: |k, n| format!("specgen_table.K[{k}] * s[{n}]"),
-        orientation: "K[n] is mat3x3<f32>, read from the storage buffer (its columns); K[n] * s is the row-major product.",
-        frames: "SPECGEN_FRAMES",
-        samples: "SPECGEN_SAMPLES",
-        count: |name, value| format!("const {name}: u32 = {value};"),
-    },
-    reader: |f| {
-        format!(
-            "\
-const SPECGEN_FRAMES: u32 = {m};
-const SPECGEN_SAMPLES: u32 = {n};
-const SPECGEN_ENTRIES: u32 = {l};
-// The table's data (specgen --data FILE) in a storage buffer of at least 52 * {l} bytes:
-// K_i's columns padded to 16 bytes each, then the offsets (docs/shaders.md, \"The buffer form\").
-// Set the group and binding to your pipeline's layout.
-struct SpecgenTable {{
-    K: array<mat3x3<f32>, {l}>,
-    offsets: array<f32, {l}>,
-}}
-@group(0) @binding(0) var<storage, read> specgen_table: SpecgenTable;
-// Entry i = f * SPECGEN_SAMPLES + n of K and of the offsets.
-fn specgen_k(i: u32) -> mat3x3<f32> {{
-    return specgen_table.K[i];
-}}
-fn specgen_offset(i: u32) -> f32 {{
-    return specgen_table.offsets[i];
-}}
-",
-            l = f.l,
-            m = f.m,
-            n = f.n
-        )
-    },
-    helpers: Helpers {
-        offset: |i| format!("specgen_offset({i})"),
-        combine: Combine::Loop(|_, framed| {
-            format!(
-                "    let first = {};
-    var seen = s;
-    var c = vec3<f32>(0.0);
-    for (var n = 0u; n < SPECGEN_SAMPLES; n++) {{
-        c += specgen_k(first + n) * seen[n];
-    }}
-    return max(c, vec3<f32>(0.0));
-}}
-",
-                first_entry(&super::wgsl::HELPERS, framed, "0u")
-            )
-        }),
-        ..super::wgsl::HELPERS
-    },
-};
-
-const GLSL: Language = Language {
-    dialect: Dialect {
-        offsets: "offsets",
-        term: |k, n| format!("K[{k}] * s[{n}]"),
-        orientation: "K[n] is mat3, read from the texture by specgenK(n) (its columns); K[n] * s is the row-major product.",
-        frames: "SPECGEN_FRAMES",
-        samples: "SPECGEN_SAMPLES",
-        count: |name, value| format!("const int {name} = {value};"),
-    },
-    reader: |f| {
-        format!("\
-const int SPECGEN_FRAMES = {m};
-const int SPECGEN_SAMPLES = {n};
-const int SPECGEN_ENTRIES = {l};
-const int SPECGEN_TEXELS_PER_ROW = {t};
-// The table's data (specgen --data FILE) as an RGBA32F texture {t} texels wide, read with
-// texelFetch (no filtering): texel 3 * i + c is column c of K[i], the offsets follow from
-// texel 3 * SPECGEN_ENTRIES, four to a texel (docs/shaders.md, \"The buffer form\").
-#ifdef VULKAN
-layout(set = 0, binding = 0) uniform highp sampler2D specgenTable;
-#else
-uniform highp sampler2D specgenTable;
-#endif
-highp vec4 specgenTexel(highp int t) {{
-    return texelFetch(specgenTable, ivec2(t % SPECGEN_TEXELS_PER_ROW, t / SPECGEN_TEXELS_PER_ROW), 0);
-}}
-// Entry i = f * SPECGEN_SAMPLES + n of K and of the offsets.
-mat3 specgenK(highp int i) {{
-    return mat3(specgenTexel(3 * i).xyz, specgenTexel(3 * i + 1).xyz, specgenTexel(3 * i + 2).xyz);
-}}
-highp float specgenOffset(highp int i) {{
-    return specgenTexel(3 * SPECGEN_ENTRIES + i / 4)[i % 4];
-}}
-", l = f.l, m = f.m, n = f.n, t = f.t)
-    },
-    helpers: Helpers {
-        index: "highp int",
-        offset: |i| format!("specgenOffset({i})"),
-        combine: Combine::Loop(|_, framed| {
-            format!(
-                "    highp int first = {};
-    vec3 c = vec3(0.0);
-    for (highp int n = 0; n < SPECGEN_SAMPLES; ++n) {{
-        c += specgenK(first + n) * s[n];
-    }}
-    return max(c, vec3(0.0));
-}}
-",
-                first_entry(&super::glsl::HELPERS, framed, "0")
-            )
-        }),
-        ..super::glsl::HELPERS
-    },
-};
-
-const HLSL: Language = Language {
-    dialect: Dialect {
-        offsets: "offsets",
-        term: |k, n| format!("mul(K[{k}], s[{n}])"),
-        orientation: "K[n] is float3x3, read from the buffer by specgenK(n); apply it as mul(K[n], s).",
-        frames: "SPECGEN_FRAMES",
-        samples: "SPECGEN_SAMPLES",
-        count: |name, value| format!("static const int {name} = {value};"),
-    },
-    reader: |f| {
-        format!(
-            "\
-static const int SPECGEN_FRAMES = {m};
-static const int SPECGEN_SAMPLES = {n};
-static const int SPECGEN_ENTRIES = {l};
-// The table's data (specgen --data FILE) in a raw buffer: K[i]'s columns at byte 48 * i,
-// 16 bytes apart, then the offsets from byte 48 * SPECGEN_ENTRIES (docs/shaders.md,
-// \"The buffer form\"). Set the register to your root signature.
-ByteAddressBuffer specgenTable : register(t0);
-// Entry i = f * SPECGEN_SAMPLES + n of K and of the offsets.
-float3x3 specgenK(int i) {{
-    uint at = 48u * uint(i);
-    // float3x3's constructor takes rows: the columns, transposed.
-    return transpose(float3x3(asfloat(specgenTable.Load3(at)),
-                              asfloat(specgenTable.Load3(at + 16u)),
-                              asfloat(specgenTable.Load3(at + 32u))));
-}}
-float specgenOffset(int i) {{
-    return asfloat(specgenTable.Load(48u * uint(SPECGEN_ENTRIES) + 4u * uint(i)));
-}}
-",
-            l = f.l,
-            m = f.m,
-            n = f.n
-        )
-    },
-    helpers: Helpers {
-        offset: |i| format!("specgenOffset({i})"),
-        combine: Combine::Loop(|_, framed| {
-            format!(
-                "    int first = {};
-    float3 c = float3(0.0, 0.0, 0.0);
-    for (int n = 0; n < SPECGEN_SAMPLES; ++n) {{
-        c += mul(specgenK(first + n), s[n]);
-    }}
-    return max(c, 0.0);
-}}
-",
-                first_entry(&super::hlsl::HELPERS, framed, "0")
-            )
-        }),
-        ..super::hlsl::HELPERS
-    },
-};
-
-fn write_buffer(
-    out: &mut dyn Write,
-    frames: &[Table],
-    options: EmitOptions,
-    language: &Language,
-) -> io::Result<()> {
-    let (m, n) = (frames.len(), frames[0].samples.len());
-    let fill = Fill {
-        l: m * n,
-        m,
-        n,
-        t: TEXELS_PER_ROW,
-    };
-    write_preamble(out, frames, options, &language.dialect)?;
-    writeln!(
-        out,
-        "// Buffer form: the numbers are in the table's data, not in this code."
-    )?;
-    out.write_all((language.reader)(&fill).as_bytes())?;
-    if !options.snippet {
-        return Ok(());
-    }
-    helpers::write(out, n, m, &language.helpers)
+    super::write_frames(frames, format, options, out)
 }
 
 #[cfg(test)]

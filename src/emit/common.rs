@@ -3,7 +3,7 @@
 
 use crate::Choice;
 use crate::table::Table;
-use std::io::{self, Write};
+use std::fmt::{self, Write};
 
 /// The working space the matrices act on, one line; `None` for sRGB.
 pub(super) fn space_note(config: &crate::config::Config) -> Option<String> {
@@ -27,6 +27,15 @@ pub(super) fn material_note(config: &crate::config::Config) -> Option<String> {
     ))
 }
 
+/// The notes on the material and the working space, as the reference
+/// layouts (text, GLSL, C++) end with them so that their usual lines keep
+/// their places.
+pub(super) fn closing_notes(config: &crate::config::Config) -> impl Iterator<Item = String> {
+    [material_note(config), space_note(config)]
+        .into_iter()
+        .flatten()
+}
+
 /// The `// Debug Info` block shared by the code formats, written as comments so the
 /// output still compiles.
 pub(super) fn debug_comment(table: &Table) -> String {
@@ -46,9 +55,9 @@ pub(super) fn debug_comment(table: &Table) -> String {
 }
 
 /// [`debug_comment`] of a single table, or of each frame under a line naming it.
-pub(super) fn write_debug_comments(out: &mut dyn Write, frames: &[Table]) -> io::Result<()> {
+pub(super) fn write_debug_comments(out: &mut dyn Write, frames: &[Table]) -> fmt::Result {
     if let [table] = frames {
-        return out.write_all(debug_comment(table).as_bytes());
+        return out.write_str(&debug_comment(table));
     }
     for (f, table) in frames.iter().enumerate() {
         write!(
@@ -160,9 +169,8 @@ mod tests {
             ..Config::default()
         };
         let frames = crate::generate_frames(&config).unwrap().into_tables();
-        let mut out = Vec::new();
-        write_debug_comments(&mut out, &frames).unwrap();
-        let text = String::from_utf8(out).unwrap();
+        let mut text = String::new();
+        write_debug_comments(&mut text, &frames).unwrap();
         let mut want = String::new();
         for (f, table) in frames.iter().enumerate() {
             want.push_str(&format!("// Frame {f} of 3:\n{}", debug_comment(table)));

@@ -5,37 +5,18 @@
 //! M·N-entry `offsets`, each double with the fewest digits that read back
 //! exactly.
 
-use super::helpers::{Combine, Helpers, SetSpelling};
-use super::reference::Spelling;
-use super::shader::{Arrays, Code, Dialect, MatrixSpelling};
-
-const REFERENCE: Spelling = Spelling {
-    matrix_open: |i| format!("const std::array<double, 9> K{i} = {{"),
-    matrix_close: "}",
-    offsets_open: |n| format!("const std::array<double, {n}> offsets = {{"),
-    offsets_close: "}",
-};
-
-const ARRAYS: Arrays = Arrays {
-    dialect: DIALECT,
-    matrix: MATRIX,
-    k_open: |len| format!("const std::array<std::array<double, 9>, {len}> K = {{{{"),
-    k_close: "}};",
-    offsets_decl: |len| format!("const std::array<double, {len}> offsets = "),
-    offsets_brackets: (|_| "{".to_string(), "}", ""),
-    literal,
-};
-
-const DIALECT: Dialect = Dialect {
-    offsets: "offsets",
-    term: |k, n| format!("K[{k}] * s[{n}]"),
-    orientation: "K[n] is a 3x3 matrix stored by columns: K[n][3 * c + r] is row r, column c.",
-    frames: "SPECGEN_FRAMES",
-    samples: "SPECGEN_SAMPLES",
-    count: |name, value| format!("const std::size_t {name} = {value};"),
-};
-
 use super::number::f64_literal as literal;
+use super::options::EmitOptions;
+use super::writer::{
+    COMBINE_COMMENT, FRAMES, Opening, SAMPLES, SET_COMMENT, Writer, columns, entry_count,
+    frame_parameter, framed, ior_entry, set_tile, tile_rows, write_c_ior, write_closing_notes,
+    write_frame_distances, write_matrices, write_offsets, write_preamble, write_reference,
+};
+use crate::table::Table;
+use std::fmt::{self, Write};
+
+/// The C++ writer.
+pub(super) struct Cpp;
 
 fn padded(value: f64) -> String {
     let text = literal(value);
@@ -46,79 +27,132 @@ fn padded(value: f64) -> String {
     }
 }
 
-const MATRIX: MatrixSpelling = MatrixSpelling {
-    open: "{",
-    close: "}",
-    vector: ("", ""),
-    by_rows: false,
-    trailing_commas: false,
-    number: padded,
-};
+impl Writer for Cpp {
+    fn write_constants(
+        &self,
+        out: &mut dyn Write,
+        frames: &[Table],
+        options: EmitOptions,
+    ) -> fmt::Result {
+        if let [table] = frames {
+            write_reference(
+                out,
+                table,
+                options,
+                |i, body| format!("const std::array<double, 9> K{i} = {{\n{body}\n}}"),
+                |n, list| format!("const std::array<double, {n}> offsets = {{{list}}}"),
+            )?;
+        } else {
+            write_arrays(out, frames, options)?;
+            write_frame_distances(out, frames)?;
+        }
+        if options.snippet {
+            write_helpers(out, frames)?;
+        }
+        write_closing_notes(out, frames)
+    }
+}
 
-const SET: SetSpelling = SetSpelling {
-    count: DIALECT.count,
-    open: |len, _, _| format!("const std::array<std::size_t, {len}> SPECGEN_TILE = {{"),
-    row: (|_| "".to_string(), ""),
-    close: "};",
-    function: "static inline std::size_t specgenSet(std::size_t frame, std::size_t x, std::size_t y) {\n    const std::size_t t = SPECGEN_TILE[(y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
-};
+/// The arrays of a sequence: the opening comment, M and N, K and the offsets.
+fn write_arrays(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> fmt::Result {
+    let opening =
+        Opening::new("K[n] is a 3x3 matrix stored by columns: K[n][3 * c + r] is row r, column c.");
+    write_preamble(out, frames, options, &opening, |k, n| {
+        format!("K[{k}] * s[{n}]")
+    })?;
+    let (m, n, len) = (frames.len(), frames[0].samples.len(), entry_count(frames));
+    writeln!(
+        out,
+        "const std::size_t {FRAMES} = {m};\nconst std::size_t {SAMPLES} = {n};"
+    )?;
+    writeln!(
+        out,
+        "const std::array<std::array<double, 9>, {len}> K = {{{{"
+    )?;
+    write_matrices(out, frames, false, |k| {
+        let [c0, c1, c2] = columns(k, padded);
+        format!("{{\n        {c0},\n        {c1},\n        {c2}\n    }}")
+    })?;
+    writeln!(out, "}}}};")?;
+    write!(out, "const std::array<double, {len}> offsets = ")?;
+    write_offsets(out, frames, literal, "{", "}", "")?;
+    writeln!(out, ";")
+}
 
 /// The helpers in C++, `static` because the constants above have internal
 /// linkage: an `inline` function using them, in a header included by two
 /// translation units, would break the one definition rule. One frame's
 /// matrices are separate constants, which the combination reaches through an
 /// array of pointers.
-const HELPERS: Helpers = Helpers {
-    preface: "// Needs <algorithm>, <array> and <cstddef>.\n",
-    function: |ret, name, params| format!("static inline {ret} {name}({params}) {{"),
-    parameter: |ty, name| format!("{ty} {name}"),
-    names: ["specgenIor", "specgenIorGltf", "specgenCombine"],
-    ior_parameters: ["baseIor", "abbe", "dispersion"],
-    scalar: "double",
-    index: "std::size_t",
-    float_suffix: "",
-    result: |e| format!("return {e};"),
-    offset: |i| format!("offsets[{i}]"),
-    counts: ("SPECGEN_FRAMES", "SPECGEN_SAMPLES"),
-    colour: "std::array<double, 3>",
-    seen: |n| format!("const std::array<std::array<double, 3>, {n}>& s"),
-    combine_note: "// s[n][c] is channel c of sample n; each K_n above is stored by columns.\n",
-    combine: Combine::Loop(|n, framed| {
-        let (matrices, matrix, bound) = if framed {
-            (
-                "    const std::size_t k = (frame % SPECGEN_FRAMES) * SPECGEN_SAMPLES;\n"
-                    .to_string(),
-                "K[k + n]",
-                "s.size()",
-            )
-        } else {
-            let names: Vec<String> = (0..n).map(|i| format!("&K{i}")).collect();
-            (
-                format!(
-                    "    const std::array<const std::array<double, 9>*, {n}> k = {{{}}};\n",
-                    names.join(", ")
-                ),
-                "(*k[n])",
-                "k.size()",
-            )
-        };
-        format!(
-            "{matrices}    \
-             std::array<double, 3> colour{{}};\n    \
-             for (std::size_t n = 0; n < {bound}; ++n)\n        \
-                 for (std::size_t c = 0; c < 3; ++c)\n            \
-                     for (std::size_t r = 0; r < 3; ++r)\n                \
-                         colour[r] += {matrix}[3 * c + r] * s[n][c];\n    \
-             for (double& v : colour)\n        \
-                 v = std::max(v, 0.0);\n    \
-             return colour;\n}}\n"
+fn write_helpers(out: &mut dyn Write, frames: &[Table]) -> fmt::Result {
+    let framed = framed(frames);
+    let n = frames[0].samples.len();
+    out.write_str("// Needs <algorithm>, <array> and <cstddef>.\n")?;
+    let read = format!("offsets[{}]", ior_entry(framed, FRAMES, SAMPLES));
+    write_c_ior(
+        out,
+        framed,
+        ["static inline ", "double", "std::size_t", ""],
+        &read,
+    )?;
+    let frame = frame_parameter(framed, "std::size_t frame");
+    writeln!(
+        out,
+        "{COMBINE_COMMENT}\
+         // s[n][c] is channel c of sample n; each K_n above is stored by columns.\n\
+         static inline std::array<double, 3> specgenCombine({frame}const std::array<std::array<double, 3>, {n}>& s) {{"
+    )?;
+    let (matrices, matrix, bound) = if framed {
+        (
+            format!("    const std::size_t k = (frame % {FRAMES}) * {SAMPLES};\n"),
+            "K[k + n]",
+            "s.size()",
         )
-    }),
-    set: &SET,
-};
+    } else {
+        let names: Vec<String> = (0..n).map(|i| format!("&K{i}")).collect();
+        (
+            format!(
+                "    const std::array<const std::array<double, 9>*, {n}> k = {{{}}};\n",
+                names.join(", ")
+            ),
+            "(*k[n])",
+            "k.size()",
+        )
+    };
+    write!(
+        out,
+        "{matrices}    \
+         std::array<double, 3> colour{{}};\n    \
+         for (std::size_t n = 0; n < {bound}; ++n)\n        \
+             for (std::size_t c = 0; c < 3; ++c)\n            \
+                 for (std::size_t r = 0; r < 3; ++r)\n                \
+                     colour[r] += {matrix}[3 * c + r] * s[n][c];\n    \
+         for (double& v : colour)\n        \
+             v = std::max(v, 0.0);\n    \
+         return colour;\n}}\n"
+    )?;
+    write_set(out, frames)
+}
 
-pub(super) const CODE: Code = Code {
-    reference: Some(REFERENCE),
-    arrays: ARRAYS,
-    helpers: HELPERS,
-};
+/// The per-pixel set helper of a sequence.
+fn write_set(out: &mut dyn Write, frames: &[Table]) -> fmt::Result {
+    let Some(tile) = set_tile(frames) else {
+        return Ok(());
+    };
+    let (w, h, len) = (tile.width, tile.height, tile.offsets.len());
+    write!(
+        out,
+        "{SET_COMMENT}\
+const std::size_t SPECGEN_TILE_WIDTH = {w};
+const std::size_t SPECGEN_TILE_HEIGHT = {h};
+const std::array<std::size_t, {len}> SPECGEN_TILE = {{
+{rows}
+}};
+static inline std::size_t specgenSet(std::size_t frame, std::size_t x, std::size_t y) {{
+    const std::size_t t = SPECGEN_TILE[(y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + x % SPECGEN_TILE_WIDTH];
+    return (frame % {FRAMES} + t) % {FRAMES};
+}}
+",
+        rows = tile_rows(&tile, "", ""),
+    )
+}

@@ -2,90 +2,185 @@
 //! (constructor arguments column by column) and a `const float offsets[N]`
 //! array. Several frames need arrays indexed at run time, so they are written
 //! as `const mat3 K[M*N]` and `const float offsets[M*N]` with f32 literals, in
-//! the style of the other shader languages.
+//! the style of the other shader languages. The buffer form reads the numbers
+//! from an RGBA32F texture instead.
 
-use super::helpers::{Combine, Helpers, SetSpelling, combine_entry};
-use super::reference::Spelling;
-use super::shader::{Arrays, Code, Dialect, MatrixSpelling, f32_literal, f32_padded};
-
-const REFERENCE: Spelling = Spelling {
-    matrix_open: |i| format!("const mat3 K{i} = mat3("),
-    matrix_close: ")",
-    offsets_open: |n| format!("const float offsets[{n}] = float[]("),
-    offsets_close: ")",
+use super::buffer::TEXELS_PER_ROW;
+use super::options::EmitOptions;
+use super::writer::{
+    COMBINE_COMMENT, FRAMES, Opening, SAMPLES, SET_COMMENT, Writer, columns, entry_count,
+    f32_literal, f32_padded, first_entry, frame_parameter, framed, ior_entry, set_tile, tile_rows,
+    unrolled_entry, write_buffer_preamble, write_c_ior, write_closing_notes, write_frame_distances,
+    write_matrices, write_offsets, write_preamble, write_reference, write_unrolled,
 };
+use crate::table::Table;
+use std::fmt::{self, Write};
 
-const ARRAYS: Arrays = Arrays {
-    dialect: DIALECT,
-    matrix: MATRIX,
-    k_open: |len| format!("const mat3 K[{len}] = mat3[]("),
-    k_close: ");",
-    offsets_decl: |len| format!("const float offsets[{len}] = "),
-    offsets_brackets: (|_| "float[](".to_string(), ")", ""),
-    literal: f32_literal,
-};
+/// The GLSL writer.
+pub(super) struct Glsl;
 
-const DIALECT: Dialect = Dialect {
-    offsets: "offsets",
-    term: |k, n| format!("K[{k}] * s[{n}]"),
-    orientation: "K[n] is mat3, listed by columns (GLSL's constructor order); K[n] * s is the row-major product.",
-    frames: "SPECGEN_FRAMES",
-    samples: "SPECGEN_SAMPLES",
-    count: |name, value| format!("const int {name} = {value};"),
-};
+impl Writer for Glsl {
+    fn write_constants(
+        &self,
+        out: &mut dyn Write,
+        frames: &[Table],
+        options: EmitOptions,
+    ) -> fmt::Result {
+        if let [table] = frames {
+            write_reference(
+                out,
+                table,
+                options,
+                |i, body| format!("const mat3 K{i} = mat3(\n{body}\n)"),
+                |n, list| format!("const float offsets[{n}] = float[]({list})"),
+            )?;
+        } else {
+            write_arrays(out, frames, options)?;
+            write_frame_distances(out, frames)?;
+        }
+        if options.snippet {
+            write_helpers(out, frames, false)?;
+        }
+        write_closing_notes(out, frames)
+    }
 
-const MATRIX: MatrixSpelling = MatrixSpelling {
-    open: "mat3(",
-    close: ")",
-    vector: ("", ""),
-    by_rows: false,
-    trailing_commas: false,
-    number: f32_padded,
-};
+    fn write_buffer(
+        &self,
+        out: &mut dyn Write,
+        frames: &[Table],
+        options: EmitOptions,
+    ) -> fmt::Result {
+        let opening = Opening::new(
+            "K[n] is mat3, read from the texture by specgenK(n) (its columns); K[n] * s is the row-major product.",
+        );
+        write_buffer_preamble(out, frames, options, &opening, |k, n| {
+            format!("K[{k}] * s[{n}]")
+        })?;
+        let (m, n, l, t) = (
+            frames.len(),
+            frames[0].samples.len(),
+            entry_count(frames),
+            TEXELS_PER_ROW,
+        );
+        write!(
+            out,
+            "\
+const int {FRAMES} = {m};
+const int {SAMPLES} = {n};
+const int SPECGEN_ENTRIES = {l};
+const int SPECGEN_TEXELS_PER_ROW = {t};
+// The table's data (specgen --data FILE) as an RGBA32F texture {t} texels wide, read with
+// texelFetch (no filtering): texel 3 * i + c is column c of K[i], the offsets follow from
+// texel 3 * SPECGEN_ENTRIES, four to a texel (docs/shaders.md, \"The buffer form\").
+#ifdef VULKAN
+layout(set = 0, binding = 0) uniform highp sampler2D specgenTable;
+#else
+uniform highp sampler2D specgenTable;
+#endif
+highp vec4 specgenTexel(highp int t) {{
+    return texelFetch(specgenTable, ivec2(t % SPECGEN_TEXELS_PER_ROW, t / SPECGEN_TEXELS_PER_ROW), 0);
+}}
+// Entry i = f * {SAMPLES} + n of K and of the offsets.
+mat3 specgenK(highp int i) {{
+    return mat3(specgenTexel(3 * i).xyz, specgenTexel(3 * i + 1).xyz, specgenTexel(3 * i + 2).xyz);
+}}
+highp float specgenOffset(highp int i) {{
+    return specgenTexel(3 * SPECGEN_ENTRIES + i / 4)[i % 4];
+}}
+"
+        )?;
+        if options.snippet {
+            write_helpers(out, frames, true)?;
+        }
+        Ok(())
+    }
+}
 
-pub(super) const SET: SetSpelling = SetSpelling {
-    count: DIALECT.count,
-    open: |len, _, _| format!("const int SPECGEN_TILE[{len}] = int[]("),
-    row: (|_| "".to_string(), ""),
-    close: ");",
-    function: "int specgenSet(int frame, ivec2 pixel) {\n    int t = SPECGEN_TILE[(pixel.y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + pixel.x % SPECGEN_TILE_WIDTH];\n    return (frame % SPECGEN_FRAMES + t) % SPECGEN_FRAMES;\n}\n",
-};
+/// The arrays of a sequence: the opening comment, M and N, K and the offsets.
+fn write_arrays(out: &mut dyn Write, frames: &[Table], options: EmitOptions) -> fmt::Result {
+    let opening = Opening::new(
+        "K[n] is mat3, listed by columns (GLSL's constructor order); K[n] * s is the row-major product.",
+    );
+    write_preamble(out, frames, options, &opening, |k, n| {
+        format!("K[{k}] * s[{n}]")
+    })?;
+    let (m, n, len) = (frames.len(), frames[0].samples.len(), entry_count(frames));
+    writeln!(out, "const int {FRAMES} = {m};\nconst int {SAMPLES} = {n};")?;
+    writeln!(out, "const mat3 K[{len}] = mat3[](")?;
+    write_matrices(out, frames, false, |k| {
+        let [c0, c1, c2] = columns(k, f32_padded);
+        format!("mat3(\n        {c0},\n        {c1},\n        {c2}\n    )")
+    })?;
+    writeln!(out, ");")?;
+    write!(out, "const float offsets[{len}] = ")?;
+    write_offsets(out, frames, f32_literal, "float[](", ")", "")?;
+    writeln!(out, ";")
+}
 
-/// The helpers in GLSL (and, with other types and names, in HLSL and MSL).
-/// One frame's matrices are separate constants, so every term is written out.
-pub(super) const HELPERS: Helpers = Helpers {
-    preface: "",
-    function: |ret, name, params| format!("{ret} {name}({params}) {{"),
-    parameter: |ty, name| format!("{ty} {name}"),
-    names: ["specgenIor", "specgenIorGltf", "specgenCombine"],
-    ior_parameters: ["baseIor", "abbe", "dispersion"],
-    scalar: "float",
-    index: "int",
-    float_suffix: "",
-    result: |e| format!("return {e};"),
-    offset: |i| format!("offsets[{i}]"),
-    counts: ("SPECGEN_FRAMES", "SPECGEN_SAMPLES"),
-    colour: "vec3",
-    seen: |n| format!("vec3 s[{n}]"),
-    combine_note: "",
-    combine: Combine::Unrolled {
-        first: "int k = ",
-        declare: "vec3 c = ",
-        matrix: |framed, i| {
-            if framed {
-                format!("K[{}]", combine_entry(true, i, ""))
-            } else {
-                format!("K{i}")
-            }
-        },
-        term: |k, i| format!("{k} * s[{i}]"),
-        clamp: "max(c, vec3(0.0))",
-    },
-    set: &SET,
-};
+/// The helpers; in the buffer form they read through `specgenK` and
+/// `specgenOffset` and index with `highp int`.
+fn write_helpers(out: &mut dyn Write, frames: &[Table], buffer: bool) -> fmt::Result {
+    let framed = framed(frames);
+    let index = if buffer { "highp int" } else { "int" };
+    let entry = ior_entry(framed, FRAMES, SAMPLES);
+    let read = if buffer {
+        format!("specgenOffset({entry})")
+    } else {
+        format!("offsets[{entry}]")
+    };
+    write_c_ior(out, framed, ["", "float", index, ""], &read)?;
+    let frame = frame_parameter(framed, &format!("{index} frame"));
+    let n = frames[0].samples.len();
+    writeln!(
+        out,
+        "{COMBINE_COMMENT}vec3 specgenCombine({frame}vec3 s[{n}]) {{"
+    )?;
+    if buffer {
+        let first = first_entry(framed, FRAMES, SAMPLES, "0");
+        write!(
+            out,
+            "    highp int first = {first};
+    vec3 c = vec3(0.0);
+    for (highp int n = 0; n < {SAMPLES}; ++n) {{
+        c += specgenK(first + n) * s[n];
+    }}
+    return max(c, vec3(0.0));
+}}
+"
+        )?;
+    } else {
+        write_unrolled(
+            out,
+            frames,
+            ["int k = ", "vec3 c = ", "max(c, vec3(0.0))"],
+            |i| match framed {
+                true => format!("K[{}] * s[{i}]", unrolled_entry(true, i, "")),
+                false => format!("K{i} * s[{i}]"),
+            },
+        )?;
+    }
+    write_set(out, frames)
+}
 
-pub(super) const CODE: Code = Code {
-    reference: Some(REFERENCE),
-    arrays: ARRAYS,
-    helpers: HELPERS,
-};
+/// The per-pixel set helper of a sequence.
+fn write_set(out: &mut dyn Write, frames: &[Table]) -> fmt::Result {
+    let Some(tile) = set_tile(frames) else {
+        return Ok(());
+    };
+    let (w, h, len) = (tile.width, tile.height, tile.offsets.len());
+    write!(
+        out,
+        "{SET_COMMENT}\
+const int SPECGEN_TILE_WIDTH = {w};
+const int SPECGEN_TILE_HEIGHT = {h};
+const int SPECGEN_TILE[{len}] = int[](
+{rows}
+);
+int specgenSet(int frame, ivec2 pixel) {{
+    int t = SPECGEN_TILE[(pixel.y % SPECGEN_TILE_HEIGHT) * SPECGEN_TILE_WIDTH + pixel.x % SPECGEN_TILE_WIDTH];
+    return (frame % {FRAMES} + t) % {FRAMES};
+}}
+",
+        rows = tile_rows(&tile, "", ""),
+    )
+}

@@ -4,35 +4,37 @@
 //! `cpp` reproduce the reference tool's layout byte for byte. Every emitter
 //! takes a temporal sequence of tables (one per frame, [`emit_frames`]); a
 //! sequence of one frame is written in the single-table layout of [`emit`].
+//! Each code format has one writer (`glsl.rs`, `wgsl.rs`, ...) that writes
+//! its constants and, where it has one, its buffer form
+//! ([`EmitOptions::layout`], [`buffer`]).
 
 pub mod buffer;
 mod common;
 mod cpp;
 mod glsl;
-mod helpers;
 mod hlsl;
 mod json;
 mod msl;
 pub(crate) mod number;
 mod options;
-mod reference;
 mod rust;
-mod shader;
 mod text;
 mod wgsl;
+mod writer;
 
 pub use options::{EmitOptions, Format};
 
 use crate::table::{Frames, Table};
-use common::{material_note, space_note};
+use std::fmt;
 use std::io::{self, Write};
+use writer::Writer;
 
 /// Write `table` in `format`.
 ///
 /// # Panics
 /// If the table holds a number that is not finite as an f32, which no table
-/// from [`crate::generate`] does (see [`write_frames`], which returns an error
-/// instead).
+/// from [`crate::generate`] does, or if `options` ask for the buffer form of a
+/// format without one (see [`write_frames`], which returns an error instead).
 pub fn emit(table: &Table, format: Format, options: EmitOptions) -> String {
     to_string(std::slice::from_ref(table), format, options)
 }
@@ -57,9 +59,13 @@ pub fn emit_frames(frames: &Frames, format: Format, options: EmitOptions) -> Str
 }
 
 /// [`emit_frames`] written to `out` as it is produced, so that a large
-/// sequence never has to fit in memory as text. Fails with
-/// [`io::ErrorKind::InvalidData`] (before writing anything) if a table holds a
-/// number that is not finite as an f32, and with `out`'s errors.
+/// sequence never has to fit in memory as text: the one entry point every
+/// other writes through. [`EmitOptions::layout`] chooses between the
+/// constants and the buffer form ([`buffer::Layout::uses_buffer`]). Fails,
+/// before writing anything, with [`io::ErrorKind::InvalidInput`] when the
+/// layout is [`buffer::Layout::Buffer`] and `format` has no buffer form, with
+/// [`io::ErrorKind::InvalidData`] if a table holds a number that is not
+/// finite as an f32; and with `out`'s errors.
 pub fn write_frames(
     frames: &Frames,
     format: Format,
@@ -83,40 +89,57 @@ fn write_tables(
     options: EmitOptions,
     out: &mut dyn Write,
 ) -> io::Result<()> {
+    let buffer = options
+        .layout
+        .uses_buffer(format, writer::entry_count(frames))
+        .map_err(|e| io::Error::new(io::ErrorKind::InvalidInput, e))?;
     for table in frames {
         table
             .check_finite()
             .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
     }
-    let note = material_note(&frames[0].config);
-    // The working space, after the material, where the reference layouts end;
-    // nothing for sRGB, whose output stays the reference tool's.
-    let note = match (note, space_note(&frames[0].config)) {
-        (Some(m), Some(s)) if format == Format::Text => Some(format!("{m}\n{s}")),
-        (Some(m), Some(s)) => Some(format!("{m}\n// {s}")),
-        (m, s) => m.or(s),
-    };
-    match format {
-        // The reference layouts end with the material, so their usual lines keep
-        // their places; JSON has a `material` object; the other formats say it
-        // in their opening comment.
+    let code: &dyn Writer = match format {
         Format::Text => {
             text::write(out, frames, options)?;
-            note.map_or(Ok(()), |n| writeln!(out, "{n}"))
+            for note in common::closing_notes(&frames[0].config) {
+                writeln!(out, "{note}")?;
+            }
+            return Ok(());
         }
-        Format::Glsl => {
-            shader::write_code(out, frames, options, &glsl::CODE)?;
-            note.map_or(Ok(()), |n| writeln!(out, "// {n}"))
-        }
-        Format::Cpp => {
-            shader::write_code(out, frames, options, &cpp::CODE)?;
-            note.map_or(Ok(()), |n| writeln!(out, "// {n}"))
-        }
-        Format::Json => json::write(out, frames),
-        Format::Wgsl => shader::write_code(out, frames, options, &wgsl::CODE),
-        Format::Hlsl => shader::write_code(out, frames, options, &hlsl::CODE),
-        Format::Msl => shader::write_code(out, frames, options, &msl::CODE),
-        Format::Rust => shader::write_code(out, frames, options, &rust::CODE),
+        Format::Json => return json::write(out, frames),
+        Format::Glsl => &glsl::Glsl,
+        Format::Cpp => &cpp::Cpp,
+        Format::Wgsl => &wgsl::Wgsl,
+        Format::Hlsl => &hlsl::Hlsl,
+        Format::Msl => &msl::Msl,
+        Format::Rust => &rust::Rust,
+    };
+    let mut out = Adapter { out, error: None };
+    let written = if buffer {
+        code.write_buffer(&mut out, frames, options)
+    } else {
+        code.write_constants(&mut out, frames, options)
+    };
+    written.map_err(|fmt::Error| {
+        out.error
+            .take()
+            .unwrap_or_else(|| io::Error::other("a code writer failed"))
+    })
+}
+
+/// `out` as the [`fmt::Write`] the code writers write to, keeping the first
+/// error it returns (a [`fmt::Error`] carries none).
+struct Adapter<'a> {
+    out: &'a mut dyn Write,
+    error: Option<io::Error>,
+}
+
+impl fmt::Write for Adapter<'_> {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        self.out.write_all(s.as_bytes()).map_err(|e| {
+            self.error = Some(e);
+            fmt::Error
+        })
     }
 }
 

@@ -1,5 +1,6 @@
 //! What an emitter is asked for: the format, and what to write beside the numbers.
 
+use super::buffer::Layout;
 use crate::Choice;
 use serde::Serialize;
 
@@ -59,4 +60,9 @@ pub struct EmitOptions {
     /// Also write the helper functions (per-sample IOR, clamped combination)
     /// beside the constants, in the code formats.
     pub snippet: bool,
+    /// Whether the shader formats hold the numbers in constants or read them
+    /// from the table's data ([`super::buffer::data`]); the constants unless
+    /// asked. Text, JSON and the formats without a buffer form ignore
+    /// [`Layout::Auto`]; [`Layout::Buffer`] is refused there.
+    pub layout: Layout,
 }

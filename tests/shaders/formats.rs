@@ -143,6 +143,7 @@ fn frames_text_is_each_frames_table_under_its_header() {
         EmitOptions {
             debug: true,
             snippet: false,
+            ..EmitOptions::default()
         },
     ] {
         for frames in sequences() {

@@ -97,6 +97,7 @@ fn debug_comments_keep_the_shader_compiling() {
     let options = EmitOptions {
         debug: true,
         snippet: true,
+        ..EmitOptions::default()
     };
     let hlsl = format!(
         "{}float4 main() : SV_Target0 {{\n    return float4(mul(K[1], float3(1.0, 1.0, 1.0)), offsets[4]);\n}}\n",

@@ -113,6 +113,7 @@ fn debug_comments_keep_the_module_valid() {
     let options = EmitOptions {
         debug: true,
         snippet: true,
+        ..EmitOptions::default()
     };
     let wgsl = emit(&table, Format::Wgsl, options);
     assert!(wgsl.starts_with("// Debug Info:"), "{wgsl}");

@@ -213,14 +213,11 @@ impl Playground {
     /// The code panel: what `specgen` prints for the current flags (with
     /// `--data`, past the format's limit for constants, the buffer form).
     pub fn code(&self) -> String {
-        let (format, options) = (self.settings.format, self.settings.options);
-        if !self.code_needs_data() {
-            return emit_frames(&self.frames, format, options);
-        }
-        let mut out = Vec::new();
-        specgen::emit::buffer::write_buffer_frames(&self.frames, format, options, &mut out)
-            .expect("a format past its limit has a buffer form, and the table is finite");
-        String::from_utf8(out).expect("the emitters write UTF-8")
+        let options = EmitOptions {
+            layout: Layout::Auto,
+            ..self.settings.options
+        };
+        emit_frames(&self.frames, self.settings.format, options)
     }
 
     /// Whether the command line writes the code panel's format in the buffer
@@ -506,14 +503,14 @@ impl Playground {
         let options = EmitOptions {
             debug: false,
             snippet: true,
+            layout: if buffer {
+                Layout::Buffer
+            } else {
+                Layout::Constants
+            },
         };
-        if !buffer {
-            return emit_frames(&self.frames, format, options);
-        }
-        let mut out = Vec::new();
-        specgen::emit::buffer::write_buffer_frames(&self.frames, format, options, &mut out)
-            .expect("WGSL and GLSL have a buffer form, and the table is finite");
-        String::from_utf8(out).expect("the emitters write UTF-8")
+        // WGSL and GLSL have a buffer form, and the table is finite.
+        emit_frames(&self.frames, format, options)
     }
 
     /// The heat map's top: twice the mean, rounded up to 1, 2 or 5 × 10^k, as

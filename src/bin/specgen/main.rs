@@ -8,7 +8,7 @@ mod report;
 
 use output::Output;
 use specgen::cli::{Request, Stop, describe};
-use specgen::emit::buffer::{self, Layout};
+use specgen::emit::buffer;
 use specgen::emit::{Format, write_frames};
 use std::io::{IsTerminal, Write};
 use std::process::ExitCode;
@@ -51,15 +51,13 @@ fn run() -> Result<(), String> {
                 return Err("invalid --data: it names the same file as --output".to_string());
             }
             let frames = specgen::generate_frames(&r.config).map_err(|e| describe(&e))?;
-            match (r.layout, data) {
-                (Layout::Buffer, Some(data)) => {
-                    // Both files are checked before any work; the data first,
-                    // so that the code never names numbers that are not written.
-                    data.write_bytes(&buffer::data(&frames))?;
-                    output.write(|w| buffer::write_buffer_frames(&frames, r.format, r.options, w))
-                }
-                _ => output.write(|w| write_frames(&frames, r.format, r.options, w)),
+            if let Some(data) = data {
+                // Given exactly for the buffer form. Both files are checked
+                // before any work; the data first, so that the code never
+                // names numbers that are not written.
+                data.write_bytes(&buffer::data(&frames))?;
             }
+            output.write(|w| write_frames(&frames, r.format, r.options, w))
         }
         Request::ListMaterials { format, output } => {
             let output = Output::open(output.as_deref())?;
