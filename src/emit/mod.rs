@@ -147,6 +147,75 @@ impl fmt::Write for Adapter<'_> {
 mod tests {
     use super::*;
     use crate::{ColourSpace, Config, Material};
+    use buffer::Layout;
+
+    fn with_layout(layout: Layout) -> EmitOptions {
+        EmitOptions {
+            snippet: true,
+            layout,
+            ..EmitOptions::default()
+        }
+    }
+
+    #[test]
+    fn the_layout_option_chooses_the_form_and_a_format_without_a_buffer_form_refuses_it() {
+        let frames = Frames::from(crate::generate(&Config::default()).unwrap());
+        let constants = emit_frames(&frames, Format::Wgsl, with_layout(Layout::Constants));
+        let buffer = emit_frames(&frames, Format::Wgsl, with_layout(Layout::Buffer));
+        assert!(!constants.contains("// Buffer form"), "{constants}");
+        assert!(buffer.contains("// Buffer form"), "{buffer}");
+        assert!(
+            buffer.contains("var<storage, read> specgen_table"),
+            "{buffer}"
+        );
+        // Auto keeps a small table's constants.
+        let auto = emit_frames(&frames, Format::Wgsl, with_layout(Layout::Auto));
+        assert_eq!(auto, constants);
+        // The default is the constants.
+        assert_eq!(EmitOptions::default().layout, Layout::Constants);
+        let mut out = Vec::new();
+        let e = write_frames(&frames, Format::Rust, with_layout(Layout::Buffer), &mut out);
+        let e = e.unwrap_err();
+        assert_eq!(e.kind(), io::ErrorKind::InvalidInput);
+        assert!(
+            e.to_string().contains("rust format has no buffer form"),
+            "{e}"
+        );
+        assert!(out.is_empty());
+    }
+
+    /// A destination that takes `room` bytes, then fails.
+    struct Full {
+        room: usize,
+    }
+
+    impl Write for Full {
+        fn write(&mut self, bytes: &[u8]) -> io::Result<usize> {
+            if self.room == 0 {
+                return Err(io::Error::new(io::ErrorKind::StorageFull, "full"));
+            }
+            let n = bytes.len().min(self.room);
+            self.room -= n;
+            Ok(n)
+        }
+        fn flush(&mut self) -> io::Result<()> {
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn a_code_writer_returns_the_destination_s_own_error() {
+        let frames = Frames::from(crate::generate(&Config::default()).unwrap());
+        for format in [Format::Glsl, Format::Wgsl, Format::Cpp, Format::Rust] {
+            let mut out = Full { room: 100 };
+            let e = write_frames(&frames, format, with_layout(Layout::Constants), &mut out);
+            assert_eq!(
+                e.unwrap_err().kind(),
+                io::ErrorKind::StorageFull,
+                "{format:?}"
+            );
+        }
+    }
 
     #[test]
     fn the_material_and_space_notes_close_the_reference_layouts_in_their_own_syntax() {
