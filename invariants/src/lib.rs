@@ -12,6 +12,7 @@
 
 use specgen::Choice;
 use specgen::cli::{self, Request, Stop, TableRequest};
+use specgen::emit::buffer::Layout;
 use specgen::emit::{EmitOptions, Format, write_frames};
 use specgen::judge::preview::{check_size, check_spread};
 use specgen::{Config, Frames, Mat3};
@@ -188,7 +189,12 @@ fn check_table(table: &TableRequest) {
         }
         other => panic!("{:?} read back as {other:?}", table.args),
     }
-    check_config(&table.config, table.options);
+    // Every format writes the constants; the buffer form is one format's.
+    let constants = EmitOptions {
+        layout: Layout::Constants,
+        ..table.options
+    };
+    check_config(&table.config, constants);
 }
 
 /// A message the command line prints must be one line.
