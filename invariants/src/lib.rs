@@ -12,6 +12,7 @@
 
 use specgen::Choice;
 use specgen::cli::{self, Request, Stop, TableRequest};
+use specgen::emit::buffer::Layout;
 use specgen::emit::{EmitOptions, Format, write_frames};
 use specgen::judge::preview::{check_size, check_spread};
 use specgen::{Config, Frames, Mat3};
@@ -182,12 +183,18 @@ fn check_table(table: &TableRequest) {
     match cli::parse(again) {
         Ok(Request::Table(same)) => {
             assert_eq!(same.config, table.config, "{:?}", table.args);
+            // The options hold the resolved layout.
             assert_eq!((same.format, same.options), (table.format, table.options));
-            assert_eq!((same.layout, &same.data), (table.layout, &table.data));
+            assert_eq!(same.data, table.data);
         }
         other => panic!("{:?} read back as {other:?}", table.args),
     }
-    check_config(&table.config, table.options);
+    // Every format writes the constants; the buffer form is one format's.
+    let constants = EmitOptions {
+        layout: Layout::Constants,
+        ..table.options
+    };
+    check_config(&table.config, constants);
 }
 
 /// A message the command line prints must be one line.
