@@ -1,20 +1,21 @@
-//! The building blocks and tuning knobs behind the defaults, for the examples
-//! that fit them, the benches and the tests that check them against published
-//! values. Nothing here is covered by semantic versioning: names and signatures
-//! change when the methods do.
+//! The building blocks and tuning knobs behind the defaults, for the research
+//! crate's searches that fit them (`research/`), the benches and the tests that
+//! check them against published values. Built with the `research` feature;
+//! nothing here is covered by semantic versioning: names and signatures change
+//! when the methods do.
 //!
 //! - [`spectral`]: the spectral method's placements, strata, frame orders and
-//!   per-frame corrections, and the response it integrates.
+//!   per-frame corrections, the response it integrates, and the writer of the
+//!   fitted frame orders' generated file.
 
 /// The spectral method's building blocks (see `src/methods/spectral/`).
 pub mod spectral {
     pub use crate::methods::{
-        spectral::frames::{
-            Correction, FrameScheme, Order, Strata, frames_with_slots, generate_frames_with,
-            per_nanometre,
-        },
+        spectral::fitted_file::{FITTED_COMMAND, FITTED_FRAMES, fitted_file},
+        spectral::frames::{frames_with_slots, generate_frames_with, per_nanometre},
         spectral::placement::{FITTED_MAX_SAMPLES, Placement},
         spectral::response::{Response, basis_of},
+        spectral::scheme::{Correction, FrameScheme, Order, Strata},
         spectral_fit::{EXPONENTS, FITTED},
     };
 }

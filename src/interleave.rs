@@ -16,6 +16,7 @@
 //! tile only matters to an exponential history.
 
 use crate::Choice;
+use crate::sampling::{bayer::bayer, ign::ign, roberts::r2};
 use serde::Serialize;
 
 /// Largest width or height of a tile.
@@ -162,71 +163,9 @@ impl Interleave {
     }
 }
 
-/// Interleaved gradient noise (Jimenez, "Next generation post processing in
-/// Call of Duty: Advanced Warfare", SIGGRAPH 2014): fract(52.9829189 ·
-/// fract(0.06711056 x + 0.00583715 y)).
-fn ign(x: usize, y: usize) -> f64 {
-    ign_at(x as f64, y as f64)
-}
-
-/// [`ign`] at any position.
-fn ign_at(x: f64, y: f64) -> f64 {
-    let inner = (0.06711056 * x + 0.00583715 * y).fract();
-    (52.9829189 * inner).fract()
-}
-
-/// Interleaved gradient noise animated over frames: pixel (x, y) of frame f
-/// reads [`ign`] at (x, y) + 5.588238·(f mod 64)·(1, 1), the offset with
-/// which Jimenez's noise stays low-discrepancy from frame to frame as well
-/// (Wolfe, "Interleaved Gradient Noise: A Different Kind of Low Discrepancy
-/// Sequence", 2022).
-pub(crate) fn ign_frame(x: usize, y: usize, frame: usize) -> f64 {
-    let shift = 5.588238 * (frame % 64) as f64;
-    ign_at(x as f64 + shift, y as f64 + shift)
-}
-
-/// The 8×8 Bayer matrix's entry / 64, built by bit interleaving.
-fn bayer(x: usize, y: usize) -> f64 {
-    let (mut v, mut x, mut y) = (0, x, y);
-    for _ in 0..3 {
-        let xor = (x ^ y) & 1;
-        v = (v << 2) | (xor << 1) | (y & 1);
-        x >>= 1;
-        y >>= 1;
-    }
-    // The first (finest) level lands in the most significant pair, so
-    // neighbouring pixels differ most.
-    v as f64 / 64.0
-}
-
-/// Roberts's R2 sequence as a lattice, "The unreasonable effectiveness of
-/// quasirandom sequences" (2018): fract(x/φ₂ + y/φ₂²), φ₂ the plastic number.
-fn r2(x: usize, y: usize) -> f64 {
-    const PLASTIC: f64 = 1.324_717_957_244_746;
-    (0.5 + x as f64 / PLASTIC + y as f64 / (PLASTIC * PLASTIC)).fract()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn bayer_is_the_published_matrix() {
-        // The first two rows of the 8×8 Bayer matrix (Bayer 1973; as in
-        // Ulichney, "Digital Halftoning", 1987).
-        let row = |y: usize| {
-            (0..8)
-                .map(|x| (bayer(x, y) * 64.0) as u32)
-                .collect::<Vec<_>>()
-        };
-        assert_eq!(row(0), [0, 32, 8, 40, 2, 34, 10, 42]);
-        assert_eq!(row(1), [48, 16, 56, 24, 50, 18, 58, 26]);
-        let mut all: Vec<u32> = (0..64)
-            .map(|i| (bayer(i % 8, i / 8) * 64.0) as u32)
-            .collect();
-        all.sort();
-        assert_eq!(all, (0..64).collect::<Vec<_>>());
-    }
 
     #[test]
     fn every_tile_uses_every_set_and_stays_below_m() {
@@ -264,27 +203,13 @@ mod tests {
     }
 
     #[test]
-    fn the_r2_tile_and_the_animated_noise_follow_their_published_formulas() {
+    fn the_r2_tile_follows_its_published_formula() {
         // Roberts's fract(½ + x/φ₂ + y/φ₂²), φ₂ = 1.324717957244746, times 16,
         // worked out by hand.
         let r2 = Interleave::pattern(Pattern::R2, 16);
         for (x, y, set) in [(3, 5, 9), (17, 2, 7), (63, 63, 15)] {
             assert_eq!(r2.offset(x, y), set, "({x}, {y})");
         }
-        // Jimenez's noise read at (x, y) + 5.588238·(f mod 64)·(1, 1) (Wolfe 2022),
-        // worked out by hand; frame 65 is frame 1 again.
-        for (x, y, f, value) in [
-            (3, 7, 1, 0.4304674395417649),
-            (10, 2, 5, 0.20204752175540364),
-            (0, 0, 2, 0.19688530140212634),
-            (3, 7, 65, 0.4304674395417649),
-        ] {
-            assert!(
-                (ign_frame(x, y, f) - value).abs() < 1e-12,
-                "({x}, {y}, {f})"
-            );
-        }
-        assert_eq!(ign_frame(5, 3, 0), ign(5, 3));
     }
 
     #[test]

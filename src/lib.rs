@@ -79,8 +79,9 @@
 //!   parsers and messages.
 //!
 //! The tuning knobs behind the spectral method's defaults (strata, frame order,
-//! fitted placements), for the examples that fit them, are in the hidden module
-//! `specgen::experimental`, which makes no promise of stability.
+//! fitted placements), for the research crate that fits them (`research/`), are
+//! in `specgen::experimental` behind the `research` feature, which makes no
+//! promise of stability.
 //!
 //! # Features
 //! - `judge`: scoring and pictures (the `judge` module); pulls in palette, plotters, png
@@ -91,6 +92,8 @@
 //!   only, neither clap nor the judge.
 //! - `command-line`: the whole command line's parser (`specgen::cli::parse`); implies
 //!   `cli` and `judge` and pulls in clap.
+//! - `research`: `specgen::experimental`, the spectral method's tuning knobs, for the
+//!   research crate's searches and the tests that check them; no stability promise.
 //! - `binary` (default): the `specgen` binary; implies `command-line` and `parallel` and
 //!   pulls in indicatif, tempfile, rustix and signal-hook.
 //!
@@ -107,7 +110,7 @@ mod colour;
 mod config;
 pub mod emit;
 mod error;
-#[doc(hidden)]
+#[cfg(feature = "research")]
 pub mod experimental;
 pub mod interleave;
 #[cfg(feature = "judge")]

@@ -33,6 +33,10 @@ use crate::sampling::Mode;
 use crate::table::{Frames, Table};
 use serde::Serialize;
 
+/// The basis whose per-nanometre limit [`report`] reports: the spectral
+/// method's own, for the diagonal method the default in its working space.
+pub use crate::methods::spectral::response::basis_of as limit_basis;
+
 /// The F–C spreads `specgen eval` reports, pixels.
 pub const SPREADS_PX: [f64; 3] = [2.0, 8.0, 32.0];
 /// What `specgen eval` measures besides the configuration itself.

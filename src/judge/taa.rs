@@ -27,10 +27,11 @@ use super::difference::ciede2000;
 use super::preview::render::rows_mut;
 use crate::Choice;
 use crate::colour::value::{Lab, Rgb, Xyz};
-use crate::interleave::{Interleave, ign_frame};
+use crate::interleave::Interleave;
 use crate::judge::scene::Scene;
 use crate::judge::stats::Stats;
 use crate::judge::truth::{Observer, ShaderRuns, Truth, truth_xyz};
+use crate::sampling::{ign::ign_frame, radical_inverse::halton};
 use crate::table::Table;
 #[cfg(feature = "parallel")]
 use rayon::prelude::*;
@@ -123,17 +124,6 @@ impl Default for TaaOptions {
             warmup: 256,
         }
     }
-}
-
-/// Element `index` (from 1) of the van der Corput sequence in `base`.
-pub fn halton(mut index: usize, base: usize) -> f64 {
-    let (mut f, mut r) = (1.0, 0.0);
-    while index > 0 {
-        f /= base as f64;
-        r += f * (index % base) as f64;
-        index /= base;
-    }
-    r
 }
 
 /// What the model settles to.
@@ -557,17 +547,6 @@ fn rectified(h: [f64; 3], m: &Moments, rectify: Rectify, gamma: f64) -> [f64; 3]
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn halton_is_the_van_der_corput_sequence() {
-        let base2: Vec<f64> = (1..=8).map(|i| halton(i, 2)).collect();
-        assert_eq!(base2, [0.5, 0.25, 0.75, 0.125, 0.625, 0.375, 0.875, 0.0625]);
-        let base3: Vec<f64> = (1..=4).map(|i| halton(i, 3)).collect();
-        let want = [1.0 / 3.0, 2.0 / 3.0, 1.0 / 9.0, 4.0 / 9.0];
-        for (g, w) in base3.iter().zip(want) {
-            assert!((g - w).abs() < 1e-15);
-        }
-    }
 
     #[test]
     fn a_history_clips_toward_the_wrapped_neighbourhood_then_mixes() {

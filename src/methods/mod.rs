@@ -2,6 +2,8 @@
 
 pub(crate) mod diagonal;
 pub(crate) mod spectral;
+// Read outside the crate only through `crate::experimental` (feature `research`).
+#[cfg_attr(not(feature = "research"), allow(dead_code, unreachable_pub))]
 pub(crate) mod spectral_fit;
 
 use crate::Choice;

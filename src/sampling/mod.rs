@@ -1,6 +1,14 @@
-//! Where the wavelength samples go and what quadrature weight each carries.
+//! Where the wavelength samples go and what quadrature weight each carries,
+//! and the low-discrepancy sequences that spread samples over frames and
+//! pixels: radical inverses (van der Corput, Halton), Owen scrambling,
+//! Roberts' R_d, interleaved gradient noise and the Bayer matrix.
 
+pub(crate) mod bayer;
+pub(crate) mod ign;
+pub(crate) mod owen;
 pub(crate) mod quadrature;
+pub(crate) mod radical_inverse;
+pub(crate) mod roberts;
 
 use crate::Choice;
 use crate::error::Error;

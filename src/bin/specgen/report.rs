@@ -4,7 +4,6 @@
 use specgen::Choice;
 use specgen::Material;
 use specgen::cli::{EvalRequest, ReportFormat};
-use specgen::experimental::spectral;
 use specgen::judge::eval::{self, Report};
 use specgen::judge::stats::Stats;
 use specgen::judge::taa::{FILAMENT_IOR_JITTER, Rectify, Settled};
@@ -58,7 +57,7 @@ fn render(config: &Config, report: &Report) -> String {
     }
     out.push_str(&format!(
         "per-nanometre limit of the {} basis (one matrix per nm: what N or M tends to)\n",
-        spectral::basis_of(config).name()
+        eval::limit_basis(config).name()
     ));
     stats_block(&mut out, report, |row| Some(row.limit));
     if let Some(first) = report.rows.first().filter(|r| !r.convergence.is_empty()) {

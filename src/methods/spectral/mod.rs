@@ -43,9 +43,22 @@
 //! transport as in sRGB. The `gamut` basis is built for the space instead.
 
 // The tuning knobs are public through `crate::experimental`, from these modules.
+// Without the `research` feature nothing outside the crate reads them, and the
+// alternatives the defaults were chosen against stay for the research crate.
+mod cumulative;
+mod fitted;
+#[cfg(any(test, feature = "research"))]
+#[cfg_attr(not(feature = "research"), allow(unreachable_pub))]
+pub(crate) mod fitted_file;
+#[cfg_attr(not(feature = "research"), allow(dead_code, unreachable_pub))]
 pub(crate) mod frames;
+#[cfg_attr(not(feature = "research"), allow(dead_code, unreachable_pub))]
 pub(crate) mod placement;
+#[cfg_attr(not(feature = "research"), allow(dead_code, unreachable_pub))]
 pub(crate) mod response;
+#[cfg_attr(not(feature = "research"), allow(dead_code, unreachable_pub))]
+pub(crate) mod scheme;
+mod sequence;
 
 pub(crate) use frames::{generate_frame, generate_frames};
 pub(crate) use response::basis_of;
