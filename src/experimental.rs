@@ -11,7 +11,7 @@
 /// The spectral method's building blocks (see `src/methods/spectral/`).
 pub mod spectral {
     pub use crate::methods::{
-        spectral::fitted_file::{FITTED_COMMAND, FITTED_FRAMES, fitted_file},
+        spectral::fitted_file::fitted_file,
         spectral::frames::{frames_with_slots, generate_frames_with, per_nanometre},
         spectral::placement::{FITTED_MAX_SAMPLES, Placement},
         spectral::response::{Response, basis_of},

@@ -7,12 +7,12 @@ use super::scheme::Order;
 
 /// The command that writes `src/methods/spectral/fitted.rs`, as its header
 /// names it.
-pub const FITTED_COMMAND: &str = "cargo run -p specgen-research --release -- strata polish \
+const FITTED_COMMAND: &str = "cargo run -p specgen-research --release -- strata polish \
 --bins 4,8 --passes 1 --flicker 1000 --weight-32 1000 --from polished --correction fitted \
 --write src/methods/spectral/fitted.rs";
 
 /// The number of frames of every fitted table.
-pub const FITTED_FRAMES: usize = 16;
+const FITTED_FRAMES: usize = 16;
 
 /// The text of `fitted.rs` holding `tables`, one per N (each `table[n][f]`,
 /// the stratum bin n samples in frame f, for the [`FITTED_FRAMES`] frames).

@@ -76,7 +76,7 @@ pub fn generate_frames_with(config: &Config, scheme: FrameScheme) -> Result<Vec<
 
 /// The frames of `config`'s temporal sequence when bin n samples stratum
 /// `slots[n][f]` in frame f, built with `scheme`'s strata and correction: for
-/// searching orders that no [`Order`] generates. `None` takes `scheme`'s own
+/// searching orders that no [`Order`](super::scheme::Order) generates. `None` takes `scheme`'s own
 /// order. Returned with the frames: every bin's slots under that order (one
 /// row of M values per bin). A single frame is the single-set table whatever
 /// the slots.

@@ -22,11 +22,12 @@
 //! sensitivity and u the normalised dispersion (many narrow bins where the eye
 //! is sensitive and where the refraction changes fastest), and each bin's offset
 //! is the w-weighted mean of u over the bin. Both were fitted on the training
-//! scene of `judge::eval` (feature `judge`): `cargo run --release --example fit_spectral --
-//! --write` regenerates `spectral_fit.rs`. A sample's reported wavelength is
+//! scene of `judge::eval` (feature `judge`): `cargo run -p specgen-research --release
+//! -- spectral --write` regenerates `spectral_fit.rs`. A sample's reported wavelength is
 //! where u takes its offset.
 //!
-//! Temporal sequences ([`generate_frames`], [`FrameScheme`]) keep the bins and
+//! Temporal sequences ([`generate_frames`], [`FrameScheme`], `scheme.rs`;
+//! `sequence.rs`; the fitted orders in the generated `fitted.rs`) keep the bins and
 //! cut each into M strata: frame f samples one stratum of every bin, with that
 //! stratum's own matrix, and is then corrected so that its matrices sum to I.
 //! Over the M frames every stratum is visited once, so the frame average tends

@@ -1,8 +1,9 @@
 //! Measure the temporal-sequence schemes of the spectral method on the training scene.
 //!
 //! ```sh
-//! cargo run --release --example fit_frames            # every scheme, N = 4, 8, 16
-//! cargo run --release --example fit_frames -- --n 4   # one size
+//! cargo run -p specgen-research --release -- frames          # every scheme, N = 4, 8, 16
+//! cargo run -p specgen-research --release -- frames --n 4    # one size
+//! cargo run -p specgen-research --release -- frames --scene judging
 //! ```
 //!
 //! It prints the per-nanometre limit, then for each [`FrameScheme`] (strata ×
@@ -16,25 +17,26 @@
 //! schemes is the mean over N and spreads of log(mean) at 16 and 256 frames.
 //! `FrameScheme::DEFAULT`'s strata and correction ranked first, with
 //! `Order::Golden`; its `Order::Fitted` moves the Golden sequences for an
-//! engine's TAA (`fit_strata`).
+//! engine's TAA (`strata`).
 
+use crate::common::{SCENES, scene, truths};
+use crate::flags::{Flags, Kind};
 use specgen::Material;
 use specgen::experimental::spectral::{
     Correction, FrameScheme, Order, Strata, generate_frames_with,
 };
-use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
-use specgen::judge::truth::{Observer, Truth};
+use specgen::judge::scene::{SceneSet, medium_offsets};
+use specgen::judge::truth::Observer;
 use specgen::{Config, Method, Spectral};
 
-const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
 const FRAMES: [usize; 5] = [1, 4, 16, 64, 256];
 
-fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    let sizes: Vec<usize> = match args.iter().position(|a| a == "--n") {
-        Some(i) => args[i + 1].split(',').map(|s| s.parse().unwrap()).collect(),
-        None => vec![4, 8, 16],
-    };
+/// The flags `frames` reads.
+pub(crate) const FLAGS: &[(&str, Kind)] = &[("n", Kind::Value), ("scene", Kind::Value)];
+
+pub(crate) fn run(_modes: &[String], flags: &Flags) -> Result<(), String> {
+    let sizes: Vec<usize> = flags.list("n", vec![4, 8, 16])?;
+    let set = flags.choice("scene", &SCENES, SceneSet::Training)?;
     let base = Config {
         material: Material::find("N-BK7").ok(),
         ..Config::spectral(4)
@@ -42,18 +44,8 @@ fn main() {
     let observer = Observer::default();
     let medium = Material::find("N-BK7").expect("N-BK7 is catalogued");
     let offsets = medium_offsets(medium, &base.reference_line.lines());
-    let scene = Scene::standard(
-        if std::env::var("JUDGE").is_ok() {
-            SceneSet::Judging
-        } else {
-            SceneSet::Training
-        },
-        DEFAULT_PATCH_PX,
-    );
-    let truths: Vec<Truth> = SPREADS
-        .iter()
-        .map(|&s| Truth::new(&scene, &observer, &offsets, s))
-        .collect();
+    let scene = scene(set);
+    let truths = truths(&scene, &observer, &offsets);
     for &n in &sizes {
         let limit = specgen::experimental::spectral::per_nanometre(&Config {
             samples: n,
@@ -155,4 +147,5 @@ fn main() {
     for (score, scheme) in ranked {
         println!("  {:.4}  {scheme:?}", score.exp());
     }
+    Ok(())
 }

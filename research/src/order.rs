@@ -3,8 +3,8 @@
 //! `specgen eval --taa`'s engine model.
 //!
 //! ```sh
-//! cargo run --release --example fit_order            # N = 4 and 8, M = 16
-//! cargo run --release --example fit_order -- settled # the model's own error
+//! cargo run -p specgen-research --release -- order             # N = 4 and 8, M = 16
+//! cargo run -p specgen-research --release -- order --settled   # the model's own error
 //! ```
 //!
 //! With no rectification the settled output of a pixel whose set at frame t is
@@ -19,24 +19,16 @@
 //! training scene at 8 px), and the order found is judged at every spread on
 //! both scenes: the figures are in docs/spectral.md.
 
+use crate::common::{PLAIN, SCENES, scene, truths};
+use crate::flags::{Flags, Kind};
 use specgen::Material;
-use specgen::experimental::spectral::{Correction, FrameScheme, Order, generate_frames_with};
+use specgen::experimental::spectral::generate_frames_with;
 use specgen::interleave::{Interleave, Pattern};
-use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
+use specgen::judge::scene::{Scene, SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, Rectify, TaaOptions};
 use specgen::judge::truth::{Observer, Truth};
 use specgen::{Config, Method, Rgb, Spectral, Table};
 
-/// The plain Golden sequence with the Others correction, the one the figures
-/// in docs/spectral.md were measured with (the default moves it and mixes its
-/// correction for an engine's TAA: `fit_strata`, `fit_taa`).
-const PLAIN: FrameScheme = FrameScheme {
-    order: Order::Golden,
-    correction: Correction::Others,
-    ..FrameScheme::DEFAULT
-};
-
-const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
 const SETS: usize = 16;
 const ALPHA: f64 = 0.1;
 
@@ -156,8 +148,11 @@ fn settled_search(
     }
 }
 
-fn main() {
-    let settled = std::env::args().nth(1).as_deref() == Some("settled");
+/// The flags `order` reads.
+pub(crate) const FLAGS: &[(&str, Kind)] = &[("settled", Kind::Switch)];
+
+pub(crate) fn run(_modes: &[String], flags: &Flags) -> Result<(), String> {
+    let settled = flags.switch("settled");
     let medium = Material::find("N-BK7").expect("N-BK7 is catalogued");
     let observer = Observer::default();
     let base = Config {
@@ -171,18 +166,10 @@ fn main() {
         .map(|j| ALPHA * beta.powi(j as i32) / norm)
         .collect();
     let tile = Interleave::pattern(Pattern::DEFAULT, SETS);
-    let scenes: Vec<(SceneSet, Scene)> = [SceneSet::Training, SceneSet::Judging]
-        .into_iter()
-        .map(|s| (s, Scene::standard(s, DEFAULT_PATCH_PX)))
-        .collect();
+    let scenes: Vec<(SceneSet, Scene)> = SCENES.iter().map(|&(_, s)| (s, scene(s))).collect();
     let truths: Vec<Vec<Truth>> = scenes
         .iter()
-        .map(|(_, scene)| {
-            SPREADS
-                .iter()
-                .map(|&s| Truth::new(scene, &observer, &offsets, s))
-                .collect()
-        })
+        .map(|(_, scene)| truths(scene, &observer, &offsets))
         .collect();
     for n in [4, 8] {
         let config = Config {
@@ -257,4 +244,5 @@ fn main() {
             }
         }
     }
+    Ok(())
 }

@@ -2,8 +2,8 @@
 //! `specgen eval --taa`'s engine model, against the 8×8 Bayer tile.
 //!
 //! ```sh
-//! cargo run --release --example fit_lattice -- training 1,6 1,5 3,7
-//! cargo run --release --example fit_lattice -- judging 1,6
+//! cargo run -p specgen-research --release -- lattice --tile 1,6 --tile 1,5 --tile 3,7
+//! cargo run -p specgen-research --release -- lattice --scene judging --tile 1,6
 //! ```
 //!
 //! The sets are those of the default scheme, N = 4 and 8, M = 16; only the tile
@@ -13,24 +13,16 @@
 //! the tiles, the mean over N and spreads of log(mean) less the Bayer tile's.
 //! `Pattern::Lattice` is the best (a, b) of those tried on the training scene.
 
+use crate::common::{PLAIN, SCENES, scene, truths};
+use crate::flags::{Flags, Kind};
 use specgen::Material;
-use specgen::experimental::spectral::{Correction, FrameScheme, Order, generate_frames_with};
+use specgen::experimental::spectral::generate_frames_with;
 use specgen::interleave::{Interleave, Pattern};
-use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
+use specgen::judge::scene::{SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, TaaOptions};
-use specgen::judge::truth::{Observer, Truth};
+use specgen::judge::truth::Observer;
 use specgen::{Config, Method, Spectral};
 
-/// The plain Golden sequence with the Others correction, the one the figures
-/// in docs/spectral.md were measured with (the default moves it and mixes its
-/// correction for an engine's TAA: `fit_strata`, `fit_taa`).
-const PLAIN: FrameScheme = FrameScheme {
-    order: Order::Golden,
-    correction: Correction::Others,
-    ..FrameScheme::DEFAULT
-};
-
-const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
 const SETS: usize = 16;
 
 /// The tile (a·x + b·y) mod M over one period of each axis.
@@ -51,22 +43,21 @@ fn lattice(a: usize, b: usize) -> Interleave {
     }
 }
 
-fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let scene_set = if args.iter().any(|a| a == "judging") {
-        SceneSet::Judging
-    } else {
-        SceneSet::Training
-    };
+/// The flags `lattice` reads.
+pub(crate) const FLAGS: &[(&str, Kind)] = &[("scene", Kind::Value), ("tile", Kind::Value)];
+
+pub(crate) fn run(_modes: &[String], flags: &Flags) -> Result<(), String> {
+    let scene_set = flags.choice("scene", &SCENES, SceneSet::Training)?;
     let mut tiles = vec![(
         "bayer".to_string(),
         Interleave::pattern(Pattern::Bayer, SETS),
     )];
-    for arg in &args {
-        if let Some((a, b)) = arg.split_once(',') {
-            let (a, b) = (a.parse().expect("a"), b.parse().expect("b"));
-            tiles.push((format!("a = {a}, b = {b}"), lattice(a, b)));
-        }
+    for arg in flags.all("tile") {
+        let (a, b) = arg
+            .split_once(',')
+            .and_then(|(a, b)| Some((a.parse().ok()?, b.parse().ok()?)))
+            .ok_or_else(|| format!("`--tile {arg}`: expected A,B, two whole numbers"))?;
+        tiles.push((format!("a = {a}, b = {b}"), lattice(a, b)));
     }
     let medium = Material::find("N-BK7").expect("N-BK7 is catalogued");
     let observer = Observer::default();
@@ -75,11 +66,8 @@ fn main() {
         ..Config::spectral(4)
     };
     let offsets = medium_offsets(medium, &base.reference_line.lines());
-    let scene = Scene::standard(scene_set, DEFAULT_PATCH_PX);
-    let truths: Vec<Truth> = SPREADS
-        .iter()
-        .map(|&s| Truth::new(&scene, &observer, &offsets, s))
-        .collect();
+    let scene = scene(scene_set);
+    let truths = truths(&scene, &observer, &offsets);
     let models: Vec<Model> = truths
         .iter()
         .map(|t| Model::new(&scene, &observer, &offsets, t, TaaOptions::default()))
@@ -117,4 +105,5 @@ fn main() {
         let base = *baseline.get_or_insert(score);
         println!("{line}  score {:+.4}", score - base);
     }
+    Ok(())
 }

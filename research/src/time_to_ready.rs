@@ -1,30 +1,29 @@
-//! The playground's time to ready, cold: for each backend, RUNS fresh headless
+//! The playground's time to ready, cold: for each backend, `--runs` fresh headless
 //! Chromium browsers (a new profile each) load the defaults once, and the page's
 //! own clock (`#timings[data-ready-ms]`, from navigation start to the first
 //! settled render) is printed for each, with the median.
 //!
-//!     cargo run --example time_to_ready -- [RUNS] [DIST...]
+//!     cargo run -p specgen-research -- time-to-ready [--runs 5] [--dist DIR …]
 //!
-//! Without DIST the site is built into web/dist (as `cargo xtask web` builds
+//! Without `--dist` the site is built into web/dist (as `cargo xtask web` builds
 //! it) and served; with several DIST folders (built sites, another version's
-//! say) each is served and the loads alternate between them, so that a
+//! say; `--dist` repeated) each is served and the loads alternate between them, so that a
 //! machine's changing load weighs on each alike. Chromium is found as the
 //! browser tests find it.
 
+use crate::flags::{Flags, Kind};
 use std::path::PathBuf;
 use std::time::Duration;
 use xtask::browser::{Browser, Gpu, find_chromium};
 use xtask::serve::Server;
 use xtask::site::{self, Tools};
 
-fn main() -> Result<(), String> {
-    let runs: usize = match std::env::args().nth(1) {
-        Some(n) => n
-            .parse()
-            .map_err(|_| format!("RUNS must be a count, not '{n}'"))?,
-        None => 5,
-    };
-    let mut dists: Vec<PathBuf> = std::env::args().skip(2).map(PathBuf::from).collect();
+/// The flags `time-to-ready` reads.
+pub(crate) const FLAGS: &[(&str, Kind)] = &[("runs", Kind::Value), ("dist", Kind::Value)];
+
+pub(crate) fn run(_modes: &[String], flags: &Flags) -> Result<(), String> {
+    let runs: usize = flags.get("runs", 5)?;
+    let mut dists: Vec<PathBuf> = flags.all("dist").iter().map(PathBuf::from).collect();
     if dists.is_empty() {
         dists.push(site::build(Tools::Require).map_err(|e| e.to_string())?);
     }

@@ -2,8 +2,8 @@
 //! --taa`'s engine model on the training scene.
 //!
 //! ```sh
-//! cargo run --release --example fit_taa            # N = 4 and 8, M = 16
-//! cargo run --release --example fit_taa -- --scene judging --strata sensitivity \
+//! cargo run -p specgen-research --release -- taa            # N = 4 and 8, M = 16
+//! cargo run -p specgen-research --release -- taa --scene judging --strata sensitivity \
 //!     --orders golden,shared --tiles bayer,lattice
 //! ```
 //!
@@ -15,53 +15,67 @@
 //! spreads of log(mean).
 //!
 //! ```sh
-//! cargo run --release --example fit_taa -- --strata sensitivity --orders golden \
+//! cargo run -p specgen-research --release -- taa --strata sensitivity --orders golden \
 //!     --tiles lattice --corrections fixed,right,left,shared,others,neighbours,mean
 //! ```
 
+use crate::common::{SCENES, scene, truths};
+use crate::flags::{Flags, Kind};
 use specgen::Choice;
 use specgen::Material;
 use specgen::experimental::spectral::{
     Correction, FrameScheme, Order, Strata, generate_frames_with,
 };
 use specgen::interleave::{Interleave, Pattern};
-use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
+use specgen::judge::scene::{SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, TaaOptions};
-use specgen::judge::truth::{Observer, Truth};
+use specgen::judge::truth::Observer;
 use specgen::{Config, Method, Spectral};
 
-const SPREADS: [f64; 3] = [2.0, 8.0, 32.0];
 const SETS: usize = 16;
 
-/// The comma-separated values of `--flag` among `all`, or `unset`.
-fn list<T: Copy + std::fmt::Debug>(args: &[String], flag: &str, all: &[T], unset: &[T]) -> Vec<T> {
-    let Some(at) = args.iter().position(|a| a == flag) else {
-        return unset.to_vec();
+/// The comma-separated values of `--name` among `all` (by their names, any
+/// case), or `unset`.
+fn list<T: Copy + std::fmt::Debug>(
+    flags: &Flags,
+    name: &str,
+    all: &[T],
+    unset: &[T],
+) -> Result<Vec<T>, String> {
+    let Some(wanted) = flags.all(name).last() else {
+        return Ok(unset.to_vec());
     };
-    let wanted = args.get(at + 1).expect("a value after the flag");
     wanted
         .split(',')
         .map(|w| {
-            *all.iter()
+            all.iter()
                 .find(|t| format!("{t:?}").eq_ignore_ascii_case(w))
-                .unwrap_or_else(|| panic!("{flag} {w}: one of {all:?}"))
+                .copied()
+                .ok_or_else(|| format!("`--{name} {w}`: expected one of {all:?}"))
         })
         .collect()
 }
 
-fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let scenes = [SceneSet::Training, SceneSet::Judging];
-    let scene_set = list(&args, "--scene", &scenes, &scenes[..1])[0];
-    let stratas = list(&args, "--strata", &Strata::ALL, &Strata::ALL);
-    let orders = list(&args, "--orders", &Order::ALL, &Order::ALL);
-    let patterns = list(&args, "--tiles", Pattern::ALL, &[Pattern::Bayer]);
+/// The flags `taa` reads.
+pub(crate) const FLAGS: &[(&str, Kind)] = &[
+    ("scene", Kind::Value),
+    ("strata", Kind::Value),
+    ("orders", Kind::Value),
+    ("tiles", Kind::Value),
+    ("corrections", Kind::Value),
+];
+
+pub(crate) fn run(_modes: &[String], flags: &Flags) -> Result<(), String> {
+    let scene_set = flags.choice("scene", &SCENES, SceneSet::Training)?;
+    let stratas = list(flags, "strata", &Strata::ALL, &Strata::ALL)?;
+    let orders = list(flags, "orders", &Order::ALL, &Order::ALL)?;
+    let patterns = list(flags, "tiles", Pattern::ALL, &[Pattern::Bayer])?;
     let corrections = list(
-        &args,
-        "--corrections",
+        flags,
+        "corrections",
         Correction::ALL,
         &[FrameScheme::DEFAULT.correction],
-    );
+    )?;
     let medium = Material::find("N-BK7").expect("N-BK7 is catalogued");
     let base = Config {
         material: Some(medium),
@@ -69,11 +83,8 @@ fn main() {
     };
     let observer = Observer::default();
     let offsets = medium_offsets(medium, &base.reference_line.lines());
-    let scene = Scene::standard(scene_set, DEFAULT_PATCH_PX);
-    let truths: Vec<Truth> = SPREADS
-        .iter()
-        .map(|&s| Truth::new(&scene, &observer, &offsets, s))
-        .collect();
+    let scene = scene(scene_set);
+    let truths = truths(&scene, &observer, &offsets);
     let models: Vec<Model> = truths
         .iter()
         .map(|t| Model::new(&scene, &observer, &offsets, t, TaaOptions::default()))
@@ -82,7 +93,7 @@ fn main() {
     for &strata in &stratas {
         for &order in &orders {
             // Ign and r2 need 64 rows where the 8×8 Bayer tile needs 8: only the
-            // Bayer tile unless `--tiles` says otherwise (`fit_lattice` fits
+            // Bayer tile unless `--tiles` says otherwise (`lattice` fits
             // the lattice tile).
             for (&pattern, &correction) in patterns
                 .iter()
@@ -126,4 +137,5 @@ fn main() {
     }
     ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
     println!("best: {}", ranked[0].1);
+    Ok(())
 }

@@ -2,8 +2,9 @@
 //! through `specgen eval --taa`'s engine model.
 //!
 //! ```sh
-//! cargo run --release --example fit_blend -- SCENE N SPREAD BM,BO [BM,BO …]
-//! cargo run --release --example fit_blend -- training 4 8 1,1 0.5,1 1,0.5
+//! cargo run -p specgen-research --release -- blend --scene SCENE --n N --spread PX --blend BM,BO [--blend BM,BO …]
+//! cargo run -p specgen-research --release -- blend --scene training --n 4 --spread 8 \
+//!     --blend 1,1 --blend 0.5,1 --blend 1,0.5
 //! ```
 //!
 //! Set f's sample n becomes K = K̄_n + b_m·(K_{f,n} − K̄_n) at offset
@@ -14,22 +15,16 @@
 //! colour across a bin) for less change from frame to frame, which an
 //! exponential history and its neighbourhood clip see.
 
+use crate::common::PLAIN;
+use crate::common::{SCENES, scene};
+use crate::flags::{Flags, Kind};
 use specgen::Material;
-use specgen::experimental::spectral::{Correction, FrameScheme, Order, generate_frames_with};
+use specgen::experimental::spectral::generate_frames_with;
 use specgen::interleave::{Interleave, Pattern};
-use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
+use specgen::judge::scene::{SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, TaaOptions};
 use specgen::judge::truth::{Observer, Truth};
 use specgen::{Config, Mat3, Method, Spectral, Table};
-
-/// The plain Golden sequence with the Others correction, the one the figures
-/// in docs/spectral.md were measured with (the default moves it and mixes its
-/// correction for an engine's TAA: `fit_strata`, `fit_taa`).
-const PLAIN: FrameScheme = FrameScheme {
-    order: Order::Golden,
-    correction: Correction::Others,
-    ..FrameScheme::DEFAULT
-};
 
 const SETS: usize = 16;
 
@@ -56,16 +51,27 @@ fn shrink(frames: &[Table], bm: f64, bo: f64) -> Vec<Table> {
         .collect()
 }
 
-fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let usage = "usage: fit_blend SCENE N SPREAD BM,BO [BM,BO …]";
-    let set = match args.first().map(String::as_str) {
-        Some("training") => SceneSet::Training,
-        Some("judging") => SceneSet::Judging,
-        _ => panic!("{usage}"),
-    };
-    let n: usize = args.get(1).and_then(|a| a.parse().ok()).expect(usage);
-    let spread: f64 = args.get(2).and_then(|a| a.parse().ok()).expect(usage);
+/// The flags `blend` reads.
+pub(crate) const FLAGS: &[(&str, Kind)] = &[
+    ("scene", Kind::Value),
+    ("n", Kind::Value),
+    ("spread", Kind::Value),
+    ("blend", Kind::Value),
+];
+
+pub(crate) fn run(_modes: &[String], flags: &Flags) -> Result<(), String> {
+    let set = flags.choice("scene", &SCENES, SceneSet::Training)?;
+    let n: usize = flags.get("n", 4)?;
+    let spread: f64 = flags.get("spread", 8.0)?;
+    let pairs: Vec<(f64, f64)> = flags
+        .all("blend")
+        .iter()
+        .map(|pair| {
+            pair.split_once(',')
+                .and_then(|(a, b)| Some((a.parse::<f64>().ok()?, b.parse::<f64>().ok()?)))
+                .ok_or_else(|| format!("`--blend {pair}`: expected BM,BO, two numbers"))
+        })
+        .collect::<Result<_, _>>()?;
     let medium = Material::find("N-BK7").expect("N-BK7 is catalogued");
     let observer = Observer::default();
     let config = Config {
@@ -78,16 +84,12 @@ fn main() {
         ..Config::spectral(n)
     };
     let offsets = medium_offsets(medium, &config.reference_line.lines());
-    let scene = Scene::standard(set, DEFAULT_PATCH_PX);
+    let scene = scene(set);
     let truth = Truth::new(&scene, &observer, &offsets, spread);
     let frames = generate_frames_with(&config, PLAIN).expect("valid");
     let tile = Interleave::pattern(Pattern::DEFAULT, SETS);
     let model = Model::new(&scene, &observer, &offsets, &truth, TaaOptions::default());
-    for pair in &args[3..] {
-        let (bm, bo) = pair
-            .split_once(',')
-            .and_then(|(a, b)| Some((a.parse::<f64>().ok()?, b.parse::<f64>().ok()?)))
-            .expect(usage);
+    for (bm, bo) in pairs {
         let sets = shrink(&frames, bm, bo);
         let settled = model.settle(&sets, &tile);
         let box_average = truth.score(&scene, &sets).mean;
@@ -96,4 +98,5 @@ fn main() {
             settled.error.mean, settled.flicker.mean
         );
     }
+    Ok(())
 }

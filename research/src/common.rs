@@ -1,0 +1,37 @@
+//! What every search shares: the spreads it judges at and the scenes it judges on.
+
+use specgen::experimental::spectral::{Correction, FrameScheme, Order};
+use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet};
+use specgen::judge::truth::{Observer, Truth};
+
+/// The F–C spreads every search judges at, pixels: `specgen eval`'s own.
+pub(crate) use specgen::judge::eval::SPREADS_PX as SPREADS;
+
+/// The scenes by the names `--scene` takes.
+pub(crate) const SCENES: [(&str, SceneSet); 2] = [
+    ("training", SceneSet::Training),
+    ("judging", SceneSet::Judging),
+];
+
+/// `specgen eval`'s scene built from `set`'s spectra.
+pub(crate) fn scene(set: SceneSet) -> Scene {
+    Scene::standard(set, DEFAULT_PATCH_PX)
+}
+
+/// The spectral render of `scene` through `medium` at each of [`SPREADS`].
+pub(crate) fn truths(scene: &Scene, observer: &Observer, medium: &[f64]) -> Vec<Truth> {
+    SPREADS
+        .iter()
+        .map(|&s| Truth::new(scene, observer, medium, s))
+        .collect()
+}
+
+/// The plain Golden sequence with the Others correction, the one the figures
+/// in docs/spectral.md were measured with and the fitted orders were searched
+/// from (the default moves it and mixes its correction for an engine's TAA:
+/// `strata`, `taa`).
+pub(crate) const PLAIN: FrameScheme = FrameScheme {
+    order: Order::Golden,
+    correction: Correction::Others,
+    ..FrameScheme::DEFAULT
+};
