@@ -16,7 +16,7 @@
 //! exponential history and its neighbourhood clip see.
 
 use crate::common::PLAIN;
-use crate::common::{SCENES, scene};
+use crate::common::{SCENES, scene, sequence_config};
 use crate::flags::{Flags, Kind};
 use specgen::Material;
 use specgen::experimental::spectral::generate_frames_with;
@@ -24,7 +24,7 @@ use specgen::interleave::{Interleave, Pattern};
 use specgen::judge::scene::{SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, TaaOptions};
 use specgen::judge::truth::{Observer, Truth};
-use specgen::{Config, Mat3, Method, Spectral, Table};
+use specgen::{Mat3, Table};
 
 const SETS: usize = 16;
 
@@ -74,15 +74,7 @@ pub(crate) fn run(_modes: &[String], flags: &Flags) -> Result<(), String> {
         .collect::<Result<_, _>>()?;
     let medium = Material::find("N-BK7").expect("N-BK7 is catalogued");
     let observer = Observer::default();
-    let config = Config {
-        material: Some(medium),
-        samples: n,
-        method: Method::Spectral(Spectral {
-            frames: SETS,
-            ..Spectral::default()
-        }),
-        ..Config::spectral(n)
-    };
+    let config = sequence_config(n, SETS);
     let offsets = medium_offsets(medium, &config.reference_line.lines());
     let scene = scene(set);
     let truth = Truth::new(&scene, &observer, &offsets, spread);

@@ -2,7 +2,9 @@
 
 use specgen::experimental::spectral::{Correction, FrameScheme, Order};
 use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet};
+use specgen::judge::taa::Settled;
 use specgen::judge::truth::{Observer, Truth};
+use specgen::{Config, Material, Method, Spectral};
 
 /// The F–C spreads every search judges at, pixels: `specgen eval`'s own.
 pub(crate) use specgen::judge::eval::SPREADS_PX as SPREADS;
@@ -35,3 +37,30 @@ pub(crate) const PLAIN: FrameScheme = FrameScheme {
     correction: Correction::Others,
     ..FrameScheme::DEFAULT
 };
+
+/// The medium every search refracts through.
+pub(crate) fn medium() -> &'static Material {
+    Material::find("N-BK7").expect("N-BK7 is catalogued")
+}
+
+/// N spectral bins through [`medium`], with `frames` frames.
+pub(crate) fn sequence_config(n: usize, frames: usize) -> Config {
+    Config {
+        material: Some(medium()),
+        samples: n,
+        method: Method::Spectral(Spectral {
+            frames,
+            ..Spectral::default()
+        }),
+        ..Config::spectral(n)
+    }
+}
+
+/// The mean errors of `settled`, one per spread: "a / b / c".
+pub(crate) fn means(settled: &[Settled]) -> String {
+    settled
+        .iter()
+        .map(|s| format!("{:.3}", s.error.mean))
+        .collect::<Vec<_>>()
+        .join(" / ")
+}

@@ -13,15 +13,15 @@
 //! the tiles, the mean over N and spreads of log(mean) less the Bayer tile's.
 //! `Pattern::Lattice` is the best (a, b) of those tried on the training scene.
 
-use crate::common::{PLAIN, SCENES, scene, truths};
+use crate::common::{PLAIN, SCENES, means, scene, sequence_config, truths};
 use crate::flags::{Flags, Kind};
+use specgen::Config;
 use specgen::Material;
 use specgen::experimental::spectral::generate_frames_with;
 use specgen::interleave::{Interleave, Pattern};
 use specgen::judge::scene::{SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, TaaOptions};
 use specgen::judge::truth::Observer;
-use specgen::{Config, Method, Spectral};
 
 const SETS: usize = 16;
 
@@ -74,14 +74,7 @@ pub(crate) fn run(_modes: &[String], flags: &Flags) -> Result<(), String> {
         .collect();
     let sequences: Vec<_> = [4, 8]
         .map(|n| {
-            let config = Config {
-                samples: n,
-                method: Method::Spectral(Spectral {
-                    frames: SETS,
-                    ..Spectral::default()
-                }),
-                ..base.clone()
-            };
+            let config = sequence_config(n, SETS);
             (n, generate_frames_with(&config, PLAIN).expect("valid"))
         })
         .into();
@@ -94,11 +87,7 @@ pub(crate) fn run(_modes: &[String], flags: &Flags) -> Result<(), String> {
             score += settled.iter().map(|s| s.error.mean.ln()).sum::<f64>() / 6.0;
             line += &format!(
                 "  N = {n}: {} flicker {:.3}",
-                settled
-                    .iter()
-                    .map(|s| format!("{:.3}", s.error.mean))
-                    .collect::<Vec<_>>()
-                    .join(" / "),
+                means(&settled),
                 settled[1].flicker.mean,
             );
         }

@@ -19,7 +19,7 @@
 //! training scene at 8 px), and the order found is judged at every spread on
 //! both scenes: the figures are in docs/spectral.md.
 
-use crate::common::{PLAIN, SCENES, scene, truths};
+use crate::common::{PLAIN, SCENES, scene, sequence_config, truths};
 use crate::flags::{Flags, Kind};
 use specgen::Material;
 use specgen::experimental::spectral::generate_frames_with;
@@ -27,7 +27,7 @@ use specgen::interleave::{Interleave, Pattern};
 use specgen::judge::scene::{Scene, SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, Rectify, TaaOptions};
 use specgen::judge::truth::{Observer, Truth};
-use specgen::{Config, Method, Rgb, Spectral, Table};
+use specgen::{Config, Rgb, Table};
 
 const SETS: usize = 16;
 const ALPHA: f64 = 0.1;
@@ -172,14 +172,7 @@ pub(crate) fn run(_modes: &[String], flags: &Flags) -> Result<(), String> {
         .map(|(_, scene)| truths(scene, &observer, &offsets))
         .collect();
     for n in [4, 8] {
-        let config = Config {
-            samples: n,
-            method: Method::Spectral(Spectral {
-                frames: SETS,
-                ..Spectral::default()
-            }),
-            ..base.clone()
-        };
+        let config = sequence_config(n, SETS);
         let frames = generate_frames_with(&config, PLAIN).expect("valid");
         let d = deviations(&scenes[0].1, &truths[0], &frames);
         let identity: Vec<usize> = (0..SETS).collect();

@@ -19,9 +19,10 @@
 //!     --tiles lattice --corrections fixed,right,left,shared,others,neighbours,mean
 //! ```
 
-use crate::common::{SCENES, scene, truths};
+use crate::common::{SCENES, means, scene, sequence_config, truths};
 use crate::flags::{Flags, Kind};
 use specgen::Choice;
+use specgen::Config;
 use specgen::Material;
 use specgen::experimental::spectral::{
     Correction, FrameScheme, Order, Strata, generate_frames_with,
@@ -30,7 +31,6 @@ use specgen::interleave::{Interleave, Pattern};
 use specgen::judge::scene::{SceneSet, medium_offsets};
 use specgen::judge::taa::{Model, TaaOptions};
 use specgen::judge::truth::Observer;
-use specgen::{Config, Method, Spectral};
 
 const SETS: usize = 16;
 
@@ -108,24 +108,13 @@ pub(crate) fn run(_modes: &[String], flags: &Flags) -> Result<(), String> {
                 let mut score = 0.0;
                 let mut line = format!("{strata:?} {order:?} {correction:?} {}:", pattern.name());
                 for n in [4, 8] {
-                    let config = Config {
-                        samples: n,
-                        method: Method::Spectral(Spectral {
-                            frames: SETS,
-                            ..Spectral::default()
-                        }),
-                        ..base.clone()
-                    };
+                    let config = sequence_config(n, SETS);
                     let frames = generate_frames_with(&config, scheme).expect("valid");
                     let settled: Vec<_> = models.iter().map(|m| m.settle(&frames, &tile)).collect();
                     score += settled.iter().map(|s| s.error.mean.ln()).sum::<f64>() / 6.0;
                     line += &format!(
                         "  N = {n}: {} flicker {:.3} box {:.3}",
-                        settled
-                            .iter()
-                            .map(|s| format!("{:.3}", s.error.mean))
-                            .collect::<Vec<_>>()
-                            .join(" / "),
+                        means(&settled),
                         settled[1].flicker.mean,
                         truths[1].score(&scene, &frames).mean,
                     );

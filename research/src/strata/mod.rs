@@ -62,7 +62,7 @@
 //!   LAG + n·STEP frames after its even ones (4 and 0 unless given); `--halves`
 //!   picks which half of each pair the even frames take.
 
-use crate::common::{PLAIN, SCENES, scene, truths};
+use crate::common::{PLAIN, SCENES, scene, sequence_config, truths};
 use crate::flags::{Flags, Kind};
 use specgen::Material;
 use specgen::experimental::spectral::fitted_file;
@@ -285,15 +285,7 @@ fn search(mode: &str, n: usize, flags: &Flags) -> Result<Option<Vec<Vec<usize>>>
     let mut found = None;
     let medium = Material::find("N-BK7").expect("N-BK7 is catalogued");
     let observer = Observer::default();
-    let config = Config {
-        material: Some(medium),
-        samples: n,
-        method: Method::Spectral(Spectral {
-            frames: SETS,
-            ..Spectral::default()
-        }),
-        ..Config::spectral(n)
-    };
+    let config = sequence_config(n, SETS);
     let offsets = medium_offsets(medium, &config.reference_line.lines());
     let scenes: Vec<Scene> = SCENES.iter().map(|&(_, s)| scene(s)).collect();
     let truths: Vec<Vec<Truth>> = scenes
