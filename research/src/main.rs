@@ -122,8 +122,17 @@ fn main() -> ExitCode {
         .iter()
         .position(|a| a.starts_with("--"))
         .unwrap_or(rest.len());
-    let result =
-        Flags::parse(&rest[at..], sub.flags).and_then(|flags| (sub.run)(&rest[..at], &flags));
+    // Only strata takes a MODE: a word anywhere else is an old positional
+    // argument, refused rather than ignored.
+    let modes = &rest[..at];
+    let result = if sub.name != "strata" && !modes.is_empty() {
+        Err(format!(
+            "`{}` is not a flag; this subcommand takes only named flags",
+            modes[0]
+        ))
+    } else {
+        Flags::parse(&rest[at..], sub.flags).and_then(|flags| (sub.run)(modes, &flags))
+    };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
