@@ -3,7 +3,9 @@
 //! own clock (`#timings[data-ready-ms]`, from navigation start to the first
 //! settled render) is printed for each, with the median.
 //!
-//!     cargo run -p specgen-research -- time-to-ready [--runs 5] [--dist DIR …]
+//! ```sh
+//! cargo run -p specgen-research -- time-to-ready [--runs 5] [--dist DIR …]
+//! ```
 //!
 //! Without `--dist` the site is built into web/dist (as `cargo xtask web` builds
 //! it) and served; with several DIST folders (built sites, another version's

@@ -15,11 +15,11 @@ const FITTED_COMMAND: &str = "cargo run -p specgen-research --release -- strata 
 const FITTED_FRAMES: usize = 16;
 
 /// The text of `fitted.rs` holding `tables`, one per N (each `table[n][f]`,
-/// the stratum bin n samples in frame f, for the [`FITTED_FRAMES`] frames).
+/// the stratum bin n samples in frame f, for the M = 16 frames).
 ///
 /// # Panics
 ///
-/// If a row is not [`FITTED_FRAMES`] long or holds a stratum beyond it.
+/// If a row is not M = 16 long or holds a stratum beyond it.
 pub fn fitted_file(tables: &[Vec<Vec<usize>>]) -> String {
     let mut out = String::new();
     out.push_str(
