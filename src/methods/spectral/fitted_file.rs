@@ -8,7 +8,7 @@ use super::scheme::Order;
 /// The command that writes `src/methods/spectral/fitted.rs`, as its header
 /// names it.
 const FITTED_COMMAND: &str = "cargo run -p specgen-research --release -- strata polish \
---bins 4,8 --passes 1 --flicker 1000 --weight-32 1000 --from polished --correction fitted \
+--n 4,8 --passes 1 --flicker 1000 --weight-32 1000 --from polished --correction fitted \
 --write src/methods/spectral/fitted.rs";
 
 /// The number of frames of every fitted table.

@@ -107,7 +107,7 @@ pub enum Correction {
     /// for (M = 16, N = 4 and 8), [`Correction::Others`] at every other. The
     /// weight ½ was the best of seven mixes of Others and Right through the TAA
     /// model on the training scene, errors and flicker together, for N = 8
-    /// and the second best for N = 4 (`strata mix --bins N`).
+    /// and the second best for N = 4 (`strata mix --n N`).
     Fitted,
 }
 
