@@ -555,7 +555,7 @@ fn check_large_tables(b: &mut Browser, site: &Site, backend: &str) {
     assert_eq!(b.text_of("code").unwrap().unwrap(), code);
     assert!(visible(b, "download-data"));
     let bytes = b
-        .eval("Array.from(specgenPlayground().table_data())")
+        .eval("Array.from(specgenPlayground().tableData())")
         .unwrap();
     let bytes: Vec<u8> = serde_json::from_value(bytes).unwrap();
     assert_eq!(
@@ -620,7 +620,7 @@ fn check_large_tables(b: &mut Browser, site: &Site, backend: &str) {
     let head = b.text_of("code").unwrap().unwrap();
     assert!(head.ends_with('\n'), "cut at a line end");
     let download = b
-        .eval("new TextDecoder().decode(specgenPlayground().code_bytes())")
+        .eval("new TextDecoder().decode(specgenPlayground().codeBytes())")
         .unwrap();
     let download = download.as_str().unwrap();
     assert!(

@@ -1,3 +1,4 @@
+// @ts-check
 // specgen-babylon: renders a Babylon.js PBRMaterial's dispersion with a
 // specgen table. Babylon takes three refraction samples, one kept per channel;
 // with a table the material takes N, at
@@ -280,7 +281,7 @@ export class SpecgenPlugin extends MaterialPluginBase {
     if (this._dispersion !== null) return this._dispersion;
     // Babylon documents subSurface.dispersion as an Abbe number, and its glTF
     // loader stores 20 / (glTF dispersion) there.
-    const abbe = this._material.subSurface.dispersion;
+    const abbe = /** @type {import('@babylonjs/core/Materials/PBR/pbrMaterial.js').PBRMaterial} */ (this._material).subSurface.dispersion;
     return abbe > 0 ? 20 / abbe : 0;
   }
 

@@ -1,3 +1,4 @@
+// @ts-check
 // specgen-playcanvas: renders a PlayCanvas StandardMaterial's dispersion
 // with a specgen table. PlayCanvas takes three refraction samples in its
 // refractionDynamicPS chunk, one kept per channel; with a table the material
@@ -23,6 +24,21 @@ import {
 } from 'playcanvas';
 
 /** The PlayCanvas releases whose refraction chunk this module patches. */
+/**
+ * A table: the object `generate` returns or `specgen -f json` prints (the
+ * same shape as specgen-three's and specgen-babylon's SpecgenTable).
+ * @typedef {object} SpecgenTable
+ * @property {Array<{ offset: number, matrix: number[][] }>} [samples]
+ * @property {Array<{ samples: Array<{ offset: number, matrix: number[][] }> }>} [frames]
+ * @property {{ width: number, height: number, offsets: number[] | number[][] }} [interleave]
+ *   per-pixel choice of set: set = (frame + offsets[y mod height][x mod width]) mod M
+ */
+
+/**
+ * A table's shape, checked ({@link readTable}).
+ * @typedef {{ n: number, sets: Array<{ samples: Array<{ offset: number, matrix: number[][] }> }>, tile: { width: number, height: number, offsets: number[] } | null }} TableShape
+ */
+
 export const SUPPORTED_PLAYCANVAS = '2.x (tested: 2.24.3)';
 
 const CHUNK = 'refractionDynamicPS';
@@ -150,6 +166,10 @@ const BLOCK = `#ifdef LIT_DISPERSION
  * 'wgsl') with the N-sample dispersion for the table shape `t` (what
  * {@link readTable} returns). Throws an Error naming the supported versions
  * when an anchor is missing.
+ * @param {string} stock
+ * @param {string} language
+ * @param {TableShape} t
+ * @returns {string}
  */
 export function patchChunk(stock, language, t) {
   const own = ANCHORS[language];
@@ -192,9 +212,12 @@ function tile(interleave, sets) {
 /**
  * The sets of a table object (`generate` or `specgen -f json`), checked:
  * `{ n, sets, tile }`. Throws a TypeError naming what is wrong.
+ * @param {SpecgenTable} table
+ * @returns {TableShape}
  */
 export function readTable(table) {
-  const sets = Array.isArray(table?.frames) ? table.frames : [table];
+  /** @type {TableShape['sets']} */
+  const sets = Array.isArray(table?.frames) ? table.frames : [/** @type {TableShape['sets'][0]} */ (table)];
   const n = sets[0]?.samples?.length;
   if (!Number.isInteger(n) || n < 1) {
     throw new TypeError('specgen-playcanvas: a table is the object specgen -f json prints (samples, or frames of samples)');
@@ -259,7 +282,10 @@ function stockChunks(device) {
 
 const controllers = new WeakMap();
 
-/** The controller applySpecgen gave `material`, if any. */
+/**
+ * The controller applySpecgen gave `material`, if any.
+ * @param {StandardMaterial} material
+ */
 export function specgenOf(material) {
   return controllers.get(material);
 }
@@ -271,12 +297,16 @@ export function specgenOf(material) {
  * Calling it again swaps the table; where N, the number of sets and the
  * interleave tile's size are unchanged, only the texture changes (no new
  * shader). Returns the material's controller (also {@link specgenOf}).
+ * @param {StandardMaterial} material
+ * @param {SpecgenTable} table
+ * @param {import('playcanvas').GraphicsDevice} device checked at run time
+ *   to be one (its createTextureImpl is not in PlayCanvas's types)
  */
 export function applySpecgen(material, table, device) {
   if (!(material instanceof StandardMaterial)) {
     throw new TypeError('specgen-playcanvas: applySpecgen takes a StandardMaterial');
   }
-  if (typeof device?.createTextureImpl !== 'function') {
+  if (typeof /** @type {any} */ (device)?.createTextureImpl !== 'function') {
     throw new TypeError("specgen-playcanvas: applySpecgen's third argument is the GraphicsDevice (app.graphicsDevice)");
   }
   const stock = stockChunks(device);

@@ -1,3 +1,4 @@
+// @ts-check
 // The text of specgen's dispersion for three.js's WebGL transmission code:
 // where it goes in `getIBLVolumeRefraction` (chunk transmission_pars_fragment,
 // three.js r164 to r187; model-viewer 4.4.0's r183 has the same branch) and

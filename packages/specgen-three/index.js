@@ -1,3 +1,4 @@
+// @ts-check
 // specgen-three: renders a three.js MeshPhysicalMaterial's dispersion with a
 // specgen table (chunk.js says how), in the three.js this module imports:
 // the table in a float texture, patched into ShaderChunk's transmission chunk.

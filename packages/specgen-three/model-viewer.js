@@ -1,3 +1,4 @@
+// @ts-check
 // specgen-three/model-viewer: a specgen table for the dispersive materials of
 // a <model-viewer> (@google/model-viewer 4.4.0).
 //

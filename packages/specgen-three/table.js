@@ -1,3 +1,4 @@
+// @ts-check
 // A specgen table as both three.js entries upload it: checked once, then laid
 // out in one float texture so that a same-size table swaps without a new
 // shader and a dense table (401 samples) fits in one pass.

@@ -1,3 +1,4 @@
+// @ts-check
 // specgen-three/webgpu: the same N-sample dispersion for three.js's
 // WebGPURenderer (on WebGPU and on its WebGL2 fallback), which draws
 // MeshPhysicalNodeMaterial, and MeshPhysicalMaterial converted to it, through

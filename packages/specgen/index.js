@@ -1,3 +1,4 @@
+// @ts-check
 // specgen for JavaScript: dispersion tables from the specgen library compiled
 // to WebAssembly. One ES module for browsers and Node >= 18: the .wasm is
 // fetched beside this file in a browser and read from disk under Node. The

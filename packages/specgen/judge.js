@@ -1,3 +1,4 @@
+// @ts-check
 // specgen/judge: the helpers that judge a render made elsewhere as
 // `specgen eval` does, in a WebAssembly module of their own so that a page
 // that only wants a table (the `specgen` entry) does not download them.

@@ -1,3 +1,4 @@
+// @ts-check
 // Babylon.js's glTF loader in a NullEngine (no GPU): three materials with
 // KHR_materials_dispersion 0.5, 1 and 5 are loaded with specgen-babylon's
 // registerSpecgen on; prints, per material, what the loader put in
@@ -5,14 +6,14 @@
 // shader language, pbrBlockSubSurface with another spread: applySpecgen
 // must throw an Error naming the version it expects. Prints JSON.
 const root = new URL('../../packages/specgen-babylon/', import.meta.url);
-const core = (path) => import(new URL(`node_modules/@babylonjs/core/${path}`, root));
+const core = (path) => import(new URL(`node_modules/@babylonjs/core/${path}`, root).href);
 const { NullEngine } = await core('Engines/nullEngine.js');
 const { Scene } = await core('scene.js');
 const { LoadAssetContainerAsync } = await core('Loading/sceneLoader.js');
 const { ShaderStore } = await core('Engines/shaderStore.js');
 const { PBRMaterial } = await core('Materials/PBR/pbrMaterial.js');
-await import(new URL('node_modules/@babylonjs/loaders/glTF/index.js', root));
-const { applySpecgen, registerSpecgen, specgenOf } = await import(new URL('index.js', root));
+await import(new URL('node_modules/@babylonjs/loaders/glTF/index.js', root).href);
+const { applySpecgen, registerSpecgen, specgenOf } = await import(new URL('index.js', root).href);
 const { Logger } = await core('Misc/logger.js');
 Logger.LogLevels = Logger.ErrorLogLevel;
 

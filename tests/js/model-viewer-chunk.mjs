@@ -1,3 +1,4 @@
+// @ts-check
 // specgen-three/model-viewer against the transmission chunk of the three.js
 // model-viewer 4.4.0 bundles (read from its dist/model-viewer.js), as the
 // whole text would reach WebGL: prints one JSON line with whether the patch
@@ -13,7 +14,7 @@ const literal = /^var transmission_pars_fragment = ("(?:[^"\\]|\\.)*");$/m.exec(
 if (!literal) throw new Error('no transmission_pars_fragment in model-viewer.js');
 const chunk = JSON.parse(literal[1]);
 const revision = /^const REVISION = '(\d+)';$/m.exec(bundle)?.[1];
-const { applySpecgenToModelViewer, patchFragment } = await import(new URL('model-viewer.js', root));
+const { applySpecgenToModelViewer, patchFragment } = await import(new URL('model-viewer.js', root).href);
 
 const diag = (c) => [0, 1, 2].map((r) => [0, 1, 2].map((k) => (r === c && k === c ? 1 : 0)));
 const table = { samples: [-0.5, 0, 0.5].map((offset, i) => ({ offset, matrix: diag(i) })) };
@@ -34,9 +35,12 @@ for (const [edit, from, to] of [
   }
 }
 // The objects model-viewer and three.js would hand the helper.
+/** @type {(shader: object, renderer: object) => void} */
 const own = () => {};
+/** @type {any} */
 const material = { isMeshPhysicalMaterial: true, dispersion: 1, onBeforeCompile: own };
 const scene = { isScene: true, renders: 0, queueRender() { this.renders++; }, traverse: (f) => f({ isMesh: true, material }) };
+/** @type {any} */
 const element = { localName: 'model-viewer', loaded: true, [Symbol('scene')]: scene, addEventListener() {}, removeEventListener() {} };
 const sent = [];
 const gl = {

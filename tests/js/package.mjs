@@ -1,3 +1,4 @@
+// @ts-check
 // Reads cases on stdin, [{ options, format?, stdout?, refusal?, tolerance? }],
 // runs each through the specgen package and prints one JSON line per case:
 // { ok: true, largest } or { ok: false, why }. `format` absent: generate(),
@@ -8,7 +9,7 @@ import { isDeepStrictEqual } from 'node:util';
 import { readFileSync } from 'node:fs';
 
 const packageUrl = new URL('../../packages/specgen/index.js', import.meta.url);
-const { generate, emit } = await import(packageUrl);
+const { generate, emit } = await import(packageUrl.href);
 
 // The first difference beyond `tolerance` (null if none); `seen.max` collects
 // the largest scaled difference of the numbers that differ.

@@ -1,10 +1,11 @@
+// @ts-check
 // specgen-playcanvas on a PlayCanvas whose refractionDynamicPS chunk is not
 // the one it patches: for each edit of the pinned chunk (GLSL and WGSL),
 // patchChunk must throw an Error naming the versions it expects. Prints one
 // JSON object: the unedited chunks' result and each edit's message.
 const root = new URL('../../packages/specgen-playcanvas/', import.meta.url);
 const chunks = 'node_modules/playcanvas/build/playcanvas/src/scene/shader-lib';
-const { patchChunk, readTable } = await import(new URL('index.js', root));
+const { patchChunk, readTable } = await import(new URL('index.js', root).href);
 const table = readTable({ samples: [{ offset: 0, matrix: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] }] });
 const edits = {
   spread: ['* 0.025 * dispersion', '* 0.03 * dispersion'],
@@ -15,7 +16,7 @@ const edits = {
 };
 const out = { patched: {}, refused: {} };
 for (const language of ['glsl', 'wgsl']) {
-  const stock = (await import(new URL(`${chunks}/${language}/chunks/lit/frag/refractionDynamic.js`, root))).default;
+  const stock = (await import(new URL(`${chunks}/${language}/chunks/lit/frag/refractionDynamic.js`, root).href)).default;
   out.patched[language] = patchChunk(stock, language, table).includes('specgenRefraction(');
   for (const [name, [from, to]] of Object.entries(edits)) {
     const edited = stock.replace(from, to);

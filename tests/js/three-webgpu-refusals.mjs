@@ -1,10 +1,11 @@
+// @ts-check
 // specgen-three/webgpu's refusals, in Node: on a three.js whose lighting
 // model makes the backdrop elsewhere, for another material type, and for
 // malformed tables. Prints {case: message} as JSON; a case that does not
 // throw an Error prints "accepted".
 const root = new URL('../../packages/specgen-three/', import.meta.url);
-const THREE = await import(new URL('node_modules/three/build/three.webgpu.js', root));
-const { applySpecgen } = await import(new URL('webgpu.js', root));
+const THREE = await import(new URL('node_modules/three/build/three.webgpu.js', root).href);
+const { applySpecgen } = await import(new URL('webgpu.js', root).href);
 
 const identity = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
 const set = { samples: [{ offset: 0, matrix: identity }] };

@@ -33,6 +33,7 @@ use wasm_bindgen::prelude::*;
 
 /// What the page needs to know after an address was read.
 #[derive(Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
 struct Summary<'a> {
     ok: bool,
     error: Option<String>,
@@ -157,12 +158,14 @@ impl Playground {
     }
 
     /// Bytes of the code panel's text (UTF-8).
+    #[wasm_bindgen(js_name = codeLen)]
     pub fn code_len(&mut self) -> usize {
         self.cached_code().len()
     }
 
     /// The code panel's first `max_bytes` bytes, cut at a line end: what the
     /// page shows of a text too long to lay out (the download has it whole).
+    #[wasm_bindgen(js_name = codeHead)]
     pub fn code_head(&mut self, max_bytes: usize) -> String {
         let code = self.cached_code();
         if code.len() <= max_bytes {
@@ -177,6 +180,7 @@ impl Playground {
     }
 
     /// The code panel's whole text as UTF-8 bytes, for the download.
+    #[wasm_bindgen(js_name = codeBytes)]
     pub fn code_bytes(&mut self) -> Vec<u8> {
         self.cached_code().as_bytes().to_vec()
     }
@@ -185,6 +189,25 @@ impl Playground {
     /// then the scene's keys, then the page's (see [`query::Control`]).
     pub fn flags() -> String {
         serde_json::to_string(&query::controls()).expect("plain data serialises")
+    }
+
+    /// The numbers the page's renderers share with the library, JSON, so that
+    /// the page copies none of them: `constantMatrices`, per backend, the most
+    /// matrices (N × frames) the library writes as constants in that backend's
+    /// format (past it, `--layout auto` writes the buffer form, and so does the
+    /// page); `texelsPerRow`, the width of the buffer form's data as a texture;
+    /// `maxTextureWidth`, the widest texture the page's scene folds into.
+    #[wasm_bindgen(js_name = layoutLimits)]
+    pub fn layout_limits() -> String {
+        serde_json::json!({
+            "constantMatrices": {
+                "webgpu": constant_matrices(Format::Wgsl),
+                "webgl2": constant_matrices(Format::Glsl),
+            },
+            "texelsPerRow": specgen::emit::buffer::TEXELS_PER_ROW,
+            "maxTextureWidth": scene::MAX_TEXTURE_WIDTH,
+        })
+        .to_string()
     }
 
     /// The names each select of the page offers, JSON: `{"method": [...], ...}`
@@ -235,12 +258,14 @@ impl Playground {
     /// The constants and helpers the WebGPU renderer compiles (`--format wgsl
     /// --snippet`), or with `buffer` their buffer form (`--layout buffer`),
     /// which reads [`Playground::table_data`] from a storage buffer.
+    #[wasm_bindgen(js_name = shaderWgsl)]
     pub fn shader_wgsl(&self, buffer: bool) -> String {
         self.snippet(Format::Wgsl, buffer)
     }
 
     /// The same for the WebGL2 renderer (`--format glsl --snippet`); the
     /// buffer form reads the data from an RGBA32F texture.
+    #[wasm_bindgen(js_name = shaderGlsl)]
     pub fn shader_glsl(&self, buffer: bool) -> String {
         self.snippet(Format::Glsl, buffer)
     }
@@ -248,11 +273,13 @@ impl Playground {
     /// The table's numbers as the buffer form reads them (`--data`):
     /// little-endian f32, [`specgen::emit::buffer::TEXELS_PER_ROW`] texels of
     /// four floats to a row.
+    #[wasm_bindgen(js_name = tableData)]
     pub fn table_data(&self) -> Vec<u8> {
         specgen::emit::buffer::data(&self.frames)
     }
 
     /// The figure of `specgen plot` for the current settings, as SVG.
+    #[wasm_bindgen(js_name = plotSvg)]
     pub fn plot_svg(&self) -> String {
         match plot::plot(&self.settings.config, PlotFormat::Svg, plot::DEFAULT_SIZE) {
             Ok(bytes) => String::from_utf8(bytes).unwrap_or_default(),
@@ -261,6 +288,7 @@ impl Playground {
     }
 
     /// Width of the background's rows, pixels (they repeat across the render).
+    #[wasm_bindgen(js_name = backgroundWidth)]
     pub fn background_width(&self) -> usize {
         self.picture.width
     }
@@ -274,12 +302,14 @@ impl Playground {
 
     /// The working space → linear sRGB, row by row (9 floats): what the
     /// display pass applies before encoding (the identity for sRGB).
+    #[wasm_bindgen(js_name = displayMatrix)]
     pub fn display_matrix(&self) -> Vec<f32> {
         let m = self.settings.config.colour_space.matrices().rgb_to_srgb;
         m.0.iter().flatten().map(|&v| v as f32).collect()
     }
 
     /// The width of the texture that holds rows `row_width` wide.
+    #[wasm_bindgen(js_name = textureWidth)]
     pub fn texture_width(row_width: usize) -> usize {
         row_width.min(scene::MAX_TEXTURE_WIDTH)
     }
@@ -290,11 +320,13 @@ impl Playground {
     }
 
     /// The verification bench's background, [`BENCH_SIZE`] square.
+    #[wasm_bindgen(js_name = benchBackground)]
     pub fn bench_background(&self) -> Vec<f32> {
         Texture::bench(BENCH_SIZE, BENCH_SIZE).folded().2
     }
 
     /// The verification bench's view: the same prism at [`BENCH_SIZE`].
+    #[wasm_bindgen(js_name = benchView)]
     pub fn bench_view(&self) -> Vec<f32> {
         self.bench().rgba()
     }
@@ -314,6 +346,7 @@ impl Playground {
 
     /// The CPU model of the page's shader on the bench (linear fetches),
     /// accumulated as the live render is, RGBA f32.
+    #[wasm_bindgen(js_name = benchModel)]
     pub fn bench_model(&self) -> Vec<f32> {
         let texture = Texture::bench(BENCH_SIZE, BENCH_SIZE);
         self.model(&self.bench(), &texture, true, self.settings.accumulate)
@@ -323,6 +356,7 @@ impl Playground {
     /// history is the current frame), each pixel its own set of the tile: what
     /// a verification checks exactly, RGBA f32. Under a box average, or with
     /// one frame, [`Playground::bench_model`].
+    #[wasm_bindgen(js_name = benchFrameModel)]
     pub fn bench_frame_model(&self) -> Vec<f32> {
         let texture = Texture::bench(BENCH_SIZE, BENCH_SIZE);
         let alone = match self.settings.accumulate {
@@ -337,12 +371,14 @@ impl Playground {
 
     /// The CPU model of the page's shader on the live scene (texel fetches),
     /// accumulated as the live render is, RGBA f32.
+    #[wasm_bindgen(js_name = liveModel)]
     pub fn live_model(&self) -> Vec<f32> {
         let texture = self.live_texture();
         self.model(&self.view, &texture, false, self.settings.accumulate)
     }
 
     /// The largest absolute difference between two float images (RGB only).
+    #[wasm_bindgen(js_name = maxAbsDiff)]
     pub fn max_abs_diff(a: &[f32], b: &[f32]) -> f64 {
         if a.len() != b.len() {
             return f64::INFINITY;
@@ -356,8 +392,9 @@ impl Playground {
     /// The spectral truth of the current scene (kept while the scene and the
     /// reference line stay), then the approximation and its CIEDE2000.
     /// Returns JSON: mean, p99, max ΔE and the heat map's scale; with several
-    /// frames also `first_frame_mean`, the mean ΔE of frame 0 alone, which the
+    /// frames also `firstFrameMean`, the mean ΔE of frame 0 alone, which the
     /// average improves on.
+    #[wasm_bindgen(js_name = renderCpu)]
     pub fn render_cpu(&mut self) -> String {
         let key = TruthKey {
             scene: self.settings.scene.clone(),
@@ -406,12 +443,13 @@ impl Playground {
             "p99": stats.p99,
             "max": stats.max,
             "scale": self.heat_scale(),
-            "first_frame_mean": first_frame_mean,
+            "firstFrameMean": first_frame_mean,
         })
         .to_string()
     }
 
     /// The truth as RGBA8 sRGB (after [`Playground::render_cpu`]).
+    #[wasm_bindgen(js_name = truthRgba)]
     pub fn truth_rgba(&self) -> Vec<u8> {
         self.truth
             .as_ref()
@@ -419,6 +457,7 @@ impl Playground {
     }
 
     /// The CPU approximation as RGBA8 sRGB (after [`Playground::render_cpu`]).
+    #[wasm_bindgen(js_name = approximationRgba)]
     pub fn approximation_rgba(&self) -> Vec<u8> {
         self.approximation.as_ref().map_or_else(Vec::new, |a| {
             rgba8(&image::space_to_srgb8(
@@ -430,6 +469,7 @@ impl Playground {
 
     /// The heat map's colour bar, `width` texels from 0 (left) to the scale
     /// [`Playground::render_cpu`] reports (right), RGBA8, one row.
+    #[wasm_bindgen(js_name = heatBarRgba)]
     pub fn heat_bar_rgba(&self, width: usize) -> Vec<u8> {
         let scale = self.heat_scale();
         let last = width.saturating_sub(1).max(1) as f64;
@@ -438,6 +478,7 @@ impl Playground {
     }
 
     /// The ΔE heat map as RGBA8, from 0 to the scale [`Playground::render_cpu`] reports.
+    #[wasm_bindgen(js_name = heatRgba)]
     pub fn heat_rgba(&self) -> Vec<u8> {
         rgba8(&image::heat_map(&self.delta_e, self.heat_scale()))
     }
@@ -581,6 +622,27 @@ impl Playground {
 /// minute; the page refuses them before any work and names the command.
 pub const PAGE_MAX_MATRICES: usize = 16_384;
 
+/// The largest table `format`'s constants are written for: the last size at
+/// which [`Layout::Auto`] keeps constants (it is monotonic in the size), found
+/// by bisection so that the library's limit is read, not restated here.
+fn constant_matrices(format: Format) -> usize {
+    let constants = |m: usize| !Layout::Auto.uses_buffer(format, m).unwrap_or(true);
+    let (mut low, mut high) = (1, 1 << 24);
+    if constants(high) {
+        return high;
+    }
+    // constants(low) holds and constants(high) does not.
+    while high - low > 1 {
+        let mid = low + (high - low) / 2;
+        if constants(mid) {
+            low = mid;
+        } else {
+            high = mid;
+        }
+    }
+    low
+}
+
 /// `settings` within what a browser tab builds without freezing.
 fn page_budget(settings: &Settings) -> Result<(), String> {
     let (n, m) = (settings.config.samples, settings.config.method.frames());
@@ -601,6 +663,18 @@ fn rgba8(rgb: &[[u8; 3]]) -> Vec<u8> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_layout_limits_are_the_librarys() {
+        let limits: serde_json::Value = serde_json::from_str(&Playground::layout_limits()).unwrap();
+        // The compilers' limits measured in Chromium 156 (specgen::emit::buffer).
+        assert_eq!(limits["constantMatrices"]["webgpu"], 1365);
+        assert_eq!(limits["constantMatrices"]["webgl2"], 1820);
+        assert_eq!(limits["texelsPerRow"], 2048);
+        assert_eq!(limits["maxTextureWidth"], 4096);
+        assert!(!Layout::Auto.uses_buffer(Format::Wgsl, 1365).unwrap());
+        assert!(Layout::Auto.uses_buffer(Format::Wgsl, 1366).unwrap());
+    }
 
     #[test]
     fn a_refused_address_keeps_the_last_good_state() {
@@ -638,9 +712,9 @@ mod tests {
             (&taa["accumulate"], &taa["alpha"], &taa["gamma"]),
             (&"taa".into(), &0.2.into(), &1.0.into())
         );
-        assert_eq!(taa["drawn_frames"], 21, "0.8^21 < 1 % < 0.8^20");
+        assert_eq!(taa["drawnFrames"], 21, "0.8^21 < 1 % < 0.8^20");
         assert_eq!(
-            (&taa["tile_width"], &taa["tile_height"]),
+            (&taa["tileWidth"], &taa["tileHeight"]),
             (&4.into(), &2.into()),
             "(x + 6y) mod 4"
         );
@@ -648,7 +722,7 @@ mod tests {
         let boxed: serde_json::Value =
             serde_json::from_str(&p.update("method=spectral&frames=4&box")).unwrap();
         assert_eq!(
-            (&boxed["accumulate"], &boxed["drawn_frames"]),
+            (&boxed["accumulate"], &boxed["drawnFrames"]),
             (&"box".into(), &4.into())
         );
         let bad: serde_json::Value =

@@ -1,3 +1,4 @@
+// @ts-check
 // The two renderers of the playground. Both compile the constants and helpers
 // specgen emits (WGSL for WebGPU, GLSL ES 3.00 for WebGL2) into one fragment
 // shader that, per pixel and per sample n, takes the IOR from the emitted
@@ -316,71 +317,179 @@ void main() {
 }
 `;
 
-/// A row-major 3 × 3 identity: the display matrix of linear sRGB.
+/** A row-major 3 × 3 identity: the display matrix of linear sRGB. */
 const IDENTITY = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 
-/// The widest texture made (the library's MAX_TEXTURE_WIDTH).
-const MAX_TEXTURE_WIDTH = 4096;
-
-/// The width of the buffer form's data as a texture, in texels
-/// (specgen::emit::buffer::TEXELS_PER_ROW).
-const DATA_TEXELS_PER_ROW = 2048;
-
-/// The texture size that holds `height` rows `rowWidth` wide, folded.
-function folded(rowWidth, height) {
-  const w = Math.min(rowWidth, MAX_TEXTURE_WIDTH);
+/**
+ * The texture size that holds `height` rows `rowWidth` wide, folded as the
+ * library folds them into textures at most `maxWidth` wide.
+ * @param {number} rowWidth
+ * @param {number} height
+ * @param {number} maxWidth
+ * @returns {[number, number]}
+ */
+function folded(rowWidth, height, maxWidth) {
+  const w = Math.min(rowWidth, maxWidth);
   return [w, height * Math.ceil(rowWidth / w)];
 }
 
-/// A shader that failed to compile, with the compiler's words.
+/** @typedef {import('./types.js').LayoutLimits} LayoutLimits */
+
+/**
+ * The refraction a frame is drawn with: the medium's IOR and its dispersion
+ * (glTF's `dispersion` when `gltf`, else the Abbe number).
+ * @typedef {object} Optics
+ * @property {number} ior
+ * @property {number} dispersion
+ * @property {boolean} gltf
+ */
+
+/**
+ * How frames are accumulated: TAA (per-pixel sets of `sets`, the history's
+ * weight `alpha`, its clip box `gamma`) or the running box average.
+ * @typedef {object} Accumulation
+ * @property {boolean} taa
+ * @property {number} alpha
+ * @property {number} gamma
+ * @property {number} sets
+ */
+
+/**
+ * The interleave tile: `width` × `height` offsets, one per texel.
+ * @typedef {{ width: number, height: number, texels: Float32Array }} Tile
+ */
+
+/**
+ * A scene's textures (`T`: each backend's texture) and sizes.
+ * @template T
+ * @typedef {object} SceneOf
+ * @property {number} width
+ * @property {number} height
+ * @property {number} rowWidth
+ * @property {T} background
+ * @property {T} view
+ * @property {T} tile
+ * @property {[T, T]} targets the running picture, drawn into alternately
+ * @property {T} current the frame being drawn, under TAA
+ * @property {number} latest which of `targets` holds the picture
+ * @property {Float32Array} [toSrgb] the display matrix, row-major
+ */
+
+/** @typedef {SceneOf<any>} Scene */
+
+/**
+ * What the page asks of a renderer; WebGpuRenderer and WebGl2Renderer
+ * implement it, each on its own interface to the GPU.
+ * @typedef {object} Renderer
+ * @property {'webgpu' | 'webgl2'} name the backend, a key of Limits
+ * @property {string} adapter the adapter's or renderer's own description
+ * @property {boolean} software whether it rasterises on the CPU
+ * @property {(constants: string, n: number, framed: boolean, gltf: boolean, data?: Uint8Array | null) => Promise<void>} program
+ *   compile the emitted code (`constants`; the buffer form with `data`, the
+ *   table's bytes) into the page's shader; throws ShaderError
+ * @property {(rowWidth: number, height: number, background: Float32Array, width: number, view: Float32Array, tile: Tile) => Scene} scene
+ *   make a scene: the background rows `rowWidth` wide, the view and the tile
+ * @property {(scene: Scene | null) => void} destroy free a scene's textures
+ * @property {(scene: Scene, optics: Optics, first: number, count: number, linear: boolean, how: Accumulation) => void} frames
+ *   accumulate frames `first` .. `first + count - 1` of the sequence
+ * @property {(scene: Scene, canvas: HTMLCanvasElement) => Promise<void> | void} show
+ *   show the picture on `canvas`, sRGB-encoded
+ * @property {() => Promise<void>} finish wait for the GPU's work
+ * @property {(scene: Scene) => Promise<Float32Array>} read the picture, RGBA f32, rows from the top
+ * @property {() => void} release drop the device on purpose
+ * @property {() => void} lose lose the device as a driver reset would
+ */
+
+/** A shader that failed to compile, with the compiler's words. */
 export class ShaderError extends Error {}
 
-/// What each backend's shader compiler takes, measured in Chromium 156 (see
-/// docs/playground.md, "Limits"): the table's N × frames matrices are one
-/// constant array, and past `matrices` the compile fails, so past it the page
-/// compiles the buffer form (specgen::emit::buffer's, as `--layout buffer`
-/// writes it) instead. On a software rasteriser a frame takes about
-/// `secondsPerFrame` plus `secondsPerMatrix` for each matrix of the table in
-/// constants, or `secondsPerBufferSample` for each sample of a frame in the
-/// buffer form (measured on SwiftShader, 512 × 512): a live render estimated
-/// past `budgetSeconds` there is refused before any work, and on WebGL2, which
-/// draws on the page's own thread, so is a frame estimated past
-/// `frameSeconds`.
-export const LIMITS = {
-  webgpu: {
-    compiler: "Chromium's WebGPU shader compiler (Tint: 65536 bytes per array, 48 per mat3x3<f32>)",
-    matrices: 1365,
-    software: { secondsPerFrame: 0.2, secondsPerMatrix: 0.0026, secondsPerBufferSample: 0.025, budgetSeconds: 20 },
-  },
-  webgl2: {
-    compiler: "Chromium's WebGL2 shader compiler (ANGLE: 65536 bytes per array, 36 per mat3)",
-    matrices: 1820,
-    software: { secondsPerFrame: 0.2, secondsPerMatrix: 0.0026, secondsPerBufferSample: 0.025, budgetSeconds: 20, frameSeconds: 2 },
-  },
-};
+/**
+ * What a software rasteriser takes, measured on SwiftShader, 512 × 512: a
+ * frame costs about `secondsPerFrame` plus `secondsPerMatrix` for each
+ * matrix of the table in constants, or `secondsPerBufferSample` for each
+ * sample of a frame in the buffer form. A live render estimated past
+ * `budgetSeconds` is refused before any work, and on WebGL2, which draws on
+ * the page's own thread, so is a frame estimated past `frameSeconds`.
+ * @typedef {object} SoftwareLimits
+ * @property {number} secondsPerFrame
+ * @property {number} secondsPerMatrix
+ * @property {number} secondsPerBufferSample
+ * @property {number} budgetSeconds
+ * @property {number} [frameSeconds]
+ */
 
-/// Whether an adapter or renderer string names a CPU rasteriser.
+/**
+ * What one backend's shader compiler takes: the table's N × frames matrices
+ * are one constant array, and past `matrices` the compile fails, so past it
+ * the page compiles the buffer form (specgen::emit::buffer's, as `--layout
+ * buffer` writes it) instead.
+ * @typedef {object} BackendLimits
+ * @property {string} compiler
+ * @property {number} matrices
+ * @property {SoftwareLimits} software
+ */
+
+/** @typedef {{ webgpu: BackendLimits, webgl2: BackendLimits }} Limits */
+
+/**
+ * Each backend's limits, with the compilers' from the library
+ * (`Playground.layoutLimits()`, measured in Chromium 156; see
+ * docs/playground.md, "Limits").
+ * @param {LayoutLimits} layout
+ * @returns {Limits}
+ */
+export function limitsOf(layout) {
+  const software = { secondsPerFrame: 0.2, secondsPerMatrix: 0.0026, secondsPerBufferSample: 0.025, budgetSeconds: 20 };
+  return {
+    webgpu: {
+      compiler: "Chromium's WebGPU shader compiler (Tint: 65536 bytes per array, 48 per mat3x3<f32>)",
+      matrices: layout.constantMatrices.webgpu,
+      software,
+    },
+    webgl2: {
+      compiler: "Chromium's WebGL2 shader compiler (ANGLE: 65536 bytes per array, 36 per mat3)",
+      matrices: layout.constantMatrices.webgl2,
+      software: { ...software, frameSeconds: 2 },
+    },
+  };
+}
+
+/** Whether an adapter or renderer string names a CPU rasteriser. */
 function isSoftware(text) {
   return /swiftshader|llvmpipe|softpipe|software|basic render driver|warp/i.test(text ?? '');
 }
 
 // ---------------------------------------------------------------- WebGPU
 
+/** @implements {Renderer} */
 export class WebGpuRenderer {
-  /// A renderer on the browser's WebGPU, or null without one. `onLost(which,
-  /// why)` is called once if the device is lost later.
-  static async create(onLost) {
+  /**
+   * A renderer on the browser's WebGPU, or null without one. `onLost(which,
+   * why)` is called once if the device is lost later.
+   * @param {(which: string, why: string) => void} onLost
+   * @param {LayoutLimits} layout the library's texture layout
+   * @returns {Promise<WebGpuRenderer | null>}
+   */
+  static async create(onLost, layout) {
     if (!navigator.gpu) return null;
     const adapter = await navigator.gpu.requestAdapter();
     if (!adapter) return null;
     const device = await adapter.requestDevice();
-    const info = adapter.info ?? {};
+    const info = /** @type {Partial<GPUAdapterInfo>} */ (adapter.info ?? {});
     const described = [info.vendor, info.architecture, info.device, info.description].filter(Boolean).join(' ');
-    return new WebGpuRenderer(device, described, onLost);
+    return new WebGpuRenderer(device, described, onLost, layout);
   }
 
-  constructor(device, adapter, onLost) {
+  /**
+   * @param {GPUDevice} device
+   * @param {string} adapter
+   * @param {(which: string, why: string) => void} onLost
+   * @param {LayoutLimits} layout
+   */
+  constructor(device, adapter, onLost, layout) {
+    /** @type {'webgpu'} */
     this.name = 'webgpu';
+    this.textureLayout = layout;
     this.device = device;
     this.adapter = adapter || 'the WebGPU adapter';
     this.software = isSoftware(adapter) || (adapter ?? '').includes('swiftshader');
@@ -392,7 +501,12 @@ export class WebGpuRenderer {
     // than presented through a WebGPU canvas: headless Chromium on
     // SwiftShader fails every later GPU callback once a WebGPU canvas has
     // presented, and one 1 MB copy per shown frame costs little.
+    /** @type {GPUTextureFormat} */
     this.format = 'rgba8unorm';
+    /**
+     * @param {number} binding
+     * @returns {GPUBindGroupLayoutEntry}
+     */
     const tex = (binding) => ({
       binding,
       visibility: GPUShaderStage.FRAGMENT,
@@ -435,10 +549,12 @@ export class WebGpuRenderer {
     this.code = null;
   }
 
-  /// Compile `constants` (the emitted WGSL) with the page's shader. With
-  /// `data` (the table's bytes), `constants` is the buffer form, and the data
-  /// goes into a storage buffer bound as group 1 (the emitted group 0 is the
-  /// page's).
+  /**
+   * Compile `constants` (the emitted WGSL) with the page's shader. With
+   * `data` (the table's bytes), `constants` is the buffer form, and the data
+   * goes into a storage buffer bound as group 1 (the emitted group 0 is the
+   * page's).
+   */
   async program(constants, n, framed, gltf, data = null) {
     this.setData(data);
     const code = (data ? constants.replace('@group(0) @binding(0) var<storage', '@group(1) @binding(0) var<storage') : constants) +
@@ -464,7 +580,7 @@ export class WebGpuRenderer {
     this.code = code;
   }
 
-  /// The buffer form's storage buffer and its bind group, or none.
+  /** The buffer form's storage buffer and its bind group, or none. */
   setData(data) {
     if (this.dataBuffer) this.dataBuffer.destroy();
     this.dataBuffer = null;
@@ -491,13 +607,24 @@ export class WebGpuRenderer {
     return t;
   }
 
-  /// A scene: the background (rows `rowWidth` wide, folded as the library
-  /// folds them), view and interleave tile (`{ width, height, texels }`)
-  /// textures, two float targets (the picture) and one for the current frame
-  /// under TAA.
+  /**
+   * A scene: the background (rows `rowWidth` wide, folded as the library
+   * folds them), view and interleave tile (`{ width, height, texels }`)
+   * textures, two float targets (the picture) and one for the current frame
+   * under TAA.
+   */
+  /**
+   * @param {number} rowWidth
+   * @param {number} height
+   * @param {Float32Array} background
+   * @param {number} width
+   * @param {Float32Array} view
+   * @param {Tile} tile
+   * @returns {SceneOf<GPUTexture>}
+   */
   scene(rowWidth, height, background, width, view, tile) {
     const target = GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC;
-    const [w, h] = folded(rowWidth, height);
+    const [w, h] = folded(rowWidth, height, this.textureLayout.maxTextureWidth);
     return {
       width,
       height,
@@ -516,9 +643,11 @@ export class WebGpuRenderer {
     for (const t of [scene.background, scene.view, scene.tile, ...scene.targets, scene.current]) t.destroy();
   }
 
-  /// Accumulate frames `first` .. `first + count - 1` of the sequence, as
-  /// `how` says: `{ taa, alpha, gamma, sets }` (TAA when `taa`, else the
-  /// running box average).
+  /**
+   * Accumulate frames `first` .. `first + count - 1` of the sequence, as
+   * `how` says: `{ taa, alpha, gamma, sets }` (TAA when `taa`, else the
+   * running box average).
+   */
   frames(scene, optics, first, count, linear, how) {
     const device = this.device;
     for (let f = first; f < first + count; f++) {
@@ -583,18 +712,18 @@ export class WebGpuRenderer {
     }
   }
 
-  /// Drop the device on purpose (another backend was asked for).
+  /** Drop the device on purpose (another backend was asked for). */
   release() {
     this.released = true;
     this.device.destroy();
   }
 
-  /// Lose the device as a driver reset would.
+  /** Lose the device as a driver reset would. */
   lose() {
     this.device.destroy();
   }
 
-  /// Show the running average on `canvas` (sRGB-encoded on the GPU).
+  /** Show the running average on `canvas` (sRGB-encoded on the GPU). */
   async show(scene, canvas) {
     const device = this.device;
     const { width, height } = scene;
@@ -647,7 +776,7 @@ export class WebGpuRenderer {
     await this.device.queue.onSubmittedWorkDone();
   }
 
-  /// The running average, RGBA f32, rows from the top.
+  /** The running average, RGBA f32, rows from the top. */
   async read(scene) {
     const bytesPerRow = scene.width * 16;
     const buffer = this.device.createBuffer({
@@ -671,10 +800,16 @@ export class WebGpuRenderer {
 
 // ---------------------------------------------------------------- WebGL2
 
+/** @implements {Renderer} */
 export class WebGl2Renderer {
-  /// A renderer on a WebGL2 context of its own canvas (the picture is copied
-  /// onto the page's 2D canvas), or null without WebGL2.
-  static create(onLost) {
+  /**
+   * A renderer on a WebGL2 context of its own canvas (the picture is copied
+   * onto the page's 2D canvas), or null without WebGL2.
+   * @param {(which: string, why: string) => void} onLost
+   * @param {LayoutLimits} layout the library's texture layout
+   * @returns {WebGl2Renderer | null}
+   */
+  static create(onLost, layout) {
     const canvas = document.createElement('canvas');
     canvas.width = canvas.height = 512;
     const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true });
@@ -682,11 +817,19 @@ export class WebGl2Renderer {
     if (!gl.getExtension('EXT_color_buffer_float')) {
       throw new Error('this browser\'s WebGL2 cannot draw into float targets (EXT_color_buffer_float)');
     }
-    return new WebGl2Renderer(canvas, gl, onLost);
+    return new WebGl2Renderer(canvas, gl, onLost, layout);
   }
 
-  constructor(canvas, gl, onLost) {
+  /**
+   * @param {HTMLCanvasElement} canvas
+   * @param {WebGL2RenderingContext} gl
+   * @param {(which: string, why: string) => void} onLost
+   * @param {LayoutLimits} layout
+   */
+  constructor(canvas, gl, onLost, layout) {
+    /** @type {'webgl2'} */
     this.name = 'webgl2';
+    this.textureLayout = layout;
     this.canvas = canvas;
     this.gl = gl;
     this.released = false;
@@ -734,16 +877,18 @@ export class WebGl2Renderer {
     return program;
   }
 
-  /// Compile `constants` (the emitted GLSL) with the page's shader. With
-  /// `data` (the table's bytes), `constants` is the buffer form, and the data
-  /// goes into an RGBA32F texture, rows of 2048 texels.
+  /**
+   * Compile `constants` (the emitted GLSL) with the page's shader. With
+   * `data` (the table's bytes), `constants` is the buffer form, and the data
+   * goes into an RGBA32F texture, rows of the library's `texelsPerRow` texels.
+   */
   async program(constants, n, framed, gltf, data = null) {
     const gl = this.gl;
     if (this.dataTexture) gl.deleteTexture(this.dataTexture);
     this.dataTexture = null;
     if (data) {
       const floats = new Float32Array(data.buffer, data.byteOffset, data.byteLength / 4);
-      this.dataTexture = this.texture(DATA_TEXELS_PER_ROW, floats.length / (4 * DATA_TEXELS_PER_ROW), floats);
+      this.dataTexture = this.texture(this.textureLayout.texelsPerRow, floats.length / (4 * this.textureLayout.texelsPerRow), floats);
     }
     const code = GLSL_HEAD + constants + GLSL_MAIN(n, framed, gltf);
     if (code === this.code) return;
@@ -765,8 +910,18 @@ export class WebGl2Renderer {
     return t;
   }
 
+  /**
+   * As WebGpuRenderer.scene.
+   * @param {number} rowWidth
+   * @param {number} height
+   * @param {Float32Array} background
+   * @param {number} width
+   * @param {Float32Array} view
+   * @param {Tile} tile
+   * @returns {SceneOf<WebGLTexture>}
+   */
   scene(rowWidth, height, background, width, view, tile) {
-    const [w, h] = folded(rowWidth, height);
+    const [w, h] = folded(rowWidth, height, this.textureLayout.maxTextureWidth);
     return {
       width,
       height,
@@ -792,8 +947,10 @@ export class WebGl2Renderer {
     gl.uniform1i(gl.getUniformLocation(program, name), unit);
   }
 
-  /// As WebGpuRenderer.frames. The page's shader samples units 0-4, the
-  /// resolve 5 and 6, so that no pass samples the target it draws into.
+  /**
+   * As WebGpuRenderer.frames. The page's shader samples units 0-4, the
+   * resolve 5 and 6, so that no pass samples the target it draws into.
+   */
   frames(scene, optics, first, count, linear, how) {
     const gl = this.gl;
     const p = this.program_;
@@ -845,18 +1002,18 @@ export class WebGl2Renderer {
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   }
 
-  /// Drop the context on purpose (another backend was asked for).
+  /** Drop the context on purpose (another backend was asked for). */
   release() {
     this.released = true;
     this.gl.getExtension('WEBGL_lose_context')?.loseContext();
   }
 
-  /// Lose the context as a driver reset would.
+  /** Lose the context as a driver reset would. */
   lose() {
     this.gl.getExtension('WEBGL_lose_context')?.loseContext();
   }
 
-  /// Show the running average on `canvas`.
+  /** Show the running average on `canvas`. */
   show(scene, canvas) {
     const gl = this.gl;
     if (this.canvas.width !== scene.width || this.canvas.height !== scene.height) {

@@ -149,7 +149,9 @@ pub fn build(tools: Tools) -> Result<PathBuf, BuildError> {
         package: "specgen-web",
         profile: "release",
         optimise: false,
-        typescript: false,
+        // The page's modules are type-checked against the bindings' `.d.ts`
+        // (tools/typecheck).
+        typescript: true,
     };
     bindgen(wasm, &dist)?;
     let statics = root.join("web").join("static");

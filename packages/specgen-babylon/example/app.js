@@ -1,3 +1,4 @@
+// @ts-check
 // The example page: the measurement scene drawn live on the canvas, with a
 // switch between stock Babylon (as its glTF loader maps dispersion, and at
 // glTF's spread) and specgen tables. #readout shows the frame time.
@@ -22,7 +23,7 @@ const TABLES = {
   n8: { n: 8, method: 'spectral' },
   n4x16: { n: 4, method: 'spectral', frames: 16 },
 };
-const select = document.getElementById('config');
+const select = /** @type {HTMLSelectElement} */ (document.getElementById('config'));
 function configure() {
   const v = select.value;
   if (v === 'loaded') setStock(world, (d) => 20 / d);
@@ -43,7 +44,7 @@ engine.runRenderLoop(() => {
   last = now;
   window.specgenFrames = frame;
   if (frame % 10 === 0) {
-    readout.textContent = `${backend}, Babylon.js ${engine.constructor.Version}: frame time ${average.toFixed(1)} ms`;
+    readout.textContent = `${backend}, Babylon.js ${/** @type {any} */ (engine.constructor).Version}: frame time ${average.toFixed(1)} ms`;
     // What tests/babylon.rs waits for.
     document.getElementById('status').textContent = JSON.stringify({ done: true, readout: readout.textContent });
   }

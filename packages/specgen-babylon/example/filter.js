@@ -1,3 +1,4 @@
+// @ts-check
 // Diagnostic (not pinned; filter.html under `cargo xtask babylon`, needs
 // specgen-three's npm ci): specgen-three's measurements with three.js's transmission
 // sample taken bilinearly at its LOD instead of through its cubic B-spline.

@@ -1,3 +1,4 @@
+// @ts-check
 // Diagnostic (not pinned; open frames.html under `cargo xtask babylon`, the
 // result is in #status): does averaging a frame set's sets approach the dense
 // render, and the 64 samples of its 16 sets as one table (docs/engines.md)?

@@ -1,3 +1,4 @@
+// @ts-check
 // The Babylon.js measurements of docs/engines.md, in Babylon's own renderer
 // (WebGL2 or WebGPU): each configuration renders the scene to a float target
 // (no tone mapping, no image processing, linear sRGB) and is compared per
@@ -155,7 +156,7 @@ export async function measure({ size = 256, rounds = 5, renders = 4, backend = '
     size,
     backend,
     flat,
-    babylon: engine.constructor.Version,
+    babylon: /** @type {any} */ (engine.constructor).Version,
   };
 }
 

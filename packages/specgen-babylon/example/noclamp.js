@@ -1,3 +1,4 @@
+// @ts-check
 // Diagnostic (not pinned; noclamp.html under `cargo xtask babylon`): the TAA
 // figures with the plugin's max(sum, 0) taken out of its GLSL.
 import { SpecgenPlugin } from '../index.js';

@@ -1,3 +1,4 @@
+// @ts-check
 // The F–C spread in pixels of each prism, in Babylon's scene and in
 // specgen-three's: the backdrop becomes a linear ramp (red: the height on the
 // wall, green: the width), filtered linearly, and the prisms render it with
@@ -73,7 +74,7 @@ async function babylon(size, unturned) {
   const world = buildScene(engine, patches(), size);
   if (unturned) for (const p of world.prisms.flat()) p.bakeTransformIntoVertices(Matrix.RotationY(Math.PI / 2));
   const mask = await columns(world);
-  world.wall.material.emissiveTexture = new RawTexture(ramp(), W, H, Constants.TEXTUREFORMAT_RGBA, world.scene, false, false,
+  /** @type {import('@babylonjs/core/Materials/standardMaterial.js').StandardMaterial} */ (world.wall.material).emissiveTexture = new RawTexture(ramp(), W, H, Constants.TEXTUREFORMAT_RGBA, world.scene, false, false,
     Constants.TEXTURE_BILINEAR_SAMPLINGMODE, Constants.TEXTURETYPE_FLOAT);
   setTable(world, single(0.5));
   const f = await read(world);

@@ -1,3 +1,4 @@
+// @ts-check
 // What tests/babylon.rs asks of specgen-babylon in Babylon's own renderer
 // (?backend=webgl2 or webgpu): the patch fed Babylon's own three samples at
 // Babylon's own spread reproduces stock dispersion, tables of N = 3..32 and
@@ -121,7 +122,7 @@ async function run() {
   const world = { scene, output };
   const render = () => read(world);
 
-  const result = { backend, babylon: engine.description ?? '', version: engine.constructor.Version };
+  const result = { backend, babylon: engine.description ?? '', version: /** @type {any} */ (engine.constructor).Version };
   const stock = await render();
   material.subSurface.isDispersionEnabled = false;
   const still = await render();
@@ -180,11 +181,12 @@ async function run() {
       refusals.push(e.message);
     }
   };
-  refuse(() => applySpecgen(material, { samples: [{ offset: 0 }] }));
+  // Bad input on purpose: what the package refuses.
+  refuse(() => applySpecgen(material, /** @type {any} */ ({ samples: [{ offset: 0 }] })));
   refuse(() => applySpecgen(material, { samples: [{ offset: Infinity, matrix: diag(0) }] }));
   refuse(() => applySpecgen(material, { ...tiled, interleave: { ...interleave, offsets: interleave.offsets.map((o) => o + 16) } }));
   refuse(() => applySpecgen(material, stockTable(), { dispersion: -1 }));
-  refuse(() => applySpecgen(unlit('x', scene), stockTable()));
+  refuse(() => applySpecgen(/** @type {any} */ (unlit('x', scene)), stockTable()));
   result.refusals = refusals;
 
   // A glTF loaded with registerSpecgen on: its glass materials get the plugin
@@ -202,7 +204,7 @@ async function run() {
   const glass = container.meshes.filter((m) => m.material?.name === 'glass');
   result.gltf = {
     meshes: glass.length,
-    dispersion: glass.map((m) => specgenOf(m.material)?.dispersion ?? null),
+    dispersion: glass.map((m) => specgenOf(/** @type {any} */ (m.material))?.dispersion ?? null),
     compiledWithTable: glass.map((m) => /#define SPECGEN\b/.test(m.subMeshes[0].effect?.defines ?? '')),
     finite: gltfImage.every(Number.isFinite),
     ok: shaderErrors.length === errors,

@@ -1,3 +1,4 @@
+// @ts-check
 // The PlayCanvas measurements of docs/engines.md, in PlayCanvas's own
 // renderer (WebGL2 or WebGPU): each configuration renders the scene to a
 // float target (no tone mapping, no gamma, linear sRGB) and is compared per

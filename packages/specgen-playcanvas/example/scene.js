@@ -1,3 +1,4 @@
+// @ts-check
 // The scene of the measurements, in PlayCanvas: the layout of specgen-three's
 // (packages/specgen-three/example/scene.js), a grid of thin prisms, IOR down
 // the rows and glTF dispersion across the columns, in front of a backdrop of

@@ -1,3 +1,4 @@
+// @ts-check
 // What tests/playcanvas.rs asks of specgen-playcanvas in PlayCanvas's own
 // renderer (?backend=webgl2 or webgpu): stock PlayCanvas's sign and spread
 // (a white line behind a tilted slab), the patch fed PlayCanvas's own three
@@ -82,7 +83,9 @@ function centroid(px, channel) {
 
 async function run() {
   const ctx = await makeApp(SIZE, backend);
-  const { app, device } = ctx;
+  const { app } = ctx;
+  // The WebGPU device (`wgpu`) is PlayCanvas's own field, not in its types.
+  const device = /** @type {any} */ (ctx.device);
   // WebGPU's own account of a failure, for the error's report.
   if (device.wgpu) {
     device.wgpu.lost.then((info) => (gpuLost = `${info.reason}: ${info.message}`));
@@ -124,7 +127,7 @@ async function run() {
   const patched = await render();
   result.stockEquivalence = maxDiff(stock, patched);
   // A same-shape table: the mesh instance keeps its shader.
-  const shaders = () => [...prism.render.meshInstances[0]._shaderCache.values()].map((s) => s.shader);
+  const shaders = () => [.../** @type {any} */ (prism.render.meshInstances[0])._shaderCache.values()].map((s) => s.shader);
   const before = shaders();
   applySpecgen(material, stockTable(ior, d, [2, 1, 0]), device);
   const swapped = await render();
@@ -171,13 +174,14 @@ async function run() {
       refusals.push(e.message);
     }
   };
-  refuse(() => applySpecgen(material, { samples: [{ offset: 0 }] }, device));
+  // Bad input on purpose: what the package refuses.
+  refuse(() => applySpecgen(material, /** @type {any} */ ({ samples: [{ offset: 0 }] }), device));
   refuse(() => applySpecgen(material, { samples: [{ offset: Infinity, matrix: diag(0) }] }, device));
   refuse(() => applySpecgen(material, { ...tiled, interleave: { ...interleave, offsets: interleave.offsets.map((o) => o + 16) } }, device));
   refuse(() => applySpecgen(material, { ...tiled, interleave: { ...interleave, width: interleave.width + 1 } }, device));
   refuse(() => applySpecgen(material, { frames: [tiled.frames[0], { samples: tiled.frames[1].samples.slice(1) }] }, device));
-  refuse(() => applySpecgen(new pc.ShaderMaterial(), gltfTable(), device));
-  refuse(() => applySpecgen(material, gltfTable()));
+  refuse(() => applySpecgen(/** @type {any} */ (new pc.ShaderMaterial()), gltfTable(), device));
+  refuse(() => /** @type {any} */ (applySpecgen)(material, gltfTable()));
   result.refusals = refusals;
   if (specgenOf(material) !== undefined) throw new Error('a refused table left a controller');
 

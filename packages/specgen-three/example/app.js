@@ -1,3 +1,4 @@
+// @ts-check
 // The example page: the DispersionTest-like grid split in two, each half
 // rendered with stock three.js or a specgen table, with the frame time and,
 // on demand, the ΔE of each half against a dense (1 matrix per nm) render.
@@ -8,7 +9,7 @@ import { patches } from 'specgen/judge';
 import { DENSE, columns, render, score, setFrame, setTable } from './measure.js';
 import { buildScene } from './scene.js';
 
-const canvas = document.getElementById('canvas');
+const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('canvas'));
 const readout = document.getElementById('readout');
 const renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
 renderer.toneMapping = THREE.NoToneMapping;

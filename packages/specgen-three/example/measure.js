@@ -1,3 +1,4 @@
+// @ts-check
 // The measurements of docs/engines.md, in three.js's own renderer: each
 // configuration renders the scene to a float target (no tone mapping,
 // linear sRGB) and is compared per pixel, with CIEDE2000, against a dense

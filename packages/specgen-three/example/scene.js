@@ -1,3 +1,4 @@
+// @ts-check
 // The scene of the example page and of the measurements, built in code like
 // the Khronos DispersionTest model: a grid of thin prisms, IOR down the rows
 // and glTF dispersion across the columns, in front of a backdrop of measured

@@ -1,3 +1,4 @@
+// @ts-check
 // What both renderers' measurements share: the configurations, the dense
 // truth, which prism each pixel shows, and ΔE2000 statistics over the prisms.
 import * as THREE from 'three';

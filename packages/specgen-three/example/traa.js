@@ -1,3 +1,4 @@
+// @ts-check
 // The measurement scene under three.js's own TAA, TRAANode
 // (three/addons/tsl/display/TRAANode.js, with its defaults: Halton camera
 // jitter over 32 frames, variance clipping, a current-frame weight of at

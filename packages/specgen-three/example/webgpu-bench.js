@@ -1,3 +1,4 @@
+// @ts-check
 // The measurement scene in three.js's WebGPURenderer, on WebGPU or on its
 // WebGL2 fallback: a float target without tone mapping (linear sRGB), read
 // back as floats, and the wall time of finished renders.

@@ -1,3 +1,4 @@
+// @ts-check
 // What tests/three.rs asks of specgen-three on prisms.glb loaded by three.js's
 // GLTFLoader, in the renderer ?renderer= names (renderers.js; webgl by
 // default), drawn with the file's camera to a float target:

@@ -1,3 +1,4 @@
+// @ts-check
 // Writes the glTF binaries the model-viewer and GLTFLoader checks load,
 // by hand, so that the test files come from this repository:
 // - prisms.glb: thin triangular prisms (KHR_materials_transmission, _volume,
@@ -154,8 +155,12 @@ export function glb(grid) {
   const bin = new Bin();
   const wall = backdrop(bin);
   const shape = prism(bin);
+  // glTF's materials, meshes and nodes: objects of several shapes.
+  /** @type {object[]} */
   const materials = [{ name: 'backdrop', pbrMetallicRoughness: { baseColorFactor: [1, 1, 1, 1], metallicFactor: 0, roughnessFactor: 1 }, extensions: { KHR_materials_unlit: {} } }];
+  /** @type {object[]} */
   const meshes = [wall];
+  /** @type {object[]} */
   const nodes = [{ name: 'backdrop', mesh: 0 }];
   for (const { ior, dispersion, x, y } of grid) {
     materials.push(glass(ior, dispersion));

@@ -1,3 +1,4 @@
+// @ts-check
 // What tests/three.rs asks of specgen-three/model-viewer, in model-viewer
 // 4.4.0's own build (its bundled three.js r183), on prisms.glb:
 // - the glTF dispersion arrives as material.dispersion;
@@ -25,8 +26,9 @@ const TABLES = [
 async function run() {
   await customElements.whenDefined('model-viewer');
   // A slow frame must not lower the resolution between two renders.
-  customElements.get('model-viewer').minimumRenderScale = 1;
-  const viewer = document.createElement('model-viewer');
+  /** @type {any} */ (customElements.get('model-viewer')).minimumRenderScale = 1;
+  // model-viewer's element: its properties are the component's, not in the DOM's types.
+  const viewer = /** @type {any} */ (document.createElement('model-viewer'));
   viewer.setAttribute('camera-orbit', '0deg 90deg 10m');
   viewer.setAttribute('field-of-view', '35deg');
   viewer.setAttribute('interaction-prompt', 'none');
@@ -34,7 +36,7 @@ async function run() {
   viewer.src = 'prisms.glb';
   document.body.append(viewer);
   await first;
-  const scene = modelViewerScene(viewer);
+  const scene = /** @type {any} */ (modelViewerScene(viewer));
 
   // The canvas once model-viewer has drawn what is set now: RGBA bytes.
   async function grab() {
@@ -51,7 +53,7 @@ async function run() {
   }
   const prisms = () => {
     const out = [];
-    scene.traverse((o) => o.isMesh && o.material.isMeshPhysicalMaterial && out.push(o));
+    scene.traverse((/** @type {any} */ o) => o.isMesh && o.material.isMeshPhysicalMaterial && out.push(o));
     return out;
   };
 
@@ -122,10 +124,12 @@ async function run() {
   result.reload.freshProgram = maxDiff(stockOther, await grab());
 
   result.refused = [];
-  for (const [what, call] of [
-    ['not a model-viewer', () => applySpecgenToModelViewer(document.body, PER_CHANNEL)],
-    ['not a table', () => applySpecgenToModelViewer(viewer, { samples: [] })],
-  ]) {
+  /** @type {Array<[string, () => unknown]>} */
+  const refusals = [
+    ['not a model-viewer', () => applySpecgenToModelViewer(/** @type {any} */ (document.body), PER_CHANNEL)],
+    ['not a table', () => applySpecgenToModelViewer(viewer, /** @type {any} */ ({ samples: [] }))],
+  ];
+  for (const [what, call] of refusals) {
     try {
       call();
       result.refused.push({ what, message: null });

@@ -1,3 +1,4 @@
+// @ts-check
 // What the model-viewer and GLTFLoader checks share: 8-bit canvas pixels as
 // linear values, masks of where the prisms are, and ΔE2000 statistics.
 import { deltaE2000 } from 'specgen/judge';

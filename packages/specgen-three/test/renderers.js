@@ -1,3 +1,4 @@
+// @ts-check
 // The three.js renderers the GLTFLoader checks draw with, by kind: each
 // resolves to { kind, render(scene, camera) -> Promise of linear RGBA floats
 // (no tone mapping), apply(material, table or null), shaderErrors }, with the

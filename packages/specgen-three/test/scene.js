@@ -1,3 +1,4 @@
+// @ts-check
 // The scene of the equivalence checks, in both three.js renderers: a
 // backdrop of coloured bars and thin white lines behind a thin prism of
 // strong dispersion and coloured attenuation.

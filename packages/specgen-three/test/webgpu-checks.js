@@ -1,3 +1,4 @@
+// @ts-check
 // What tests/three.rs asks of specgen-three/webgpu in three.js's
 // WebGPURenderer, on the backend `?backend=` names (webgpu, or webgl2: the
 // renderer's forceWebGL fallback): fed three.js's per-channel table the

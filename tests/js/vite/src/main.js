@@ -1,3 +1,4 @@
+// @ts-check
 // A page as a user of the packages writes it, bundled by Vite
 // (tests/bundle.rs): a table from specgen, applied by specgen-three to a
 // dispersive glass in three.js's WebGL renderer. #status gets, as JSON, the
