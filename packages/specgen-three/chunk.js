@@ -93,6 +93,10 @@ const COLOUR = `#ifdef USE_DISPERSION
 			${STOCK_COLOUR}
 		#endif`;
 
+/**
+ * `text` without comments, its whitespace runs one space: what the anchors match.
+ * @param {string} text
+ */
 export function collapse(text) {
   return text.replace(/\/\/[^\n]*/g, '').replace(/\s+/g, ' ').trim();
 }
@@ -102,6 +106,9 @@ export function collapse(text) {
  * with the N-sample dispersion, `storage` (GLSL declaring
  * `vec4 specgenTexel( int x, int y )`) declared before the function:
  * `{ text }`, or `{ why }` when the text is not three.js's.
+ * @param {string} text
+ * @param {string} storage
+ * @returns {{ text: string, why?: undefined } | { why: string, text?: undefined }}
  */
 export function patchRefraction(text, storage) {
   if (typeof text !== 'string') return { why: 'has no transmission_pars_fragment chunk' };

@@ -3,6 +3,15 @@
 // out in one float texture so that a same-size table swaps without a new
 // shader and a dense table (401 samples) fits in one pass.
 
+/** @typedef {import('./index.js').SpecgenTable} SpecgenTable */
+/** @typedef {{ offset: number, matrix: number[][] }} Sample */
+
+/**
+ * A checked table: N, its sets of N samples, and the interleave tile (null
+ * for a single set or a whole-screen cycle).
+ * @typedef {{ n: number, sets: Array<{ samples: Sample[] }>, tile: { width: number, height: number, offsets: number[] } | null }} CheckedTable
+ */
+
 /** Where a table is malformed: the one line the Error carries. */
 function malformed(what) {
   return new TypeError(`specgen-three: ${what}`);
@@ -26,9 +35,12 @@ function tile(interleave, sets) {
 /**
  * The sets of a table object (`generate` or `specgen -f json`), checked:
  * `{ n, sets, tile }`, `tile` null for a single set or a whole-screen cycle.
+ * @param {SpecgenTable} table
+ * @returns {CheckedTable}
  */
 export function readTable(table) {
-  const sets = Array.isArray(table?.frames) ? table.frames : [table];
+  /** @type {CheckedTable['sets']} */
+  const sets = Array.isArray(table?.frames) ? table.frames : [/** @type {CheckedTable['sets'][0]} */ (table)];
   const n = sets[0]?.samples?.length;
   if (sets.length === 0 || !Number.isInteger(n) || n < 1) {
     throw malformed('a table is the object specgen -f json prints (samples, or frames of samples)');
@@ -51,6 +63,8 @@ export function readTable(table) {
  * The texels of a checked table, RGBA floats: row m holds set m, sample n in
  * texels 3n..3n+2 (K_n's rows in rgb, offset_n in the first texel's alpha);
  * with a tile, row M holds its offsets in red, row-major.
+ * @param {CheckedTable} t
+ * @returns {{ width: number, height: number, data: Float32Array }}
  */
 export function layoutTable({ n, sets, tile }) {
   const width = Math.max(3 * n, tile ? tile.width * tile.height : 1);
@@ -69,7 +83,10 @@ export function layoutTable({ n, sets, tile }) {
   return { width, height, data };
 }
 
-/** What needs a new shader when it changes: N, M and the tile's size. */
+/**
+ * What needs a new shader when it changes: N, M and the tile's size.
+ * @param {CheckedTable} t
+ */
 export function tableShape(t) {
   return {
     n: t.n,
@@ -79,7 +96,10 @@ export function tableShape(t) {
   };
 }
 
-/** The material `#define`s the patched GLSL reads for a checked table. */
+/**
+ * The material `#define`s the patched GLSL reads for a checked table.
+ * @param {CheckedTable} t
+ */
 export function defines(t) {
   const shape = tableShape(t);
   return {

@@ -17,6 +17,11 @@ await init({
 
 // The flags as the command line takes them: `{ n: 8, snippet: true }` is
 // `--n=8 --snippet`. undefined leaves a flag out, as an absent key does.
+/**
+ * @param {import('./index.js').Options} options
+ * @param {string | undefined} format
+ * @returns {[string[], string[]]}
+ */
 function pairs(options, format) {
   if (options === null || typeof options !== 'object' || Array.isArray(options)) {
     throw new TypeError('specgen options must be an object keyed by the long flags, e.g. { n: 8 }');
@@ -39,6 +44,10 @@ function pairs(options, format) {
   return [keys, values];
 }
 
+/**
+ * @param {import('./index.js').Options} options
+ * @param {string | undefined} format
+ */
 function run(options, format) {
   // A refusal is thrown by the wasm side as an Error with the command line's line.
   return tableText(...pairs(options, format));

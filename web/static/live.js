@@ -5,7 +5,8 @@
 
 import { $, nextFrame, progress } from './dom.js';
 import { publish } from './state.js';
-import { WebGpuRenderer, WebGl2Renderer } from './gpu.js';
+import { WebGl2Renderer } from './webgl2.js';
+import { WebGpuRenderer } from './webgpu.js';
 import { Playground } from './specgen_web.js';
 
 /** @typedef {import('./state.js').PageState} PageState */

@@ -29,8 +29,8 @@ export function showCode(playground) {
 /**
  * The plot's SVG, parsed as XML and adopted: no markup goes through
  * innerHTML. While it is drawn, the plotting library measures its labels on
- * a hidden element whose style it sets as an attribute; the page's policy
- * allows exactly those style attributes by their hashes (index.html).
+ * a hidden element whose style it sets as an attribute, at sizes that follow
+ * the table; the page's policy allows style attributes for it (index.html).
  * @param {Playground} playground
  */
 export function showPlot(playground) {

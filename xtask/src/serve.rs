@@ -13,11 +13,10 @@ use std::path::{Component, Path, PathBuf};
 use std::time::Duration;
 
 /// The page's policy: what index.html's `<meta>` says, plus `frame-ancestors`.
-/// The style attributes allowed by hash are the ones plotters sets on the
-/// element it measures the plot's labels with (sans-serif at 20, 24 and 17 px).
+/// Style attributes are allowed (`style-src-attr`) for the element plotters
+/// measures the plot's labels on; style sheets and elements stay `'self'`.
 pub const CONTENT_SECURITY_POLICY: &str = "default-src 'none'; script-src 'self' 'wasm-unsafe-eval'; \
-    connect-src 'self'; style-src 'self'; style-src-attr 'unsafe-hashes' 'sha256-BZ3POQckTZtqC2Cy2qG83h/IhdDUol4doysxyXrrgYA=' \
-    'sha256-21tv/2u21j/C5x7a9fE/KDtblCOAq6fL2CLt4RWJFjU=' 'sha256-/Bp7HjC2lwUAec40TlqPrMoXkIar3WJsDfMRZGJvJmo='; \
+    connect-src 'self'; style-src 'self'; style-src-attr 'unsafe-inline'; \
     img-src 'self' data: blob:; object-src 'none'; \
     base-uri 'none'; form-action 'none'; frame-ancestors 'none'";
 

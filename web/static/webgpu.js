@@ -1,0 +1,347 @@
+// @ts-check
+// The Renderer on WebGPU (gpu.js describes the interface).
+
+import { IDENTITY, ShaderError, folded, isSoftware } from './gpu.js';
+import { WGSL_DISPLAY, WGSL_MAIN, WGSL_RESOLVE } from './shaders-wgsl.js';
+
+/** @typedef {import('./gpu.js').Renderer} Renderer */
+/** @typedef {import('./gpu.js').Tile} Tile */
+/** @template T @typedef {import('./gpu.js').SceneOf<T>} SceneOf */
+/** @typedef {import('./types.js').LayoutLimits} LayoutLimits */
+
+/** @implements {Renderer} */
+export class WebGpuRenderer {
+  /**
+   * A renderer on the browser's WebGPU, or null without one. `onLost(which,
+   * why)` is called once if the device is lost later.
+   * @param {(which: string, why: string) => void} onLost
+   * @param {LayoutLimits} layout the library's texture layout
+   * @returns {Promise<WebGpuRenderer | null>}
+   */
+  static async create(onLost, layout) {
+    if (!navigator.gpu) return null;
+    const adapter = await navigator.gpu.requestAdapter();
+    if (!adapter) return null;
+    const device = await adapter.requestDevice();
+    const info = /** @type {Partial<GPUAdapterInfo>} */ (adapter.info ?? {});
+    const described = [info.vendor, info.architecture, info.device, info.description].filter(Boolean).join(' ');
+    return new WebGpuRenderer(device, described, onLost, layout);
+  }
+
+  /**
+   * @param {GPUDevice} device
+   * @param {string} adapter
+   * @param {(which: string, why: string) => void} onLost
+   * @param {LayoutLimits} layout
+   */
+  constructor(device, adapter, onLost, layout) {
+    /** @type {'webgpu'} */
+    this.name = 'webgpu';
+    this.textureLayout = layout;
+    this.device = device;
+    this.adapter = adapter || 'the WebGPU adapter';
+    this.software = isSoftware(adapter) || (adapter ?? '').includes('swiftshader');
+    this.released = false;
+    device.lost.then((info) => {
+      if (!this.released) onLost('WebGPU', info.message || info.reason || 'no reason given');
+    });
+    // The picture is drawn into a texture and copied onto a 2D canvas rather
+    // than presented through a WebGPU canvas: headless Chromium on
+    // SwiftShader fails every later GPU callback once a WebGPU canvas has
+    // presented, and one 1 MB copy per shown frame costs little.
+    /** @type {GPUTextureFormat} */
+    this.format = 'rgba8unorm';
+    /**
+     * @param {number} binding
+     * @returns {GPUBindGroupLayoutEntry}
+     */
+    const tex = (binding) => ({
+      binding,
+      visibility: GPUShaderStage.FRAGMENT,
+      texture: { sampleType: 'unfilterable-float' },
+    });
+    this.layout = device.createBindGroupLayout({
+      entries: [
+        { binding: 0, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
+        tex(1), tex(2), tex(3), tex(4),
+      ],
+    });
+    this.resolveLayout = device.createBindGroupLayout({
+      entries: [
+        { binding: 0, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
+        tex(1), tex(2),
+      ],
+    });
+    const resolve = device.createShaderModule({ code: WGSL_RESOLVE });
+    this.resolve = device.createRenderPipeline({
+      layout: device.createPipelineLayout({ bindGroupLayouts: [this.resolveLayout] }),
+      vertex: { module: resolve, entryPoint: 'resolve_vertex' },
+      fragment: { module: resolve, entryPoint: 'resolve_fragment', targets: [{ format: 'rgba32float' }] },
+    });
+    this.resolveUniforms = device.createBuffer({ size: 16, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    this.dataLayout = device.createBindGroupLayout({
+      entries: [{ binding: 0, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'read-only-storage' } }],
+    });
+    this.displayLayout = device.createBindGroupLayout({
+      entries: [tex(0), { binding: 1, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } }],
+    });
+    this.displayUniforms = device.createBuffer({ size: 48, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    const display = device.createShaderModule({ code: WGSL_DISPLAY });
+    this.display = device.createRenderPipeline({
+      layout: device.createPipelineLayout({ bindGroupLayouts: [this.displayLayout] }),
+      vertex: { module: display, entryPoint: 'display_vertex' },
+      fragment: { module: display, entryPoint: 'display_fragment', targets: [{ format: this.format }] },
+    });
+    this.uniforms = device.createBuffer({ size: 32, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    this.pipeline = null;
+    this.code = null;
+  }
+
+  /**
+   * Compile `constants` (the emitted WGSL) with the page's shader. With
+   * `data` (the table's bytes), `constants` is the buffer form, and the data
+   * goes into a storage buffer bound as group 1 (the emitted group 0 is the
+   * page's).
+   */
+  async program(constants, n, framed, gltf, data = null) {
+    this.setData(data);
+    const code = (data ? constants.replace('@group(0) @binding(0) var<storage', '@group(1) @binding(0) var<storage') : constants) +
+      WGSL_MAIN(n, framed, gltf);
+    if (code === this.code) return;
+    const device = this.device;
+    device.pushErrorScope('validation');
+    const module = device.createShaderModule({ code });
+    const info = await module.getCompilationInfo();
+    const errors = info.messages.filter((m) => m.type === 'error');
+    if (errors.length) {
+      await device.popErrorScope();
+      throw new ShaderError(errors.map((m) => `${m.lineNum}:${m.linePos} ${m.message}`).join('; '));
+    }
+    const pipeline = device.createRenderPipeline({
+      layout: device.createPipelineLayout({ bindGroupLayouts: data ? [this.layout, this.dataLayout] : [this.layout] }),
+      vertex: { module, entryPoint: 'playground_vertex' },
+      fragment: { module, entryPoint: 'playground_fragment', targets: [{ format: 'rgba32float' }] },
+    });
+    const error = await device.popErrorScope();
+    if (error) throw new ShaderError(error.message);
+    this.pipeline = pipeline;
+    this.code = code;
+  }
+
+  /** The buffer form's storage buffer and its bind group, or none. */
+  setData(data) {
+    if (this.dataBuffer) this.dataBuffer.destroy();
+    this.dataBuffer = null;
+    this.dataGroup = null;
+    if (!data) return;
+    const device = this.device;
+    this.dataBuffer = device.createBuffer({ size: data.byteLength, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
+    device.queue.writeBuffer(this.dataBuffer, 0, data);
+    this.dataGroup = device.createBindGroup({
+      layout: this.dataLayout,
+      entries: [{ binding: 0, resource: { buffer: this.dataBuffer } }],
+    });
+  }
+
+  texture(width, height, data, usage = 0) {
+    const t = this.device.createTexture({
+      size: [width, height],
+      format: 'rgba32float',
+      usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST | usage,
+    });
+    if (data) {
+      this.device.queue.writeTexture({ texture: t }, data, { bytesPerRow: width * 16 }, [width, height]);
+    }
+    return t;
+  }
+
+  /**
+   * A scene: the background (rows `rowWidth` wide, folded as the library
+   * folds them), view and interleave tile (`{ width, height, texels }`)
+   * textures, two float targets (the picture) and one for the current frame
+   * under TAA.
+   */
+  /**
+   * @param {number} rowWidth
+   * @param {number} height
+   * @param {Float32Array} background
+   * @param {number} width
+   * @param {Float32Array} view
+   * @param {Tile} tile
+   * @returns {SceneOf<GPUTexture>}
+   */
+  scene(rowWidth, height, background, width, view, tile) {
+    const target = GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC;
+    const [w, h] = folded(rowWidth, height, this.textureLayout.maxTextureWidth);
+    return {
+      width,
+      height,
+      rowWidth,
+      background: this.texture(w, h, background),
+      view: this.texture(width, height, view),
+      tile: this.texture(tile.width, tile.height, tile.texels),
+      targets: [this.texture(width, height, null, target), this.texture(width, height, null, target)],
+      current: this.texture(width, height, null, target),
+      latest: 0,
+    };
+  }
+
+  destroy(scene) {
+    if (!scene) return;
+    for (const t of [scene.background, scene.view, scene.tile, ...scene.targets, scene.current]) t.destroy();
+  }
+
+  /**
+   * Accumulate frames `first` .. `first + count - 1` of the sequence, as
+   * `how` says: `{ taa, alpha, gamma, sets }` (TAA when `taa`, else the
+   * running box average).
+   */
+  frames(scene, optics, first, count, linear, how) {
+    const device = this.device;
+    for (let f = first; f < first + count; f++) {
+      const values = new ArrayBuffer(32);
+      const floats = new Float32Array(values);
+      const ints = new Uint32Array(values);
+      floats[0] = optics.ior;
+      floats[1] = optics.dispersion;
+      ints[2] = f;
+      floats[3] = 1 / (f + 1);
+      ints[4] = linear ? 1 : 0;
+      ints[5] = scene.rowWidth;
+      ints[6] = how.sets;
+      ints[7] = how.taa ? 1 : 0;
+      device.queue.writeBuffer(this.uniforms, 0, values);
+      const from = scene.targets[scene.latest];
+      const to = scene.targets[1 - scene.latest];
+      const group = device.createBindGroup({
+        layout: this.layout,
+        entries: [
+          { binding: 0, resource: { buffer: this.uniforms } },
+          { binding: 1, resource: scene.background.createView() },
+          { binding: 2, resource: scene.view.createView() },
+          { binding: 3, resource: from.createView() },
+          { binding: 4, resource: scene.tile.createView() },
+        ],
+      });
+      const encoder = device.createCommandEncoder();
+      const pass = encoder.beginRenderPass({
+        colorAttachments: [{ view: (how.taa ? scene.current : to).createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
+      });
+      pass.setPipeline(this.pipeline);
+      pass.setBindGroup(0, group);
+      if (this.dataGroup) pass.setBindGroup(1, this.dataGroup);
+      pass.draw(3);
+      pass.end();
+      if (how.taa) {
+        const resolveValues = new ArrayBuffer(16);
+        const resolveFloats = new Float32Array(resolveValues);
+        resolveFloats[0] = how.alpha;
+        resolveFloats[1] = how.gamma;
+        new Uint32Array(resolveValues)[2] = f === 0 ? 1 : 0;
+        device.queue.writeBuffer(this.resolveUniforms, 0, resolveValues);
+        const resolveGroup = device.createBindGroup({
+          layout: this.resolveLayout,
+          entries: [
+            { binding: 0, resource: { buffer: this.resolveUniforms } },
+            { binding: 1, resource: scene.current.createView() },
+            { binding: 2, resource: from.createView() },
+          ],
+        });
+        const resolvePass = encoder.beginRenderPass({
+          colorAttachments: [{ view: to.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
+        });
+        resolvePass.setPipeline(this.resolve);
+        resolvePass.setBindGroup(0, resolveGroup);
+        resolvePass.draw(3);
+        resolvePass.end();
+      }
+      device.queue.submit([encoder.finish()]);
+      scene.latest = 1 - scene.latest;
+    }
+  }
+
+  /** Drop the device on purpose (another backend was asked for). */
+  release() {
+    this.released = true;
+    this.device.destroy();
+  }
+
+  /** Lose the device as a driver reset would. */
+  lose() {
+    this.device.destroy();
+  }
+
+  /** Show the running average on `canvas` (sRGB-encoded on the GPU). */
+  async show(scene, canvas) {
+    const device = this.device;
+    const { width, height } = scene;
+    if (!this.shown || this.shown.width !== width || this.shown.height !== height) {
+      if (this.shown) this.shown.destroy();
+      this.shown = device.createTexture({
+        size: [width, height],
+        format: this.format,
+        usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC,
+      });
+    }
+    // mat3x3<f32> in a uniform buffer: three columns, each padded to four floats.
+    const m = scene.toSrgb ?? IDENTITY;
+    const columns = new Float32Array(12);
+    for (let c = 0; c < 3; c++) for (let r = 0; r < 3; r++) columns[4 * c + r] = m[3 * r + c];
+    device.queue.writeBuffer(this.displayUniforms, 0, columns);
+    const group = device.createBindGroup({
+      layout: this.displayLayout,
+      entries: [
+        { binding: 0, resource: scene.targets[scene.latest].createView() },
+        { binding: 1, resource: { buffer: this.displayUniforms } },
+      ],
+    });
+    const encoder = device.createCommandEncoder();
+    const pass = encoder.beginRenderPass({
+      colorAttachments: [{ view: this.shown.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
+    });
+    pass.setPipeline(this.display);
+    pass.setBindGroup(0, group);
+    pass.draw(3);
+    pass.end();
+    const bytesPerRow = Math.ceil((width * 4) / 256) * 256;
+    const buffer = device.createBuffer({ size: bytesPerRow * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ });
+    encoder.copyTextureToBuffer({ texture: this.shown }, { buffer, bytesPerRow }, [width, height]);
+    device.queue.submit([encoder.finish()]);
+    await buffer.mapAsync(GPUMapMode.READ);
+    const rows = new Uint8Array(buffer.getMappedRange());
+    const pixels = new Uint8ClampedArray(width * height * 4);
+    for (let y = 0; y < height; y++) {
+      pixels.set(rows.subarray(y * bytesPerRow, y * bytesPerRow + width * 4), y * width * 4);
+    }
+    buffer.unmap();
+    buffer.destroy();
+    canvas.width = width;
+    canvas.height = height;
+    canvas.getContext('2d').putImageData(new ImageData(pixels, width, height), 0, 0);
+  }
+
+  async finish() {
+    await this.device.queue.onSubmittedWorkDone();
+  }
+
+  /** The running average, RGBA f32, rows from the top. */
+  async read(scene) {
+    const bytesPerRow = scene.width * 16;
+    const buffer = this.device.createBuffer({
+      size: bytesPerRow * scene.height,
+      usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ,
+    });
+    const encoder = this.device.createCommandEncoder();
+    encoder.copyTextureToBuffer(
+      { texture: scene.targets[scene.latest] },
+      { buffer, bytesPerRow },
+      [scene.width, scene.height],
+    );
+    this.device.queue.submit([encoder.finish()]);
+    await buffer.mapAsync(GPUMapMode.READ);
+    const out = new Float32Array(buffer.getMappedRange().slice(0));
+    buffer.unmap();
+    buffer.destroy();
+    return out;
+  }
+}
