@@ -13,8 +13,11 @@ use std::path::{Component, Path, PathBuf};
 use std::time::Duration;
 
 /// The page's policy: what index.html's `<meta>` says, plus `frame-ancestors`.
+/// Style attributes are allowed (`style-src-attr`) for the element plotters
+/// measures the plot's labels on; style sheets and elements stay `'self'`.
 pub const CONTENT_SECURITY_POLICY: &str = "default-src 'none'; script-src 'self' 'wasm-unsafe-eval'; \
-    connect-src 'self'; style-src 'self'; img-src 'self' data: blob:; object-src 'none'; \
+    connect-src 'self'; style-src 'self'; style-src-attr 'unsafe-inline'; \
+    img-src 'self' data: blob:; object-src 'none'; \
     base-uri 'none'; form-action 'none'; frame-ancestors 'none'";
 
 /// A server running on a thread; it stops with the process.
