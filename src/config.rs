@@ -1,6 +1,7 @@
 //! Everything that determines a table, validated in one place.
 
 use crate::Choice;
+use crate::choice::choice;
 use crate::colour::observer::Cmf;
 use crate::colour::working_space::ColourSpace;
 use crate::error::{Error, Setting};
@@ -8,7 +9,6 @@ use crate::methods::{Diagonal, Method, MethodKind, Spectral};
 use crate::optics::dispersion::{DispersionModel, LINES_HELIUM_D, LINES_SODIUM_D, ReferenceLines};
 use crate::optics::materials::Material;
 use crate::sampling::{Mode, WavelengthRange};
-use serde::Serialize;
 
 /// Fewest samples a table can have.
 pub(crate) const MIN_SAMPLES: usize = 3;
@@ -22,26 +22,15 @@ pub(crate) const MIN_WAVELENGTH_NM: f64 = 1.0;
 /// Longest wavelength bound accepted, nm (0.1 mm, far infrared).
 pub(crate) const MAX_WAVELENGTH_NM: f64 = 100_000.0;
 
-/// Which spectral lines the base IOR and the Abbe number refer to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-pub enum ReferenceLine {
-    /// Sodium D, 589.3 nm, with F 486.1 and C 656.3 nm: the reference tool's choice.
-    #[serde(rename = "D")]
-    SodiumD,
-    /// Helium d, 587.56 nm, with F 486.13 and C 656.27 nm: glTF's
-    /// `KHR_materials_dispersion` (dispersion = 20/V_d).
-    #[serde(rename = "d")]
-    HeliumD,
-}
-
-impl Choice for ReferenceLine {
-    const ALL: &'static [ReferenceLine] = &[ReferenceLine::SodiumD, ReferenceLine::HeliumD];
-
-    fn name(self) -> &'static str {
-        match self {
-            ReferenceLine::SodiumD => "D",
-            ReferenceLine::HeliumD => "d",
-        }
+choice! {
+    /// Which spectral lines the base IOR and the Abbe number refer to.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+    pub enum ReferenceLine {
+        /// Sodium D, 589.3 nm, with F 486.1 and C 656.3 nm: the reference tool's choice.
+        SodiumD = "D",
+        /// Helium d, 587.56 nm, with F 486.13 and C 656.27 nm: glTF's
+        /// `KHR_materials_dispersion` (dispersion = 20/V_d).
+        HeliumD = "d",
     }
 }
 

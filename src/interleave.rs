@@ -15,7 +15,7 @@
 //! sees every set once per M frames at every pixel whatever the tile, so the
 //! tile only matters to an exponential history.
 
-use crate::Choice;
+use crate::choice::choice;
 use serde::Serialize;
 
 /// Largest width or height of a tile.
@@ -32,41 +32,23 @@ pub struct Interleave {
     pub offsets: Vec<u32>,
 }
 
-/// The tile families [`Interleave::pattern`] builds.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Pattern {
-    /// One offset for the whole screen: every pixel uses set `frame mod M`.
-    Screen,
-    /// Jimenez's interleaved gradient noise (2014) over 64×64 pixels.
-    Ign,
-    /// The 8×8 ordered-dither (Bayer) matrix.
-    Bayer,
-    /// Roberts's R2 low-discrepancy lattice (2018) over 64×64 pixels.
-    R2,
-    /// The rank-1 lattice (x + 6y) mod M: every 3×3 neighbourhood holds the
-    /// same offsets, {dx + 6·dy} (nine different ones for M = 16), up to a
-    /// shift; M by M / gcd(6, M) pixels, each side at most 64 (beyond M = 64
-    /// the tile wraps with a seam, as small as the noise tiles).
-    Lattice,
-}
-
-impl Choice for Pattern {
-    const ALL: &'static [Pattern] = &[
-        Pattern::Screen,
-        Pattern::Ign,
-        Pattern::Bayer,
-        Pattern::R2,
-        Pattern::Lattice,
-    ];
-
-    fn name(self) -> &'static str {
-        match self {
-            Pattern::Screen => "screen",
-            Pattern::Ign => "ign",
-            Pattern::Bayer => "bayer",
-            Pattern::R2 => "r2",
-            Pattern::Lattice => "lattice",
-        }
+choice! {
+    /// The tile families [`Interleave::pattern`] builds.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+    pub enum Pattern {
+        /// One offset for the whole screen: every pixel uses set `frame mod M`.
+        Screen = "screen",
+        /// Jimenez's interleaved gradient noise (2014) over 64×64 pixels.
+        Ign = "ign",
+        /// The 8×8 ordered-dither (Bayer) matrix.
+        Bayer = "bayer",
+        /// Roberts's R2 low-discrepancy lattice (2018) over 64×64 pixels.
+        R2 = "r2",
+        /// The rank-1 lattice (x + 6y) mod M: every 3×3 neighbourhood holds the
+        /// same offsets, {dx + 6·dy} (nine different ones for M = 16), up to a
+        /// shift; M by M / gcd(6, M) pixels, each side at most 64 (beyond M = 64
+        /// the tile wraps with a seam, as small as the noise tiles).
+        Lattice = "lattice",
     }
 }
 

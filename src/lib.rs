@@ -117,7 +117,7 @@ mod optics;
 mod sampling;
 mod table;
 
-pub use choice::Choice;
+pub use choice::{Choice, UnknownName};
 pub use colour::basis::Basis;
 pub use colour::matrix::Mat3;
 pub use colour::observer::Cmf;

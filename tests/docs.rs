@@ -420,7 +420,7 @@ fn the_public_api_is_the_size_the_architecture_guide_says() {
         .expect("docs/architecture.md states the library's `pub` count");
     assert_eq!(public_declarations(), stated, "update docs/architecture.md");
     assert!(
-        stated <= 137,
-        "the library declares {stated} `pub` items, over its 137"
+        stated <= 138,
+        "the library declares {stated} `pub` items, over its 138"
     );
 }

@@ -6,7 +6,7 @@
 //! from this table.
 
 use super::values::{self, Value, names};
-use crate::Choice;
+use crate::choice::choice;
 use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
 use crate::config::ReferenceLine;
@@ -896,23 +896,14 @@ pub static FLAGS: &[Flag] = &[
 /// Where docs/cli.md explains `specgen compare`.
 const COMPARING: &str = "cli.md#comparing-two-renders-specgen-compare";
 
-/// How `eval` writes its report.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ReportFormat {
-    /// A table for people.
-    Text,
-    /// One JSON object with the configuration and every figure.
-    Json,
-}
-
-impl Choice for ReportFormat {
-    const ALL: &'static [ReportFormat] = &[ReportFormat::Text, ReportFormat::Json];
-
-    fn name(self) -> &'static str {
-        match self {
-            ReportFormat::Text => "text",
-            ReportFormat::Json => "json",
-        }
+choice! {
+    /// How `eval` writes its report.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+    pub enum ReportFormat {
+        /// A table for people.
+        Text = "text",
+        /// One JSON object with the configuration and every figure.
+        Json = "json",
     }
 }
 

@@ -7,7 +7,7 @@
 //! [0, 1], and white (1, 1, 1) becomes the perfect reflector. The basis is fitted
 //! so that ρ, lit by D65 and seen by the CIE 1931 2° observer, reproduces c.
 
-use crate::Choice;
+use crate::choice::choice;
 use crate::colour::colorimetry::Colorimetry;
 use crate::colour::data::mallett2019::MALLETT2019_SRGB;
 use crate::colour::grid::VisibleGrid;
@@ -17,37 +17,25 @@ use crate::colour::observer::Cmf;
 use crate::colour::spectra;
 use crate::colour::value::{Rgb, Xyz};
 use crate::colour::working_space::ColourSpace;
-use serde::Serialize;
 use std::sync::OnceLock;
 
-/// Which spectral-upsampling basis reads a colour as a spectrum.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Basis {
-    /// Mallett & Yuksel (2019): smooth, non-negative, a partition of unity that
-    /// keeps red in the long wavelengths. The default. Built for sRGB: in another
-    /// working space a colour is first converted to linear sRGB (the conjugated
-    /// basis), so a colour outside sRGB becomes a spectrum with negative parts.
-    Mallett2019,
-    /// The least-squares basis fitted to the training reflectances (`fitted`):
-    /// the best linear estimate of measured spectra, not confined to [0, 1].
-    /// Built for sRGB, conjugated into other spaces like [`Basis::Mallett2019`].
-    Fitted,
-    /// Three smooth bands built for the working space (`GamutBands`): a
-    /// non-negative partition of unity whose edges are fitted so that each band's
-    /// colour in the space comes as close as it can to that primary's unit vector.
-    Gamut,
-}
-
-impl Choice for Basis {
-    const ALL: &'static [Basis] = &[Basis::Mallett2019, Basis::Fitted, Basis::Gamut];
-
-    fn name(self) -> &'static str {
-        match self {
-            Basis::Fitted => "fitted",
-            Basis::Mallett2019 => "mallett2019",
-            Basis::Gamut => "gamut",
-        }
+choice! {
+    /// Which spectral-upsampling basis reads a colour as a spectrum.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+    pub enum Basis {
+        /// Mallett & Yuksel (2019): smooth, non-negative, a partition of unity that
+        /// keeps red in the long wavelengths. The default. Built for sRGB: in another
+        /// working space a colour is first converted to linear sRGB (the conjugated
+        /// basis), so a colour outside sRGB becomes a spectrum with negative parts.
+        Mallett2019 = "mallett2019",
+        /// The least-squares basis fitted to the training reflectances (`fitted`):
+        /// the best linear estimate of measured spectra, not confined to [0, 1].
+        /// Built for sRGB, conjugated into other spaces like [`Basis::Mallett2019`].
+        Fitted = "fitted",
+        /// Three smooth bands built for the working space (`GamutBands`): a
+        /// non-negative partition of unity whose edges are fitted so that each band's
+        /// colour in the space comes as close as it can to that primary's unit vector.
+        Gamut = "gamut",
     }
 }
 

@@ -1,6 +1,6 @@
 //! Colour matching functions (CMFs): the observer's response x̄, ȳ, z̄ to each wavelength.
 
-use crate::Choice;
+use crate::choice::choice;
 use crate::colour::data::cie1931_1nm::CIE1931_2DEG_1NM;
 use crate::colour::data::cie1931_5nm::CIE1931_2DEG_5NM;
 use crate::colour::data::cie1964_1nm::CIE1964_10DEG_1NM;
@@ -8,55 +8,28 @@ use crate::colour::data::cie2015_2deg_1nm::CIE2015_2DEG_1NM;
 use crate::colour::data::cie2015_10deg_1nm::CIE2015_10DEG_1NM;
 use crate::colour::interpolate::interpolate_row;
 use crate::colour::value::Xyz;
-use serde::Serialize;
 
-/// Which colour matching functions weight the samples.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Cmf {
-    /// The multi-lobe piecewise-Gaussian fit of the CIE 1931 2° observer by
-    /// Wyman, Sloan & Shirley, "Simple Analytic Approximations to the CIE XYZ
-    /// Color Matching Functions", JCGT 2(2), 2013. Smooth and defined everywhere.
-    Wyman,
-    /// The CIE 1931 2° table at 5 nm over 380–780 nm, linearly interpolated,
-    /// zero outside.
-    #[serde(rename = "cie1931-5nm")]
-    Cie1931Table5nm,
-    /// The CIE 1931 2° standard observer at 1 nm over 360–830 nm (CIE 015:2018).
-    #[serde(rename = "cie1931")]
-    Cie1931,
-    /// The CIE 1964 10° supplementary standard observer at 1 nm over 360–830 nm
-    /// (CIE 015:2018), for stimuli wider than about 4° of visual field.
-    #[serde(rename = "cie1964")]
-    Cie1964,
-    /// The CIE 2015 2° observer at 1 nm over 390–830 nm: the XYZ colour matching
-    /// functions CIE 170-2:2015 derives from the CIE 2006 cone fundamentals.
-    #[serde(rename = "cie2015-2")]
-    Cie2015TwoDegree,
-    /// The CIE 2015 10° observer at 1 nm over 390–830 nm (CIE 170-2:2015).
-    #[serde(rename = "cie2015-10")]
-    Cie2015TenDegree,
-}
-
-impl Choice for Cmf {
-    const ALL: &'static [Cmf] = &[
-        Cmf::Wyman,
-        Cmf::Cie1931Table5nm,
-        Cmf::Cie1931,
-        Cmf::Cie1964,
-        Cmf::Cie2015TwoDegree,
-        Cmf::Cie2015TenDegree,
-    ];
-
-    fn name(self) -> &'static str {
-        match self {
-            Cmf::Wyman => "wyman",
-            Cmf::Cie1931Table5nm => "cie1931-5nm",
-            Cmf::Cie1931 => "cie1931",
-            Cmf::Cie1964 => "cie1964",
-            Cmf::Cie2015TwoDegree => "cie2015-2",
-            Cmf::Cie2015TenDegree => "cie2015-10",
-        }
+choice! {
+    /// Which colour matching functions weight the samples.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+    pub enum Cmf {
+        /// The multi-lobe piecewise-Gaussian fit of the CIE 1931 2° observer by
+        /// Wyman, Sloan & Shirley, "Simple Analytic Approximations to the CIE XYZ
+        /// Color Matching Functions", JCGT 2(2), 2013. Smooth and defined everywhere.
+        Wyman = "wyman",
+        /// The CIE 1931 2° table at 5 nm over 380–780 nm, linearly interpolated,
+        /// zero outside.
+        Cie1931Table5nm = "cie1931-5nm",
+        /// The CIE 1931 2° standard observer at 1 nm over 360–830 nm (CIE 015:2018).
+        Cie1931 = "cie1931",
+        /// The CIE 1964 10° supplementary standard observer at 1 nm over 360–830 nm
+        /// (CIE 015:2018), for stimuli wider than about 4° of visual field.
+        Cie1964 = "cie1964",
+        /// The CIE 2015 2° observer at 1 nm over 390–830 nm: the XYZ colour matching
+        /// functions CIE 170-2:2015 derives from the CIE 2006 cone fundamentals.
+        Cie2015TwoDegree = "cie2015-2",
+        /// The CIE 2015 10° observer at 1 nm over 390–830 nm (CIE 170-2:2015).
+        Cie2015TenDegree = "cie2015-10",
     }
 }
 
@@ -120,6 +93,7 @@ fn interpolate(table: &[[f64; 4]], lambda: f64) -> [f64; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Choice;
 
     #[test]
     fn table_is_exact_at_its_nodes_and_zero_outside() {

@@ -28,6 +28,7 @@ use super::helpers::{self, Combine, Helpers, first_entry};
 use super::options::{EmitOptions, Format};
 use super::shader::{Dialect, write_preamble};
 use crate::Choice;
+use crate::choice::choice;
 use crate::table::{Frames, Table};
 use std::io::{self, Write};
 use thiserror::Error;
@@ -35,27 +36,17 @@ use thiserror::Error;
 /// The width of the data as a texture, in texels (WebGL2 guarantees 2048).
 pub const TEXELS_PER_ROW: usize = 2048;
 
-/// How the shader formats hold the table.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
-pub enum Layout {
-    /// Constants up to the format's compiler limit, the buffer form past it.
-    #[default]
-    Auto,
-    /// Constant arrays whatever the size (for a compiler known to take them).
-    Constants,
-    /// The buffer form ([`write_buffer_frames`] and [`data`]).
-    Buffer,
-}
-
-impl Choice for Layout {
-    const ALL: &'static [Layout] = &[Layout::Auto, Layout::Constants, Layout::Buffer];
-
-    fn name(self) -> &'static str {
-        match self {
-            Layout::Auto => "auto",
-            Layout::Constants => "constants",
-            Layout::Buffer => "buffer",
-        }
+choice! {
+    /// How the shader formats hold the table.
+    #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
+    pub enum Layout {
+        /// Constants up to the format's compiler limit, the buffer form past it.
+        #[default]
+        Auto = "auto",
+        /// Constant arrays whatever the size (for a compiler known to take them).
+        Constants = "constants",
+        /// The buffer form ([`write_buffer_frames`] and [`data`]).
+        Buffer = "buffer",
     }
 }
 

@@ -3,11 +3,11 @@
 //! medium's dispersion it is seen through.
 
 use crate::Choice;
+use crate::choice::choice;
 use crate::colour::grid::VisibleGrid;
 use crate::colour::spectra;
 use crate::optics::dispersion::ReferenceLines;
 use crate::optics::materials::Material;
-use serde::Serialize;
 
 /// Default patch width, pixels.
 pub const DEFAULT_PATCH_PX: usize = 32;
@@ -164,28 +164,16 @@ impl Layout {
     }
 }
 
-/// Which spectra a scene shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum SceneSet {
-    /// `spectra::judging_sets`: held out from every fit.
-    Judging,
-    /// `spectra::training_sets`: what the spectral method's placement was fitted on.
-    Training,
-    /// `emitters::wide_gamut`: LEDs and
-    /// lasers clipped into Rec.2020, mostly outside sRGB; held out from every fit.
-    #[serde(rename = "wide-gamut")]
-    WideGamut,
-}
-
-impl Choice for SceneSet {
-    const ALL: &'static [SceneSet] = &[SceneSet::Judging, SceneSet::Training, SceneSet::WideGamut];
-
-    fn name(self) -> &'static str {
-        match self {
-            SceneSet::Judging => "judging",
-            SceneSet::Training => "training",
-            SceneSet::WideGamut => "wide-gamut",
-        }
+choice! {
+    /// Which spectra a scene shows.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+    pub enum SceneSet {
+        /// `spectra::judging_sets`: held out from every fit.
+        Judging = "judging",
+        /// `spectra::training_sets`: what the spectral method's placement was fitted on.
+        Training = "training",
+        /// `emitters::wide_gamut`: LEDs and
+        /// lasers clipped into Rec.2020, mostly outside sRGB; held out from every fit.
+        WideGamut = "wide-gamut",
     }
 }

@@ -25,7 +25,7 @@
 
 use super::difference::ciede2000;
 use super::preview::render::rows_mut;
-use crate::Choice;
+use crate::choice::choice;
 use crate::colour::value::{Lab, Rgb, Xyz};
 use crate::interleave::{Interleave, ign_frame};
 use crate::judge::scene::Scene;
@@ -36,27 +36,16 @@ use crate::table::Table;
 use rayon::prelude::*;
 use serde::Serialize;
 
-/// How the history is rectified against the current frame's neighbourhood.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Rectify {
-    /// Not at all: a plain exponential moving average.
-    None,
-    /// Each YCoCg channel clamped to the neighbourhood's minimum and maximum.
-    Clamp,
-    /// Clipped toward the neighbourhood mean into μ ± γσ in YCoCg.
-    Variance,
-}
-
-impl Choice for Rectify {
-    const ALL: &'static [Rectify] = &[Rectify::None, Rectify::Clamp, Rectify::Variance];
-
-    fn name(self) -> &'static str {
-        match self {
-            Rectify::None => "none",
-            Rectify::Clamp => "clamp",
-            Rectify::Variance => "variance",
-        }
+choice! {
+    /// How the history is rectified against the current frame's neighbourhood.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+    pub enum Rectify {
+        /// Not at all: a plain exponential moving average.
+        None = "none",
+        /// Each YCoCg channel clamped to the neighbourhood's minimum and maximum.
+        Clamp = "clamp",
+        /// Clipped toward the neighbourhood mean into μ ± γσ in YCoCg.
+        Variance = "variance",
     }
 }
 

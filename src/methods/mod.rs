@@ -5,6 +5,7 @@ pub(crate) mod spectral;
 pub(crate) mod spectral_fit;
 
 use crate::Choice;
+use crate::choice::choice;
 use crate::colour::basis::Basis;
 use crate::colour::observer::Cmf;
 use crate::sampling::{Mode, WavelengthRange};
@@ -101,23 +102,14 @@ impl Method {
     }
 }
 
-/// The methods by name, without their settings: what `--method` chooses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum MethodKind {
-    /// [`Method::Diagonal`].
-    Diagonal,
-    /// [`Method::Spectral`].
-    Spectral,
-}
-
-impl Choice for MethodKind {
-    const ALL: &'static [MethodKind] = &[MethodKind::Diagonal, MethodKind::Spectral];
-
-    fn name(self) -> &'static str {
-        match self {
-            MethodKind::Diagonal => "diagonal",
-            MethodKind::Spectral => "spectral",
-        }
+choice! {
+    /// The methods by name, without their settings: what `--method` chooses.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+    pub enum MethodKind {
+        /// [`Method::Diagonal`].
+        Diagonal = "diagonal",
+        /// [`Method::Spectral`].
+        Spectral = "spectral",
     }
 }
 

@@ -8,28 +8,18 @@
 //! Every model gives offset(λ_ref) = 0 and offset(λ_F) − offset(λ_C) = 1, which
 //! is what makes the Abbe number V = (n_ref − 1)/(n_F − n_C) come out right.
 
-use crate::Choice;
+use crate::choice::choice;
 use crate::sampling::{FRAUNHOFER_C, FRAUNHOFER_D, FRAUNHOFER_F};
 use serde::Serialize;
 
-/// Analytic dispersion models for the offsets.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum DispersionModel {
-    /// Cauchy's n(λ) = A + B/λ²: offset = (1/λ² − 1/λ_ref²)/(1/λ_F² − 1/λ_C²).
-    Cauchy,
-    /// n(λ) = A + Bλ: offset = (λ − λ_ref)/(λ_F − λ_C).
-    Linear,
-}
-
-impl Choice for DispersionModel {
-    const ALL: &'static [DispersionModel] = &[DispersionModel::Cauchy, DispersionModel::Linear];
-
-    fn name(self) -> &'static str {
-        match self {
-            DispersionModel::Cauchy => "cauchy",
-            DispersionModel::Linear => "linear",
-        }
+choice! {
+    /// Analytic dispersion models for the offsets.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+    pub enum DispersionModel {
+        /// Cauchy's n(λ) = A + B/λ²: offset = (1/λ² − 1/λ_ref²)/(1/λ_F² − 1/λ_C²).
+        Cauchy = "cauchy",
+        /// n(λ) = A + Bλ: offset = (λ − λ_ref)/(λ_F − λ_C).
+        Linear = "linear",
     }
 }
 
@@ -88,6 +78,7 @@ pub(crate) fn average_offset_distance(offsets: &[f64]) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Choice;
 
     #[test]
     fn offsets_are_normalised_to_the_lines() {

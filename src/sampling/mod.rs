@@ -2,32 +2,21 @@
 
 pub(crate) mod quadrature;
 
-use crate::Choice;
+use crate::choice::choice;
 use crate::error::Error;
 use quadrature::gauss_legendre;
 use serde::Serialize;
 
-/// How the sample wavelengths are placed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Mode {
-    /// The Fraunhofer lines F, (e,) D, C with unit weights: 3 or 4 samples, range ignored.
-    Fraunhofer,
-    /// Gauss–Legendre nodes and weights mapped onto the range.
-    Gaussian,
-    /// Evenly spaced samples from the minimum to the maximum, both included.
-    Linear,
-}
-
-impl Choice for Mode {
-    const ALL: &'static [Mode] = &[Mode::Fraunhofer, Mode::Gaussian, Mode::Linear];
-
-    fn name(self) -> &'static str {
-        match self {
-            Mode::Fraunhofer => "fraunhofer",
-            Mode::Gaussian => "gaussian",
-            Mode::Linear => "linear",
-        }
+choice! {
+    /// How the sample wavelengths are placed.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+    pub enum Mode {
+        /// The Fraunhofer lines F, (e,) D, C with unit weights: 3 or 4 samples, range ignored.
+        Fraunhofer = "fraunhofer",
+        /// Gauss–Legendre nodes and weights mapped onto the range.
+        Gaussian = "gaussian",
+        /// Evenly spaced samples from the minimum to the maximum, both included.
+        Linear = "linear",
     }
 }
 
@@ -133,6 +122,7 @@ pub(crate) fn linear(n: usize, min_nm: f64, max_nm: f64) -> Vec<Quadrature> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Choice;
 
     #[test]
     fn linear_includes_both_ends() {

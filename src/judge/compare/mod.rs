@@ -22,7 +22,7 @@ mod read;
 pub use error::{CompareError, ImageError};
 pub use read::{FloatImage, ImageFormat, MAX_PIXELS, read};
 
-use crate::Choice;
+use crate::choice::choice;
 use crate::colour::value::Rgb;
 use crate::colour::working_space::ColourSpace;
 use crate::error::PictureError;
@@ -33,25 +33,16 @@ use crate::judge::truth::Observer;
 use serde::Serialize;
 use std::borrow::Cow;
 
-/// How a PNG's 8- or 16-bit codes become linear values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Encoding {
-    /// The sRGB transfer function (IEC 61966-2-1), undone: what an engine's
-    /// screenshot or an 8-bit render target holds.
-    #[default]
-    Srgb,
-    /// The codes are linear already (code / 255 or / 65535).
-    Linear,
-}
-
-impl Choice for Encoding {
-    const ALL: &'static [Encoding] = &[Encoding::Srgb, Encoding::Linear];
-
-    fn name(self) -> &'static str {
-        match self {
-            Encoding::Srgb => "srgb",
-            Encoding::Linear => "linear",
-        }
+choice! {
+    /// How a PNG's 8- or 16-bit codes become linear values.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+    pub enum Encoding {
+        /// The sRGB transfer function (IEC 61966-2-1), undone: what an engine's
+        /// screenshot or an 8-bit render target holds.
+        #[default]
+        Srgb = "srgb",
+        /// The codes are linear already (code / 255 or / 65535).
+        Linear = "linear",
     }
 }
 

@@ -1,7 +1,7 @@
 //! The preview's scenes: rows of regions, each one reflectance, and the F–C
 //! spread across the picture.
 
-use crate::Choice;
+use crate::choice::choice;
 use crate::colour::grid::VisibleGrid;
 use crate::colour::spectra;
 use crate::error::PictureError;
@@ -21,26 +21,17 @@ pub const MAX_SIDE: usize = 8192;
 /// Default height of the eval strip's panels, pixels (their width is the strip's).
 pub const EVAL_HEIGHT_PX: usize = 64;
 
-/// Which scene a preview shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SceneKind {
-    /// The held-out reflectance sets, white bars on black and a fine
-    /// checkerboard, with the spread growing from 0 at the left edge to the
-    /// chosen spread at the right.
-    Glass,
-    /// Exactly the periodic strip `specgen eval` scores (judging set, one pixel
-    /// per column), at one spread throughout.
-    Eval,
-}
-
-impl Choice for SceneKind {
-    const ALL: &'static [SceneKind] = &[SceneKind::Glass, SceneKind::Eval];
-
-    fn name(self) -> &'static str {
-        match self {
-            SceneKind::Glass => "glass",
-            SceneKind::Eval => "eval",
-        }
+choice! {
+    /// Which scene a preview shows.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+    pub enum SceneKind {
+        /// The held-out reflectance sets, white bars on black and a fine
+        /// checkerboard, with the spread growing from 0 at the left edge to the
+        /// chosen spread at the right.
+        Glass = "glass",
+        /// Exactly the periodic strip `specgen eval` scores (judging set, one pixel
+        /// per column), at one spread throughout.
+        Eval = "eval",
     }
 }
 
