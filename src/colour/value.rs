@@ -81,101 +81,51 @@ impl Mat3 {
     }
 }
 
-impl Add for Xyz {
-    type Output = Xyz;
-    fn add(self, rhs: Xyz) -> Xyz {
-        let (a, b) = (self.0, rhs.0);
-        Xyz([a[0] + b[0], a[1] + b[1], a[2] + b[2]])
-    }
+/// The componentwise arithmetic of a three-`f64` value type: `+`, `-`, `+=`,
+/// `* f64` and `Sum`, each channel on its own. One definition, so the types
+/// cannot round differently.
+macro_rules! componentwise {
+    ($($value:ident),+) => {$(
+        impl Add for $value {
+            type Output = $value;
+            fn add(self, rhs: $value) -> $value {
+                let (a, b) = (self.0, rhs.0);
+                $value([a[0] + b[0], a[1] + b[1], a[2] + b[2]])
+            }
+        }
+
+        impl Sub for $value {
+            type Output = $value;
+            fn sub(self, rhs: $value) -> $value {
+                let (a, b) = (self.0, rhs.0);
+                $value([a[0] - b[0], a[1] - b[1], a[2] - b[2]])
+            }
+        }
+
+        impl AddAssign for $value {
+            fn add_assign(&mut self, rhs: $value) {
+                *self = *self + rhs;
+            }
+        }
+
+        /// Every component times a scalar.
+        impl Mul<f64> for $value {
+            type Output = $value;
+            fn mul(self, s: f64) -> $value {
+                $value(self.0.map(|v| v * s))
+            }
+        }
+
+        /// Summed in the iterator's order, from zero.
+        impl std::iter::Sum for $value {
+            fn sum<I: Iterator<Item = $value>>(iter: I) -> $value {
+                iter.fold($value::default(), |acc, v| acc + v)
+            }
+        }
+    )+};
 }
 
-impl Sub for Xyz {
-    type Output = Xyz;
-    fn sub(self, rhs: Xyz) -> Xyz {
-        let (a, b) = (self.0, rhs.0);
-        Xyz([a[0] - b[0], a[1] - b[1], a[2] - b[2]])
-    }
-}
-
-impl AddAssign for Xyz {
-    fn add_assign(&mut self, rhs: Xyz) {
-        *self = *self + rhs;
-    }
-}
-
-/// Every component times a scalar.
-impl Mul<f64> for Xyz {
-    type Output = Xyz;
-    fn mul(self, s: f64) -> Xyz {
-        Xyz(self.0.map(|v| v * s))
-    }
-}
-
-/// Summed in the iterator's order, from zero.
-impl std::iter::Sum for Xyz {
-    fn sum<I: Iterator<Item = Xyz>>(iter: I) -> Xyz {
-        iter.fold(Xyz::default(), |acc, v| acc + v)
-    }
-}
-
-impl Add for Rgb {
-    type Output = Rgb;
-    fn add(self, rhs: Rgb) -> Rgb {
-        let (a, b) = (self.0, rhs.0);
-        Rgb([a[0] + b[0], a[1] + b[1], a[2] + b[2]])
-    }
-}
-
-impl Sub for Rgb {
-    type Output = Rgb;
-    fn sub(self, rhs: Rgb) -> Rgb {
-        let (a, b) = (self.0, rhs.0);
-        Rgb([a[0] - b[0], a[1] - b[1], a[2] - b[2]])
-    }
-}
-
-impl AddAssign for Rgb {
-    fn add_assign(&mut self, rhs: Rgb) {
-        *self = *self + rhs;
-    }
-}
-
-/// Every component times a scalar.
-impl Mul<f64> for Rgb {
-    type Output = Rgb;
-    fn mul(self, s: f64) -> Rgb {
-        Rgb(self.0.map(|v| v * s))
-    }
-}
-
-/// Summed in the iterator's order, from zero.
-impl std::iter::Sum for Rgb {
-    fn sum<I: Iterator<Item = Rgb>>(iter: I) -> Rgb {
-        iter.fold(Rgb::default(), |acc, v| acc + v)
-    }
-}
-
-impl Add for Weights {
-    type Output = Weights;
-    fn add(self, rhs: Weights) -> Weights {
-        let (a, b) = (self.0, rhs.0);
-        Weights([a[0] + b[0], a[1] + b[1], a[2] + b[2]])
-    }
-}
-
-impl AddAssign for Weights {
-    fn add_assign(&mut self, rhs: Weights) {
-        *self = *self + rhs;
-    }
-}
-
-/// Every component times a scalar.
-impl Mul<f64> for Weights {
-    type Output = Weights;
-    fn mul(self, s: f64) -> Weights {
-        Weights(self.0.map(|v| v * s))
-    }
-}
+componentwise!(Xyz, Rgb, Weights);
 
 /// Component by component: how a correction rescales each of X, Y and Z.
 impl Mul for Weights {
@@ -183,13 +133,6 @@ impl Mul for Weights {
     fn mul(self, rhs: Weights) -> Weights {
         let (a, b) = (self.0, rhs.0);
         Weights([a[0] * b[0], a[1] * b[1], a[2] * b[2]])
-    }
-}
-
-/// Summed in the iterator's order, from zero.
-impl std::iter::Sum for Weights {
-    fn sum<I: Iterator<Item = Weights>>(iter: I) -> Weights {
-        iter.fold(Weights::default(), |acc, v| acc + v)
     }
 }
 
@@ -222,6 +165,7 @@ mod tests {
         let mut v = w;
         v += Weights([0.5; 3]);
         assert_eq!(v, Weights([1.5, 2.5, 4.5]));
+        assert_eq!(w - Weights([1.0; 3]), Weights([0.0, 1.0, 3.0]));
         assert_eq!(w * 3.0, Weights([3.0, 6.0, 12.0]));
         assert_eq!(w * Weights([0.5; 3]), Weights([0.5, 1.0, 2.0]));
         assert_eq!([w, w].into_iter().sum::<Weights>(), w * 2.0);
