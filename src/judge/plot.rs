@@ -7,6 +7,7 @@
 //! is the same on a machine without fonts.
 
 use crate::Choice;
+use crate::colour::working_space::ColourSpace;
 use crate::config::Config;
 use crate::error::PictureError;
 use crate::judge::font::register_font;
@@ -424,6 +425,15 @@ fn diverging(v: f64, scale: f64) -> RGBColor {
     RGBColor(c(0), c(1), c(2))
 }
 
+/// The RGB the matrices act on, as the K_n panel's caption names it.
+fn space_label(space: &ColourSpace) -> String {
+    match space {
+        ColourSpace::Srgb => "linear sRGB".to_string(),
+        ColourSpace::Custom(_) => "linear RGB of the given primaries".to_string(),
+        named => format!("linear {}", named.name()),
+    }
+}
+
 fn matrices<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     table: &Table,
@@ -444,13 +454,14 @@ fn matrices<DB: DrawingBackend>(
         .fold(0.0f64, |m, v| m.max(v.abs()))
         .max(1e-12);
     let area = area.margin(8, 8, 8, 8);
+    let space = space_label(&table.config.colour_space);
     let caption = if shown.len() < n {
         format!(
-            "K_n (linear sRGB, row = output channel), {} of {n} shown",
+            "K_n ({space}, row = output channel), {} of {n} shown",
             shown.len()
         )
     } else {
-        "K_n (linear sRGB, row = output channel r, column = input c)".to_string()
+        format!("K_n ({space}, row = output channel r, column = input c)")
     };
     let area = area.titled(&caption, ("sans-serif", font * 1.2))?;
     let (w, h) = area.dim_in_pixel();
@@ -543,4 +554,35 @@ fn matrices<DB: DrawingBackend>(
         style.pos(Pos::new(HPos::Center, VPos::Top)),
     ))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_matrices_are_labelled_with_their_colour_space() {
+        let cases = [
+            (ColourSpace::Srgb, "linear sRGB"),
+            (ColourSpace::DisplayP3, "linear display-p3"),
+            (ColourSpace::AcesCg, "linear acescg"),
+            (
+                ColourSpace::Custom(ColourSpace::Rec2020.primaries()),
+                "linear RGB of the given primaries",
+            ),
+        ];
+        for (space, label) in cases {
+            assert_eq!(space_label(&space), label);
+        }
+        let config = Config {
+            samples: 4,
+            colour_space: ColourSpace::Rec2020,
+            ..Config::default()
+        };
+        let svg = plot(&config, PlotFormat::Svg, (640, 480)).unwrap();
+        let svg = String::from_utf8(svg).unwrap();
+        let caption = "K_n (linear rec2020, row = output channel r, column = input c)";
+        assert!(svg.contains(caption), "no caption {caption:?}");
+        assert!(!svg.contains("sRGB"), "an sRGB label in a rec2020 figure");
+    }
 }

@@ -42,9 +42,9 @@ pub(crate) const MATERIAL_CHECKED_NM: (f64, f64) = (380.0, 780.0);
 /// A catalogued material.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Material {
-    /// Canonical name (what `lookup` answers to first).
+    /// Canonical name, the one the output writes; [`Material::find`] takes it or an alias.
     pub name: &'static str,
-    /// Other names `lookup` accepts.
+    /// Other names [`Material::find`] accepts.
     pub aliases: &'static [&'static str],
     /// Where the formula and its coefficients are published.
     pub source: &'static str,
