@@ -26,6 +26,7 @@
 
 use super::options::{EmitOptions, Format};
 use crate::Choice;
+use crate::choice::choice;
 use crate::table::Frames;
 use std::io::{self, Write};
 use thiserror::Error;
@@ -33,30 +34,20 @@ use thiserror::Error;
 /// The width of the data as a texture, in texels (WebGL2 guarantees 2048).
 pub const TEXELS_PER_ROW: usize = 2048;
 
-/// How the shader formats hold the table ([`EmitOptions::layout`]).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
-pub enum Layout {
-    /// Constants up to the format's compiler limit, the buffer form past it
-    /// (the command line's default).
-    Auto,
-    /// Constant arrays whatever the size (for a compiler known to take them);
-    /// the library's default, so that [`super::emit`] writes constants
-    /// unless asked otherwise.
-    #[default]
-    Constants,
-    /// The buffer form, whose numbers are in [`data`].
-    Buffer,
-}
-
-impl Choice for Layout {
-    const ALL: &'static [Layout] = &[Layout::Auto, Layout::Constants, Layout::Buffer];
-
-    fn name(self) -> &'static str {
-        match self {
-            Layout::Auto => "auto",
-            Layout::Constants => "constants",
-            Layout::Buffer => "buffer",
-        }
+choice! {
+    /// How the shader formats hold the table ([`EmitOptions::layout`]).
+    #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
+    pub enum Layout {
+        /// Constants up to the format's compiler limit, the buffer form past it
+        /// (the command line's default).
+        Auto = "auto",
+        /// Constant arrays whatever the size (for a compiler known to take them);
+        /// the library's default, so that [`super::emit`] writes constants
+        /// unless asked otherwise.
+        #[default]
+        Constants = "constants",
+        /// The buffer form, whose numbers are in [`data`].
+        Buffer = "buffer",
     }
 }
 

@@ -2,7 +2,7 @@
 //! bin is cut into strata, which stratum each frame samples and how a frame's
 //! matrices are made to sum to I.
 
-use crate::choice::Choice;
+use crate::choice::choice;
 
 /// How the frames of a temporal sequence are built. `--frames` uses
 /// [`FrameScheme::DEFAULT`]; the others are kept so that it can be measured
@@ -77,63 +77,39 @@ impl Order {
     ];
 }
 
-/// How a frame's matrices are made to sum to I.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Correction {
-    /// The bins' own matrices in every frame (only the sample moves, to the
-    /// stratum's centre quantile): no correction is needed, the frame average
-    /// cannot follow the colour's change across a bin.
-    Fixed,
-    /// K_{f,n} · (Σ_m K_{f,m})⁻¹.
-    Right,
-    /// (Σ_m K_{f,m})⁻¹ · K_{f,n}.
-    Left,
-    /// Each bin takes its sensitivity share s_n of the frame's residual.
-    Shared,
-    /// The residual of bin m (its stratum matrix less its bin matrix) is spread
-    /// over the other bins in proportion to their shares, never over bin m
-    /// itself: bin m's matrix then follows its stratum exactly.
-    Others,
-    /// As [`Correction::Others`], but only over bin m's neighbours.
-    Neighbours,
-    /// The mean of [`Correction::Others`] and [`Correction::Right`]: half of
-    /// the residual spread over the other bins, half taken out by the inverse
-    /// of the frame's sum. Through an engine's TAA it lowers the fitted tables'
-    /// error at 8 and 32 px and their flicker below either correction alone
-    /// (at 2 px it lies between the two); with the plain sequence it is no
-    /// gain at every size (N = 4 and 6 × 16 lose box average at 32 and 2 px).
-    Mean,
-    /// [`Correction::Mean`] at the N and M that [`Order::Fitted`] has tables
-    /// for (M = 16, N = 4 and 8), [`Correction::Others`] at every other. The
-    /// weight ½ was the best of seven mixes of Others and Right through the TAA
-    /// model on the training scene, errors and flicker together, for N = 8
-    /// and the second best for N = 4 (`strata mix --n N`).
-    Fitted,
-}
-
-impl Choice for Correction {
-    const ALL: &'static [Correction] = &[
-        Correction::Fixed,
-        Correction::Right,
-        Correction::Left,
-        Correction::Shared,
-        Correction::Others,
-        Correction::Neighbours,
-        Correction::Mean,
-        Correction::Fitted,
-    ];
-
-    fn name(self) -> &'static str {
-        match self {
-            Correction::Fixed => "fixed",
-            Correction::Right => "right",
-            Correction::Left => "left",
-            Correction::Shared => "shared",
-            Correction::Others => "others",
-            Correction::Neighbours => "neighbours",
-            Correction::Mean => "mean",
-            Correction::Fitted => "fitted",
-        }
+choice! {
+    /// How a frame's matrices are made to sum to I.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+    pub enum Correction {
+        /// The bins' own matrices in every frame (only the sample moves, to the
+        /// stratum's centre quantile): no correction is needed, the frame average
+        /// cannot follow the colour's change across a bin.
+        Fixed = "fixed",
+        /// K_{f,n} · (Σ_m K_{f,m})⁻¹.
+        Right = "right",
+        /// (Σ_m K_{f,m})⁻¹ · K_{f,n}.
+        Left = "left",
+        /// Each bin takes its sensitivity share s_n of the frame's residual.
+        Shared = "shared",
+        /// The residual of bin m (its stratum matrix less its bin matrix) is spread
+        /// over the other bins in proportion to their shares, never over bin m
+        /// itself: bin m's matrix then follows its stratum exactly.
+        Others = "others",
+        /// As [`Correction::Others`], but only over bin m's neighbours.
+        Neighbours = "neighbours",
+        /// The mean of [`Correction::Others`] and [`Correction::Right`]: half of
+        /// the residual spread over the other bins, half taken out by the inverse
+        /// of the frame's sum. Through an engine's TAA it lowers the fitted tables'
+        /// error at 8 and 32 px and their flicker below either correction alone
+        /// (at 2 px it lies between the two); with the plain sequence it is no
+        /// gain at every size (N = 4 and 6 × 16 lose box average at 32 and 2 px).
+        Mean = "mean",
+        /// [`Correction::Mean`] at the N and M that [`Order::Fitted`] has tables
+        /// for (M = 16, N = 4 and 8), [`Correction::Others`] at every other. The
+        /// weight ½ was the best of seven mixes of Others and Right through the TAA
+        /// model on the training scene, errors and flicker together, for N = 8
+        /// and the second best for N = 4 (`strata mix --n N`).
+        Fitted = "fitted",
     }
 }
 
