@@ -72,3 +72,15 @@ fn main() -> Result<(), Box<dyn Error>> {
     );
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    /// `cargo test` at the root runs the example (it is a default member), so
+    /// its naga build is the one the root's shader tests already made.
+    #[test]
+    fn the_build_scripts_wgsl_parses_and_validates() {
+        if let Err(e) = super::main() {
+            panic!("{e}");
+        }
+    }
+}
