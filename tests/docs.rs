@@ -385,42 +385,56 @@ fn the_architecture_tree_is_the_tree() {
     assert!(problems.is_empty(), "the tree names: {problems:#?}");
 }
 
-// --- The public API's size ----------------------------------------------------
+// --- The public API ------------------------------------------------------------
 
-/// The `pub` declarations of the library's own files, outside `judge/`, `cli/` and
-/// the binary: lines that start (after indentation) with `pub fn`, `pub struct`,
-/// `pub enum`, `pub const`, `pub static`, `pub type`, `pub trait`, `pub mod` or
-/// `pub use`, as the architecture guide counts them with grep.
-fn public_declarations() -> usize {
-    let mut files = Vec::new();
-    all_files(&root().join("src"), &mut files);
-    let skipped = ["judge", "cli", "bin"].map(|d| root().join("src").join(d));
+/// The crate root's own items in a cargo-public-api listing (`pub struct
+/// specgen::Config`, `pub fn specgen::generate(…) -> …`, `pub mod
+/// specgen::emit`, …), by name; the items of its modules and types are not.
+fn root_items(listing: &str) -> BTreeSet<String> {
     let kinds = [
-        "fn", "struct", "enum", "const", "static", "type", "trait", "mod", "use",
+        "struct", "enum", "trait", "type", "fn", "mod", "const", "static", "union",
     ];
-    files
-        .iter()
-        .filter(|f| f.extension().is_some_and(|e| e == "rs"))
-        .filter(|f| !skipped.iter().any(|d| f.starts_with(d)))
-        .flat_map(|f| read(f).lines().map(str::to_string).collect::<Vec<_>>())
-        .filter(|line| {
-            let words: Vec<&str> = line.trim_start().splitn(3, ' ').collect();
-            words.len() >= 2 && words[0] == "pub" && kinds.iter().any(|k| words[1].starts_with(k))
-        })
-        .count()
+    let mut items = BTreeSet::new();
+    for line in listing.lines() {
+        let words: Vec<&str> = line.split(' ').collect();
+        let Some(at) = words.iter().position(|w| w.starts_with("specgen::")) else {
+            continue;
+        };
+        if !words[..at].iter().any(|w| kinds.contains(w)) {
+            continue;
+        }
+        let path = &words[at]["specgen::".len()..];
+        let name: String = path
+            .chars()
+            .take_while(|c| c.is_alphanumeric() || *c == '_')
+            .collect();
+        if !path[name.len()..].starts_with("::") {
+            items.insert(name);
+        }
+    }
+    items
 }
 
+/// docs/public-api.txt is the whole API (`.ci/run` compares it with what
+/// cargo-public-api reads from the library); the architecture guide's summary
+/// names every item of the crate root it lists, and nothing else.
 #[test]
-fn the_public_api_is_the_size_the_architecture_guide_says() {
+fn the_architecture_guide_names_the_public_api_of_the_crate_root() {
+    let listing = read(&root().join("docs/public-api.txt"));
     let guide = read(&root().join("docs/architecture.md"));
-    let stated: usize = guide
-        .split_once("and `cli/` declares ")
-        .and_then(|(_, rest)| rest.split_whitespace().next())
-        .and_then(|n| n.parse().ok())
-        .expect("docs/architecture.md states the library's `pub` count");
-    assert_eq!(public_declarations(), stated, "update docs/architecture.md");
-    assert!(
-        stated <= 137,
-        "the library declares {stated} `pub` items, over its 137"
-    );
+    let summary = guide
+        .split_once("## The public API")
+        .and_then(|(_, rest)| rest.split_once("The stage modules are private"))
+        .expect("docs/architecture.md summarises the public API")
+        .0;
+    let named: BTreeSet<String> = summary
+        .split('`')
+        .skip(1)
+        .step_by(2)
+        .filter(|w| w.chars().all(|c| c.is_alphanumeric() || c == '_'))
+        .map(str::to_string)
+        .collect();
+    let listed = root_items(&listing);
+    assert!(listed.len() > 20, "only {} root items read", listed.len());
+    assert_eq!(listed, named, "docs/architecture.md against docs/public-api.txt");
 }

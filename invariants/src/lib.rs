@@ -1,6 +1,6 @@
 //! What every command line and options object specgen accepts keeps, and
 //! what every refusal looks like: the fuzz targets (`fuzz/`) and, on the
-//! stable toolchain, `tests/args_proptest.rs` run the library's own parser
+//! stable toolchain, `tests/cli/args_proptest.rs` run the library's own parser
 //! (`specgen::cli`) through these checks.
 //!
 //! - a refusal is one non-empty line;

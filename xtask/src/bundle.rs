@@ -1,4 +1,4 @@
-//! The Vite project of tests/bundle.rs (`tests/js/vite/`): a page a user
+//! The Vite project of packages/specgen/tests/bundle.rs (`tests/js/vite/`): a page a user
 //! of the JavaScript packages writes, with `specgen` and `specgen-three`
 //! linked from `packages/` and three.js and Vite pinned by its lockfile.
 

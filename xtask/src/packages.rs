@@ -100,7 +100,7 @@ pub const PLAYCANVAS: Pinned = Pinned {
     what: "PlayCanvas is",
 };
 
-/// `tests/js/vite`: the bundler of tests/bundle.rs.
+/// `tests/js/vite`: the bundler of packages/specgen/tests/bundle.rs.
 pub const VITE: Pinned = Pinned {
     folder: "tests/js/vite",
     names: &["vite"],

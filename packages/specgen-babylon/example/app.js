@@ -44,7 +44,7 @@ engine.runRenderLoop(() => {
   window.specgenFrames = frame;
   if (frame % 10 === 0) {
     readout.textContent = `${backend}, Babylon.js ${engine.constructor.Version}: frame time ${average.toFixed(1)} ms`;
-    // What tests/babylon.rs waits for.
+    // What packages/engine-tests/tests/babylon.rs waits for.
     document.getElementById('status').textContent = JSON.stringify({ done: true, readout: readout.textContent });
   }
 });

@@ -1,4 +1,4 @@
-// What tests/babylon.rs asks of specgen-babylon in Babylon's own renderer
+// What packages/engine-tests/tests/babylon.rs asks of specgen-babylon in Babylon's own renderer
 // (?backend=webgl2 or webgpu): the patch fed Babylon's own three samples at
 // Babylon's own spread reproduces stock dispersion, tables of N = 3..32 and
 // frame sets (whole-screen and interleaved) compile and render, a same-shape

@@ -1,4 +1,4 @@
-// What tests/playcanvas.rs asks of specgen-playcanvas in PlayCanvas's own
+// What packages/engine-tests/tests/playcanvas.rs asks of specgen-playcanvas in PlayCanvas's own
 // renderer (?backend=webgl2 or webgpu): stock PlayCanvas's sign and spread
 // (a white line behind a tilted slab), the patch fed PlayCanvas's own three
 // samples reproducing stock, tables of N = 3..32 and frame sets compiling and

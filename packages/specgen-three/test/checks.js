@@ -1,4 +1,4 @@
-// What tests/three.rs asks of specgen-three in three.js's own WebGL2
+// What packages/engine-tests/tests/three.rs asks of specgen-three in three.js's own WebGL2
 // renderer: the patch fed three.js's per-channel table reproduces stock
 // dispersion, tables of N = 3..32 and frame sets compile and render, and a
 // same-size table swaps without a new program. Results go to #status as JSON.

@@ -1,4 +1,4 @@
-// What tests/three.rs asks of specgen-three on prisms.glb loaded by three.js's
+// What packages/engine-tests/tests/three.rs asks of specgen-three on prisms.glb loaded by three.js's
 // GLTFLoader, in the renderer ?renderer= names (renderers.js; webgl by
 // default), drawn with the file's camera to a float target:
 // - the glTF values arrive as the MeshPhysicalMaterials' dispersion, ior,

@@ -1,4 +1,4 @@
-// What tests/three.rs asks of specgen-three/model-viewer, in model-viewer
+// What packages/engine-tests/tests/three.rs asks of specgen-three/model-viewer, in model-viewer
 // 4.4.0's own build (its bundled three.js r183), on prisms.glb:
 // - the glTF dispersion arrives as material.dispersion;
 // - fed three.js's per-channel table, the canvas equals stock model-viewer's;

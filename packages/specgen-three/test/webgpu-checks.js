@@ -1,4 +1,4 @@
-// What tests/three.rs asks of specgen-three/webgpu in three.js's
+// What packages/engine-tests/tests/three.rs asks of specgen-three/webgpu in three.js's
 // WebGPURenderer, on the backend `?backend=` names (webgpu, or webgl2: the
 // renderer's forceWebGL fallback): fed three.js's per-channel table the
 // N-sample backdrop reproduces stock dispersion, for a MeshPhysicalMaterial

@@ -1,5 +1,5 @@
 // A page as a user of the packages writes it, bundled by Vite
-// (tests/bundle.rs): a table from specgen, applied by specgen-three to a
+// (packages/specgen/tests/bundle.rs): a table from specgen, applied by specgen-three to a
 // dispersive glass in three.js's WebGL renderer. #status gets, as JSON, the
 // table generate() returned and how the patched render differs from stock.
 import * as THREE from 'three';

@@ -2,9 +2,7 @@
 //! with `specgen eval`, images come out for many configurations, and bad flags
 //! are refused without touching the output.
 
-mod common;
-
-use common::{refused, specgen};
+use crate::common::{refused, specgen};
 use serde_json::Value;
 use specgen::Material;
 use specgen::judge::eval::{self, EvalOptions};
@@ -638,8 +636,8 @@ fn compare_of_previews_truth_and_approximation_reports_previews_mean() {
             pixels.iter().map(|p| p.map(|v| v as f32)).collect()
         };
         let truth_rgb: Vec<[f64; 3]> = truth.pixels.iter().map(|&p| to_rgb.apply(p)).collect();
-        common::images::pfm(&truth_path, 48, &f32s(&truth_rgb));
-        common::images::exr(&approx_path, 48, &f32s(&approx.pixels), None);
+        crate::common::images::pfm(&truth_path, 48, &f32s(&truth_rgb));
+        crate::common::images::exr(&approx_path, 48, &f32s(&approx.pixels), None);
 
         let space = config.colour_space.name();
         let json = succeeds(&[

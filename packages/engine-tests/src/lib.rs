@@ -1,4 +1,6 @@
-//! What the engine measurement pages (specgen-babylon's and
+//! The engine integrations' tests (tests/three.rs, tests/babylon.rs,
+//! tests/playcanvas.rs: one binary each, so that their browsers run one
+//! after another) and what two of them share: what the engine measurement pages (specgen-babylon's and
 //! specgen-playcanvas's example/measure.js) report in `#status`, read back:
 //! `results`, one entry per configuration with `all` and `byColumn` stats.
 

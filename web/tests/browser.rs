@@ -67,10 +67,7 @@ fn site() -> Option<&'static Site> {
 
 /// What `specgen ARGS` prints; it must succeed.
 fn cli(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_specgen"))
-        .args(args)
-        .output()
-        .unwrap();
+    let out = xtask::binary::command().args(args).output().unwrap();
     assert!(
         out.status.success(),
         "specgen {args:?}: {}",
@@ -81,10 +78,7 @@ fn cli(args: &[&str]) -> String {
 
 /// The line `specgen ARGS` refuses them with, without its `specgen: `.
 fn cli_refusal(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_specgen"))
-        .args(args)
-        .output()
-        .unwrap();
+    let out = xtask::binary::command().args(args).output().unwrap();
     assert_eq!(
         out.status.code(),
         Some(2),
@@ -923,7 +917,7 @@ const OVERFLOW: &str = "(() => {
 fn the_page_fits_a_phone_and_a_desktop() {
     let Some(site) = site() else { return };
     let _serial = one_at_a_time();
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let root = site::root();
     let mut b = browser(site, Gpu::WebGpu, (1280, 800));
     for (width, height) in [(390, 844), (360, 740)] {
         b.viewport(width, height, true).unwrap();

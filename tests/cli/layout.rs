@@ -3,9 +3,7 @@
 //! naming the limit, the count and the way out; every refusal leaves stdout
 //! empty and both files as they were.
 
-mod common;
-
-use common::{refused, specgen};
+use crate::common::{refused, specgen};
 use specgen::emit::buffer;
 
 /// 16 × 86 = 1376 matrices: past Tint's 1365, within ANGLE's 1820.

@@ -1,9 +1,7 @@
 //! `--output` behaves as the shell's `>` would, with regular files replaced
 //! atomically, and is checked before any work in every command.
 
-mod common;
-
-use common::{refused, specgen};
+use crate::common::{refused, specgen};
 use std::fs;
 use std::os::unix::fs::{FileTypeExt, MetadataExt, PermissionsExt};
 use std::path::Path;

@@ -80,10 +80,7 @@ fn flags(options: &Value) -> Vec<String> {
 fn case(options: Value, format: Option<&str>) -> Value {
     let mut args = flags(&options);
     args.extend(["--format".into(), format.unwrap_or("json").into()]);
-    let out = Command::new(env!("CARGO_BIN_EXE_specgen"))
-        .args(&args)
-        .output()
-        .unwrap();
+    let out = xtask::binary::command().args(&args).output().unwrap();
     let mut c = json!({ "options": options, "args": args });
     if let Some(f) = format {
         c["format"] = f.into();
@@ -172,7 +169,7 @@ fn generate_and_emit_are_the_command_lines() {
         "the refusal cases must be refused by the binary"
     );
 
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/js/package.mjs");
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/js/package.mjs");
     let mut node = Command::new("node")
         .arg(script)
         .stdin(Stdio::piped())
@@ -220,7 +217,10 @@ fn judging_helpers_are_the_librarys() {
         0.5, 0.5, 0.5, 0.0, 0.21, 0.1, 0.05, 1.0, 0.7, 0.1, 0.5, 1.0, 0.01, 0.0, 0.02, 1.0,
     ];
     let mut node = Command::new("node")
-        .arg(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/js/judge.mjs"))
+        .arg(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../tests/js/judge.mjs"
+        ))
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .spawn()

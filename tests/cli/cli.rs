@@ -1,9 +1,7 @@
 //! The real binary: bad input is refused with one line on stderr, status 2,
 //! nothing on stdout and no output file touched; good input round-trips.
 
-mod common;
-
-use common::{refused, specgen};
+use crate::common::{refused, specgen};
 use serde_json::Value;
 
 #[test]
@@ -634,7 +632,7 @@ fn compare_json(args: &[&str]) -> Value {
 
 #[test]
 fn compare_reads_openexr_pfm_and_png_alike() {
-    use common::images::{exr, pfm, png};
+    use crate::common::images::{exr, pfm, png};
     use png::{BitDepth, ColorType};
     let dir = tempfile::tempdir().unwrap();
     let at = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
@@ -717,7 +715,7 @@ fn compare_reads_openexr_pfm_and_png_alike() {
 
 #[test]
 fn compare_counts_by_mask_or_alpha_and_writes_the_heat_map() {
-    use common::images::{exr, pfm, png, png_size};
+    use crate::common::images::{exr, pfm, png, png_size};
     use png::{BitDepth, ColorType};
     let dir = tempfile::tempdir().unwrap();
     let path = |name: &str| dir.path().join(name);

@@ -1,9 +1,7 @@
 //! Inputs that once crashed, hung or printed non-finite numbers, and the
 //! command line's messages, help and writes to standard output.
 
-mod common;
-
-use common::{refused, specgen};
+use crate::common::{refused, specgen};
 use specgen::Choice;
 use specgen::emit::{EmitOptions, Format, write_frames};
 use specgen::{Config, Frames, Method, Mode, Spectral};
@@ -334,7 +332,7 @@ fn list_materials_follows_format_and_output() {
 
 #[test]
 fn compare_refuses_bad_images_in_one_line_and_leaves_the_heat_map_alone() {
-    use common::images::{exr, pfm, png};
+    use crate::common::images::{exr, pfm, png};
     use png::{BitDepth, ColorType};
     let dir = tempfile::tempdir().unwrap();
     let path = |name: &str| dir.path().join(name);

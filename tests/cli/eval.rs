@@ -5,11 +5,9 @@
 //! properties such as "mean ≤ p99 ≤ max" would still hold.
 //!
 //! After a deliberate change to the judging, rewrite the files with
-//! `SPECGEN_BLESS=1 cargo test --test eval` and review the diff.
+//! `SPECGEN_BLESS=1 cargo test --test cli eval::` and review the diff.
 
-mod common;
-
-use common::{refused, specgen};
+use crate::common::{refused, specgen};
 use serde_json::Value;
 use specgen::Choice;
 use std::path::PathBuf;

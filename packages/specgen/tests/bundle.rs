@@ -21,7 +21,7 @@ use xtask::site::{Tools, gzipped_len};
 use xtask::{bundle, packages};
 
 /// The most the bundled WebAssembly may weigh gzipped (level 9), as for
-/// the package itself (tests/js.rs).
+/// the package itself (packages/specgen/tests/js.rs).
 const WASM_GZIP_BYTES: usize = 250_000;
 
 /// How far a number of the page's table may be from the binary's:
@@ -136,7 +136,7 @@ fn a_vite_bundle_renders_a_table_from_the_packages() {
         let value = value.as_str().map_or(value.to_string(), str::to_string);
         args.extend([format!("--{key}"), value]);
     }
-    let out = Command::new(env!("CARGO_BIN_EXE_specgen"))
+    let out = xtask::binary::command()
         .args(&args)
         .args(["-f", "json"])
         .output()

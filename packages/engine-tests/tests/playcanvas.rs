@@ -30,11 +30,8 @@
 //! `specgen` package's tools: with `CI` set a missing one fails the test,
 //! otherwise the test says what is missing and passes without running.
 
-#[path = "common/figures.rs"]
-mod figures;
-
-use figures::{figures_table, mean_of};
 use serde_json::Value;
+use specgen_engine_tests::{figures_table, mean_of};
 use std::process::Command;
 use std::time::Duration;
 use xtask::browser::{Browser, Gpu, find_chromium};
@@ -213,7 +210,7 @@ fn another_playcanvas_is_refused_by_name() {
     }
     let script = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/tests/js/playcanvas-version.mjs"
+        "/../../tests/js/playcanvas-version.mjs"
     );
     let out = Command::new("node").arg(script).output().unwrap();
     assert!(
@@ -306,7 +303,7 @@ fn measured_figures_webgl2() {
         let png = r["picture"].as_str().unwrap();
         let bytes = base64_decode(png.strip_prefix("data:image/png;base64,").unwrap());
         std::fs::write(
-            concat!(env!("CARGO_MANIFEST_DIR"), "/docs/playcanvas.png"),
+            concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/playcanvas.png"),
             bytes,
         )
         .unwrap();

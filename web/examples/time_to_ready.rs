@@ -3,7 +3,7 @@
 //! own clock (`#timings[data-ready-ms]`, from navigation start to the first
 //! settled render) is printed for each, with the median.
 //!
-//!     cargo run --example time_to_ready -- [RUNS] [DIST...]
+//!     cargo run -p specgen-web --example time_to_ready -- [RUNS] [DIST...]
 //!
 //! Without DIST the site is built into web/dist (as `cargo xtask web` builds
 //! it) and served; with several DIST folders (built sites, another version's

@@ -1,6 +1,6 @@
 //! Snapshots of every code format for a few configurations, so that any change
 //! to what users paste shows up in review. Update with
-//! `INSTA_UPDATE=always cargo test --test snapshots` and inspect the diff.
+//! `INSTA_UPDATE=always cargo test --test tables snapshots::` and inspect the diff.
 
 use specgen::Choice;
 use specgen::emit::{EmitOptions, Format, emit_frames};
@@ -48,7 +48,7 @@ fn cases() -> Vec<(&'static str, &'static str, Config, EmitOptions)> {
 fn check(format: Format) {
     let mut cases = cases();
     // glsl and cpp reproduce the reference tool, whose own output for the
-    // defaults `tests/golden.rs` compares byte for byte.
+    // defaults `golden.rs` compares byte for byte.
     if matches!(format, Format::Glsl | Format::Cpp) {
         cases.retain(|c| c.0 != "default");
     }
@@ -65,9 +65,13 @@ fn check_cases(format: Format, cases: Vec<(&str, &str, Config, EmitOptions)>) {
                 .to_string(),
         );
         settings.set_omit_expression(true);
+        // The files keep the names and folder they had when this file was
+        // the test crate tests/tables/snapshots.rs.
+        settings.set_snapshot_path("../snapshots");
+        settings.set_prepend_module_to_snapshot(false);
         settings.bind(|| {
             insta::assert_snapshot!(
-                format!("{}-{name}", format.name()),
+                format!("snapshots__{}-{name}", format.name()),
                 emit_frames(&frames, format, options)
             )
         });

@@ -1,9 +1,7 @@
 //! Working colour spaces: published matrices, both methods in every space, the
 //! command line's refusals, and what outputs say about the space.
 
-mod common;
-
-use common::{refused, specgen};
+use crate::common::{refused, specgen};
 use specgen::Basis;
 use specgen::Choice;
 use specgen::emit::{EmitOptions, Format, emit_frames};

@@ -29,11 +29,8 @@
 //! `specgen` package's tools: with `CI` set a missing one fails the test,
 //! otherwise the test says what is missing and passes without running.
 
-#[path = "common/figures.rs"]
-mod figures;
-
-use figures::{figures_table, mean_of};
 use serde_json::Value;
+use specgen_engine_tests::{figures_table, mean_of};
 use std::process::Command;
 use std::time::Duration;
 use xtask::browser::{Browser, Gpu, find_chromium};
@@ -160,7 +157,7 @@ fn node(script: &str, args: &[&str]) -> Option<String> {
         .output()
         .map_err(|e| format!("Node.js (node on the PATH): {e}"));
     ready(version)?;
-    let path = format!("{}/tests/js/{script}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!("{}/../../tests/js/{script}", env!("CARGO_MANIFEST_DIR"));
     let out = Command::new("node").arg(path).args(args).output().unwrap();
     assert!(
         out.status.success(),
@@ -265,7 +262,7 @@ fn measured_figures_webgl2() {
         let png = r["picture"].as_str().unwrap();
         let bytes = base64_decode(png.strip_prefix("data:image/png;base64,").unwrap());
         std::fs::write(
-            concat!(env!("CARGO_MANIFEST_DIR"), "/docs/babylon.png"),
+            concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/babylon.png"),
             bytes,
         )
         .unwrap();

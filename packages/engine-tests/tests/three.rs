@@ -205,7 +205,10 @@ fn another_three_is_refused_by_name() {
     if ready(node).is_none() {
         return;
     }
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/js/three-version.mjs");
+    let script = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../tests/js/three-version.mjs"
+    );
     for edit in ["branch", "colour"] {
         let out = Command::new("node").args([script, edit]).output().unwrap();
         assert!(
@@ -245,7 +248,7 @@ fn node(args: &[&str]) -> Option<String> {
 fn glb_files_are_what_their_script_writes() {
     let script = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/packages/specgen-three/test/make-prisms.mjs"
+        "/../../packages/specgen-three/test/make-prisms.mjs"
     );
     node(&[script, "--check"]);
 }
@@ -259,7 +262,7 @@ fn glb_files_are_what_their_script_writes() {
 fn model_viewer_chunk_is_patched_and_another_refused() {
     let script = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/tests/js/model-viewer-chunk.mjs"
+        "/../../tests/js/model-viewer-chunk.mjs"
     );
     let Some(out) = node(&[script]) else {
         return;
@@ -303,7 +306,7 @@ fn model_viewer_chunk_is_patched_and_another_refused() {
 fn webgpu_entry_refuses_by_name() {
     let script = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/tests/js/three-webgpu-refusals.mjs"
+        "/../../tests/js/three-webgpu-refusals.mjs"
     );
     let Some(out) = node(&[script]) else {
         return;
@@ -357,7 +360,7 @@ fn measured_figures() {
         let png = r["picture"].as_str().unwrap();
         let bytes = base64_decode(png.strip_prefix("data:image/png;base64,").unwrap());
         std::fs::write(
-            concat!(env!("CARGO_MANIFEST_DIR"), "/docs/three.png"),
+            concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/three.png"),
             bytes,
         )
         .unwrap();

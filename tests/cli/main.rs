@@ -1,0 +1,16 @@
+//! The command line and the judge behind its subcommands: flags and
+//! refusals (`cli`), `--output` semantics (`output`), `--layout` and
+//! `--data` (`layout`), `specgen eval`'s pinned figures (`eval`), pictures
+//! (`preview`), the spectral method against its promises (`spectral`), and
+//! random argument vectors through the library's parser (`args_proptest`).
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod args_proptest;
+mod cli;
+mod eval;
+mod layout;
+mod output;
+mod preview;
+mod spectral;
