@@ -24,7 +24,6 @@
 
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::Command;
 use std::sync::OnceLock;
 use std::time::Duration;
 use xtask::browser::{Browser, Gpu, find_chromium};
