@@ -436,5 +436,8 @@ fn the_architecture_guide_names_the_public_api_of_the_crate_root() {
         .collect();
     let listed = root_items(&listing);
     assert!(listed.len() > 20, "only {} root items read", listed.len());
-    assert_eq!(listed, named, "docs/architecture.md against docs/public-api.txt");
+    assert_eq!(
+        listed, named,
+        "docs/architecture.md against docs/public-api.txt"
+    );
 }
