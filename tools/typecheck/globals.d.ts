@@ -1,5 +1,5 @@
 // What the engine example pages leave on `window` for the tests that drive
-// them (tests/babylon.rs, tests/three.rs, tests/playcanvas.rs).
+// them (packages/engine-tests/tests/: babylon.rs, three.rs, playcanvas.rs).
 interface Window {
   specgenFrames?: number;
 }
