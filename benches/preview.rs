@@ -2,9 +2,9 @@
 //! `cargo bench --bench preview`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use specgen::judge::Observer;
+use specgen::judge::medium_offsets;
 use specgen::judge::preview::{self, Picture};
-use specgen::judge::scene::medium_offsets;
-use specgen::judge::truth::Observer;
 use std::hint::black_box;
 use std::time::Duration;
 

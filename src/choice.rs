@@ -179,7 +179,7 @@ mod tests {
     fn every_judge_set_spells_each_value_one_way() {
         assert_names_agree::<crate::judge::compare::Encoding>();
         assert_names_agree::<crate::judge::preview::SceneKind>();
-        assert_names_agree::<crate::judge::scene::SceneSet>();
-        assert_names_agree::<crate::judge::taa::Rectify>();
+        assert_names_agree::<crate::judge::SceneSet>();
+        assert_names_agree::<crate::judge::Rectify>();
     }
 }

@@ -7,6 +7,10 @@
 //! - [`spectral`]: the spectral method's placements, strata, frame orders and
 //!   per-frame corrections, the response it integrates, and the writer of the
 //!   fitted frame orders' generated file.
+//!
+//! The judge's own building blocks (the truth, the scenes and the TAA model that
+//! `eval`'s scores are built from) are in `specgen::judge::experimental`, under the
+//! same feature and the same terms.
 
 /// The spectral method's building blocks (see `src/methods/spectral/`).
 pub mod spectral {

@@ -81,7 +81,8 @@
 //! The tuning knobs behind the spectral method's defaults (strata, frame order,
 //! fitted placements), for the research crate that fits them (`research/`), are
 //! in `specgen::experimental` behind the `research` feature, which makes no
-//! promise of stability.
+//! promise of stability; the judge's building blocks that those searches score
+//! with are in `specgen::judge::experimental`, under the same feature.
 //!
 //! # Features
 //! - `judge`: scoring and pictures (the `judge` module); pulls in palette, plotters, png
@@ -92,8 +93,9 @@
 //!   only, neither clap nor the judge.
 //! - `command-line`: the whole command line's parser (`specgen::cli::parse`); implies
 //!   `cli` and `judge` and pulls in clap.
-//! - `research`: `specgen::experimental`, the spectral method's tuning knobs, for the
-//!   research crate's searches and the tests that check them; no stability promise.
+//! - `research`: `specgen::experimental`, the spectral method's tuning knobs, and
+//!   with `judge` `specgen::judge::experimental`, for the research crate's searches
+//!   and the tests that check them; no stability promise.
 //! - `binary` (default): the `specgen` binary; implies `command-line` and `parallel` and
 //!   pulls in indicatif, tempfile, rustix and signal-hook.
 //!

@@ -7,8 +7,8 @@ use common::{refused, specgen};
 use specgen::Basis;
 use specgen::Choice;
 use specgen::emit::{EmitOptions, Format, emit_frames};
+use specgen::judge::SceneSet;
 use specgen::judge::eval::{self, EvalOptions};
-use specgen::judge::scene::SceneSet;
 use specgen::{ColourSpace, Primaries};
 use specgen::{Config, Diagonal, Mat3, Method, Mode, Spectral, WavelengthRange};
 

@@ -20,8 +20,8 @@
 //! without running.
 
 use serde_json::{Value, json};
-use specgen::judge::scene::SceneSet;
-use specgen::judge::truth::Observer;
+use specgen::judge::Observer;
+use specgen::judge::SceneSet;
 use std::io::Write;
 use std::process::{Command, Stdio};
 use xtask::packages;
@@ -207,7 +207,7 @@ fn generate_and_emit_are_the_command_lines() {
 /// observer's white, and `patches` the judging strip's colours, to f32.
 #[test]
 fn judging_helpers_are_the_librarys() {
-    use specgen::judge::difference::ciede2000;
+    use specgen::judge::ciede2000;
     use specgen::judge::preview::{Picture, input};
     use specgen::{ColourSpace, Xyz};
     if !ready() {

@@ -7,12 +7,14 @@ mod common;
 use common::{refused, specgen};
 use serde_json::Value;
 use specgen::Material;
+use specgen::judge::Observer;
+use specgen::judge::Stats;
 use specgen::judge::eval::{self, EvalOptions};
+use specgen::judge::experimental::Scene;
+use specgen::judge::experimental::Truth;
 use specgen::judge::image;
 use specgen::judge::preview::{self, Picture, PreviewOptions, SceneKind};
-use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
-use specgen::judge::stats::Stats;
-use specgen::judge::truth::{Observer, Truth};
+use specgen::judge::{DEFAULT_PATCH_PX, SceneSet, medium_offsets};
 use specgen::{Config, Diagonal, Method, Mode, ReferenceLine, Spectral, WavelengthRange, Xyz};
 use std::path::Path;
 
@@ -222,7 +224,7 @@ fn configs_by_flags(flags: &str) -> Config {
 }
 
 fn describe(config: &Config) -> String {
-    specgen::judge::caption::describe(config)
+    specgen::judge::describe(config)
 }
 
 #[test]

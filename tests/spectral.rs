@@ -2,9 +2,11 @@
 
 use specgen::Material;
 use specgen::experimental::spectral;
+use specgen::judge::Observer;
 use specgen::judge::eval::{self, EvalOptions};
-use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet, medium_offsets};
-use specgen::judge::truth::{Observer, Truth};
+use specgen::judge::experimental::Scene;
+use specgen::judge::experimental::Truth;
+use specgen::judge::{DEFAULT_PATCH_PX, SceneSet, medium_offsets};
 use specgen::{Config, Mat3, Method, Mode, ReferenceLine, Spectral, Table};
 
 fn spectral(n: usize) -> Config {

@@ -21,9 +21,11 @@ use crate::flags::{Flags, Kind};
 use specgen::Material;
 use specgen::experimental::spectral::generate_frames_with;
 use specgen::interleave::{Interleave, Pattern};
-use specgen::judge::scene::{SceneSet, medium_offsets};
-use specgen::judge::taa::{Model, TaaOptions};
-use specgen::judge::truth::{Observer, Truth};
+use specgen::judge::Observer;
+use specgen::judge::TaaOptions;
+use specgen::judge::experimental::Model;
+use specgen::judge::experimental::Truth;
+use specgen::judge::{SceneSet, medium_offsets};
 use specgen::{Mat3, Table};
 
 const SETS: usize = 16;

@@ -1,9 +1,11 @@
 //! What every search shares: the spreads it judges at and the scenes it judges on.
 
 use specgen::experimental::spectral::{Correction, FrameScheme, Order};
-use specgen::judge::scene::{DEFAULT_PATCH_PX, Scene, SceneSet};
-use specgen::judge::taa::Settled;
-use specgen::judge::truth::{Observer, Truth};
+use specgen::judge::Observer;
+use specgen::judge::Settled;
+use specgen::judge::experimental::Scene;
+use specgen::judge::experimental::Truth;
+use specgen::judge::{DEFAULT_PATCH_PX, SceneSet};
 use specgen::{Config, Material, Method, Spectral};
 
 /// The F–C spreads every search judges at, pixels: `specgen eval`'s own.

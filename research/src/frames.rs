@@ -25,8 +25,8 @@ use specgen::Material;
 use specgen::experimental::spectral::{
     Correction, FrameScheme, Order, Strata, generate_frames_with,
 };
-use specgen::judge::scene::{SceneSet, medium_offsets};
-use specgen::judge::truth::Observer;
+use specgen::judge::Observer;
+use specgen::judge::{SceneSet, medium_offsets};
 use specgen::{Config, Method, Spectral};
 
 const FRAMES: [usize; 5] = [1, 4, 16, 64, 256];

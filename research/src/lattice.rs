@@ -19,9 +19,10 @@ use specgen::Config;
 use specgen::Material;
 use specgen::experimental::spectral::generate_frames_with;
 use specgen::interleave::{Interleave, Pattern};
-use specgen::judge::scene::{SceneSet, medium_offsets};
-use specgen::judge::taa::{Model, TaaOptions};
-use specgen::judge::truth::Observer;
+use specgen::judge::Observer;
+use specgen::judge::TaaOptions;
+use specgen::judge::experimental::Model;
+use specgen::judge::{SceneSet, medium_offsets};
 
 const SETS: usize = 16;
 

@@ -24,9 +24,12 @@ use crate::flags::{Flags, Kind};
 use specgen::Material;
 use specgen::experimental::spectral::generate_frames_with;
 use specgen::interleave::{Interleave, Pattern};
-use specgen::judge::scene::{Scene, SceneSet, medium_offsets};
-use specgen::judge::taa::{Model, Rectify, TaaOptions};
-use specgen::judge::truth::{Observer, Truth};
+use specgen::judge::Observer;
+use specgen::judge::experimental::Model;
+use specgen::judge::experimental::Scene;
+use specgen::judge::experimental::Truth;
+use specgen::judge::{Rectify, TaaOptions};
+use specgen::judge::{SceneSet, medium_offsets};
 use specgen::{Config, Rgb, Table};
 
 const SETS: usize = 16;

@@ -28,9 +28,11 @@ use crate::common::{SPREADS, scene};
 use crate::flags::{Flags, Kind};
 use specgen::Material;
 use specgen::experimental::spectral::{FITTED, FITTED_MAX_SAMPLES, Response};
+use specgen::judge::Observer;
 use specgen::judge::eval;
-use specgen::judge::scene::{Scene, SceneSet, medium_offsets};
-use specgen::judge::truth::{Observer, Truth};
+use specgen::judge::experimental::Scene;
+use specgen::judge::experimental::Truth;
+use specgen::judge::{SceneSet, medium_offsets};
 use specgen::{Config, Table};
 use std::fmt::Write as _;
 

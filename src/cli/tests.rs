@@ -351,7 +351,7 @@ fn words_split_on_space_and_keep_quoted_names() {
 
 #[test]
 fn a_number_flag_alone_reads_and_refuses_as_the_command_line() {
-    use crate::judge::taa::TaaOptions;
+    use crate::judge::TaaOptions;
     let defaults = TaaOptions::default();
     assert_eq!(number(Scope::Eval, "alpha", None), Ok(defaults.alpha));
     assert_eq!(number(Scope::Eval, "gamma", None), Ok(defaults.gamma));

@@ -14,7 +14,7 @@ use crate::emit::Format;
 use crate::emit::buffer::Layout;
 use crate::interleave::Pattern;
 #[cfg(feature = "judge")]
-use crate::judge::{compare::Encoding, preview::SceneKind, scene::SceneSet, taa::Rectify};
+use crate::judge::{Rectify, SceneSet, compare::Encoding, preview::SceneKind};
 use crate::methods::MethodKind;
 use crate::optics::dispersion::DispersionModel;
 use crate::sampling::Mode;

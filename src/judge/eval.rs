@@ -6,8 +6,9 @@
 //! `s·u(λ)` pixels, u(λ) = (n(λ) − n_ref)/(n_F − n_C) of a real glass, s the F–C
 //! spread in pixels.
 //!
-//! The truth and the shader model it is compared with are in
-//! [`truth`](crate::judge::truth), the scene in [`scene`](crate::judge::scene).
+//! The truth and the shader model it is compared with are in `src/judge/truth.rs`,
+//! the scene in `src/judge/scene.rs` (for the research crate, in
+//! `specgen::judge::experimental`).
 //!
 //! Both become CIELAB (D65) against the scene's white, the approximation read
 //! back from the working space to XYZ; the score is CIEDE2000.
@@ -114,7 +115,7 @@ pub struct Row {
     /// `--frames M` sequence, the requested M last).
     pub convergence: Vec<Point>,
     /// With several frames: how far each frame's image lies from the frame
-    /// average ([`Truth::flicker`]).
+    /// average (`Truth::flicker`).
     pub flicker: Option<Stats>,
     /// With `--taa`: the figures through the engine model.
     #[serde(skip_serializing_if = "Option::is_none")]

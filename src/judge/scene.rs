@@ -12,6 +12,9 @@ use crate::optics::materials::Material;
 /// Default patch width, pixels.
 pub const DEFAULT_PATCH_PX: usize = 32;
 
+// `pub` for `specgen::judge::experimental` (feature `research`); without it the
+// scene is the judge's own.
+#[cfg_attr(not(feature = "research"), allow(unreachable_pub))]
 /// One region of the scene: a reflectance at 1 nm over 380–780 nm.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Patch {
@@ -21,6 +24,7 @@ pub struct Patch {
     pub reflectance: Vec<f64>,
 }
 
+#[cfg_attr(not(feature = "research"), allow(unreachable_pub))]
 /// A periodic 1-D strip of patches of equal width.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scene {
@@ -32,6 +36,7 @@ pub struct Scene {
     pub patch_px: usize,
 }
 
+#[cfg_attr(not(feature = "research"), allow(unreachable_pub))]
 impl Scene {
     /// The standard scene of `set`, every spectrum resampled to 1 nm over 380–780 nm.
     pub fn standard(set: SceneSet, patch_px: usize) -> Scene {

@@ -126,6 +126,9 @@ pub struct Settled {
     pub flicker: Stats,
 }
 
+// `pub` for `specgen::judge::experimental` (feature `research`); without it the
+// model is the judge's own.
+#[cfg_attr(not(feature = "research"), allow(unreachable_pub))]
 /// The scene, its reference and the sample positions of one spread.
 #[derive(Debug, Clone)]
 pub struct Model<'a> {
@@ -142,6 +145,7 @@ pub struct Model<'a> {
 /// colours are computed frame by frame instead.
 const CACHE_LIMIT: usize = 1 << 24;
 
+#[cfg_attr(not(feature = "research"), allow(unreachable_pub))]
 impl<'a> Model<'a> {
     /// The model of `truth`'s scene and spread (`medium` as the truth was
     /// built with), sampled at `truth.phase` or around it with jitter.
@@ -309,7 +313,7 @@ impl<'a> Model<'a> {
 /// An engine's history over a picture, one frame at a time: each
 /// [`History::push`] is `h ← mix(rectify(h), current, α)`, rectified against
 /// the current frame's 3×3 neighbourhood in YCoCg, the picture wrapped at its
-/// edges (the first frame starts the history as itself). [`Model::run`] runs
+/// edges (the first frame starts the history as itself). `Model::run` runs
 /// it on the judging scene; the playground runs it on its own pictures.
 #[derive(Debug, Clone)]
 pub struct History {

@@ -26,6 +26,9 @@ use std::ops::AddAssign;
 /// times D65, normalised so a perfect white has Y = 1.
 pub type Observer = Colorimetry;
 
+// `pub` for `specgen::judge::experimental` (feature `research`); without it the
+// truth is the judge's own.
+#[cfg_attr(not(feature = "research"), allow(unreachable_pub))]
 /// The scene's truth at one spread, reusable across many approximations.
 #[derive(Debug, Clone)]
 pub struct Truth {
@@ -46,8 +49,10 @@ pub struct Truth {
     matrices: SpaceMatrices,
 }
 
+#[cfg_attr(not(feature = "research"), allow(unreachable_pub))]
 impl Truth {
     /// Integrate the scene through the medium at `spread_px`.
+    #[cfg(feature = "research")]
     pub fn new(scene: &Scene, observer: &Observer, medium: &[f64], spread_px: f64) -> Truth {
         Truth::sampled_at(scene, observer, medium, spread_px, 0.5)
     }
@@ -55,6 +60,7 @@ impl Truth {
     /// As [`Truth::new`], with pixel `px` sampled at `px + phase` instead of its
     /// centre: fitting over several phases keeps a placement from exploiting
     /// where edges fall between pixel centres.
+    #[cfg(feature = "research")]
     pub fn sampled_at(
         scene: &Scene,
         observer: &Observer,

@@ -21,14 +21,13 @@ use specgen::Material;
 use specgen::cli::describe;
 use specgen::emit::buffer::Layout;
 use specgen::emit::{EmitOptions, Format, emit_frames};
-use specgen::judge::caption;
+use specgen::judge::Observer;
+use specgen::judge::Stats;
+use specgen::judge::TaaOptions;
 use specgen::judge::image;
+use specgen::judge::medium_offsets;
 use specgen::judge::plot::{self, PlotFormat};
 use specgen::judge::preview::{self, Image, Picture};
-use specgen::judge::scene::medium_offsets;
-use specgen::judge::stats::Stats;
-use specgen::judge::taa::TaaOptions;
-use specgen::judge::truth::Observer;
 use wasm_bindgen::prelude::*;
 
 /// What the page needs to know after an address was read.
@@ -598,7 +597,7 @@ impl Playground {
             verify: s.verify,
             size: SIZE,
             bench_size: BENCH_SIZE,
-            caption: caption::describe(&s.config),
+            caption: specgen::judge::describe(&s.config),
             matrices: s.config.samples * s.config.method.frames(),
             data: self.code_needs_data(),
             accumulate: s.accumulate.name(),

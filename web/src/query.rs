@@ -17,7 +17,7 @@ use specgen::Material;
 use specgen::cli::{self, Kind, Scope};
 use specgen::emit::{EmitOptions, Format};
 use specgen::judge::preview::MAX_SPREAD_PX;
-use specgen::judge::taa::{Rectify, TaaOptions};
+use specgen::judge::{Rectify, TaaOptions};
 use specgen::{Config, MethodKind};
 
 /// Which background the glass stands in front of.
@@ -108,7 +108,7 @@ impl Default for Scene {
 /// How the live render accumulates the frames of a sequence.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Accumulate {
-    /// An engine's TAA ([`specgen::judge::taa`]): each pixel draws its own set
+    /// An engine's TAA ([`specgen::judge::TaaOptions`]): each pixel draws its own set
     /// of the library's interleave tile, and an exponential history with
     /// weight α is clipped toward its 3×3 neighbourhood's mean into μ ± γσ in
     /// YCoCg.

@@ -20,10 +20,10 @@
 use crate::query::{Accumulate, Background, Scene};
 use specgen::Material;
 use specgen::interleave::Interleave;
+use specgen::judge::History;
+use specgen::judge::Observer;
 use specgen::judge::preview::{self, Picture};
-use specgen::judge::scene::{DEFAULT_PATCH_PX, SceneSet};
-use specgen::judge::taa::History;
-use specgen::judge::truth::Observer;
+use specgen::judge::{DEFAULT_PATCH_PX, SceneSet};
 use specgen::{Rgb, Table};
 
 /// Side of the live render, pixels.
@@ -440,7 +440,7 @@ mod tests {
     #[test]
     fn taa_draws_until_the_first_frame_weighs_a_percent() {
         let taa = |alpha: f64| {
-            Accumulate::Taa(specgen::judge::taa::TaaOptions {
+            Accumulate::Taa(specgen::judge::TaaOptions {
                 alpha,
                 ..Default::default()
             })
@@ -503,7 +503,7 @@ mod tests {
         assert!(differs > 1e-3, "TAA is not the box average: {differs}");
         // With α = 1 the history is the last frame alone: frame M − 1, each
         // pixel its own set (what a verification checks exactly).
-        let alone = Accumulate::Taa(specgen::judge::taa::TaaOptions {
+        let alone = Accumulate::Taa(specgen::judge::TaaOptions {
             alpha: 1.0,
             ..options
         });

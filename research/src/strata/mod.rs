@@ -68,9 +68,12 @@ use specgen::Material;
 use specgen::experimental::spectral::fitted_file;
 use specgen::experimental::spectral::{Correction, FrameScheme, frames_with_slots};
 use specgen::interleave::{Interleave, Pattern};
-use specgen::judge::scene::{Scene, medium_offsets};
-use specgen::judge::taa::{Model, TaaOptions};
-use specgen::judge::truth::{Observer, Truth};
+use specgen::judge::Observer;
+use specgen::judge::TaaOptions;
+use specgen::judge::experimental::Model;
+use specgen::judge::experimental::Scene;
+use specgen::judge::experimental::Truth;
+use specgen::judge::medium_offsets;
 use specgen::{Config, Method, Spectral, Table};
 
 mod sobol;

@@ -113,7 +113,7 @@ pub(crate) fn preview(request: &PreviewRequest) -> Result<(), String> {
             a.stats.mean,
             a.stats.p99,
             a.stats.max,
-            specgen::judge::caption::describe(&a.config)
+            specgen::judge::describe(&a.config)
         ));
     }
     // The picture is written; the summary must be too (a closed pipe aside).

@@ -4,9 +4,9 @@
 use specgen::Choice;
 use specgen::Material;
 use specgen::cli::{EvalRequest, ReportFormat};
+use specgen::judge::Stats;
 use specgen::judge::eval::{self, Report};
-use specgen::judge::stats::Stats;
-use specgen::judge::taa::{FILAMENT_IOR_JITTER, Rectify, Settled};
+use specgen::judge::{FILAMENT_IOR_JITTER, Rectify, Settled};
 use specgen::{Config, Error};
 
 /// Run `specgen eval` and render the report in the requested format.

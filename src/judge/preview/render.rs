@@ -95,7 +95,7 @@ fn render(
 }
 
 /// The spectral truth of `picture` seen through a medium whose normalised
-/// dispersion at 380, 381, …, 780 nm is `medium` ([`medium_offsets`](crate::judge::scene::medium_offsets)): CIE
+/// dispersion at 380, 381, …, 780 nm is `medium` ([`medium_offsets`](crate::judge::medium_offsets)): CIE
 /// XYZ per pixel, white at `observer.white`. `progress` hears of each row.
 pub fn truth(
     picture: &Picture,

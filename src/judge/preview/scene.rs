@@ -80,7 +80,7 @@ pub struct Picture {
 }
 
 impl Picture {
-    /// Exactly [`Scene::standard`]`(set, patch_px)`: one periodic strip, one pixel per
+    /// Exactly `Scene::standard(set, patch_px)`: one periodic strip, one pixel per
     /// column, repeated on `height` identical rows, at one spread.
     pub fn eval(set: SceneSet, patch_px: usize, height: usize, spread_px: f64) -> Picture {
         let scene = Scene::standard(set, patch_px);

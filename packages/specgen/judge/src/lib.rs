@@ -3,10 +3,10 @@
 //! CIEDE2000), compiled to WebAssembly apart from the tables (`index.js`),
 //! so that a page that only wants a table does not load the judge.
 
-use specgen::judge::difference::ciede2000;
+use specgen::judge::Observer;
+use specgen::judge::SceneSet;
+use specgen::judge::ciede2000;
 use specgen::judge::preview::{Picture, input};
-use specgen::judge::scene::SceneSet;
-use specgen::judge::truth::Observer;
 use specgen::{ColourSpace, Xyz};
 use wasm_bindgen::prelude::*;
 
