@@ -3,6 +3,7 @@
 
 import { IDENTITY, ShaderError, folded, isSoftware } from './gpu.js';
 import { WGSL_DISPLAY, WGSL_MAIN, WGSL_RESOLVE } from './shaders-wgsl.js';
+import { drawFrames } from './webgpu-frames.js';
 
 /** @typedef {import('./gpu.js').Renderer} Renderer */
 /** @typedef {import('./gpu.js').Tile} Tile */
@@ -197,67 +198,7 @@ export class WebGpuRenderer {
    * running box average).
    */
   frames(scene, optics, first, count, linear, how) {
-    const device = this.device;
-    for (let f = first; f < first + count; f++) {
-      const values = new ArrayBuffer(32);
-      const floats = new Float32Array(values);
-      const ints = new Uint32Array(values);
-      floats[0] = optics.ior;
-      floats[1] = optics.dispersion;
-      ints[2] = f;
-      floats[3] = 1 / (f + 1);
-      ints[4] = linear ? 1 : 0;
-      ints[5] = scene.rowWidth;
-      ints[6] = how.sets;
-      ints[7] = how.taa ? 1 : 0;
-      device.queue.writeBuffer(this.uniforms, 0, values);
-      const from = scene.targets[scene.latest];
-      const to = scene.targets[1 - scene.latest];
-      const group = device.createBindGroup({
-        layout: this.layout,
-        entries: [
-          { binding: 0, resource: { buffer: this.uniforms } },
-          { binding: 1, resource: scene.background.createView() },
-          { binding: 2, resource: scene.view.createView() },
-          { binding: 3, resource: from.createView() },
-          { binding: 4, resource: scene.tile.createView() },
-        ],
-      });
-      const encoder = device.createCommandEncoder();
-      const pass = encoder.beginRenderPass({
-        colorAttachments: [{ view: (how.taa ? scene.current : to).createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
-      });
-      pass.setPipeline(this.pipeline);
-      pass.setBindGroup(0, group);
-      if (this.dataGroup) pass.setBindGroup(1, this.dataGroup);
-      pass.draw(3);
-      pass.end();
-      if (how.taa) {
-        const resolveValues = new ArrayBuffer(16);
-        const resolveFloats = new Float32Array(resolveValues);
-        resolveFloats[0] = how.alpha;
-        resolveFloats[1] = how.gamma;
-        new Uint32Array(resolveValues)[2] = f === 0 ? 1 : 0;
-        device.queue.writeBuffer(this.resolveUniforms, 0, resolveValues);
-        const resolveGroup = device.createBindGroup({
-          layout: this.resolveLayout,
-          entries: [
-            { binding: 0, resource: { buffer: this.resolveUniforms } },
-            { binding: 1, resource: scene.current.createView() },
-            { binding: 2, resource: from.createView() },
-          ],
-        });
-        const resolvePass = encoder.beginRenderPass({
-          colorAttachments: [{ view: to.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
-        });
-        resolvePass.setPipeline(this.resolve);
-        resolvePass.setBindGroup(0, resolveGroup);
-        resolvePass.draw(3);
-        resolvePass.end();
-      }
-      device.queue.submit([encoder.finish()]);
-      scene.latest = 1 - scene.latest;
-    }
+    drawFrames(this, scene, optics, first, count, linear, how);
   }
 
   /** Drop the device on purpose (another backend was asked for). */
