@@ -27,6 +27,9 @@ export function patches() {
 /**
  * Per-pixel CIEDE2000 between two Float32Arrays of linear sRGB RGBA pixels
  * (what a float render target reads back), as `specgen eval` judges.
+ * @param {Float32Array} truth
+ * @param {Float32Array} approx
+ * @returns {Float32Array}
  */
 export function deltaE2000(truth, approx) {
   return deltaE(truth, approx);

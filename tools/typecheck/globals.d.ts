@@ -3,3 +3,10 @@
 interface Window {
   specgenFrames?: number;
 }
+
+// three.js ships no declarations: its modules are `any`, said here so that
+// noImplicitAny accepts importing them.
+declare module 'three';
+declare module 'three/webgpu';
+declare module 'three/tsl';
+declare module 'three/addons/*';

@@ -118,8 +118,9 @@ function tile(state, summary) {
  * @returns {Optics}
  */
 function optics(summary) {
-  const gltf = summary.gltfDispersion !== null;
-  return { ior: summary.ior, dispersion: gltf ? summary.gltfDispersion : summary.abbe, gltf };
+  const gltfDispersion = summary.gltfDispersion;
+  const gltf = gltfDispersion !== null;
+  return { ior: summary.ior, dispersion: gltf ? gltfDispersion : summary.abbe, gltf };
 }
 
 /**

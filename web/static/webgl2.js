@@ -8,6 +8,9 @@ import { GLSL_DISPLAY, GLSL_HEAD, GLSL_MAIN, GLSL_RESOLVE, GLSL_VERTEX } from '.
 /** @typedef {import('./gpu.js').Tile} Tile */
 /** @template T @typedef {import('./gpu.js').SceneOf<T>} SceneOf */
 /** @typedef {import('./types.js').LayoutLimits} LayoutLimits */
+/** @typedef {import('./gpu.js').Optics} Optics */
+/** @typedef {import('./gpu.js').Accumulation} Accumulation */
+/** @typedef {SceneOf<WebGLTexture>} GlScene */
 
 /** @implements {Renderer} */
 export class WebGl2Renderer {
@@ -54,23 +57,29 @@ export class WebGl2Renderer {
     this.resolve = this.link(this.compile(gl.FRAGMENT_SHADER, GLSL_RESOLVE));
     this.vao = gl.createVertexArray();
     this.framebuffer = gl.createFramebuffer();
+    /** @type {WebGLProgram | null} */
     this.program_ = null;
+    /** @type {string | null} */
     this.code = null;
+    /** @type {WebGLTexture | null} */
+    this.dataTexture = null;
   }
 
+  /** @param {GLenum} type @param {string} source @returns {WebGLShader} */
   compile(type, source) {
     const gl = this.gl;
-    const shader = gl.createShader(type);
+    const shader = /** @type {WebGLShader} */ (gl.createShader(type));
     gl.shaderSource(shader, source);
     gl.compileShader(shader);
     if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
       const log = gl.getShaderInfoLog(shader);
       gl.deleteShader(shader);
-      throw new ShaderError(log);
+      throw new ShaderError(/** @type {string} */ (log));
     }
     return shader;
   }
 
+  /** @param {WebGLShader} fragment @returns {WebGLProgram} */
   link(fragment) {
     const gl = this.gl;
     const program = gl.createProgram();
@@ -81,7 +90,7 @@ export class WebGl2Renderer {
     if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
       const log = gl.getProgramInfoLog(program);
       gl.deleteProgram(program);
-      throw new ShaderError(log);
+      throw new ShaderError(/** @type {string} */ (log));
     }
     return program;
   }
@@ -90,6 +99,11 @@ export class WebGl2Renderer {
    * Compile `constants` (the emitted GLSL) with the page's shader. With
    * `data` (the table's bytes), `constants` is the buffer form, and the data
    * goes into an RGBA32F texture, rows of the library's `texelsPerRow` texels.
+   * @param {string} constants
+   * @param {number} n
+   * @param {boolean} framed
+   * @param {boolean} gltf
+   * @param {Uint8Array | null} [data]
    */
   async program(constants, n, framed, gltf, data = null) {
     const gl = this.gl;
@@ -107,9 +121,10 @@ export class WebGl2Renderer {
     this.code = code;
   }
 
+  /** @param {number} width @param {number} height @param {Float32Array | null} data @returns {WebGLTexture} */
   texture(width, height, data) {
     const gl = this.gl;
-    const t = gl.createTexture();
+    const t = /** @type {WebGLTexture} */ (gl.createTexture());
     gl.bindTexture(gl.TEXTURE_2D, t);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
@@ -144,11 +159,13 @@ export class WebGl2Renderer {
     };
   }
 
+  /** @param {GlScene | null} scene */
   destroy(scene) {
     if (!scene) return;
     for (const t of [scene.background, scene.view, scene.tile, ...scene.targets, scene.current]) this.gl.deleteTexture(t);
   }
 
+  /** @param {number} unit @param {WebGLTexture} texture @param {WebGLProgram} program @param {string} name */
   bind(unit, texture, program, name) {
     const gl = this.gl;
     gl.activeTexture(gl.TEXTURE0 + unit);
@@ -159,10 +176,16 @@ export class WebGl2Renderer {
   /**
    * As WebGpuRenderer.frames. The page's shader samples units 0-4, the
    * resolve 5 and 6, so that no pass samples the target it draws into.
+   * @param {GlScene} scene
+   * @param {Optics} optics
+   * @param {number} first
+   * @param {number} count
+   * @param {boolean} linear
+   * @param {Accumulation} how
    */
   frames(scene, optics, first, count, linear, how) {
     const gl = this.gl;
-    const p = this.program_;
+    const p = /** @type {WebGLProgram} */ (this.program_);
     const r = this.resolve;
     gl.bindVertexArray(this.vao);
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.framebuffer);
@@ -174,7 +197,7 @@ export class WebGl2Renderer {
       this.bind(5, scene.current, r, 'uCurrent');
     }
     gl.useProgram(p);
-    const at = (name) => gl.getUniformLocation(p, name);
+    const at = (/** @type {string} */ name) => gl.getUniformLocation(p, name);
     gl.uniform1f(at('uIor'), optics.ior);
     gl.uniform1f(at('uDispersion'), optics.dispersion);
     gl.uniform1i(at('uLinear'), linear ? 1 : 0);
@@ -222,7 +245,11 @@ export class WebGl2Renderer {
     this.gl.getExtension('WEBGL_lose_context')?.loseContext();
   }
 
-  /** Show the running average on `canvas`. */
+  /**
+   * Show the running average on `canvas`.
+   * @param {GlScene} scene
+   * @param {HTMLCanvasElement} canvas
+   */
   show(scene, canvas) {
     const gl = this.gl;
     if (this.canvas.width !== scene.width || this.canvas.height !== scene.height) {
@@ -239,7 +266,7 @@ export class WebGl2Renderer {
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     canvas.width = scene.width;
     canvas.height = scene.height;
-    canvas.getContext('2d').drawImage(this.canvas, 0, 0);
+    /** @type {CanvasRenderingContext2D} */ (canvas.getContext('2d')).drawImage(this.canvas, 0, 0);
   }
 
   async finish() {
@@ -248,6 +275,7 @@ export class WebGl2Renderer {
     gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
   }
 
+  /** @param {GlScene} scene */
   async read(scene) {
     const gl = this.gl;
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.framebuffer);

@@ -1,14 +1,16 @@
 // @ts-check
 // The Renderer on WebGPU (gpu.js describes the interface).
 
-import { IDENTITY, ShaderError, folded, isSoftware } from './gpu.js';
+import { ShaderError, folded, isSoftware } from './gpu.js';
 import { WGSL_DISPLAY, WGSL_MAIN, WGSL_RESOLVE } from './shaders-wgsl.js';
-import { drawFrames } from './webgpu-frames.js';
+import { drawFrames, showOn } from './webgpu-draw.js';
 
 /** @typedef {import('./gpu.js').Renderer} Renderer */
 /** @typedef {import('./gpu.js').Tile} Tile */
 /** @template T @typedef {import('./gpu.js').SceneOf<T>} SceneOf */
 /** @typedef {import('./types.js').LayoutLimits} LayoutLimits */
+/** @typedef {import('./gpu.js').Optics} Optics */
+/** @typedef {import('./gpu.js').Accumulation} Accumulation */
 
 /** @implements {Renderer} */
 export class WebGpuRenderer {
@@ -94,8 +96,16 @@ export class WebGpuRenderer {
       fragment: { module: display, entryPoint: 'display_fragment', targets: [{ format: this.format }] },
     });
     this.uniforms = device.createBuffer({ size: 32, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    /** @type {GPURenderPipeline | null} */
     this.pipeline = null;
+    /** @type {string | null} */
     this.code = null;
+    /** @type {GPUBuffer | null} */
+    this.dataBuffer = null;
+    /** @type {GPUBindGroup | null} */
+    this.dataGroup = null;
+    /** @type {GPUTexture | null} */
+    this.shown = null;
   }
 
   /**
@@ -103,6 +113,11 @@ export class WebGpuRenderer {
    * `data` (the table's bytes), `constants` is the buffer form, and the data
    * goes into a storage buffer bound as group 1 (the emitted group 0 is the
    * page's).
+   * @param {string} constants
+   * @param {number} n
+   * @param {boolean} framed
+   * @param {boolean} gltf
+   * @param {Uint8Array | null} [data]
    */
   async program(constants, n, framed, gltf, data = null) {
     this.setData(data);
@@ -129,7 +144,10 @@ export class WebGpuRenderer {
     this.code = code;
   }
 
-  /** The buffer form's storage buffer and its bind group, or none. */
+  /**
+   * The buffer form's storage buffer and its bind group, or none.
+   * @param {Uint8Array | null} data
+   */
   setData(data) {
     if (this.dataBuffer) this.dataBuffer.destroy();
     this.dataBuffer = null;
@@ -137,13 +155,19 @@ export class WebGpuRenderer {
     if (!data) return;
     const device = this.device;
     this.dataBuffer = device.createBuffer({ size: data.byteLength, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
-    device.queue.writeBuffer(this.dataBuffer, 0, data);
+    device.queue.writeBuffer(this.dataBuffer, 0, /** @type {Uint8Array<ArrayBuffer>} */ (data));
     this.dataGroup = device.createBindGroup({
       layout: this.dataLayout,
       entries: [{ binding: 0, resource: { buffer: this.dataBuffer } }],
     });
   }
 
+  /**
+   * @param {number} width
+   * @param {number} height
+   * @param {Float32Array | null} data
+   * @param {number} [usage]
+   */
   texture(width, height, data, usage = 0) {
     const t = this.device.createTexture({
       size: [width, height],
@@ -151,7 +175,7 @@ export class WebGpuRenderer {
       usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST | usage,
     });
     if (data) {
-      this.device.queue.writeTexture({ texture: t }, data, { bytesPerRow: width * 16 }, [width, height]);
+      this.device.queue.writeTexture({ texture: t }, /** @type {Float32Array<ArrayBuffer>} */ (data), { bytesPerRow: width * 16 }, [width, height]);
     }
     return t;
   }
@@ -187,6 +211,7 @@ export class WebGpuRenderer {
     };
   }
 
+  /** @param {SceneOf<GPUTexture> | null} scene */
   destroy(scene) {
     if (!scene) return;
     for (const t of [scene.background, scene.view, scene.tile, ...scene.targets, scene.current]) t.destroy();
@@ -196,6 +221,12 @@ export class WebGpuRenderer {
    * Accumulate frames `first` .. `first + count - 1` of the sequence, as
    * `how` says: `{ taa, alpha, gamma, sets }` (TAA when `taa`, else the
    * running box average).
+   * @param {SceneOf<GPUTexture>} scene
+   * @param {Optics} optics
+   * @param {number} first
+   * @param {number} count
+   * @param {boolean} linear
+   * @param {Accumulation} how
    */
   frames(scene, optics, first, count, linear, how) {
     drawFrames(this, scene, optics, first, count, linear, how);
@@ -212,60 +243,23 @@ export class WebGpuRenderer {
     this.device.destroy();
   }
 
-  /** Show the running average on `canvas` (sRGB-encoded on the GPU). */
+  /**
+   * Show the running average on `canvas` (sRGB-encoded on the GPU).
+   * @param {SceneOf<GPUTexture>} scene
+   * @param {HTMLCanvasElement} canvas
+   */
   async show(scene, canvas) {
-    const device = this.device;
-    const { width, height } = scene;
-    if (!this.shown || this.shown.width !== width || this.shown.height !== height) {
-      if (this.shown) this.shown.destroy();
-      this.shown = device.createTexture({
-        size: [width, height],
-        format: this.format,
-        usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC,
-      });
-    }
-    // mat3x3<f32> in a uniform buffer: three columns, each padded to four floats.
-    const m = scene.toSrgb ?? IDENTITY;
-    const columns = new Float32Array(12);
-    for (let c = 0; c < 3; c++) for (let r = 0; r < 3; r++) columns[4 * c + r] = m[3 * r + c];
-    device.queue.writeBuffer(this.displayUniforms, 0, columns);
-    const group = device.createBindGroup({
-      layout: this.displayLayout,
-      entries: [
-        { binding: 0, resource: scene.targets[scene.latest].createView() },
-        { binding: 1, resource: { buffer: this.displayUniforms } },
-      ],
-    });
-    const encoder = device.createCommandEncoder();
-    const pass = encoder.beginRenderPass({
-      colorAttachments: [{ view: this.shown.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
-    });
-    pass.setPipeline(this.display);
-    pass.setBindGroup(0, group);
-    pass.draw(3);
-    pass.end();
-    const bytesPerRow = Math.ceil((width * 4) / 256) * 256;
-    const buffer = device.createBuffer({ size: bytesPerRow * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ });
-    encoder.copyTextureToBuffer({ texture: this.shown }, { buffer, bytesPerRow }, [width, height]);
-    device.queue.submit([encoder.finish()]);
-    await buffer.mapAsync(GPUMapMode.READ);
-    const rows = new Uint8Array(buffer.getMappedRange());
-    const pixels = new Uint8ClampedArray(width * height * 4);
-    for (let y = 0; y < height; y++) {
-      pixels.set(rows.subarray(y * bytesPerRow, y * bytesPerRow + width * 4), y * width * 4);
-    }
-    buffer.unmap();
-    buffer.destroy();
-    canvas.width = width;
-    canvas.height = height;
-    canvas.getContext('2d').putImageData(new ImageData(pixels, width, height), 0, 0);
+    await showOn(this, scene, canvas);
   }
 
   async finish() {
     await this.device.queue.onSubmittedWorkDone();
   }
 
-  /** The running average, RGBA f32, rows from the top. */
+  /**
+   * The running average, RGBA f32, rows from the top.
+   * @param {SceneOf<GPUTexture>} scene
+   */
   async read(scene) {
     const bytesPerRow = scene.width * 16;
     const buffer = this.device.createBuffer({
