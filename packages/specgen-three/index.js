@@ -6,6 +6,12 @@ import { DataTexture, FloatType, NearestFilter, REVISION, RGBAFormat, ShaderChun
 import { patchRefraction } from './chunk.js';
 import { defines, layoutTable, readTable } from './table.js';
 
+/** @typedef {import('./index.js').SpecgenTable} SpecgenTable */
+/** @typedef {import('./table.js').CheckedTable} CheckedTable */
+/** @typedef {ReturnType<typeof defines>} Defines */
+// three.js ships no declarations, so its materials and textures are `any`.
+/** @typedef {any} Material */
+
 /** The three.js releases whose transmission chunk this module patches. */
 export const SUPPORTED_THREE = 'r164 to r187 (tested: 0.164.0 and 0.187.0)';
 
@@ -16,17 +22,23 @@ const STORAGE = `	uniform highp sampler2D specgenTable;
 	}
 `;
 
+/** @param {string} why */
 function unsupported(why) {
   return new Error(
     `specgen-three expects three.js ${SUPPORTED_THREE}: this three.js (r${REVISION}) ${why}, so its dispersion cannot be patched`,
   );
 }
 
+/** @type {string | undefined} */
 let patched;
 // Not in userData, which material.clone() copies through JSON.
+/** @type {WeakMap<Material, Controller>} */
 const controllers = new WeakMap();
 
-/** The controller applySpecgen gave `material`, if any. */
+/**
+ * The controller applySpecgen gave `material`, if any.
+ * @param {Material} material
+ */
 export function specgenOf(material) {
   return controllers.get(material);
 }
@@ -36,10 +48,12 @@ export function patchedChunk() {
   if (patched !== undefined) return patched;
   const result = patchRefraction(ShaderChunk.transmission_pars_fragment, STORAGE);
   if (result.why) throw unsupported(result.why);
-  patched = result.text;
+  // Without `why`, patchRefraction returned the patched text.
+  patched = /** @type {string} */ (result.text);
   return patched;
 }
 
+/** @param {{ width: number, height: number, data: Float32Array }} laidOut */
 function texture({ width, height, data }) {
   const tex = new DataTexture(data, width, height, RGBAFormat, FloatType);
   tex.minFilter = tex.magFilter = NearestFilter;
@@ -54,6 +68,9 @@ function texture({ width, height, data }) {
  * where N, the number of sets and the interleave tile's size are unchanged,
  * only the constants change (no new shader). Returns the material's
  * controller (also {@link specgenOf}(material)).
+ * @param {Material} material
+ * @param {SpecgenTable} table
+ * @returns {Controller}
  */
 export function applySpecgen(material, table) {
   if (!material?.isMeshPhysicalMaterial) {
@@ -73,6 +90,12 @@ export function applySpecgen(material, table) {
 }
 
 class Controller {
+  /**
+   * @param {Material} material
+   * @param {CheckedTable} t
+   * @param {Defines} wanted
+   * @param {string} chunk
+   */
   constructor(material, t, wanted, chunk) {
     this.material = material;
     this.uniforms = {
@@ -86,6 +109,7 @@ class Controller {
     const uniforms = this.uniforms;
     const previous = this.previous;
     material.defines = { ...(material.defines ?? {}), ...wanted };
+    /** @param {any} shader @param {any} renderer @this {Material} */
     material.onBeforeCompile = function (shader, renderer) {
       previous.call(this, shader, renderer);
       Object.assign(shader.uniforms, uniforms);
@@ -94,8 +118,10 @@ class Controller {
     material.needsUpdate = true;
   }
 
+  /** @param {CheckedTable} t @param {Defines} wanted */
   swap(t, wanted) {
-    const same = Object.keys(wanted).every((k) => wanted[k] === this.defines[k]);
+    const keys = /** @type {Array<keyof Defines>} */ (Object.keys(wanted));
+    const same = keys.every((k) => wanted[k] === this.defines[k]);
     const next = layoutTable(t);
     const current = this.uniforms.specgenTable.value;
     if (same) {
@@ -112,7 +138,10 @@ class Controller {
     this.setFrame(this.frame);
   }
 
-  /** The frame counter the app advances; the set is chosen from it per pixel. */
+  /**
+   * The frame counter the app advances; the set is chosen from it per pixel.
+   * @param {number} frame
+   */
   setFrame(frame) {
     this.frame = frame;
     this.uniforms.specgenFrame.value = ((Math.trunc(frame) % this.sets) + this.sets) % this.sets;

@@ -19,10 +19,16 @@
 import { patchRefraction } from './chunk.js';
 import { defines, layoutTable, readTable } from './table.js';
 
+/** @typedef {import('./index.js').SpecgenTable} SpecgenTable */
+/** @typedef {import('./table.js').CheckedTable} CheckedTable */
+// model-viewer's bundled three.js objects, untyped here.
+/** @typedef {any} Three */
+
 /** The model-viewer releases this module is tested with. */
 export const SUPPORTED_MODEL_VIEWER = '4.4.0 (its three.js r183)';
 
 // `what`: the model-viewer, or its three.js.
+/** @param {string} what @param {string} why */
 function unsupported(what, why) {
   return new Error(
     `specgen-three/model-viewer expects model-viewer ${SUPPORTED_MODEL_VIEWER}: this ${what} ${why}, so its dispersion cannot be patched`,
@@ -33,6 +39,8 @@ function unsupported(what, why) {
  * The three.js scene of a <model-viewer>. model-viewer keeps it (a Scene
  * with queueRender) under a symbol described as 'scene', with no public
  * accessor; throws an Error when it is not there.
+ * @param {any} element
+ * @returns {Three}
  */
 export function modelViewerScene(element) {
   if (typeof element !== 'object' || element === null || element.localName !== 'model-viewer') {
@@ -54,14 +62,18 @@ export function modelViewerScene(element) {
 }
 
 // GLSL float literals that give back the float32 values.
-const literal = (v) => {
+const literal = (/** @type {number} */ v) => {
   const text = Number(v).toPrecision(9);
   return text.includes('.') || text.includes('e') ? text : `${text}.0`;
 };
 
-/** The GLSL that declares specgenTexel over the table's texels, as constants. */
+/**
+ * The GLSL that declares specgenTexel over the table's texels, as constants.
+ * @param {CheckedTable} t
+ */
 function constants(t) {
   const { width, height, data } = layoutTable(t);
+  /** @type {string[]} */
   const texels = [];
   for (let i = 0; i < width * height; i++) {
     texels.push(`vec4( ${Array.from(data.subarray(4 * i, 4 * i + 4), literal).join(', ')} )`);
@@ -78,23 +90,30 @@ function constants(t) {
  * A whole fragment shader (the text three.js passes to WebGL) with the
  * N-sample dispersion for `table`; throws the Error the helper throws when
  * the text is not the three.js it knows.
+ * @param {string} source
+ * @param {SpecgenTable} table
+ * @returns {string}
  */
 export function patchFragment(source, table) {
   const result = patchRefraction(source, constants(readTable(table)));
   if (result.why) throw unsupported("model-viewer's three.js", result.why);
-  return result.text;
+  return /** @type {string} */ (result.text);
 }
 
 // Table id -> { storage, controller }, for the shaderSource wrapper.
+/** @type {Map<number, { storage: string, controller: ModelViewerController }>} */
 const tables = new Map();
 let nextTable = 1;
 const TABLE = /^#define SPECGEN_TABLE (\d+)$/m;
+/** @type {WeakSet<WebGL2RenderingContext>} */
 const wrapped = new WeakSet();
 
+/** @param {WebGL2RenderingContext} gl */
 function wrapShaderSource(gl) {
   if (wrapped.has(gl)) return;
   wrapped.add(gl);
   const shaderSource = gl.shaderSource;
+  /** @param {WebGLShader} shader @param {string} source @this {WebGL2RenderingContext} */
   gl.shaderSource = function (shader, source) {
     const id = TABLE.exec(source);
     const entry = id === null ? undefined : tables.get(Number(id[1]));
@@ -108,23 +127,27 @@ function wrapShaderSource(gl) {
       entry.controller.fail(error);
       throw error;
     }
-    return shaderSource.call(this, shader, result.text);
+    return shaderSource.call(this, shader, /** @type {string} */ (result.text));
   };
 }
 
 const KEYS = ['SPECGEN_N', 'SPECGEN_M', 'SPECGEN_TILE_WIDTH', 'SPECGEN_TILE_HEIGHT', 'SPECGEN_TABLE'];
 
 class ModelViewerController {
+  /** @param {any} element @param {Three} scene @param {CheckedTable} t */
   constructor(element, scene, t) {
     this.element = element;
     this.scene = scene;
     this.sets = t.sets.length;
+    /** @type {Error | null} */
     this.error = null;
+    this.disposed = false;
     this.frame = 0;
     this.id = nextTable++;
     this.defines = { ...defines(t), SPECGEN_TABLE: this.id };
     this.uniform = { value: 0 };
     // Material -> its own onBeforeCompile, for dispose().
+    /** @type {Map<Three, Three>} */
     this.patched = new Map();
     tables.set(this.id, { storage: constants(t), controller: this });
     this.onLoad = () => this.refresh();
@@ -134,8 +157,9 @@ class ModelViewerController {
 
   /** The dispersive MeshPhysicalMaterials of the model now shown. */
   dispersive() {
+    /** @type {Set<Three>} */
     const found = new Set();
-    this.scene.traverse((o) => {
+    this.scene.traverse((/** @type {Three} */ o) => {
       if (!o.isMesh) return;
       for (const m of Array.isArray(o.material) ? o.material : [o.material]) {
         if (m?.isMeshPhysicalMaterial && m.dispersion > 0) found.add(m);
@@ -162,11 +186,13 @@ class ModelViewerController {
     this.scene.queueRender();
   }
 
+  /** @param {Three} material */
   patch(material) {
     const previous = material.onBeforeCompile;
     const uniform = this.uniform;
     this.patched.set(material, previous);
     material.defines = { ...(material.defines ?? {}), ...this.defines };
+    /** @param {any} shader @param {any} renderer @this {Three} */
     material.onBeforeCompile = function (shader, renderer) {
       previous.call(this, shader, renderer);
       shader.uniforms.specgenFrame = uniform;
@@ -175,6 +201,7 @@ class ModelViewerController {
     material.needsUpdate = true;
   }
 
+  /** @param {Three} material */
   restore(material) {
     material.onBeforeCompile = this.patched.get(material);
     for (const k of KEYS) delete material.defines?.[k];
@@ -182,13 +209,17 @@ class ModelViewerController {
     this.patched.delete(material);
   }
 
-  /** The frame counter of a multi-frame table; model-viewer redraws for it. */
+  /**
+   * The frame counter of a multi-frame table; model-viewer redraws for it.
+   * @param {number} frame
+   */
   setFrame(frame) {
     this.frame = frame;
     this.uniform.value = ((Math.trunc(frame) % this.sets) + this.sets) % this.sets;
     this.scene.queueRender();
   }
 
+  /** @param {Error} error */
   fail(error) {
     this.error = error;
     this.dispose();
@@ -205,6 +236,7 @@ class ModelViewerController {
   }
 }
 
+/** @type {WeakMap<object, ModelViewerController>} */
 const controllers = new WeakMap();
 
 /**
@@ -213,6 +245,9 @@ const controllers = new WeakMap();
  * if the model is loaded and again after each `load` (a new `src`), and ask
  * model-viewer for a redraw. Calling it again for the same element replaces
  * the table (a new shader). Returns the element's controller.
+ * @param {any} element
+ * @param {SpecgenTable} table
+ * @returns {ModelViewerController}
  */
 export function applySpecgenToModelViewer(element, table) {
   const scene = modelViewerScene(element);

@@ -13,10 +13,16 @@
  */
 
 /** Where a table is malformed: the one line the Error carries. */
+/** @param {string} what */
 function malformed(what) {
   return new TypeError(`specgen-three: ${what}`);
 }
 
+/**
+ * @param {SpecgenTable['interleave'] | null} interleave
+ * @param {number} sets
+ * @returns {CheckedTable['tile']}
+ */
 function tile(interleave, sets) {
   if (interleave === undefined || interleave === null || sets === 1) return null;
   const { width, height } = interleave;

@@ -67,10 +67,17 @@ import {
 } from 'three/tsl';
 import { layoutTable, readTable, tableShape } from './table.js';
 
+/** @typedef {import('./index.js').SpecgenTable} SpecgenTable */
+/** @typedef {import('./table.js').CheckedTable} CheckedTable */
+/** @typedef {ReturnType<typeof tableShape>} Shape */
+// three.js ships no declarations: its materials, nodes and builders are `any`.
+/** @typedef {any} Three */
+
 /** The three.js releases whose node lighting model this module extends. */
 export const SUPPORTED_THREE = 'r187 (tested: 0.187.0)';
 const REVISIONS = ['187'];
 
+/** @param {string} why */
 function unsupported(why) {
   return new Error(
     `specgen-three/webgpu expects three.js ${SUPPORTED_THREE}: this three.js (r${REVISION}) ${why}, so its dispersion cannot be replaced`,
@@ -85,7 +92,7 @@ function unsupported(why) {
 // and the node library converts a MeshPhysicalMaterial by copying every
 // enumerable property onto a fresh MeshPhysicalNodeMaterial (which is how a
 // hook set on the material reaches the converted one).
-let checked;
+let checked = false;
 function checkThree() {
   if (checked) return;
   if (!REVISIONS.includes(REVISION)) throw unsupported('is another release');
@@ -119,7 +126,11 @@ function checkThree() {
 // opaque copy, which viewportOpaqueMipTexture returns.
 const backSideViewport = viewportMipTexture();
 
-/** Which set this pixel shows: row of the table texture (an int node). */
+/**
+ * Which set this pixel shows: row of the table texture (an int node).
+ * @param {Controller} state
+ * @returns {Three}
+ */
 function setRow(state) {
   const { sets, tileWidth, tileHeight } = state.shape;
   if (sets === 1) return int(0);
@@ -133,11 +144,16 @@ function setRow(state) {
   return state.frame.add(offset).mod(int(sets));
 }
 
-/** The backdrop three.js's getIBLVolumeRefraction returns, from the table's N samples. */
+/**
+ * The backdrop three.js's getIBLVolumeRefraction returns, from the table's N samples.
+ * @param {Controller} state
+ * @param {Three} builder
+ * @returns {Three}
+ */
 function backdrop(state, builder) {
   const v = cameraPosition.sub(positionWorld).normalize();
   const n = normalWorld;
-  const viewport = builder.material.side === BackSide ? (uv) => backSideViewport.sample(uv) : viewportOpaqueMipTexture;
+  const viewport = builder.material.side === BackSide ? (/** @type {Three} */ uv) => backSideViewport.sample(uv) : viewportOpaqueMipTexture;
   const row = setRow(state).toVar('specgenSet');
   const light = vec3(0).toVar('specgenLight');
   const transmitted = vec3(0).toVar('specgenTransmittance');
@@ -149,7 +165,7 @@ function backdrop(state, builder) {
     length(modelWorldMatrix.element(1).xyz),
     length(modelWorldMatrix.element(2).xyz),
   );
-  Loop(state.shape.n, ({ i }) => {
+  Loop(state.shape.n, (/** @type {{ i: Three }} */ { i }) => {
     const k0 = state.table.load(ivec2(i.mul(int(3)), row));
     const k1 = state.table.load(ivec2(i.mul(int(3)).add(int(1)), row));
     const k2 = state.table.load(ivec2(i.mul(int(3)).add(int(2)), row));
@@ -167,7 +183,7 @@ function backdrop(state, builder) {
     // Beer's law over the ray's length; no attenuation at distance 0.
     const beer = exp(log(attenuationColor).mul(length(ray).div(attenuationDistance)));
     const t = diffuseContribution.mul(attenuationDistance.notEqual(0).select(beer, vec3(1))).toVar();
-    const weigh = (c) => vec3(k0.xyz.dot(c), k1.xyz.dot(c), k2.xyz.dot(c));
+    const weigh = (/** @type {Three} */ c) => vec3(k0.xyz.dot(c), k1.xyz.dot(c), k2.xyz.dot(c));
     light.addAssign(weigh(t.mul(s.rgb)));
     // What the opacity below reads: for a per-channel table, three.js's own transmittance.
     transmitted.addAssign(weigh(t));
@@ -183,9 +199,15 @@ function backdrop(state, builder) {
   return vec4(specular.oneMinus().mul(colour), alpha.div(state.shape.n).oneMinus().mul(factor).oneMinus());
 }
 
-/** `model` (three.js's, for this material) with the table's backdrop. */
+/**
+ * `model` (three.js's, for this material) with the table's backdrop.
+ * @param {Three} model
+ * @param {Controller} state
+ * @returns {Three}
+ */
 function replaceBackdrop(model, state) {
   const start = model.start;
+  /** @param {Three} builder @this {Three} */
   model.start = function (builder) {
     const context = builder.context;
     context.backdrop = backdrop(state, builder);
@@ -202,6 +224,7 @@ function replaceBackdrop(model, state) {
   return model;
 }
 
+/** @param {{ width: number, height: number, data: Float32Array }} laidOut */
 function tableTexture({ width, height, data }) {
   const tex = new DataTexture(data, width, height, RGBAFormat, FloatType);
   tex.minFilter = tex.magFilter = NearestFilter;
@@ -211,9 +234,13 @@ function tableTexture({ width, height, data }) {
 }
 
 // Not in userData, which material.clone() copies through JSON.
+/** @type {WeakMap<Three, Controller>} */
 const controllers = new WeakMap();
 
-/** The controller applySpecgen gave `material`, if any. */
+/**
+ * The controller applySpecgen gave `material`, if any.
+ * @param {Three} material
+ */
 export function specgenOf(material) {
   return controllers.get(material);
 }
@@ -225,6 +252,9 @@ export function specgenOf(material) {
  * Calling it again swaps the table; where N, the number of sets and the
  * interleave tile's size are unchanged, only the constants change (no new
  * shader). Returns the material's controller (also {@link specgenOf}(material)).
+ * @param {Three} material
+ * @param {SpecgenTable} table
+ * @returns {Controller}
  */
 export function applySpecgen(material, table) {
   if (!(material?.isMeshPhysicalNodeMaterial || material?.isMeshPhysicalMaterial)) {
@@ -252,6 +282,7 @@ export function applySpecgen(material, table) {
 const HOOKS = ['setupLightingModel', 'customProgramCacheKey', 'specgenFrameNode'];
 
 class Controller {
+  /** @param {Three} material @param {CheckedTable} t */
   constructor(material, t) {
     this.material = material;
     this.shape = tableShape(t);
@@ -259,9 +290,11 @@ class Controller {
     this.frame = uniform(0, 'int');
     this.sets = this.shape.sets;
     this.frameNumber = 0;
+    /** @type {Record<string, Function>} */
     this.previous = Object.fromEntries(HOOKS.filter((k) => Object.hasOwn(material, k)).map((k) => [k, material[k]]));
     const state = this;
     const previous = this.previous;
+    /** @param {Three} builder @this {Three} */
     material.setupLightingModel = function (builder) {
       const own = previous.setupLightingModel ?? Object.getPrototypeOf(this).setupLightingModel;
       const model = own.call(this, builder);
@@ -270,6 +303,7 @@ class Controller {
       }
       return model.transmission === true && model.dispersion === true ? replaceBackdrop(model, state) : model;
     };
+    /** @this {Three} */
     material.customProgramCacheKey = function () {
       const own = previous.customProgramCacheKey ?? Object.getPrototypeOf(this).customProgramCacheKey;
       const { n, sets, tileWidth, tileHeight } = state.shape;
@@ -279,9 +313,11 @@ class Controller {
     material.needsUpdate = true;
   }
 
+  /** @param {CheckedTable} t */
   swap(t) {
     const shape = tableShape(t);
-    const same = Object.keys(shape).every((k) => shape[k] === this.shape[k]);
+    const keys = /** @type {Array<keyof Shape>} */ (Object.keys(shape));
+    const same = keys.every((k) => shape[k] === this.shape[k]);
     const next = layoutTable(t);
     const current = this.table.value;
     if (same) {
@@ -297,7 +333,10 @@ class Controller {
     this.setFrame(this.frameNumber);
   }
 
-  /** The frame counter the app advances; the set is chosen from it per pixel. */
+  /**
+   * The frame counter the app advances; the set is chosen from it per pixel.
+   * @param {number} frame
+   */
   setFrame(frame) {
     this.frameNumber = frame;
     this.frame.value = ((Math.trunc(frame) % this.sets) + this.sets) % this.sets;
