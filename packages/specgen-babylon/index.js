@@ -24,11 +24,21 @@ export const SUPPORTED_BABYLON = '@babylonjs/core 9.37 (tested: 9.37.1)';
 
 const NAME = 'Specgen';
 
+/** @typedef {import('./index.js').SpecgenTable} SpecgenTable */
+/** @typedef {import('./index.js').SpecgenOptions} SpecgenOptions */
+/** @typedef {import('@babylonjs/core/Materials/material.js').Material} Material */
+/** @typedef {import('@babylonjs/core/Materials/uniformBuffer.js').UniformBuffer} UniformBuffer */
+/** @typedef {import('@babylonjs/core/Materials/Textures/baseTexture.js').BaseTexture} BaseTexture */
+/** @typedef {{ offset: number, matrix: number[][] }} Sample */
+/** @typedef {{ n: number, sets: Array<{ samples: Sample[] }>, tile: { width: number, height: number, offsets: number[] } | null }} CheckedTable */
+/** @typedef {ReturnType<typeof shape>} Shape */
+
 // A whitespace-tolerant pattern for a piece of shader text: its tokens in
 // order, with any whitespace (or none) between them, since Babylon ships its
 // shaders minified.
+/** @param {string} text */
 function anchor(text) {
-  const tokens = text.match(/[A-Za-z_][A-Za-z0-9_]*|\d+(?:\.\d*)?|\S/g);
+  const tokens = /** @type {RegExpMatchArray} */ (text.match(/[A-Za-z_][A-Za-z0-9_]*|\d+(?:\.\d*)?|\S/g));
   return tokens.map((t) => t.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')).join('\\s*');
 }
 
@@ -54,6 +64,7 @@ const FETCH = anchor('envSample') + '[^;]*=\\s*sampleEnvironmentRefraction\\s*\\
 const INCLUDE = 'pbrBlockSubSurface';
 const LANGUAGE_NAME = { [ShaderLanguage.GLSL]: 'GLSL', [ShaderLanguage.WGSL]: 'WGSL' };
 
+/** @param {ShaderLanguage} language @param {string} why */
 function unsupported(language, why) {
   return new Error(
     `specgen-babylon expects ${SUPPORTED_BABYLON}: this Babylon.js (${AbstractEngine.Version}) ${why} in ${INCLUDE} (${LANGUAGE_NAME[language]}), so its dispersion cannot be patched`,
@@ -68,10 +79,10 @@ export function checkShaders() {
     const head = [...text.matchAll(new RegExp(LOOP[language], 'g'))];
     const keep = [...text.matchAll(new RegExp(KEEP, 'g'))];
     if (head.length !== 1) throw unsupported(language, "has another dispersion spread (0.04 * dispersion * (ior - 1), three IORs)");
-    if (keep.length !== 1 || keep[0].index < head[0].index) {
+    if (keep.length !== 1 || /** @type {number} */ (keep[0].index) < /** @type {number} */ (head[0].index)) {
       throw unsupported(language, 'keeps the dispersion samples differently (channel i of sample i)');
     }
-    const between = text.slice(head[0].index + head[0][0].length, keep[0].index);
+    const between = text.slice(/** @type {number} */ (head[0].index) + head[0][0].length, keep[0].index);
     if ([...between.matchAll(new RegExp(FETCH, 'g'))].length !== 1) {
       throw unsupported(language, 'fetches the dispersion samples differently (one sampleEnvironmentRefraction per IOR)');
     }
@@ -169,6 +180,7 @@ $0
 `,
 };
 
+/** @param {ShaderLanguage} language */
 function customCode(language) {
   const code = language === ShaderLanguage.WGSL ? WGSL : GLSL;
   return {
@@ -179,6 +191,11 @@ function customCode(language) {
   };
 }
 
+/**
+ * @param {SpecgenTable['interleave'] | null} interleave
+ * @param {number} sets
+ * @returns {CheckedTable['tile']}
+ */
 function tile(interleave, sets) {
   if (interleave === undefined || interleave === null) return null;
   const { width, height } = interleave;
@@ -193,11 +210,16 @@ function tile(interleave, sets) {
   return sets === 1 ? null : { width, height, offsets };
 }
 
-/** The sets of a table object (`generate` or `specgen -f json`), checked. */
+/**
+ * The sets of a table object (`generate` or `specgen -f json`), checked.
+ * @param {SpecgenTable} table
+ * @returns {CheckedTable}
+ */
 export function readTable(table) {
-  const sets = Array.isArray(table?.frames) ? table.frames : [table];
+  /** @type {CheckedTable['sets']} */
+  const sets = Array.isArray(table?.frames) ? table.frames : [/** @type {CheckedTable['sets'][0]} */ (table)];
   const n = sets[0]?.samples?.length;
-  if (!Number.isInteger(n) || n < 1) {
+  if (n === undefined || !Number.isInteger(n) || n < 1) {
     throw new TypeError('specgen-babylon: a table is the object specgen -f json prints (samples, or frames of samples)');
   }
   for (const set of sets) {
@@ -216,6 +238,7 @@ export function readTable(table) {
   return { n, sets, tile: tile(table.interleave, sets.length) };
 }
 
+/** @param {CheckedTable} t */
 function layout({ n, sets, tile }) {
   const width = Math.max(3 * n, tile ? tile.width * tile.height : 1);
   const height = sets.length + (tile ? 1 : 0);
@@ -233,6 +256,7 @@ function layout({ n, sets, tile }) {
   return { width, height, data };
 }
 
+/** @param {CheckedTable} t */
 function shape(t) {
   return {
     SPECGEN_N: t.n,
@@ -242,6 +266,10 @@ function shape(t) {
   };
 }
 
+/**
+ * @param {SpecgenOptions | undefined} options
+ * @returns {number | null}
+ */
 function dispersionOption(options) {
   const d = options?.dispersion;
   if (d === undefined || d === null) return null;
@@ -257,21 +285,29 @@ function dispersionOption(options) {
  * code, since every replacement keeps the original under `#ifndef SPECGEN`.
  */
 export class SpecgenPlugin extends MaterialPluginBase {
+  /** @param {Material} material */
   constructor(material) {
     super(material, NAME, 300, { SPECGEN: false, SPECGEN_N: 3, SPECGEN_M: 1, SPECGEN_TILE_WIDTH: 0, SPECGEN_TILE_HEIGHT: 0 });
     this.doNotSerialize = true;
+    /** @type {CheckedTable | null} */
     this._table = null;
+    /** @type {RawTexture | null} */
     this._texture = null;
+    /** @type {Shape | null} */
     this._shape = null;
+    /** @type {number | null} */
     this._dispersion = null;
     this.frame = 0;
     this._sets = 1;
+    /** @type {number | undefined} */
+    this._frameSet = undefined;
   }
 
   getClassName() {
     return 'SpecgenPlugin';
   }
 
+  /** @param {ShaderLanguage} language */
   isCompatible(language) {
     return language === ShaderLanguage.GLSL || language === ShaderLanguage.WGSL;
   }
@@ -285,14 +321,20 @@ export class SpecgenPlugin extends MaterialPluginBase {
     return abbe > 0 ? 20 / abbe : 0;
   }
 
-  /** Swap in `table` (already read); a same-shape table only rewrites the texture. */
+  /**
+   * Swap in `table` (already read); a same-shape table only rewrites the texture.
+   * @param {CheckedTable} t
+   * @param {SpecgenOptions} [options]
+   */
   _set(t, options) {
     const dispersion = dispersionOption(options);
     const next = layout(t);
     const wanted = shape(t);
-    const same = this._texture && Object.keys(wanted).every((k) => wanted[k] === this._shape[k]);
+    const keys = /** @type {Array<keyof Shape>} */ (Object.keys(wanted));
+    const current = this._shape;
+    const same = this._texture && keys.every((k) => wanted[k] === /** @type {Shape} */ (current)[k]);
     if (same) {
-      this._texture.update(next.data);
+      /** @type {RawTexture} */ (this._texture).update(next.data);
     } else {
       this._texture?.dispose();
       this._texture = new RawTexture(
@@ -317,7 +359,10 @@ export class SpecgenPlugin extends MaterialPluginBase {
     this.setFrame(this.frame);
   }
 
-  /** The frame counter the app advances; the set is chosen from it per pixel. */
+  /**
+   * The frame counter the app advances; the set is chosen from it per pixel.
+   * @param {number} frame
+   */
   setFrame(frame) {
     if (!Number.isFinite(frame)) throw new RangeError(`specgen-babylon: setFrame takes a finite frame number, not ${frame}`);
     this.frame = frame;
@@ -333,29 +378,34 @@ export class SpecgenPlugin extends MaterialPluginBase {
     this.markAllDefinesAsDirty?.();
   }
 
+  /** @param {Record<string, any>} defines */
   prepareDefines(defines) {
     const on = this._table !== null;
     defines.SPECGEN = on;
     const s = this._shape ?? { SPECGEN_N: 3, SPECGEN_M: 1, SPECGEN_TILE_WIDTH: 0, SPECGEN_TILE_HEIGHT: 0 };
-    for (const k of Object.keys(s)) defines[k] = s[k];
+    for (const k of /** @type {Array<keyof Shape>} */ (Object.keys(s))) defines[k] = s[k];
   }
 
   isReadyForSubMesh() {
-    return this._table === null || this._texture.isReady();
+    return this._table === null || /** @type {RawTexture} */ (this._texture).isReady();
   }
 
+  /** @param {string[]} samplers */
   getSamplers(samplers) {
     samplers.push('specgenTable');
   }
 
+  /** @param {BaseTexture[]} textures */
   getActiveTextures(textures) {
     if (this._texture) textures.push(this._texture);
   }
 
+  /** @param {BaseTexture} texture */
   hasTexture(texture) {
     return texture === this._texture;
   }
 
+  /** @param {ShaderLanguage} language */
   getUniforms(language) {
     return {
       ubo: [{ name: 'specgenParams', size: 2, type: 'vec2' }],
@@ -363,22 +413,29 @@ export class SpecgenPlugin extends MaterialPluginBase {
     };
   }
 
+  /** @param {UniformBuffer} uniformBuffer */
   bindForSubMesh(uniformBuffer) {
     if (this._table === null) return;
-    uniformBuffer.updateFloat2('specgenParams', this.dispersion, this._frameSet);
+    uniformBuffer.updateFloat2('specgenParams', this.dispersion, /** @type {number} */ (this._frameSet));
     uniformBuffer.setTexture('specgenTable', this._texture);
   }
 
+  /** @param {string} shaderType @param {ShaderLanguage} [language] */
   getCustomCode(shaderType, language = ShaderLanguage.GLSL) {
     return shaderType === 'fragment' ? customCode(language) : null;
   }
 }
 
+/** @param {any} material */
 function isPbr(material) {
   return material?.getClassName?.() === 'PBRMaterial' && material.subSurface !== undefined;
 }
 
-/** The plugin on `material`, if it has one. */
+/**
+ * The plugin on `material`, if it has one.
+ * @param {Material} material
+ * @returns {SpecgenPlugin | undefined}
+ */
 export function specgenOf(material) {
   const plugin = material?.pluginManager?.getPlugin(NAME);
   return plugin instanceof SpecgenPlugin ? plugin : undefined;
@@ -392,6 +449,10 @@ export function specgenOf(material) {
  * Abbe number, as its glTF loader sets it). Calling it again swaps the table;
  * where N, the number of sets and the tile are unchanged only the texture
  * changes (no new shader). Returns the plugin (also {@link specgenOf}).
+ * @param {Material} material
+ * @param {SpecgenTable} table
+ * @param {SpecgenOptions} [options]
+ * @returns {SpecgenPlugin}
  */
 export function applySpecgen(material, table, options = {}) {
   if (!isPbr(material)) throw new TypeError('specgen-babylon: applySpecgen takes a PBRMaterial');
@@ -408,6 +469,9 @@ export function applySpecgen(material, table, options = {}) {
  * table: `tableOrFn` is a table, or a function of the material returning a
  * table (or null to leave it stock). `options` as for applySpecgen. Returns a
  * function that stops it for materials created afterwards.
+ * @param {SpecgenTable | ((material: Material) => SpecgenTable | null)} tableOrFn
+ * @param {SpecgenOptions} [options]
+ * @returns {() => void}
  */
 export function registerSpecgen(tableOrFn, options = {}) {
   checkShaders();

@@ -70,6 +70,7 @@ const ANCHORS = {
   combine: /refraction\s*\*\s*transmittance\s*\*\s*fresnel/,
 };
 
+/** @param {string} why */
 function unsupported(why) {
   return new Error(
     `specgen-playcanvas expects PlayCanvas ${SUPPORTED_PLAYCANVAS}: this PlayCanvas (${version}) ${why}, so its dispersion cannot be patched`,
@@ -80,6 +81,7 @@ function unsupported(why) {
 // rows in rgb, offset_n in the first texel's alpha); with an interleave tile,
 // row M holds the tile's offsets in red, row-major from the fragment
 // position's origin (bottom left in WebGL2, top left in WebGPU).
+/** @param {TableShape} t */
 function helpersGlsl({ n, sets, tile }) {
   const m = sets.length;
   let set;
@@ -119,6 +121,7 @@ function helpersGlsl({ n, sets, tile }) {
 `;
 }
 
+/** @param {TableShape} t */
 function helpersWgsl({ n, sets, tile }) {
   const m = sets.length;
   let set;
@@ -172,29 +175,35 @@ const BLOCK = `#ifdef LIT_DISPERSION
  * @returns {string}
  */
 export function patchChunk(stock, language, t) {
-  const own = ANCHORS[language];
+  const own = language === 'glsl' || language === 'wgsl' ? ANCHORS[language] : undefined;
   if (own === undefined) throw new TypeError(`specgen-playcanvas: a chunk's language is 'glsl' or 'wgsl', not '${language}'`);
   const name = language.toUpperCase();
   if (typeof stock !== 'string') throw unsupported(`has no ${CHUNK} chunk (${name})`);
   const fn = stock.search(own.function);
   if (fn < 0) throw unsupported(`has no addRefraction function in ${CHUNK} (${name})`);
   const body = stock.slice(fn);
-  for (const anchor of ['centre', 'scale']) {
+  for (const anchor of /** @type {const} */ (['centre', 'scale'])) {
     if (!own[anchor].test(body)) throw unsupported(`fetches the refraction differently in ${CHUNK} (${name})`);
   }
   const block = body.match(ANCHORS.block);
   if (block === null) throw unsupported(`has no LIT_DISPERSION block in addRefraction (${name})`);
-  for (const anchor of ['spread', 'red', 'blue']) {
+  for (const anchor of /** @type {const} */ (['spread', 'red', 'blue'])) {
     if (!ANCHORS[anchor].test(block[0])) throw unsupported(`spreads its dispersion differently in ${CHUNK} (${name})`);
   }
-  if (!ANCHORS.combine.test(body.slice(block.index + block[0].length))) {
+  const at = /** @type {number} */ (block.index);
+  if (!ANCHORS.combine.test(body.slice(at + block[0].length))) {
     throw unsupported(`combines the refracted light differently in ${CHUNK} (${name})`);
   }
   const helpers = language === 'glsl' ? helpersGlsl(t) : helpersWgsl(t);
-  const start = fn + block.index;
+  const start = fn + at;
   return stock.slice(0, fn) + helpers + stock.slice(fn, start) + BLOCK + stock.slice(start + block[0].length);
 }
 
+/**
+ * @param {SpecgenTable['interleave'] | null} interleave
+ * @param {number} sets
+ * @returns {TableShape['tile']}
+ */
 function tile(interleave, sets) {
   if (interleave === undefined || interleave === null || sets === 1) return null;
   const { width, height } = interleave;
@@ -219,7 +228,7 @@ export function readTable(table) {
   /** @type {TableShape['sets']} */
   const sets = Array.isArray(table?.frames) ? table.frames : [/** @type {TableShape['sets'][0]} */ (table)];
   const n = sets[0]?.samples?.length;
-  if (!Number.isInteger(n) || n < 1) {
+  if (n === undefined || !Number.isInteger(n) || n < 1) {
     throw new TypeError('specgen-playcanvas: a table is the object specgen -f json prints (samples, or frames of samples)');
   }
   for (const set of sets) {
@@ -238,6 +247,7 @@ export function readTable(table) {
   return { n, sets, tile: tile(table.interleave, sets.length) };
 }
 
+/** @param {TableShape} t */
 function layout({ n, sets, tile }) {
   const width = Math.max(3 * n, tile ? tile.width * tile.height : 1);
   const height = sets.length + (tile ? 1 : 0);
@@ -255,8 +265,12 @@ function layout({ n, sets, tile }) {
   return { width, height, data };
 }
 
-const shape = (t) => `${t.n}/${t.sets.length}/${t.tile ? `${t.tile.width}x${t.tile.height}` : '-'}`;
+const shape = (/** @type {TableShape} */ t) => `${t.n}/${t.sets.length}/${t.tile ? `${t.tile.width}x${t.tile.height}` : '-'}`;
 
+/**
+ * @param {import('playcanvas').GraphicsDevice} device
+ * @param {{ width: number, height: number, data: Float32Array }} laidOut
+ */
 function texture(device, { width, height, data }) {
   return new Texture(device, {
     name: 'specgenTable',
@@ -272,6 +286,7 @@ function texture(device, { width, height, data }) {
   });
 }
 
+/** @param {import('playcanvas').GraphicsDevice} device */
 function stockChunks(device) {
   if (Number.parseInt(String(version), 10) !== 2) throw unsupported('is not a 2.x release');
   return {
@@ -280,6 +295,7 @@ function stockChunks(device) {
   };
 }
 
+/** @type {WeakMap<StandardMaterial, Controller>} */
 const controllers = new WeakMap();
 
 /**
@@ -322,7 +338,15 @@ export function applySpecgen(material, table, device) {
   return controller;
 }
 
+/** @typedef {{ glsl: string, wgsl: string }} Chunks */
+
 class Controller {
+  /**
+   * @param {StandardMaterial} material
+   * @param {import('playcanvas').GraphicsDevice} device
+   * @param {TableShape} t
+   * @param {Chunks} chunks
+   */
   constructor(material, device, t, chunks) {
     this.material = material;
     this.device = device;
@@ -334,6 +358,7 @@ class Controller {
     this.install(t, chunks);
   }
 
+  /** @param {TableShape} t @param {Chunks} chunks */
   install(t, chunks) {
     this.shape = shape(t);
     this.sets = t.sets.length;
@@ -347,36 +372,43 @@ class Controller {
     this.material.update();
   }
 
+  /** @param {TableShape} t @param {Chunks} chunks */
   swap(t, chunks) {
     const next = layout(t);
+    // install() has run: the constructor calls it.
+    const table = /** @type {Texture} */ (this.table);
     if (shape(t) === this.shape) {
-      const texels = this.table.lock();
+      const texels = table.lock();
       texels.set(next.data);
-      this.table.unlock();
+      table.unlock();
       this.setFrame(this.frame);
     } else {
-      this.table.destroy();
+      table.destroy();
       this.install(t, chunks);
     }
   }
 
-  /** The frame counter the app advances; the set is chosen from it per pixel. */
+  /**
+   * The frame counter the app advances; the set is chosen from it per pixel.
+   * @param {number} frame
+   */
   setFrame(frame) {
     this.frame = frame;
-    this.material.setParameter('specgenFrame', ((Math.trunc(frame) % this.sets) + this.sets) % this.sets);
+    const sets = /** @type {number} */ (this.sets);
+    this.material.setParameter('specgenFrame', ((Math.trunc(frame) % sets) + sets) % sets);
   }
 
   /** Back to PlayCanvas's own dispersion. */
   dispose() {
     const m = this.material;
-    for (const [language, lang] of [['glsl', SHADERLANGUAGE_GLSL], ['wgsl', SHADERLANGUAGE_WGSL]]) {
+    for (const [language, lang] of /** @type {const} */ ([['glsl', SHADERLANGUAGE_GLSL], ['wgsl', SHADERLANGUAGE_WGSL]])) {
       const map = m.getShaderChunks(lang);
       if (this.previous[language] === undefined) map.delete(CHUNK);
       else map.set(CHUNK, this.previous[language]);
     }
     m.deleteParameter('specgenTable');
     m.deleteParameter('specgenFrame');
-    this.table.destroy();
+    /** @type {Texture} */ (this.table).destroy();
     controllers.delete(m);
     m.clearVariants();
     m.update();
