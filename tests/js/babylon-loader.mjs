@@ -6,7 +6,7 @@
 // shader language, pbrBlockSubSurface with another spread: applySpecgen
 // must throw an Error naming the version it expects. Prints JSON.
 const root = new URL('../../packages/specgen-babylon/', import.meta.url);
-const core = (path) => import(new URL(`node_modules/@babylonjs/core/${path}`, root).href);
+const core = (/** @type {string} */ path) => import(new URL(`node_modules/@babylonjs/core/${path}`, root).href);
 const { NullEngine } = await core('Engines/nullEngine.js');
 const { Scene } = await core('scene.js');
 const { LoadAssetContainerAsync } = await core('Loading/sceneLoader.js');
@@ -44,8 +44,8 @@ const stop = registerSpecgen(table);
 const container = await LoadAssetContainerAsync(`data:${JSON.stringify(gltf)}`, scene, { pluginExtension: '.gltf' });
 stop();
 const loaded = container.materials
-  .filter((m) => m.name.startsWith('glass-'))
-  .map((m) => ({
+  .filter((/** @type {any} */ m) => m.name.startsWith('glass-'))
+  .map((/** @type {any} */ m) => ({
     gltf: Number(m.name.slice('glass-'.length)),
     className: m.getClassName(),
     isDispersionEnabled: m.subSurface.isDispersionEnabled,
@@ -54,6 +54,7 @@ const loaded = container.materials
     specgenDispersion: specgenOf(m)?.dispersion ?? null,
   }));
 
+/** @type {Record<string, string>} */
 const refused = {};
 for (const [language, store] of [['GLSL', ShaderStore.IncludesShadersStore], ['WGSL', ShaderStore.IncludesShadersStoreWGSL]]) {
   const original = store.pbrBlockSubSurface;

@@ -16,10 +16,11 @@ const chunk = JSON.parse(literal[1]);
 const revision = /^const REVISION = '(\d+)';$/m.exec(bundle)?.[1];
 const { applySpecgenToModelViewer, patchFragment } = await import(new URL('model-viewer.js', root).href);
 
-const diag = (c) => [0, 1, 2].map((r) => [0, 1, 2].map((k) => (r === c && k === c ? 1 : 0)));
+const diag = (/** @type {number} */ c) => [0, 1, 2].map((r) => [0, 1, 2].map((k) => (r === c && k === c ? 1 : 0)));
 const table = { samples: [-0.5, 0, 0.5].map((offset, i) => ({ offset, matrix: diag(i) })) };
 const source = `#version 300 es\n#define SPECGEN_TABLE 1\n${chunk}\nvoid main() {}\n`;
 const patched = patchFragment(source, table);
+/** @type {Record<string, string | null>} */
 const refused = {};
 for (const [edit, from, to] of [
   ['branch', '* 0.025 * dispersion', '* 0.03 * dispersion'],
@@ -39,19 +40,22 @@ for (const [edit, from, to] of [
 const own = () => {};
 /** @type {any} */
 const material = { isMeshPhysicalMaterial: true, dispersion: 1, onBeforeCompile: own };
-const scene = { isScene: true, renders: 0, queueRender() { this.renders++; }, traverse: (f) => f({ isMesh: true, material }) };
+const scene = { isScene: true, renders: 0, queueRender() { this.renders++; }, traverse: (/** @type {(o: object) => void} */ f) => f({ isMesh: true, material }) };
 /** @type {any} */
 const element = { localName: 'model-viewer', loaded: true, [Symbol('scene')]: scene, addEventListener() {}, removeEventListener() {} };
+/** @type {string[]} */
 const sent = [];
 const gl = {
   VERTEX_SHADER: 35633,
   FRAGMENT_SHADER: 35632,
   SHADER_TYPE: 35663,
-  getShaderParameter: (shader) => shader.type,
-  shaderSource: (shader, text) => sent.push(text),
+  getShaderParameter: (/** @type {{ type: number }} */ shader) => shader.type,
+  shaderSource: (/** @type {{ type: number }} */ shader, /** @type {string} */ text) => sent.push(text),
 };
 const controller = applySpecgenToModelViewer(element, table);
+/** @type {Record<string, unknown>} */
 const hook = { defines: { ...material.defines }, redraws: scene.renders };
+/** @type {Record<string, { value: number }>} */
 const uniforms = {};
 material.onBeforeCompile({ uniforms }, { getContext: () => gl });
 hook.frameUniform = uniforms.specgenFrame?.value;

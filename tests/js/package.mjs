@@ -13,6 +13,14 @@ const { generate, emit } = await import(packageUrl.href);
 
 // The first difference beyond `tolerance` (null if none); `seen.max` collects
 // the largest scaled difference of the numbers that differ.
+/**
+ * @param {any} a
+ * @param {any} b
+ * @param {number} tolerance
+ * @param {{ max: number }} seen
+ * @param {string} [path]
+ * @returns {string | null}
+ */
 function firstDifference(a, b, tolerance, seen, path = '') {
   if (isDeepStrictEqual(a, b)) return null;
   if (typeof a === 'number' && typeof b === 'number' && Number.isFinite(a) && Number.isFinite(b)) {

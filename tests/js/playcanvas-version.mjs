@@ -14,6 +14,7 @@ const edits = {
   combine: ['refraction * transmittance * fresnel', 'refraction * fresnel'],
   centre: ['evalRefractionColor(refractionVector, gloss, refractionIndex);', 'evalRefractionColor(refractionVector, 1.0, refractionIndex);'],
 };
+/** @type {{ patched: Record<string, boolean>, refused: Record<string, string | null> }} */
 const out = { patched: {}, refused: {} };
 for (const language of ['glsl', 'wgsl']) {
   const stock = (await import(new URL(`${chunks}/${language}/chunks/lit/frag/refractionDynamic.js`, root).href)).default;

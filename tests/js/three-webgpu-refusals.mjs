@@ -9,7 +9,7 @@ const { applySpecgen } = await import(new URL('webgpu.js', root).href);
 
 const identity = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
 const set = { samples: [{ offset: 0, matrix: identity }] };
-const message = (f) => {
+const message = (/** @type {() => void} */ f) => {
   try {
     f();
     return 'accepted';
@@ -22,7 +22,7 @@ const material = () => new THREE.MeshPhysicalNodeMaterial({ dispersion: 1, trans
 const out = {};
 // Another three.js: a lighting model whose start() makes no backdrop.
 const start = THREE.PhysicalLightingModel.prototype.start;
-THREE.PhysicalLightingModel.prototype.start = function (builder) {
+THREE.PhysicalLightingModel.prototype.start = function (/** @type {any} */ builder) {
   return builder;
 };
 out.lightingModel = message(() => applySpecgen(material(), set));

@@ -9,15 +9,16 @@ import { applySpecgen } from 'specgen-three';
 
 const SIZE = 48;
 const OPTIONS = { n: 8, method: 'spectral', material: 'N-BK7' };
-const status = document.getElementById('status');
+const status = /** @type {HTMLElement} */ (document.getElementById('status'));
 
 // Linear values as the shader wrote them: a float target, no tone mapping.
 const renderer = new THREE.WebGLRenderer({ antialias: false });
 renderer.setSize(SIZE, SIZE);
 renderer.toneMapping = THREE.NoToneMapping;
 const target = new THREE.WebGLRenderTarget(SIZE, SIZE, { type: THREE.FloatType });
+/** @type {string[]} */
 const shaderErrors = [];
-renderer.debug.onShaderError = (gl, program) => shaderErrors.push(gl.getProgramInfoLog(program) || 'shader error');
+renderer.debug.onShaderError = (/** @type {WebGL2RenderingContext} */ gl, /** @type {WebGLProgram} */ program) => shaderErrors.push(gl.getProgramInfoLog(program) || 'shader error');
 
 // Coloured bars and thin white lines behind a thin prism.
 function backdrop() {
