@@ -70,7 +70,7 @@ try {
   gl.shaderSource({ type: gl.FRAGMENT_SHADER }, marked.replace('* 0.025 * dispersion', '* 0.03 * dispersion'));
   hook.thrown = null;
 } catch (e) {
-  hook.thrown = e.message;
+  hook.thrown = /** @type {Error} */ (e).message;
 }
 hook.error = controller.error?.message ?? null;
 hook.restored = material.onBeforeCompile === own && Object.keys(material.defines).length === 0;

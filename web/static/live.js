@@ -46,7 +46,7 @@ export async function setUpRenderer(state, backend, onLost) {
     if (!renderer && backend !== 'webgpu') renderer = WebGl2Renderer.create(onLost, state.layout);
   } catch (e) {
     renderer = null;
-    state.noGpu = `the GPU could not be set up (${e.message})`;
+    state.noGpu = `the GPU could not be set up (${/** @type {Error} */ (e).message})`;
   }
   if (!renderer && !state.noGpu) state.noGpu = `this browser offers no ${OFFERED[backend] ?? backend}`;
   state.renderer = renderer;

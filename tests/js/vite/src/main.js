@@ -75,5 +75,5 @@ try {
     shaderErrors,
   });
 } catch (e) {
-  status.textContent = JSON.stringify({ done: true, error: String(e.stack ?? e) });
+  status.textContent = JSON.stringify({ done: true, error: String(/** @type {Error} */ (e).stack ?? e) });
 }
