@@ -139,7 +139,8 @@ impl Interleave {
         (frame % sets + self.offset(x, y)) % sets
     }
 
-    /// Whether every pixel uses the same set on each frame.
+    /// Whether every pixel uses the same set on each frame (the TAA model's shortcut).
+    #[cfg(any(feature = "judge", test))]
     pub(crate) fn is_screen(&self) -> bool {
         self.offsets.iter().all(|&o| o == self.offsets[0])
     }

@@ -7,15 +7,19 @@ use crate::colour::value::Xyz;
 
 /// An observer under D65 tabulated at 1 nm over the [`VisibleGrid`], normalised so that a perfect
 /// white reflector has Y = 1.
+// Public for the judge's observer; without the judge only the basis fit reads it.
+#[cfg_attr(not(feature = "judge"), allow(unreachable_pub))]
 #[derive(Debug, Clone)]
 pub struct Colorimetry {
     /// CMF(λ)·D65(λ) / Σ ȳ·D65 at 380, 381, …, 780 nm: the XYZ each
     /// wavelength adds per unit of reflectance.
     pub weights: Vec<Xyz>,
     /// XYZ of a perfect reflector.
+    #[cfg_attr(not(feature = "judge"), allow(dead_code))]
     pub white: Xyz,
 }
 
+#[cfg_attr(not(feature = "judge"), allow(unreachable_pub))]
 impl Colorimetry {
     /// Tabulate `cmf` under D65.
     pub fn new(cmf: Cmf) -> Colorimetry {

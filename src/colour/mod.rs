@@ -8,6 +8,8 @@ pub(crate) mod adaptation;
 pub(crate) mod basis;
 pub(crate) mod colorimetry;
 mod data;
+// The wide-gamut judging scene's sources: only the judge reads them.
+#[cfg(feature = "judge")]
 pub(crate) mod emitters;
 pub(crate) mod grid;
 pub(crate) mod illuminant;

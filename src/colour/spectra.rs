@@ -6,9 +6,9 @@
 //! surfaces it has not seen. Each set keeps the spacing it was published at;
 //! [`Reflectance::at`](crate::colour::reflectance::Reflectance::at) interpolates.
 
-use crate::colour::data::reflectances::{
-    CES_CIE224, COLORCHECKER_N_OHTA, PMC_LUO2024, TCS_CIE1995,
-};
+use crate::colour::data::reflectances::{CES_CIE224, TCS_CIE1995};
+#[cfg(feature = "judge")]
+use crate::colour::data::reflectances::{COLORCHECKER_N_OHTA, PMC_LUO2024};
 pub(crate) use crate::colour::reflectance::SpectrumSet;
 
 /// Spectra a method may be fitted to: the 99 CES of CIE 224:2017 and the 14
@@ -21,6 +21,7 @@ pub(crate) fn training_sets() -> &'static [SpectrumSet] {
 /// Spectra held out for judging, never for fitting: the ColorChecker Classic as
 /// Ohta measured it (the spectra ISO 17321-1 tabulates) and Luo's
 /// preferred-memory-colour chart. No sample in them is in [`training_sets`].
+#[cfg(feature = "judge")]
 pub(crate) fn judging_sets() -> &'static [SpectrumSet] {
     static SETS: [SpectrumSet; 2] = [COLORCHECKER_N_OHTA, PMC_LUO2024];
     &SETS

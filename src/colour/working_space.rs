@@ -127,6 +127,7 @@ impl ColourSpace {
     ];
 
     /// Other spellings [`ColourSpace::from_name`] accepts, with what they mean.
+    #[cfg(any(feature = "cli", test))]
     pub(crate) const ALIASES: [(&'static str, ColourSpace); 3] = [
         ("rec709", ColourSpace::Srgb),
         ("p3-d65", ColourSpace::DisplayP3),
@@ -146,6 +147,7 @@ impl ColourSpace {
     }
 
     /// The named space called `name` (case-insensitive, aliases included).
+    #[cfg(any(feature = "cli", test))]
     pub(crate) fn from_name(name: &str) -> Result<ColourSpace, Error> {
         let lower = name.to_ascii_lowercase();
         ColourSpace::NAMED

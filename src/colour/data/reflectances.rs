@@ -159,6 +159,7 @@ pub(crate) const TCS_CIE1995: SpectrumSet = SpectrumSet {
 
 /// The ColorChecker's 24 patches as measured by N. Ohta (= ISO 17321-1), 5 nm.
 /// Reserved for judging: held out from any fitting or training.
+#[cfg(feature = "judge")]
 #[rustfmt::skip]
 pub(crate) const COLORCHECKER_N_OHTA: SpectrumSet = SpectrumSet {
     name: "ColorChecker N Ohta",
@@ -195,6 +196,7 @@ pub(crate) const COLORCHECKER_N_OHTA: SpectrumSet = SpectrumSet {
 
 /// The 30 patches of Luo's preferred memory colour chart, 10 nm.
 /// Reserved for judging: held out from any fitting or training.
+#[cfg(feature = "judge")]
 #[rustfmt::skip]
 pub(crate) const PMC_LUO2024: SpectrumSet = SpectrumSet {
     name: "PMC",
